@@ -1,0 +1,72 @@
+cmake_minimum_required(VERSION 3.18)
+project(qtree VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release)
+endif()
+add_compile_options(-Wall -Wextra)
+
+find_package(mujoco REQUIRED)
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(yaml-cpp REQUIRED)
+find_package(tinyxml2 REQUIRED)
+find_package(assimp REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(nlohmann_json REQUIRED)
+find_package(PNG REQUIRED)
+find_package(Threads REQUIRED)
+find_package(GTest REQUIRED)
+find_package(benchmark REQUIRED)
+
+# where the executable finds mjcf/, scenes/ and assets/ (override with QTREE_DATA_DIR)
+add_compile_definitions(QTREE_DATA_DIR="${CMAKE_SOURCE_DIR}")
+
+include_directories(${CMAKE_SOURCE_DIR}/src)
+
+add_library(qtree_common STATIC
+  src/common/error.cc
+  src/common/rng.cc
+  src/common/yaml_reader.cc)
+target_link_libraries(qtree_common PUBLIC yaml-cpp)
+
+add_library(qtree_scene STATIC
+  src/scene/scene_spec.cc
+  src/scene/scene_loader.cc
+  src/scene/mesh_import.cc
+  src/scene/mjcf_composer.cc
+  src/scene/scene_generator.cc)
+
+target_link_libraries(qtree_scene PUBLIC qtree_common yaml-cpp tinyxml2::tinyxml2 assimp::assimp)
+
+add_library(qtree_sim STATIC
+  src/sim/world.cc
+  src/sim/settle.cc)
+target_link_libraries(qtree_sim PUBLIC qtree_scene mujoco::mujoco)
+
+add_library(qtree_cli STATIC
+  src/cli/commands.cc)
+target_link_libraries(qtree_cli PUBLIC qtree_sim CLI11::CLI11 nlohmann_json::nlohmann_json)
+
+add_executable(qtree src/cli/main.cc)
+target_link_libraries(qtree PRIVATE qtree_cli)
+
+# tests: one executable per module, every case registered with ctest
+enable_testing()
+include(GoogleTest)
+function(qtree_test name)
+  add_executable(${name} ${ARGN})
+  target_link_libraries(${name} PRIVATE qtree_cli Eigen3::Eigen GTest::gtest GTest::gtest_main)
+  target_include_directories(${name} PRIVATE ${CMAKE_SOURCE_DIR}/tests)
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES ENVIRONMENT "QTREE_BIN=$<TARGET_FILE:qtree>")
+endfunction()
+qtree_test(mjcf_tests tests/mjcf/j2s7s300_test.cc)
+qtree_test(scene_tests tests/scene/scene_loader_test.cc tests/scene/scene_generator_test.cc)
+qtree_test(sim_tests tests/sim/world_test.cc)
+qtree_test(cli_tests tests/cli/commands_test.cc)
+
+# benchmarks (run on demand, never part of ctest)
+add_executable(qtree_bench_world tests/bench/world_bench.cc)
+target_link_libraries(qtree_bench_world PRIVATE qtree_sim benchmark::benchmark)

@@ -1,0 +1,43 @@
+// Errors for bad input.
+#include "common/error.h"
+
+#include <sstream>
+
+namespace qtree {
+
+std::string InputProblem::ToString() const {
+  std::ostringstream out;
+  if (!file.empty()) out << file << ":";
+  if (line > 0) out << line << ":";
+  if (column > 0) out << column << ":";
+  if (!file.empty() || line > 0) out << " ";
+  out << message;
+  return out.str();
+}
+
+namespace {
+std::string Join(const std::vector<InputProblem>& problems) {
+  std::string text;
+  for (const InputProblem& p : problems) {
+    if (!text.empty()) text += "\n";
+    text += p.ToString();
+  }
+  return text;
+}
+}  // namespace
+
+InputError::InputError(std::vector<InputProblem> problems)
+    : std::runtime_error(Join(problems)), problems_(std::move(problems)) {}
+
+InputError::InputError(const std::string& message)
+    : InputError(std::vector<InputProblem>{InputProblem{"", 0, 0, message}}) {}
+
+void ProblemList::Add(int line0, int column0, const std::string& message) {
+  problems_.push_back(InputProblem{file_, line0 + 1, column0 + 1, message});
+}
+
+void ProblemList::ThrowIfAny() const {
+  if (!problems_.empty()) throw InputError(problems_);
+}
+
+}  // namespace qtree

@@ -1,0 +1,68 @@
+// Errors for bad input: every problem of a file, each with its place and what was expected.
+#pragma once
+
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace qtree {
+
+// One problem found in an input file.
+struct InputProblem {
+  std::string file;      // path as given by the user
+  int line = 0;          // 1-based line, 0 when unknown
+  int column = 0;        // 1-based column, 0 when unknown
+  std::string message;   // what is wrong and what was expected
+
+  // "file:line:column: message" (line and column omitted when unknown).
+  std::string ToString() const;
+};
+
+// Thrown for bad configuration or input; carries every problem found in one pass.
+class InputError : public std::runtime_error {
+ public:
+  explicit InputError(std::vector<InputProblem> problems);
+  // A single problem without a place in a file (e.g. a bad command-line value).
+  explicit InputError(const std::string& message);
+
+  const std::vector<InputProblem>& problems() const { return problems_; }
+
+ private:
+  std::vector<InputProblem> problems_;
+};
+
+// Collects problems while a file is checked, then throws them all at once.
+class ProblemList {
+ public:
+  explicit ProblemList(std::string file) : file_(std::move(file)) {}
+
+  // Records a problem at a 0-based line and column (as yaml-cpp's Mark gives them).
+  void Add(int line0, int column0, const std::string& message);
+  // Records a problem with no place.
+  void Add(const std::string& message) { Add(-1, -1, message); }
+
+  bool empty() const { return problems_.empty(); }
+  const std::string& file() const { return file_; }
+  // Throws InputError if any problem was recorded.
+  void ThrowIfAny() const;
+
+ private:
+  std::string file_;
+  std::vector<InputProblem> problems_;
+};
+
+// The exit codes of the qtree executable.
+enum class ExitCode : int {
+  kOk = 0,            // success
+  kNoSolution = 1,    // the question has no solution (e.g. no feasible sequence)
+  kBadInput = 2,      // bad input or usage
+  kNotYet = 3,        // the capability asked for is not implemented yet
+};
+
+// Thrown when a capability is asked for that this build does not have yet.
+class NotYetError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+}  // namespace qtree

@@ -1,0 +1,294 @@
+// Composing one MJCF model from a SceneSpec with tinyxml2.
+#include "scene/mjcf_composer.h"
+
+#include <tinyxml2.h>
+
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <stdexcept>
+
+#include "common/error.h"
+
+namespace qtree::scene {
+
+namespace {
+
+namespace fs = std::filesystem;
+using tinyxml2::XMLDocument;
+using tinyxml2::XMLElement;
+
+std::string Num(double x) {
+  char buf[40];
+  std::snprintf(buf, sizeof buf, "%.9g", x);
+  return buf;
+}
+
+template <typename... T>
+std::string Nums(T... xs) {
+  std::string out;
+  for (double x : {static_cast<double>(xs)...}) {
+    if (!out.empty()) out += " ";
+    out += Num(x);
+  }
+  return out;
+}
+
+std::string Rgba(const std::array<double, 4>& c) { return Nums(c[0], c[1], c[2], c[3]); }
+
+XMLElement* Child(XMLDocument& doc, XMLElement* parent, const char* tag) {
+  XMLElement* e = parent->FirstChildElement(tag);
+  if (e == nullptr) e = parent->InsertNewChildElement(tag);
+  (void)doc;
+  return e;
+}
+
+// Quaternion (w x y z) of a rotation about z.
+std::array<double, 4> YawQuat(double yaw) {
+  return {std::cos(0.5 * yaw), 0.0, 0.0, std::sin(0.5 * yaw)};
+}
+
+}  // namespace
+
+std::string DataDir() {
+  if (const char* env = std::getenv("QTREE_DATA_DIR"); env != nullptr && *env != '\0') return env;
+  return QTREE_DATA_DIR;
+}
+
+std::string ArmModelPath() { return (fs::path(DataDir()) / "mjcf" / "j2s7s300.xml").string(); }
+
+ComposedModel ComposeMjcf(const SceneSpec& s) {
+  XMLDocument doc;
+  const std::string arm_path = ArmModelPath();
+  if (doc.LoadFile(arm_path.c_str()) != tinyxml2::XML_SUCCESS) {
+    throw std::runtime_error("cannot read the arm model " + arm_path + ": " + doc.ErrorStr());
+  }
+  XMLElement* root = doc.RootElement();
+  root->SetAttribute("model", s.name.c_str());
+  ComposedModel out;
+
+  // physics options
+  XMLElement* option = Child(doc, root, "option");
+  option->SetAttribute("timestep", Num(s.physics.timestep).c_str());
+  option->SetAttribute("integrator", s.physics.integrator.c_str());
+  option->SetAttribute("impratio", Num(s.physics.impratio).c_str());
+  option->SetAttribute("noslip_iterations", s.physics.noslip_iterations);
+  option->SetAttribute("gravity", Nums(0, 0, s.physics.gravity).c_str());
+
+  // visual: off-screen buffer sized for rendering, soft light
+  XMLElement* visual = root->InsertNewChildElement("visual");
+  XMLElement* global = visual->InsertNewChildElement("global");
+  global->SetAttribute("offwidth", s.render_width);
+  global->SetAttribute("offheight", s.render_height);
+  XMLElement* headlight = visual->InsertNewChildElement("headlight");
+  headlight->SetAttribute("ambient", "0.35 0.35 0.35");
+  headlight->SetAttribute("diffuse", "0.55 0.55 0.55");
+  XMLElement* quality = visual->InsertNewChildElement("quality");
+  quality->SetAttribute("shadowsize", 2048);
+
+  // assets: textures and meshes
+  XMLElement* asset = Child(doc, root, "asset");
+  XMLElement* tex = asset->InsertNewChildElement("texture");
+  tex->SetAttribute("name", "table_tex");
+  tex->SetAttribute("type", "2d");
+  tex->SetAttribute("builtin", "checker");
+  tex->SetAttribute("rgb1", "0.82 0.74 0.62");
+  tex->SetAttribute("rgb2", "0.78 0.70 0.58");
+  tex->SetAttribute("width", 256);
+  tex->SetAttribute("height", 256);
+  XMLElement* mat = asset->InsertNewChildElement("material");
+  mat->SetAttribute("name", "table_mat");
+  mat->SetAttribute("texture", "table_tex");
+  mat->SetAttribute("texrepeat", "6 6");
+  for (const ObjectSpec* o : s.Objects()) {
+    if (o->shape != Shape::kMesh) continue;
+    const std::string file = o->name + ".stl";
+    XMLElement* mesh = asset->InsertNewChildElement("mesh");
+    mesh->SetAttribute("name", (o->name + "_mesh").c_str());
+    mesh->SetAttribute("file", file.c_str());
+    out.files[file] = o->mesh_stl;
+  }
+
+  // world: light, floor, table (top plane and legs), arm base placement, objects, cameras
+  XMLElement* world = Child(doc, root, "worldbody");
+  XMLElement* arm = world->FirstChildElement("body");
+  if (arm == nullptr) throw std::runtime_error("arm model " + arm_path + " has no body");
+  arm->SetAttribute("pos", Nums(s.robot_xy[0], s.robot_xy[1], s.table.height).c_str());
+  const auto q_base = YawQuat(s.robot_yaw);
+  arm->SetAttribute("quat", Nums(q_base[0], q_base[1], q_base[2], q_base[3]).c_str());
+
+  auto first = [&](const char* tag) {
+    XMLElement* e = doc.NewElement(tag);
+    world->InsertFirstChild(e);
+    return e;
+  };
+  const double tx = s.table.center[0], ty = s.table.center[1], th = s.table.height;
+  const double hx = 0.5 * s.table.size[0], hy = 0.5 * s.table.size[1];
+  for (int k = 0; k < 4; ++k) {
+    XMLElement* leg = first("geom");
+    leg->SetAttribute("name", ("table_leg_" + std::to_string(k)).c_str());
+    leg->SetAttribute("type", "box");
+    leg->SetAttribute("size", Nums(0.03, 0.03, 0.5 * th - 0.02).c_str());
+    const double lx = tx + (k % 2 ? 1 : -1) * (hx - 0.05), ly = ty + (k / 2 ? 1 : -1) * (hy - 0.05);
+    leg->SetAttribute("pos", Nums(lx, ly, 0.5 * th - 0.02).c_str());
+    leg->SetAttribute("rgba", "0.45 0.35 0.25 1");
+    leg->SetAttribute("contype", 0);
+    leg->SetAttribute("conaffinity", 0);
+  }
+  XMLElement* slab = first("geom");
+  slab->SetAttribute("name", "table_slab");
+  slab->SetAttribute("type", "box");
+  slab->SetAttribute("size", Nums(hx, hy, 0.02).c_str());
+  slab->SetAttribute("pos", Nums(tx, ty, th - 0.0201).c_str());
+  slab->SetAttribute("rgba", "0.55 0.42 0.3 1");
+  slab->SetAttribute("contype", 0);
+  slab->SetAttribute("conaffinity", 0);
+  XMLElement* top = first("geom");
+  top->SetAttribute("name", "table_top");
+  top->SetAttribute("type", "plane");
+  top->SetAttribute("size", Nums(hx, hy, 0.02).c_str());
+  top->SetAttribute("pos", Nums(tx, ty, th).c_str());
+  top->SetAttribute("material", "table_mat");
+  top->SetAttribute("condim", 3);
+  XMLElement* floor = first("geom");
+  floor->SetAttribute("name", "floor");
+  floor->SetAttribute("type", "plane");
+  floor->SetAttribute("size", "3 3 0.05");
+  floor->SetAttribute("rgba", "0.9 0.9 0.92 1");
+  floor->SetAttribute("contype", 0);
+  floor->SetAttribute("conaffinity", 0);
+  XMLElement* light = first("light");
+  light->SetAttribute("name", "sun");
+  light->SetAttribute("pos", Nums(tx, ty, th + 2.0).c_str());
+  light->SetAttribute("dir", "0 0 -1");
+  light->SetAttribute("directional", "true");
+  light->SetAttribute("diffuse", "0.5 0.5 0.5");
+
+  // relocation slots and the final place as flat, contact-free markers
+  for (size_t k = 0; k < s.zone.slots.size(); ++k) {
+    XMLElement* m = world->InsertNewChildElement("site");
+    m->SetAttribute("name", ("slot_" + std::to_string(k + 1)).c_str());
+    m->SetAttribute("type", "cylinder");
+    m->SetAttribute("size", "0.02 0.0005");
+    m->SetAttribute("pos", Nums(s.zone.slots[k][0], s.zone.slots[k][1], th + 0.0005).c_str());
+    m->SetAttribute("rgba", "0.3 0.3 0.8 0.5");
+  }
+  XMLElement* place = world->InsertNewChildElement("site");
+  place->SetAttribute("name", "target_place");
+  place->SetAttribute("type", "cylinder");
+  place->SetAttribute("size", Nums(s.target.FootprintRadius(), 0.0005).c_str());
+  place->SetAttribute("pos", Nums(s.target_place[0], s.target_place[1], th + 0.0005).c_str());
+  place->SetAttribute("rgba", "0.2 0.8 0.3 0.35");
+
+  std::string key_qpos;
+  for (const ObjectSpec* o : s.Objects()) {
+    const auto c = s.RestingCenter(*o);
+    const auto q = YawQuat(o->yaw);
+    XMLElement* body = world->InsertNewChildElement("body");
+    body->SetAttribute("name", o->name.c_str());
+    body->SetAttribute("pos", Nums(c[0], c[1], c[2]).c_str());
+    body->SetAttribute("quat", Nums(q[0], q[1], q[2], q[3]).c_str());
+    XMLElement* joint = body->InsertNewChildElement("freejoint");
+    joint->SetAttribute("name", (o->name + "_joint").c_str());
+    XMLElement* geom = body->InsertNewChildElement("geom");
+    geom->SetAttribute("name", o->name.c_str());
+    switch (o->shape) {
+      case Shape::kCylinder:
+        geom->SetAttribute("type", "cylinder");
+        geom->SetAttribute("size", Nums(o->radius, 0.5 * o->height).c_str());
+        break;
+      case Shape::kBox:
+        geom->SetAttribute("type", "box");
+        geom->SetAttribute("size", Nums(0.5 * o->box[0], 0.5 * o->box[1], 0.5 * o->box[2]).c_str());
+        break;
+      case Shape::kMesh:
+        geom->SetAttribute("type", "mesh");
+        geom->SetAttribute("mesh", (o->name + "_mesh").c_str());
+        geom->SetAttribute("pos", Nums(0, 0, -0.5 * o->height).c_str());
+        break;
+    }
+    geom->SetAttribute("mass", Num(o->mass).c_str());
+    geom->SetAttribute("friction", Nums(o->friction, 0.005, 0.0001).c_str());
+    geom->SetAttribute("condim", 4);
+    geom->SetAttribute("rgba", Rgba(o->rgba).c_str());
+    key_qpos += " " + Nums(c[0], c[1], c[2], q[0], q[1], q[2], q[3]);
+  }
+
+  // cameras; a default one framing the table and arm when the scene names none
+  std::vector<CameraSpec> cameras = s.cameras;
+  if (cameras.empty()) {
+    CameraSpec def;
+    def.name = "overview";
+    def.lookat = {tx, ty, th + 0.1};
+    def.position = {tx + 1.3, ty - 1.1, th + 1.0};
+    def.fovy = 45.0;
+    cameras.push_back(def);
+  }
+  for (const CameraSpec& c : cameras) {
+    // a camera looks along its -z: build the frame from the viewing direction
+    const double dx = c.lookat[0] - c.position[0], dy = c.lookat[1] - c.position[1],
+                 dz = c.lookat[2] - c.position[2];
+    const double n = std::sqrt(dx * dx + dy * dy + dz * dz);
+    const double zx = -dx / n, zy = -dy / n, zz = -dz / n;
+    double xx = -zy, xy = zx, xz = 0.0;  // x = up(0,0,1) cross z, horizontal
+    double xn = std::hypot(xx, xy);
+    if (xn < 1e-9) {
+      xx = 1.0;
+      xy = 0.0;
+      xn = 1.0;
+    }
+    xx /= xn;
+    xy /= xn;
+    const double yx = zy * xz - zz * xy, yy = zz * xx - zx * xz, yz = zx * xy - zy * xx;
+    XMLElement* cam = world->InsertNewChildElement("camera");
+    cam->SetAttribute("name", c.name.c_str());
+    cam->SetAttribute("pos", Nums(c.position[0], c.position[1], c.position[2]).c_str());
+    cam->SetAttribute("xyaxes", Nums(xx, xy, xz, yx, yy, yz).c_str());
+    cam->SetAttribute("fovy", Num(c.fovy).c_str());
+  }
+
+  // keyframe: the arm's home pose followed by every object at rest
+  XMLElement* keyframe = root->FirstChildElement("keyframe");
+  XMLElement* home = keyframe ? keyframe->FirstChildElement("key") : nullptr;
+  if (home == nullptr || home->Attribute("qpos") == nullptr) {
+    throw std::runtime_error("arm model " + arm_path + " has no home keyframe");
+  }
+  std::istringstream arm_q(home->Attribute("qpos"));
+  for (double x; arm_q >> x;) out.home_q.push_back(x);
+  home->SetAttribute("qpos", (std::string(home->Attribute("qpos")) + key_qpos).c_str());
+
+  tinyxml2::XMLPrinter printer;
+  doc.Print(&printer);
+  out.xml = printer.CStr();
+  return out;
+}
+
+void WriteComposedModel(const ComposedModel& model, const std::string& path) {
+  const fs::path target(path);
+  const fs::path dir = target.has_parent_path() ? target.parent_path() : fs::path(".");
+  std::error_code ec;
+  if (!fs::is_directory(dir, ec)) {
+    throw InputError({InputProblem{path, 0, 0, "output folder does not exist"}});
+  }
+  std::vector<std::pair<fs::path, fs::path>> moves;
+  auto stage = [&](const fs::path& final_path, const std::string& bytes) {
+    const fs::path tmp = final_path.string() + ".tmp";
+    std::ofstream out(tmp, std::ios::binary);
+    out.write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
+    out.close();
+    if (!out) {
+      for (const auto& m : moves) fs::remove(m.first, ec);
+      fs::remove(tmp, ec);
+      throw InputError({InputProblem{final_path.string(), 0, 0, "cannot write file"}});
+    }
+    moves.emplace_back(tmp, final_path);
+  };
+  for (const auto& [name, bytes] : model.files) stage(dir / name, bytes);
+  stage(target, model.xml);
+  for (const auto& [tmp, final_path] : moves) fs::rename(tmp, final_path);
+}
+
+}  // namespace qtree::scene

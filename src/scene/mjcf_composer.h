@@ -1,0 +1,34 @@
+// Composing one MJCF model (arm, table, objects, cameras) from a SceneSpec.
+#pragma once
+
+#include <map>
+#include <string>
+#include <vector>
+
+#include "scene/scene_spec.h"
+
+namespace qtree::scene {
+
+// A composed model: the MJCF text and the files it refers to (mesh STLs), by file name.
+struct ComposedModel {
+  std::string xml;
+  std::map<std::string, std::string> files;
+  std::vector<double> home_q;  // the arm's home joint positions (qpos of the arm's joints)
+};
+
+// Folder holding mjcf/, scenes/ and assets/ (QTREE_DATA_DIR, or the source tree).
+std::string DataDir();
+
+// Path of the arm model, mjcf/j2s7s300.xml under DataDir().
+std::string ArmModelPath();
+
+// Composes the scene into one MJCF that stock MuJoCo 2.2 loads. The table top is a plane;
+// each object is a free body named after it; the `home` keyframe holds the arm's home pose and
+// every object at rest. Throws std::runtime_error if the arm model cannot be read.
+ComposedModel ComposeMjcf(const SceneSpec& scene);
+
+// Writes the model to `path` and its mesh files beside it; all or nothing (temporary files are
+// renamed into place last). Throws InputError naming the path when it cannot be written.
+void WriteComposedModel(const ComposedModel& model, const std::string& path);
+
+}  // namespace qtree::scene

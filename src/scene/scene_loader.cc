@@ -1,0 +1,490 @@
+// Loading and checking YAML scenes.
+#include "scene/scene_loader.h"
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <limits>
+#include <map>
+#include <regex>
+#include <set>
+
+#include "common/yaml_reader.h"
+#include "scene/mesh_import.h"
+
+namespace qtree::scene {
+
+namespace {
+
+namespace fs = std::filesystem;
+
+// Names that the composed model uses itself.
+bool IsReservedName(const std::string& name) {
+  static const char* kPrefixes[] = {"j2s7s300", "finger", "joint_", "act_", "table", "floor",
+                                    "slot_", "world"};
+  for (const char* p : kPrefixes) {
+    if (name.rfind(p, 0) == 0) return true;
+  }
+  return false;
+}
+
+std::array<double, 4> ReadColor(MapReader& r, std::array<double, 4> fallback) {
+  std::vector<double> c = r.Numbers("color", {fallback[0], fallback[1], fallback[2], fallback[3]},
+                                    true);
+  for (double x : c) {
+    if (x < 0.0 || x > 1.0) {
+      r.Problem("color", "expected 4 numbers in [0, 1] (r g b a)");
+      return fallback;
+    }
+  }
+  return {c[0], c[1], c[2], c[3]};
+}
+
+void Positive(MapReader& r, const std::string& key, double value) {
+  if (r.Has(key) && !(value > 0.0)) r.Problem(key, "expected a positive number");
+}
+
+void InRange(MapReader& r, const std::string& key, double value, double lo, double hi) {
+  if (r.Has(key) && !(value >= lo && value <= hi)) {
+    r.Problem(key, "expected a value in [" + std::to_string(lo) + ", " + std::to_string(hi) +
+                       "], got " + std::to_string(value));
+  }
+}
+
+// Reads one object (target or obstacle) from its map.
+ObjectSpec ReadObject(const YAML::Node& node, const std::string& what, bool is_target,
+                      const fs::path& scene_dir, ProblemList* problems) {
+  ObjectSpec o;
+  o.is_target = is_target;
+  o.line = node.Mark().line + 1;
+  MapReader r(node, what, problems);
+  if (!r.ok()) return o;
+  o.name = r.String("name", is_target ? "target" : "");
+  static const std::regex kNamePattern("[A-Za-z][A-Za-z0-9_-]*");
+  if (!o.name.empty() && !std::regex_match(o.name, kNamePattern)) {
+    r.Problem("name", "expected a name of letters, digits, '_' or '-', starting with a letter");
+  } else if (IsReservedName(o.name)) {
+    r.Problem("name", "'" + o.name + "' is reserved for the model's own parts");
+  }
+  const std::string shape = r.String("shape", "cylinder");
+  if (shape == "cylinder") {
+    o.shape = Shape::kCylinder;
+    o.radius = r.Number("radius", 0.03);
+    o.height = r.Number("height", 0.12);
+    Positive(r, "radius", o.radius);
+    Positive(r, "height", o.height);
+  } else if (shape == "box") {
+    o.shape = Shape::kBox;
+    std::vector<double> s = r.Numbers("size", 3);
+    for (double x : s) {
+      if (!(x > 0.0)) {
+        r.Problem("size", "expected 3 positive sizes (x y z, full extents)");
+        break;
+      }
+    }
+    o.box = {s[0], s[1], s[2]};
+    o.height = s[2];
+  } else if (shape == "mesh") {
+    o.shape = Shape::kMesh;
+    const std::string file = r.String("mesh", "");
+    o.mesh_scale = r.Number("scale", 1.0, true);
+    Positive(r, "scale", o.mesh_scale);
+    const std::string bound = r.String("bound", "cylinder", true);
+    if (bound != "cylinder" && bound != "box") r.Problem("bound", "expected cylinder or box");
+    o.mesh_bound_is_box = bound == "box";
+    if (!file.empty() && o.mesh_scale > 0.0) {
+      fs::path p = fs::path(file).is_absolute() ? fs::path(file) : scene_dir / file;
+      o.mesh_file = fs::absolute(p).lexically_normal().string();
+      ImportedMesh mesh;
+      std::string error;
+      if (!fs::exists(p)) {
+        r.Problem("mesh", "file not found: " + p.string());
+      } else if (!ImportMesh(p.string(), o.mesh_scale, &mesh, &error)) {
+        r.Problem("mesh", error);
+      } else {
+        o.mesh_stl = std::move(mesh.stl);
+        o.radius = mesh.radius;
+        o.box = {mesh.size_x, mesh.size_y, mesh.height};
+        o.height = mesh.height;
+      }
+    }
+  } else if (r.Has("shape")) {
+    r.Problem("shape", "expected cylinder, box or mesh, got '" + shape + "'");
+  }
+  std::vector<double> xy = r.Numbers("position", 2);
+  o.xy = {xy[0], xy[1]};
+  o.yaw = r.Number("yaw", 0.0, true);
+  o.mass = r.Number("mass", 0.2, true);
+  Positive(r, "mass", o.mass);
+  InRange(r, "mass", o.mass, 0.0, 5.0);
+  o.friction = r.Number("friction", 1.0, true);
+  InRange(r, "friction", o.friction, 0.05, 3.0);
+  o.rgba = ReadColor(r, is_target ? std::array<double, 4>{0.15, 0.75, 0.2, 1.0}
+                                  : std::array<double, 4>{0.8, 0.15, 0.15, 1.0});
+  if (!is_target) r.Finish();
+  return o;
+}
+
+// --- 2D footprints ---------------------------------------------------------------------------
+
+struct Footprint {
+  bool is_box = false;
+  double cx = 0, cy = 0;     // centre
+  double radius = 0;         // circle
+  double hx = 0, hy = 0;     // box half extents
+  double yaw = 0;
+};
+
+Footprint FootprintOf(const ObjectSpec& o, double x, double y) {
+  Footprint f;
+  f.cx = x;
+  f.cy = y;
+  f.yaw = o.yaw;
+  f.is_box = o.shape == Shape::kBox || (o.shape == Shape::kMesh && o.mesh_bound_is_box);
+  if (f.is_box) {
+    f.hx = 0.5 * o.box[0];
+    f.hy = 0.5 * o.box[1];
+  } else {
+    f.radius = o.radius;
+  }
+  return f;
+}
+
+Footprint Circle(double x, double y, double r) {
+  Footprint f;
+  f.cx = x;
+  f.cy = y;
+  f.radius = r;
+  return f;
+}
+
+// Signed distance from a point to a box footprint (negative inside).
+double PointBoxDistance(const Footprint& b, double px, double py) {
+  const double c = std::cos(b.yaw), s = std::sin(b.yaw);
+  const double dx = px - b.cx, dy = py - b.cy;
+  const double lx = c * dx + s * dy, ly = -s * dx + c * dy;
+  const double qx = std::abs(lx) - b.hx, qy = std::abs(ly) - b.hy;
+  const double outside = std::hypot(std::max(qx, 0.0), std::max(qy, 0.0));
+  return outside + std::min(std::max(qx, qy), 0.0);
+}
+
+std::array<std::array<double, 2>, 4> Corners(const Footprint& b) {
+  const double c = std::cos(b.yaw), s = std::sin(b.yaw);
+  std::array<std::array<double, 2>, 4> out;
+  const double sx[4] = {1, -1, -1, 1}, sy[4] = {1, 1, -1, -1};
+  for (int i = 0; i < 4; ++i) {
+    const double lx = sx[i] * b.hx, ly = sy[i] * b.hy;
+    out[i] = {b.cx + c * lx - s * ly, b.cy + s * lx + c * ly};
+  }
+  return out;
+}
+
+// Gap between two footprints (negative when they overlap; approximate inside).
+double Gap(const Footprint& a, const Footprint& b) {
+  if (!a.is_box && !b.is_box) return std::hypot(a.cx - b.cx, a.cy - b.cy) - a.radius - b.radius;
+  if (a.is_box && !b.is_box) return PointBoxDistance(a, b.cx, b.cy) - b.radius;
+  if (!a.is_box && b.is_box) return PointBoxDistance(b, a.cx, a.cy) - a.radius;
+  // two boxes: separating axes first (a cross-shaped overlap has no corner inside)
+  for (const Footprint* f : {&a, &b}) {
+    const double c = std::cos(f->yaw), sn = std::sin(f->yaw);
+    for (const std::array<double, 2>& axis : {std::array<double, 2>{c, sn}, {-sn, c}}) {
+      double lo[2] = {1e9, 1e9}, hi[2] = {-1e9, -1e9};
+      int k = 0;
+      for (const Footprint* g : {&a, &b}) {
+        for (const auto& p : Corners(*g)) {
+          const double d = p[0] * axis[0] + p[1] * axis[1];
+          lo[k] = std::min(lo[k], d);
+          hi[k] = std::max(hi[k], d);
+        }
+        ++k;
+      }
+      if (hi[0] < lo[1] || hi[1] < lo[0]) {
+        // separated: the gap is a corner-to-edge distance
+        double gap = std::numeric_limits<double>::max();
+        for (const auto& p : Corners(a)) gap = std::min(gap, PointBoxDistance(b, p[0], p[1]));
+        for (const auto& p : Corners(b)) gap = std::min(gap, PointBoxDistance(a, p[0], p[1]));
+        return gap;
+      }
+    }
+  }
+  return -std::min({a.hx, a.hy, b.hx, b.hy});  // overlapping
+}
+
+// Whether a footprint lies inside the table top with a margin.
+bool OnTable(const TableSpec& t, const Footprint& f, double margin) {
+  const double x0 = t.center[0] - 0.5 * t.size[0] + margin, x1 = t.center[0] + 0.5 * t.size[0] - margin;
+  const double y0 = t.center[1] - 0.5 * t.size[1] + margin, y1 = t.center[1] + 0.5 * t.size[1] - margin;
+  if (!f.is_box) {
+    return f.cx - f.radius >= x0 && f.cx + f.radius <= x1 && f.cy - f.radius >= y0 &&
+           f.cy + f.radius <= y1;
+  }
+  for (const auto& p : Corners(f)) {
+    if (p[0] < x0 || p[0] > x1 || p[1] < y0 || p[1] > y1) return false;
+  }
+  return true;
+}
+
+std::string Fmt(double x) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.3f", x);
+  return buf;
+}
+
+}  // namespace
+
+void CheckLayout(const SceneSpec& s) {
+  ProblemList problems(s.source_file);
+  auto add = [&](int line, const std::string& msg) { problems.Add(line - 1, -1, msg); };
+  const std::vector<const ObjectSpec*> objects = s.Objects();
+  const Footprint base = Circle(s.robot_xy[0], s.robot_xy[1], kBaseRadius);
+  if (!OnTable(s.table, base, 0.0)) add(0, "robot base is not on the table top");
+
+  double largest_obstacle = 0.0;
+  for (const ObjectSpec* o : objects) {
+    if (!o->is_target) largest_obstacle = std::max(largest_obstacle, o->FootprintRadius());
+    const Footprint f = FootprintOf(*o, o->xy[0], o->xy[1]);
+    if (!OnTable(s.table, f, 0.0)) add(o->line, "object '" + o->name + "' is off the table top");
+    const double reach = std::hypot(o->xy[0] - s.robot_xy[0], o->xy[1] - s.robot_xy[1]);
+    if (reach > kArmReach || reach < kArmMinReach) {
+      add(o->line, "object '" + o->name + "' is " + Fmt(reach) +
+                       " m from the arm base; expected " + Fmt(kArmMinReach) + " to " +
+                       Fmt(kArmReach) + " m (the arm's side-grasp reach)");
+    }
+    if (Gap(f, base) < kMinGap) add(o->line, "object '" + o->name + "' overlaps the arm base");
+  }
+  for (size_t i = 0; i < objects.size(); ++i) {
+    for (size_t j = i + 1; j < objects.size(); ++j) {
+      const ObjectSpec &a = *objects[i], &b = *objects[j];
+      const double gap = Gap(FootprintOf(a, a.xy[0], a.xy[1]), FootprintOf(b, b.xy[0], b.xy[1]));
+      if (gap < kMinGap) {
+        add(b.line, "objects '" + a.name + "' and '" + b.name + "' overlap (gap " + Fmt(gap) +
+                        " m, expected at least " + Fmt(kMinGap) + " m)");
+      }
+    }
+  }
+
+  // relocation slots: each must hold the largest obstacle clear of everything else
+  if (s.zone.slots.size() < s.obstacles.size()) {
+    add(0, "relocation_zone has " + std::to_string(s.zone.slots.size()) +
+               " slots; expected at least one per obstacle (" +
+               std::to_string(s.obstacles.size()) + ")");
+  }
+  std::vector<Footprint> slot_prints;
+  for (size_t k = 0; k < s.zone.slots.size(); ++k) {
+    const auto& p = s.zone.slots[k];
+    Footprint f = Circle(p[0], p[1], largest_obstacle);
+    const std::string what = "relocation slot " + std::to_string(k + 1);
+    if (!OnTable(s.table, f, 0.0)) add(0, what + " is off the table top");
+    const double reach = std::hypot(p[0] - s.robot_xy[0], p[1] - s.robot_xy[1]);
+    if (reach > kArmReach || reach < kArmMinReach) add(0, what + " is out of the arm's reach");
+    for (const ObjectSpec* o : objects) {
+      if (Gap(f, FootprintOf(*o, o->xy[0], o->xy[1])) < kMinGap) {
+        add(0, what + " overlaps object '" + o->name + "'");
+      }
+    }
+    for (size_t m = 0; m < slot_prints.size(); ++m) {
+      if (Gap(f, slot_prints[m]) < kMinGap) {
+        add(0, what + " overlaps relocation slot " + std::to_string(m + 1));
+      }
+    }
+    slot_prints.push_back(f);
+  }
+
+  // the final place of the target: on the table, in reach, clear of obstacles and slots
+  const Footprint place = FootprintOf(s.target, s.target_place[0], s.target_place[1]);
+  const int tl = s.target_place_line > 0 ? s.target_place_line : s.target.line;
+  if (!OnTable(s.table, place, 0.0)) add(tl, "target place p_t,f is off the table top");
+  const double reach =
+      std::hypot(s.target_place[0] - s.robot_xy[0], s.target_place[1] - s.robot_xy[1]);
+  if (reach > kArmReach || reach < kArmMinReach) add(tl, "target place p_t,f is out of reach");
+  for (const ObjectSpec& o : s.obstacles) {
+    if (Gap(place, FootprintOf(o, o.xy[0], o.xy[1])) < kMinGap) {
+      add(tl, "target place p_t,f collides with obstacle '" + o.name + "'");
+    }
+  }
+  for (size_t k = 0; k < slot_prints.size(); ++k) {
+    if (Gap(place, slot_prints[k]) < kMinGap) {
+      add(tl, "target place p_t,f collides with relocation slot " + std::to_string(k + 1));
+    }
+  }
+  if (Gap(place, base) < kMinGap) add(tl, "target place p_t,f collides with the arm base");
+  problems.ThrowIfAny();
+}
+
+SceneSpec LoadScene(const std::string& path) {
+  YAML::Node root = LoadYamlFile(path);
+  ProblemList problems(path);
+  SceneSpec s;
+  s.source_file = path;
+  const fs::path dir = fs::path(path).parent_path();
+  MapReader r(root, "scene", &problems);
+  if (!r.ok()) problems.ThrowIfAny();
+
+  s.name = r.String("name", fs::path(path).stem().string(), true);
+
+  // table
+  if (YAML::Node n = r.Child("table", true); n.IsDefined()) {
+    MapReader t(n, "table", &problems);
+    std::vector<double> size = t.Numbers("size", 2);
+    if (t.Has("size") && !(size[0] > 0.2 && size[1] > 0.2 && size[0] < 5 && size[1] < 5)) {
+      t.Problem("size", "expected two sizes between 0.2 and 5 m");
+    }
+    s.table.size = {size[0], size[1]};
+    std::vector<double> c = t.Numbers("center", {0.5, 0.0}, true);
+    s.table.center = {c[0], c[1]};
+    s.table.height = t.Number("height", 0.7);
+    InRange(t, "height", s.table.height, 0.2, 1.5);
+    t.Finish();
+  }
+
+  // robot
+  if (YAML::Node n = r.Child("robot", true); n.IsDefined()) {
+    MapReader rb(n, "robot", &problems);
+    std::vector<double> b = rb.Numbers("base", 2);
+    s.robot_xy = {b[0], b[1]};
+    s.robot_yaw = rb.Number("yaw", 0.0, true);
+    rb.Finish();
+  }
+
+  // target and its final place
+  if (YAML::Node n = r.Child("target", true); n.IsDefined()) {
+    s.target = ReadObject(n, "target", true, dir, &problems);
+    MapReader t(n, "target", &problems);
+    if (t.ok()) {
+      for (const char* k : {"name", "shape", "radius", "height", "size", "mesh", "scale", "bound",
+                            "position", "yaw", "mass", "friction", "color"}) {
+        t.Child(k, false);
+      }
+      std::vector<double> p = t.Numbers("place", 2);
+      s.target_place = {p[0], p[1]};
+      if (t.Has("place")) s.target_place_line = t.node()["place"].Mark().line + 1;
+      t.Finish();
+    }
+  }
+
+  // obstacles
+  std::map<std::string, int> names;
+  if (!s.target.name.empty()) names[s.target.name] = s.target.line;
+  if (YAML::Node n = r.Child("obstacles", true); n.IsDefined()) {
+    if (!n.IsSequence() || n.size() == 0) {
+      r.ProblemAt(n, "obstacles: expected a non-empty list of objects");
+    } else {
+      for (size_t i = 0; i < n.size(); ++i) {
+        ObjectSpec o = ReadObject(n[i], "obstacles[" + std::to_string(i) + "]", false, dir,
+                                  &problems);
+        if (!o.name.empty()) {
+          auto [it, fresh] = names.emplace(o.name, o.line);
+          if (!fresh) {
+            problems.Add(o.line - 1, -1, "duplicate object name '" + o.name +
+                                             "' (first used on line " +
+                                             std::to_string(it->second) + ")");
+          }
+        }
+        s.obstacles.push_back(std::move(o));
+      }
+    }
+  }
+
+  // relocation zone: explicit slots, or a region filled with a grid of slots
+  if (YAML::Node n = r.Child("relocation_zone", true); n.IsDefined()) {
+    MapReader z(n, "relocation_zone", &problems);
+    if (z.Has("slots")) {
+      YAML::Node slots = z.Child("slots", true);
+      if (!slots.IsSequence()) {
+        z.ProblemAt(slots, "relocation_zone.slots: expected a list of [x, y]");
+      } else {
+        for (const YAML::Node& p : slots) {
+          double x, y;
+          if (!p.IsSequence() || p.size() != 2 || !YAML::convert<double>::decode(p[0], x) ||
+              !YAML::convert<double>::decode(p[1], y) || !std::isfinite(x) || !std::isfinite(y)) {
+            z.ProblemAt(p, "relocation_zone.slots: expected [x, y] with finite numbers");
+          } else {
+            s.zone.slots.push_back({x, y});
+          }
+        }
+      }
+    } else if (z.Has("region")) {
+      MapReader g(z.Child("region", true), "relocation_zone.region", &problems);
+      std::vector<double> lo = g.Numbers("min", 2), hi = g.Numbers("max", 2);
+      const double pitch = g.Number("pitch", 0.1, true);
+      Positive(g, "pitch", pitch);
+      g.Finish();
+      if (g.ok() && pitch > 0.0 && hi[0] >= lo[0] && hi[1] >= lo[1]) {
+        for (double x = lo[0]; x <= hi[0] + 1e-9; x += pitch) {
+          for (double y = lo[1]; y <= hi[1] + 1e-9; y += pitch) s.zone.slots.push_back({x, y});
+        }
+      } else if (g.ok()) {
+        z.Problem("region", "expected min <= max and a positive pitch");
+      }
+    } else {
+      z.Problem("slots", "missing: give 'slots' (a list of [x, y]) or 'region'");
+    }
+    z.Finish();
+  }
+
+  // cameras (optional)
+  if (YAML::Node n = r.Child("cameras", false); n.IsDefined()) {
+    if (!n.IsSequence()) {
+      r.ProblemAt(n, "cameras: expected a list of cameras");
+    } else {
+      std::set<std::string> camera_names;
+      for (size_t i = 0; i < n.size(); ++i) {
+        MapReader c(n[i], "cameras[" + std::to_string(i) + "]", &problems);
+        CameraSpec cam;
+        cam.name = c.String("name");
+        std::vector<double> p = c.Numbers("position", 3), l = c.Numbers("lookat", 3);
+        cam.position = {p[0], p[1], p[2]};
+        cam.lookat = {l[0], l[1], l[2]};
+        cam.fovy = c.Number("fovy", 45.0, true);
+        InRange(c, "fovy", cam.fovy, 5.0, 150.0);
+        if (c.ok() && std::hypot(p[0] - l[0], p[1] - l[1], p[2] - l[2]) < 1e-6) {
+          c.Problem("lookat", "expected a point different from the camera's position");
+        }
+        if (!cam.name.empty() && !camera_names.insert(cam.name).second) {
+          c.Problem("name", "duplicate camera name '" + cam.name + "'");
+        }
+        c.Finish();
+        s.cameras.push_back(cam);
+      }
+    }
+  }
+
+  // physics (optional)
+  if (YAML::Node n = r.Child("physics", false); n.IsDefined()) {
+    MapReader p(n, "physics", &problems);
+    s.physics.timestep = p.Number("timestep", s.physics.timestep, true);
+    InRange(p, "timestep", s.physics.timestep, 1e-4, 0.01);
+    s.physics.integrator = p.String("integrator", s.physics.integrator, true);
+    if (s.physics.integrator != "implicit" && s.physics.integrator != "Euler" &&
+        s.physics.integrator != "RK4") {
+      p.Problem("integrator", "expected implicit, Euler or RK4 (MuJoCo 2.2)");
+    }
+    s.physics.impratio = p.Number("impratio", s.physics.impratio, true);
+    InRange(p, "impratio", s.physics.impratio, 1.0, 100.0);
+    s.physics.noslip_iterations = p.Integer("noslip_iterations", s.physics.noslip_iterations, true);
+    if (s.physics.noslip_iterations < 0 || s.physics.noslip_iterations > 50) {
+      p.Problem("noslip_iterations", "expected an integer in [0, 50]");
+    }
+    s.physics.gravity = p.Number("gravity", s.physics.gravity, true);
+    InRange(p, "gravity", s.physics.gravity, -20.0, 0.0);
+    p.Finish();
+  }
+
+  // render buffer (optional)
+  if (YAML::Node n = r.Child("render", false); n.IsDefined()) {
+    MapReader p(n, "render", &problems);
+    s.render_width = p.Integer("width", s.render_width, true);
+    s.render_height = p.Integer("height", s.render_height, true);
+    if (s.render_width < 16 || s.render_width > 4096) p.Problem("width", "expected 16 to 4096");
+    if (s.render_height < 16 || s.render_height > 4096) p.Problem("height", "expected 16 to 4096");
+    p.Finish();
+  }
+  r.Finish();
+
+  // layout checks only make sense on a structurally sound file
+  problems.ThrowIfAny();
+  CheckLayout(s);
+  return s;
+}
+
+}  // namespace qtree::scene

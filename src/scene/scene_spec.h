@@ -1,0 +1,103 @@
+// SceneSpec: a checked description of a cluttered-table scene (units: m, kg, rad).
+#pragma once
+
+#include <array>
+#include <string>
+#include <vector>
+
+namespace qtree::scene {
+
+// Shape of an object as planning sees it; meshes keep a bounding cylinder or box.
+enum class Shape { kCylinder, kBox, kMesh };
+
+const char* ShapeName(Shape shape);
+
+// A movable object on the table (the target or an obstacle).
+struct ObjectSpec {
+  std::string name;
+  Shape shape = Shape::kCylinder;
+  double radius = 0.0;                  // cylinder (or mesh bound) radius (m)
+  std::array<double, 3> box = {0, 0, 0};  // box full sizes x, y, z (m)
+  double height = 0.0;                  // full height (m), all shapes
+  std::string mesh_file;                // mesh source file (absolute), kMesh only
+  std::string mesh_stl;                 // binary STL bytes (written as <name>.stl), kMesh only
+  double mesh_scale = 1.0;              // factor applied to the mesh's vertices
+  bool mesh_bound_is_box = false;       // kMesh: planning bound is a box (else a cylinder)
+  double mesh_z_offset = 0.0;           // kMesh: mesh-frame z of the mesh's lowest point (m)
+  std::array<double, 2> xy = {0, 0};    // position of the axis on the table, world frame (m)
+  double yaw = 0.0;                     // rotation about the vertical (rad)
+  double mass = 0.2;                    // kg
+  double friction = 1.0;                // sliding friction coefficient
+  std::array<double, 4> rgba = {0.8, 0.2, 0.2, 1.0};
+  bool is_target = false;
+  int line = 0;                         // 1-based line in the scene file, for messages
+
+  // Radius of the smallest vertical cylinder about the axis that holds the object (m).
+  double FootprintRadius() const;
+};
+
+// The table; its top is a plane at z = height.
+struct TableSpec {
+  std::array<double, 2> size = {1.0, 1.2};    // full extents x, y (m)
+  std::array<double, 2> center = {0.5, 0.0};  // centre x, y in world (m)
+  double height = 0.7;                        // top above the floor (m)
+};
+
+// A named camera looking at a point.
+struct CameraSpec {
+  std::string name;
+  std::array<double, 3> position = {0, 0, 0};
+  std::array<double, 3> lookat = {0, 0, 0};
+  double fovy = 45.0;  // vertical field of view (deg)
+};
+
+// Physics options passed to MuJoCo.
+struct PhysicsSpec {
+  double timestep = 0.002;       // s
+  std::string integrator = "implicit";
+  double impratio = 10.0;
+  int noslip_iterations = 3;
+  double gravity = -9.81;        // m/s^2 along z
+};
+
+// Where relocated obstacles are put down.
+struct RelocationZoneSpec {
+  std::vector<std::array<double, 2>> slots;  // free slots x, y, used in order
+};
+
+// A whole scene as loaded and checked.
+struct SceneSpec {
+  std::string name;
+  std::string source_file;              // the YAML file it came from
+  TableSpec table;
+  std::array<double, 2> robot_xy = {0, 0};  // arm base on the table top (m)
+  double robot_yaw = 0.0;                   // rad
+  ObjectSpec target;
+  std::array<double, 2> target_place = {0, 0};  // final place p_t,f on the table (m)
+  int target_place_line = 0;                    // 1-based line of p_t,f in the file
+  std::vector<ObjectSpec> obstacles;
+  RelocationZoneSpec zone;
+  std::vector<CameraSpec> cameras;
+  PhysicsSpec physics;
+  int render_width = 640;   // off-screen buffer size composed into the model (px)
+  int render_height = 480;
+
+  // Target then obstacles, in file order.
+  std::vector<const ObjectSpec*> Objects() const;
+  // The object of that name, or nullptr.
+  const ObjectSpec* Find(const std::string& name) const;
+  // World position of an object's centre when resting on the table.
+  std::array<double, 3> RestingCenter(const ObjectSpec& object) const;
+};
+
+// Horizontal reach of the arm for a side grasp, measured from the base axis (m).
+// The Jaco2 7-DoF reaches 0.90 m from the shoulder; the hand's standoff takes the rest.
+constexpr double kArmReach = 0.80;
+// Objects closer than this to the base axis cannot be side-grasped (m).
+constexpr double kArmMinReach = 0.22;
+// Radius of the arm base on the table (m).
+constexpr double kBaseRadius = 0.06;
+// Smallest gap allowed between footprints of objects at rest (m).
+constexpr double kMinGap = 0.004;
+
+}  // namespace qtree::scene

@@ -1,0 +1,205 @@
+// World: RAII over mjModel/mjData.
+#include "sim/world.h"
+
+#include <cmath>
+#include <cstring>
+#include <mutex>
+
+namespace qtree::sim {
+
+namespace {
+
+std::mutex g_warning_mutex;
+std::string g_last_warning;
+int g_warning_count = 0;
+
+void OnMujocoError(const char* msg) { throw SimError(std::string("MuJoCo error: ") + msg); }
+
+void OnMujocoWarning(const char* msg) {
+  std::lock_guard<std::mutex> lock(g_warning_mutex);
+  g_last_warning = msg;
+  ++g_warning_count;
+}
+
+template <typename T>
+void CopyOut(std::vector<T>* dst, const T* src, int n) {
+  dst->assign(src, src + n);
+}
+
+template <typename T>
+void CopyIn(T* dst, const std::vector<T>& src, int n) {
+  if (static_cast<int>(src.size()) != n) throw SimError("snapshot does not fit this model");
+  if (n > 0) std::memcpy(dst, src.data(), sizeof(T) * n);
+}
+
+const char* NameOr(const mjModel* m, int type, int id, const char* fallback) {
+  const char* name = mj_id2name(m, type, id);
+  return name != nullptr ? name : fallback;
+}
+
+}  // namespace
+
+void InstallMujocoHandlers() {
+  static std::once_flag once;
+  std::call_once(once, [] {
+    mju_user_error = OnMujocoError;
+    mju_user_warning = OnMujocoWarning;
+  });
+}
+
+std::string LastMujocoWarning() {
+  std::lock_guard<std::mutex> lock(g_warning_mutex);
+  return g_last_warning;
+}
+
+World::World(const scene::ComposedModel& model) { Init(model); }
+
+World::World(const scene::SceneSpec& scene) { Init(scene::ComposeMjcf(scene)); }
+
+void World::Init(const scene::ComposedModel& model) {
+  InstallMujocoHandlers();
+  // the model and its meshes go through a virtual file system: nothing touches the disk
+  auto vfs = std::make_unique<mjVFS>();
+  mj_defaultVFS(vfs.get());
+  auto add = [&](const std::string& name, const std::string& bytes) {
+    if (mj_makeEmptyFileVFS(vfs.get(), name.c_str(), static_cast<int>(bytes.size())) != 0) {
+      mj_deleteVFS(vfs.get());
+      throw SimError("cannot add " + name + " to MuJoCo's virtual file system");
+    }
+    const int i = mj_findFileVFS(vfs.get(), name.c_str());
+    std::memcpy(vfs->filedata[i], bytes.data(), bytes.size());
+  };
+  add("qtree_model.xml", model.xml);
+  for (const auto& [name, bytes] : model.files) add(name, bytes);
+  char error[1024] = "";
+  m_ = mj_loadXML("qtree_model.xml", vfs.get(), error, sizeof error);
+  mj_deleteVFS(vfs.get());
+  if (m_ == nullptr) throw SimError(std::string("MuJoCo cannot compile the model: ") + error);
+  d_ = mj_makeData(m_);
+  if (d_ == nullptr) {
+    mj_deleteModel(m_);
+    throw SimError("MuJoCo cannot allocate mjData");
+  }
+  home_key_ = mj_name2id(m_, mjOBJ_KEY, "home");
+  // the arm: joints joint_1..joint_7, and every non-free dof of the model
+  for (int k = 1; k <= 7; ++k) {
+    const int j = mj_name2id(m_, mjOBJ_JOINT, ("joint_" + std::to_string(k)).c_str());
+    if (j < 0) throw SimError("the model has no joint_" + std::to_string(k));
+    arm_qpos_.push_back(m_->jnt_qposadr[j]);
+  }
+  for (int j = 0; j < m_->njnt; ++j) {
+    if (m_->jnt_type[j] == mjJNT_FREE) continue;
+    arm_dofs_.push_back(m_->jnt_dofadr[j]);
+  }
+  ResetHome();
+}
+
+World::~World() {
+  if (d_ != nullptr) mj_deleteData(d_);
+  if (m_ != nullptr) mj_deleteModel(m_);
+}
+
+void World::ResetHome() {
+  if (home_key_ >= 0) {
+    mj_resetDataKeyframe(m_, d_, home_key_);
+  } else {
+    mj_resetData(m_, d_);
+  }
+  mj_forward(m_, d_);
+}
+
+void World::Step(int steps) {
+  for (int i = 0; i < steps; ++i) {
+    // step1 computes positions, velocities and qfrc_bias; compensate before step2 integrates
+    mj_step1(m_, d_);
+    if (gravity_compensation_) {
+      for (int dof : arm_dofs_) d_->qfrc_applied[dof] = d_->qfrc_bias[dof];
+    }
+    mj_step2(m_, d_);
+  }
+  for (int w = 0; w < mjNWARNING; ++w) {
+    if (d_->warning[w].number > 0) {
+      const int count = d_->warning[w].number;
+      d_->warning[w].number = 0;
+      throw SimError("MuJoCo warning during simulation (" + std::to_string(count) +
+                     " times): " + LastMujocoWarning());
+    }
+  }
+}
+
+Snapshot World::Save() const {
+  Snapshot s;
+  s.data = std::shared_ptr<const mjData>(mj_copyData(nullptr, m_, d_),
+                                         [](const mjData* d) { mj_deleteData(const_cast<mjData*>(d)); });
+  s.time = d_->time;
+  CopyOut(&s.qpos, d_->qpos, m_->nq);
+  CopyOut(&s.qvel, d_->qvel, m_->nv);
+  CopyOut(&s.act, d_->act, m_->na);
+  CopyOut(&s.ctrl, d_->ctrl, m_->nu);
+  CopyOut(&s.qacc_warmstart, d_->qacc_warmstart, m_->nv);
+  CopyOut(&s.qfrc_applied, d_->qfrc_applied, m_->nv);
+  CopyOut(&s.xfrc_applied, d_->xfrc_applied, 6 * m_->nbody);
+  CopyOut(&s.mocap_pos, d_->mocap_pos, 3 * m_->nmocap);
+  CopyOut(&s.mocap_quat, d_->mocap_quat, 4 * m_->nmocap);
+  CopyOut(&s.eq_active, m_->eq_active, m_->neq);
+  return s;
+}
+
+void World::Restore(const Snapshot& s) {
+  CopyIn(m_->eq_active, s.eq_active, m_->neq);
+  if (s.data != nullptr) {
+    if (s.qpos.size() != static_cast<size_t>(m_->nq) || s.qvel.size() != static_cast<size_t>(m_->nv)) {
+      throw SimError("snapshot does not fit this model");
+    }
+    mj_copyData(d_, m_, s.data.get());
+    return;
+  }
+  d_->time = s.time;
+  CopyIn(d_->qpos, s.qpos, m_->nq);
+  CopyIn(d_->qvel, s.qvel, m_->nv);
+  CopyIn(d_->act, s.act, m_->na);
+  CopyIn(d_->ctrl, s.ctrl, m_->nu);
+  CopyIn(d_->qacc_warmstart, s.qacc_warmstart, m_->nv);
+  CopyIn(d_->qfrc_applied, s.qfrc_applied, m_->nv);
+  CopyIn(d_->xfrc_applied, s.xfrc_applied, 6 * m_->nbody);
+  CopyIn(d_->mocap_pos, s.mocap_pos, 3 * m_->nmocap);
+  CopyIn(d_->mocap_quat, s.mocap_quat, 4 * m_->nmocap);
+  mj_forward(m_, d_);
+}
+
+std::vector<Contact> World::Contacts() const {
+  std::vector<Contact> out;
+  for (int i = 0; i < d_->ncon; ++i) {
+    const mjContact& c = d_->contact[i];
+    Contact k;
+    const int b1 = m_->geom_bodyid[c.geom1], b2 = m_->geom_bodyid[c.geom2];
+    k.body1 = NameOr(m_, mjOBJ_BODY, b1, "world");
+    k.body2 = NameOr(m_, mjOBJ_BODY, b2, "world");
+    k.geom1 = NameOr(m_, mjOBJ_GEOM, c.geom1, "");
+    k.geom2 = NameOr(m_, mjOBJ_GEOM, c.geom2, "");
+    k.distance = c.dist;
+    mjtNum force[6];
+    mj_contactForce(m_, d_, i, force);
+    k.normal_force = force[0];
+    out.push_back(k);
+  }
+  return out;
+}
+
+int World::BodyId(const std::string& name) const { return mj_name2id(m_, mjOBJ_BODY, name.c_str()); }
+
+std::array<double, 3> World::BodyPosition(int b) const {
+  return {d_->xpos[3 * b], d_->xpos[3 * b + 1], d_->xpos[3 * b + 2]};
+}
+
+std::array<double, 4> World::BodyQuat(int b) const {
+  return {d_->xquat[4 * b], d_->xquat[4 * b + 1], d_->xquat[4 * b + 2], d_->xquat[4 * b + 3]};
+}
+
+double World::BodyTilt(int b) const {
+  // the z axis of the body is the third column of xmat
+  const double zz = d_->xmat[9 * b + 8];
+  return std::acos(std::min(1.0, std::max(-1.0, zz)));
+}
+
+}  // namespace qtree::sim

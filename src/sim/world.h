@@ -1,0 +1,102 @@
+// World: one MuJoCo model and its data, with snapshots, contacts and MuJoCo errors as C++ errors.
+#pragma once
+
+#include <mujoco/mujoco.h>
+
+#include <memory>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "scene/mjcf_composer.h"
+#include "scene/scene_spec.h"
+
+namespace qtree::sim {
+
+// Thrown when MuJoCo reports an error (model compile, fatal engine error).
+class SimError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+// Installs MuJoCo's error and warning hooks (once per process; later calls do nothing).
+// Errors become SimError; warnings are counted and kept in LastMujocoWarning().
+void InstallMujocoHandlers();
+// Text of the last MuJoCo warning seen by this process ("" if none).
+std::string LastMujocoWarning();
+
+// A contact between two bodies.
+struct Contact {
+  std::string body1, body2;   // body names (world geoms report "world")
+  std::string geom1, geom2;   // geom names ("" when unnamed)
+  double distance = 0.0;      // signed distance, negative when penetrating (m)
+  double normal_force = 0.0;  // contact normal force (N)
+};
+
+// A full copy of the physics state, restorable bit for bit. The vectors are the state proper
+// (for comparing and storing); `data` is a copy of the whole mjData, which Restore uses so that
+// every solver cache is the same too (with bias compensation on, restoring the state vectors
+// alone differs from an uninterrupted run in the last bits).
+struct Snapshot {
+  std::shared_ptr<const mjData> data;
+  double time = 0.0;
+  std::vector<mjtNum> qpos, qvel, act, ctrl, qacc_warmstart, qfrc_applied, xfrc_applied;
+  std::vector<mjtNum> mocap_pos, mocap_quat;
+  std::vector<mjtByte> eq_active;
+};
+
+// Owns mjModel and mjData (RAII); the only place that steps the physics.
+class World {
+ public:
+  // Compiles a composed model from memory (its mesh files through MuJoCo's VFS) and resets it
+  // to the `home` keyframe. Throws SimError with MuJoCo's message when it does not compile.
+  explicit World(const scene::ComposedModel& model);
+  // Composes and compiles a scene.
+  explicit World(const scene::SceneSpec& scene);
+  ~World();
+  World(const World&) = delete;
+  World& operator=(const World&) = delete;
+
+  const mjModel* model() const { return m_; }
+  const mjData* data() const { return d_; }
+  mjData* mutable_data() { return d_; }
+
+  // Resets to the `home` keyframe (arm at home, objects at rest) and runs mj_forward.
+  void ResetHome();
+  // Advances `steps` physics steps. The arm's joints get gravity and Coriolis compensation
+  // (qfrc_applied = qfrc_bias on the arm's dofs) when enabled. Throws SimError if MuJoCo
+  // raised a warning (instability, contact buffer full) during the steps.
+  void Step(int steps = 1);
+  // Whether the arm's dofs get bias compensation at each step (default on).
+  void set_gravity_compensation(bool on) { gravity_compensation_ = on; }
+
+  Snapshot Save() const;
+  void Restore(const Snapshot& snapshot);
+
+  // Every active contact, named by body and geom.
+  std::vector<Contact> Contacts() const;
+
+  // Ids; -1 when absent.
+  int BodyId(const std::string& name) const;
+  // World position and orientation (w x y z) of a body.
+  std::array<double, 3> BodyPosition(int body) const;
+  std::array<double, 4> BodyQuat(int body) const;
+  // Tilt of a body's z axis from the world vertical (rad).
+  double BodyTilt(int body) const;
+
+  // The arm's joints (qpos addresses of joint_1..joint_7) and its dofs (arm and fingers).
+  const std::vector<int>& arm_qpos() const { return arm_qpos_; }
+  const std::vector<int>& arm_dofs() const { return arm_dofs_; }
+
+ private:
+  void Init(const scene::ComposedModel& model);
+
+  mjModel* m_ = nullptr;
+  mjData* d_ = nullptr;
+  int home_key_ = -1;
+  bool gravity_compensation_ = true;
+  std::vector<int> arm_qpos_;
+  std::vector<int> arm_dofs_;
+};
+
+}  // namespace qtree::sim

@@ -1,0 +1,181 @@
+// Tests for scene_loader.
+#include "scene/scene_loader.h"
+
+#include <gtest/gtest.h>
+
+#include <regex>
+
+#include "common/error.h"
+#include "test_util.h"
+
+namespace qtree::scene {
+namespace {
+
+using qtree::testing::DataPath;
+using qtree::testing::TempDir;
+using qtree::testing::WriteFile;
+
+// A valid scene; tests replace one line to make it bad. Line numbers are noted at the right.
+const char* kGood = R"(name: small
+table:
+  size: [1.0, 1.4]
+  center: [0.42, 0.0]
+  height: 0.7
+robot:
+  base: [0.0, 0.0]
+target:
+  name: T
+  shape: cylinder
+  radius: 0.03
+  height: 0.12
+  position: [0.6, 0.0]
+  place: [0.3, -0.3]
+obstacles:
+  - {name: A, shape: cylinder, radius: 0.03, height: 0.12, position: [0.5, 0.0]}
+  - {name: B, shape: box, size: [0.05, 0.05, 0.12], position: [0.6, 0.1]}
+relocation_zone:
+  slots: [[0.3, 0.45], [0.42, 0.45]]
+)";
+
+// Replaces the text `from` by `to` in the good scene, writes it, and returns the error.
+InputError LoadBad(const std::string& from, const std::string& to) {
+  std::string text = kGood;
+  const size_t at = text.find(from);
+  EXPECT_NE(at, std::string::npos) << from;
+  text.replace(at, from.size(), to);
+  const std::string path = WriteFile(TempDir("bad") + "/bad.yaml", text);
+  try {
+    LoadScene(path);
+  } catch (const InputError& e) {
+    return e;
+  }
+  ADD_FAILURE() << "scene was accepted: " << to;
+  return InputError("none");
+}
+
+// Whether some problem is on `line` and its message matches `pattern`.
+bool HasProblem(const InputError& e, int line, const std::string& pattern) {
+  for (const InputProblem& p : e.problems()) {
+    if (p.line == line && std::regex_search(p.message, std::regex(pattern))) return true;
+  }
+  return false;
+}
+
+TEST(SceneLoader, LoadsAGoodScene) {
+  const std::string path = WriteFile(TempDir("good") + "/good.yaml", kGood);
+  const SceneSpec s = LoadScene(path);
+  EXPECT_EQ(s.name, "small");
+  EXPECT_EQ(s.target.name, "T");
+  ASSERT_EQ(s.obstacles.size(), 2u);
+  EXPECT_EQ(s.obstacles[1].shape, Shape::kBox);
+  EXPECT_DOUBLE_EQ(s.obstacles[1].height, 0.12);
+  EXPECT_EQ(s.obstacles[1].line, 17);
+  EXPECT_EQ(s.zone.slots.size(), 2u);
+  EXPECT_DOUBLE_EQ(s.target_place[1], -0.3);
+}
+
+TEST(SceneLoader, LoadsTheBundledScenarios) {
+  for (const char* name : {"scenario1", "scenario2", "scenario3", "mesh_test"}) {
+    const SceneSpec s = LoadScene(DataPath(std::string("scenes/") + name + ".yaml"));
+    EXPECT_EQ(s.name, name);
+  }
+  EXPECT_EQ(LoadScene(DataPath("scenes/scenario1.yaml")).obstacles.size(), 5u);
+  EXPECT_EQ(LoadScene(DataPath("scenes/scenario2.yaml")).obstacles.size(), 10u);
+  EXPECT_EQ(LoadScene(DataPath("scenes/scenario3.yaml")).obstacles.size(), 15u);
+}
+
+TEST(SceneLoader, MeshObjectsGetABoundingCylinder) {
+  const SceneSpec s = LoadScene(DataPath("scenes/mesh_test.yaml"));
+  EXPECT_EQ(s.target.shape, Shape::kMesh);
+  EXPECT_NEAR(s.target.radius, 0.032, 0.001);  // bottle body radius
+  EXPECT_NEAR(s.target.height, 0.2, 1e-4);
+  EXPECT_GT(s.target.mesh_stl.size(), 84u);    // binary STL header and count, then triangles
+  const ObjectSpec* mug = s.Find("mug");
+  ASSERT_NE(mug, nullptr);
+  EXPECT_NEAR(mug->radius, 0.04, 0.001);
+}
+
+TEST(SceneLoader, RefusesYamlSyntaxWithItsLine) {
+  InputError e = LoadBad("  height: 0.7\n", "  height: [0.7\n");
+  ASSERT_EQ(e.problems().size(), 1u);
+  EXPECT_NE(e.problems()[0].message.find("YAML syntax"), std::string::npos);
+  EXPECT_GT(e.problems()[0].line, 0);
+}
+
+TEST(SceneLoader, RefusesUnknownAndMissingKeys) {
+  InputError unknown = LoadBad("  height: 0.7\n", "  height: 0.7\n  colour: red\n");
+  EXPECT_TRUE(HasProblem(unknown, 6, "unknown key 'colour'"));
+  InputError missing = LoadBad("  position: [0.6, 0.0]\n", "");
+  EXPECT_TRUE(HasProblem(missing, 9, "target.position: missing"));
+}
+
+TEST(SceneLoader, RefusesWrongTypesAndNonFiniteNumbers) {
+  EXPECT_TRUE(HasProblem(LoadBad("height: 0.7", "height: tall"), 5, "expected a number"));
+  EXPECT_TRUE(HasProblem(LoadBad("radius: 0.03\n  height", "radius: .nan\n  height"), 11,
+                         "finite"));
+  EXPECT_TRUE(HasProblem(LoadBad("size: [1.0, 1.4]", "size: [1.0]"), 3, "list of 2 numbers"));
+}
+
+TEST(SceneLoader, RefusesNonPositiveSizesAndOutOfRangeNumbers) {
+  EXPECT_TRUE(HasProblem(LoadBad("size: [0.05, 0.05, 0.12]", "size: [0.05, -0.05, 0.12]"), 17,
+                         "positive"));
+  EXPECT_TRUE(HasProblem(LoadBad("radius: 0.03\n  height", "radius: 0\n  height"), 11,
+                         "positive"));
+  EXPECT_TRUE(HasProblem(LoadBad("height: 0.7", "height: 7"), 5, "expected a value in"));
+}
+
+TEST(SceneLoader, RefusesDuplicateNames) {
+  EXPECT_TRUE(HasProblem(LoadBad("{name: B,", "{name: A,"), 17, "duplicate object name 'A'"));
+}
+
+TEST(SceneLoader, RefusesOverlapsOffTableAndOutOfReach) {
+  EXPECT_TRUE(HasProblem(LoadBad("position: [0.5, 0.0]", "position: [0.57, 0.0]"), 16,
+                         "overlap"));
+  EXPECT_TRUE(HasProblem(LoadBad("position: [0.6, 0.1]", "position: [0.6, 0.69]"), 17,
+                         "off the table"));
+  EXPECT_TRUE(HasProblem(LoadBad("position: [0.6, 0.1]", "position: [0.93, 0.1]"), 17,
+                         "arm's side-grasp reach"));
+}
+
+TEST(SceneLoader, RefusesACollidingFinalPlace) {
+  EXPECT_TRUE(HasProblem(LoadBad("place: [0.3, -0.3]", "place: [0.5, 0.02]"), 14,
+                         "p_t,f collides with obstacle 'A'"));
+}
+
+TEST(SceneLoader, ListsEveryProblemAtOnce) {
+  std::string text = kGood;
+  text.replace(text.find("height: 0.7"), 11, "height: tall");
+  text.replace(text.find("{name: B,"), 9, "{name: A,");
+  text.replace(text.find("robot:"), 6, "robots:");
+  const std::string path = WriteFile(TempDir("many") + "/many.yaml", text);
+  try {
+    LoadScene(path);
+    FAIL() << "accepted";
+  } catch (const InputError& e) {
+    EXPECT_GE(e.problems().size(), 3u);
+    EXPECT_TRUE(HasProblem(e, 5, "expected a number"));
+    EXPECT_TRUE(HasProblem(e, 17, "duplicate"));
+    EXPECT_TRUE(HasProblem(e, 6, "unknown key 'robots'"));
+    // every message names the file, line and column
+    EXPECT_NE(std::string(e.what()).find(path + ":5:"), std::string::npos) << e.what();
+  }
+}
+
+TEST(SceneLoader, RefusesAnOpenMesh) {
+  const std::string dir = TempDir("openmesh");
+  WriteFile(dir + "/open.obj", "v 0 0 0\nv 0.1 0 0\nv 0 0.1 0\nv 0 0 0.1\nf 1 2 3\nf 1 2 4\nf 1 3 4\n");
+  std::string text = kGood;
+  text.replace(text.find("shape: cylinder\n  radius: 0.03\n  height: 0.12"),
+               std::string("shape: cylinder\n  radius: 0.03\n  height: 0.12").size(),
+               "shape: mesh\n  mesh: open.obj");
+  const std::string path = WriteFile(dir + "/scene.yaml", text);
+  try {
+    LoadScene(path);
+    FAIL() << "accepted";
+  } catch (const InputError& e) {
+    EXPECT_TRUE(HasProblem(e, 11, "not closed")) << e.what();
+  }
+}
+
+}  // namespace
+}  // namespace qtree::scene

@@ -1,0 +1,57 @@
+// Helpers shared by the tests: paths into the source tree and running the qtree executable.
+#pragma once
+
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <string>
+
+#include "scene/mjcf_composer.h"
+
+namespace qtree::testing {
+
+// A file under the source tree (scenes/, mjcf/, assets/).
+inline std::string DataPath(const std::string& relative) {
+  return (std::filesystem::path(scene::DataDir()) / relative).string();
+}
+
+// A fresh temporary folder for one test.
+inline std::string TempDir(const std::string& name) {
+  const auto dir = std::filesystem::temp_directory_path() / ("qtree_test_" + name);
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir);
+  return dir.string();
+}
+
+inline std::string WriteFile(const std::string& path, const std::string& text) {
+  std::ofstream(path) << text;
+  return path;
+}
+
+// Result of running the qtree executable.
+struct CommandResult {
+  int exit_code = -1;
+  std::string out;  // stdout
+  std::string err;  // stderr
+};
+
+// Runs `qtree ARGS` (the binary named by $QTREE_BIN) capturing both streams.
+inline CommandResult RunQtree(const std::string& args, const std::string& tag) {
+  const char* bin = std::getenv("QTREE_BIN");
+  const std::string dir = TempDir("run_" + tag);
+  const std::string out = dir + "/out", err = dir + "/err";
+  const std::string cmd = std::string(bin ? bin : "qtree") + " " + args + " >" + out + " 2>" + err;
+  const int status = std::system(cmd.c_str());
+  CommandResult r;
+  r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  auto slurp = [](const std::string& p) {
+    std::ifstream f(p);
+    return std::string((std::istreambuf_iterator<char>(f)), std::istreambuf_iterator<char>());
+  };
+  r.out = slurp(out);
+  r.err = slurp(err);
+  return r;
+}
+
+}  // namespace qtree::testing
