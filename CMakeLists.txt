@@ -46,9 +46,17 @@ add_library(qtree_sim STATIC
   src/sim/settle.cc)
 target_link_libraries(qtree_sim PUBLIC qtree_scene mujoco::mujoco)
 
+add_library(qtree_taskplan STATIC
+  src/taskplan/oracle.cc
+  src/taskplan/synthetic_oracle.cc
+  src/taskplan/qtree.cc
+  src/taskplan/exact_solver.cc
+  src/taskplan/bench.cc)
+target_link_libraries(qtree_taskplan PUBLIC qtree_common nlohmann_json::nlohmann_json Threads::Threads)
+
 add_library(qtree_cli STATIC
   src/cli/commands.cc)
-target_link_libraries(qtree_cli PUBLIC qtree_sim CLI11::CLI11 nlohmann_json::nlohmann_json)
+target_link_libraries(qtree_cli PUBLIC qtree_sim qtree_taskplan CLI11::CLI11 nlohmann_json::nlohmann_json)
 
 add_executable(qtree src/cli/main.cc)
 target_link_libraries(qtree PRIVATE qtree_cli)
@@ -65,8 +73,12 @@ endfunction()
 qtree_test(mjcf_tests tests/mjcf/j2s7s300_test.cc)
 qtree_test(scene_tests tests/scene/scene_loader_test.cc tests/scene/scene_generator_test.cc)
 qtree_test(sim_tests tests/sim/world_test.cc)
+qtree_test(taskplan_tests tests/taskplan/synthetic_oracle_test.cc tests/taskplan/qtree_test.cc
+  tests/taskplan/oracle_test.cc tests/taskplan/exact_solver_test.cc)
 qtree_test(cli_tests tests/cli/commands_test.cc)
 
 # benchmarks (run on demand, never part of ctest)
 add_executable(qtree_bench_world tests/bench/world_bench.cc)
 target_link_libraries(qtree_bench_world PRIVATE qtree_sim benchmark::benchmark)
+add_executable(qtree_bench_taskplan tests/bench/taskplan_bench.cc)
+target_link_libraries(qtree_bench_taskplan PRIVATE qtree_taskplan benchmark::benchmark)

@@ -4,6 +4,7 @@
 #include <CLI/CLI.hpp>
 #include <nlohmann/json.hpp>
 
+#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -16,6 +17,10 @@
 #include "scene/scene_loader.h"
 #include "sim/settle.h"
 #include "sim/world.h"
+#include "taskplan/bench.h"
+#include "taskplan/exact_solver.h"
+#include "taskplan/qtree.h"
+#include "taskplan/synthetic_oracle.h"
 
 namespace qtree::cli {
 
@@ -104,6 +109,170 @@ int SceneGenerate(int obstacles, uint64_t seed, const std::string& out) {
   return static_cast<int>(ExitCode::kOk);
 }
 
+// Options shared by plan and bench.
+struct PlanArgs {
+  std::string scene;
+  std::string synthetic;
+  std::string policy = "heg";
+  uint64_t seed = 1;
+  int max_episodes = 5000;
+  double beta = 1e-3;
+  int steady_episodes = 100;
+  bool json = false;
+  std::string out;
+  std::string cache;
+  bool quiet = false;
+};
+
+// The oracle of a plan: synthetic for now; the physics oracle arrives with the motion layer.
+std::unique_ptr<taskplan::SyntheticOracle> MakeOracle(const PlanArgs& a) {
+  if (!a.synthetic.empty()) {
+    return std::make_unique<taskplan::SyntheticOracle>(taskplan::SyntheticOracle::FromFile(a.synthetic));
+  }
+  if (a.scene.empty()) throw InputError("give a SCENE or --synthetic FILE");
+  scene::LoadScene(a.scene);  // bad scenes are still bad input
+  throw NotYetError(
+      "planning on a physics scene needs the motion layer (issue 4); use --synthetic FILE");
+}
+
+taskplan::QTreeOptions OptionsOf(const PlanArgs& a) {
+  taskplan::QTreeOptions o;
+  o.policy = taskplan::ParsePolicy(a.policy);
+  o.seed = a.seed;
+  o.max_episodes = a.max_episodes;
+  o.beta = a.beta;
+  o.steady_episodes = a.steady_episodes;
+  o.Validate();
+  return o;
+}
+
+void WriteText(const std::string& path, const std::string& text) {
+  const fs::path p(path);
+  if (p.has_parent_path() && !fs::is_directory(p.parent_path())) {
+    throw InputError({InputProblem{path, 0, 0, "output folder does not exist"}});
+  }
+  const std::string tmp = path + ".tmp";
+  std::ofstream f(tmp);
+  f << text;
+  f.close();
+  if (!f) {
+    fs::remove(tmp);
+    throw InputError({InputProblem{path, 0, 0, "cannot write file"}});
+  }
+  fs::rename(tmp, path);
+}
+
+int Plan(const PlanArgs& a) {
+  const taskplan::QTreeOptions options = OptionsOf(a);
+  std::unique_ptr<taskplan::SyntheticOracle> oracle = MakeOracle(a);
+  if (!a.cache.empty()) oracle->LoadCache(a.cache);
+  std::fprintf(stderr, "plan: policy %s, seed %llu, Ep_max %d, beta %g\n", a.policy.c_str(),
+               static_cast<unsigned long long>(a.seed), options.max_episodes, options.beta);
+  const auto start = std::chrono::steady_clock::now();
+  auto elapsed = [&] {
+    return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  };
+  taskplan::QTree tree(oracle.get(), options);
+  const taskplan::TrainingResult r = tree.Train([&](const taskplan::Progress& p) {
+    if (!a.quiet) {
+      std::fprintf(stderr, "  episode %5d  oracle calls %5d  eps %.4f  Qbar %10.3f  %.2f s\n",
+                   p.episode, p.oracle_calls, p.epsilon, p.qbar, elapsed());
+    }
+  });
+  const double train_seconds = elapsed();
+  // the optimum by exhaustive search, for 1st* and the optimality flag (on a separate oracle so
+  // that the training's call counts stay its own)
+  std::unique_ptr<taskplan::SyntheticOracle> judge = MakeOracle(a);
+  const taskplan::ScenarioAnalysis exact = taskplan::AnalyzeExhaustive(judge.get());
+  if (!a.cache.empty()) oracle->SaveCache(a.cache);
+  ordered_json j;
+  j["source"] = a.synthetic.empty() ? a.scene : a.synthetic;
+  j["policy"] = a.policy;
+  j["seed"] = a.seed;
+  j["sequence"] = r.sequence;
+  j["found"] = r.found;
+  j["optimal"] = r.found && r.sequence == exact.optimal;
+  j["episodes"] = r.episodes;
+  j["oracle_calls"] = r.oracle_calls;
+  j["first_optimal_episode"] = r.FirstOptimalEpisode(exact.optimal_level);
+  j["converged"] = r.converged;
+  j["tree_nodes"] = r.tree_nodes;
+  j["final_epsilon"] = r.final_epsilon;
+  j["qbar_final"] = r.qbar.empty() ? 0.0 : r.qbar.back();
+  j["exhaustive"] = {{"optimal", exact.optimal},
+                     {"optimal_level", exact.optimal_level},
+                     {"feasible_sequences", exact.feasible_count},
+                     {"xi_t", exact.total_sequences}};
+  j["timing"] = {{"train_seconds", train_seconds}};
+  if (!a.out.empty()) WriteText(a.out, j.dump(2) + "\n");
+  if (a.json) {
+    std::cout << j.dump(2) << "\n";
+  } else {
+    std::string seq;
+    for (const std::string& s : r.sequence) seq += (seq.empty() ? "" : " -> ") + s;
+    std::printf("sequence: %s%s\n", seq.empty() ? "(none)" : seq.c_str(),
+                r.found ? (j["optimal"].get<bool>() ? "  (optimal)" : "  (not optimal)")
+                        : "  (target not reached)");
+    std::printf("episodes %d, oracle calls %d, 1st* %d, %s, tree nodes %d, %.3f s\n", r.episodes,
+                r.oracle_calls, j["first_optimal_episode"].get<int>(),
+                r.converged ? "steady state" : "stopped at Ep_max", r.tree_nodes, train_seconds);
+  }
+  return static_cast<int>(r.found ? ExitCode::kOk : ExitCode::kNoSolution);
+}
+
+int Analyze(const PlanArgs& a) {
+  std::unique_ptr<taskplan::SyntheticOracle> oracle = MakeOracle(a);
+  const taskplan::ScenarioAnalysis x = taskplan::AnalyzeExhaustive(oracle.get());
+  ordered_json j;
+  j["source"] = a.synthetic;
+  j["obstacles"] = oracle->Obstacles().size();
+  j["solvable"] = x.solvable;
+  j["optimal"] = x.optimal;
+  j["optimal_level"] = x.optimal_level;
+  j["optimal_sequences"] = x.optimal_count;
+  j["feasible_sequences"] = x.feasible_count;
+  j["xi_t"] = x.total_sequences;
+  j["xi_opt_over_xi_t"] = x.OptimalRatio();
+  j["xi_over_xi_t"] = x.FeasibleRatio();
+  j["oracle_calls"] = x.oracle_calls;
+  j["truncated"] = x.truncated;
+  if (a.json) {
+    std::cout << j.dump(2) << "\n";
+  } else {
+    std::string seq;
+    for (const std::string& s : x.optimal) seq += (seq.empty() ? "" : " -> ") + s;
+    std::printf("optimum: %s (level %d, %lld such)\n", seq.c_str(), x.optimal_level,
+                static_cast<long long>(x.optimal_count));
+    std::printf("feasible sequences xi = %lld of xi_t = %.6g; xi*/xi_t = %.3g%%, xi/xi_t = %.3g%%\n",
+                static_cast<long long>(x.feasible_count), x.total_sequences,
+                100.0 * x.OptimalRatio(), 100.0 * x.FeasibleRatio());
+  }
+  return static_cast<int>(x.solvable ? ExitCode::kOk : ExitCode::kNoSolution);
+}
+
+int Bench(const PlanArgs& a, int runs, const std::vector<std::string>& policy_names,
+          const std::string& csv, const std::string& plot, int threads) {
+  if (runs < 1) throw InputError("--runs: expected at least 1");
+  if (!plot.empty()) throw NotYetError("--plot (Fig. 4 and 5 as PNG) is not implemented yet");
+  const taskplan::QTreeOptions options = OptionsOf(a);
+  std::vector<taskplan::Policy> policies;
+  for (const std::string& p : policy_names) policies.push_back(taskplan::ParsePolicy(p));
+  std::unique_ptr<taskplan::SyntheticOracle> proto = MakeOracle(a);
+  const taskplan::ScenarioAnalysis exact = taskplan::AnalyzeExhaustive(proto.get());
+  std::fprintf(stderr, "bench: %d runs per policy, seeds 1..%d, optimum level %d\n", runs, runs,
+               exact.optimal_level);
+  const auto start = std::chrono::steady_clock::now();
+  const std::vector<taskplan::BenchRun> result = taskplan::RunBench(
+      [&] { return std::make_unique<taskplan::SyntheticOracle>(*proto); }, policies, runs,
+      options, exact.optimal, threads);
+  const double seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  std::cout << taskplan::FormatTable(taskplan::Summarize(result));
+  std::fprintf(stderr, "bench: %zu trainings in %.3f s\n", result.size(), seconds);
+  if (!csv.empty()) WriteText(csv, taskplan::FormatCsv(result));
+  return static_cast<int>(ExitCode::kOk);
+}
+
 }  // namespace
 
 int Run(int argc, char** argv) {
@@ -132,6 +301,61 @@ int Run(int argc, char** argv) {
   gen->add_option("--seed", seed, "random seed")->required();
   gen->add_option("-o,--out", out_path, "output YAML file (default stdout)");
   gen->callback([&] { code = SceneGenerate(obstacles, seed, out_path); });
+
+  // plan
+  PlanArgs plan_args;
+  auto add_plan_options = [&](CLI::App* cmd) {
+    cmd->add_option("SCENE", plan_args.scene, "scene YAML file");
+    cmd->add_option("--synthetic", plan_args.synthetic, "synthetic oracle YAML instead of a scene");
+    cmd->add_option("--max-episodes", plan_args.max_episodes, "Ep_max (default 5000)");
+    cmd->add_option("--beta", plan_args.beta, "steady-state threshold on Qbar (default 1e-3)");
+    cmd->add_option("--steady-episodes", plan_args.steady_episodes,
+                    "consecutive steady episodes that stop training (default 100)");
+  };
+  CLI::App* plan = app.add_subcommand("plan", "train a Q-Tree and print the optimal sequence");
+  add_plan_options(plan);
+  plan->add_option("--policy", plan_args.policy, "rnd, lrnd, hlrnd or heg (default heg)");
+  plan->add_option("--seed", plan_args.seed, "random seed (default 1)");
+  plan->add_flag("--json", plan_args.json, "print the result as JSON");
+  plan->add_option("--out", plan_args.out, "also write the result JSON to this file");
+  plan->add_option("--cache", plan_args.cache, "persistent oracle cache file");
+  plan->add_flag("--quiet", plan_args.quiet, "no progress on stderr");
+  plan->callback([&] { code = Plan(plan_args); });
+
+  CLI::App* analyze = app.add_subcommand("analyze", "exhaustive search: optimum, xi, xi_t");
+  add_plan_options(analyze);
+  analyze->add_flag("--json", plan_args.json, "print the result as JSON");
+  analyze->callback([&] { code = Analyze(plan_args); });
+
+  int runs = 50, threads = 0;
+  std::vector<std::string> policies = {"lrnd", "hlrnd", "heg"};
+  std::string csv, plot;
+  CLI::App* bench = app.add_subcommand("bench", "repeat trainings per policy (Tables 1-3)");
+  add_plan_options(bench);
+  bench->add_option("--runs", runs, "trainings per policy, seeds 1..runs (default 50)");
+  bench->add_option("--policies", policies, "policies to compare (default lrnd hlrnd heg)");
+  bench->add_option("--csv", csv, "write every run as CSV");
+  bench->add_option("--plot", plot, "write Fig. 4 and 5 as PNG (not yet)");
+  bench->add_option("--threads", threads, "worker threads (default: all cores)");
+  bench->callback([&] { code = Bench(plan_args, runs, policies, csv, plot, threads); });
+
+  // capabilities of later issues: present in the interface, refused clearly until they exist
+  std::string object_name;
+  CLI::App* relocate = app.add_subcommand("relocate", "ask the motion layer one relocation (not yet)");
+  relocate->add_option("SCENE", scene_path, "scene YAML file")->required();
+  relocate->add_option("--object", object_name, "object to relocate")->required();
+  relocate->allow_extras();
+  relocate->callback([&] {
+    scene::LoadScene(scene_path);
+    throw NotYetError("relocate needs the motion layer (issue 4)");
+  });
+  CLI::App* render = app.add_subcommand("render", "render a plan to PNG frames (not yet)");
+  render->add_option("SCENE", scene_path, "scene YAML file")->required();
+  render->allow_extras();
+  render->callback([&] {
+    scene::LoadScene(scene_path);
+    throw NotYetError("render needs off-screen rendering (issue 6)");
+  });
 
   // the main job
   CLI::App* run = app.add_subcommand("run", "the main job on a scene (for now: check it)");

@@ -63,3 +63,65 @@ TEST(Cli, SceneGenerateIsReproducible) {
 
 }  // namespace
 }  // namespace qtree::cli
+
+namespace qtree::cli {
+namespace {
+
+// The JSON of a plan without its "timing" block.
+std::string WithoutTiming(const std::string& json) {
+  const size_t at = json.find("\"timing\"");
+  return at == std::string::npos ? json : json.substr(0, at);
+}
+
+TEST(Cli, PlanIsByteIdenticalForTheSameSeed) {
+  const std::string args =
+      "plan --synthetic " + DataPath("scenes/synthetic/paper_n10.yaml") + " --seed 5 --json";
+  const auto a = RunQtree(args, "plan_a");
+  const auto b = RunQtree(args, "plan_b");
+  ASSERT_EQ(a.exit_code, 0) << a.err;
+  EXPECT_EQ(WithoutTiming(a.out), WithoutTiming(b.out));
+  EXPECT_NE(a.out.find("\"optimal\": true"), std::string::npos) << a.out;
+  // progress goes to stderr, machine output to stdout
+  EXPECT_NE(a.err.find("episode"), std::string::npos);
+  EXPECT_EQ(a.out.find("episode "), std::string::npos);
+}
+
+TEST(Cli, PlanWithoutAFeasibleSequenceExitsOne) {
+  const std::string dir = TempDir("cli_nosol");
+  const std::string path = qtree::testing::WriteFile(
+      dir + "/s.yaml", "target: T\nobjects: [A]\naccess:\n  A: [[]]\n  T: []\n");
+  const auto r = RunQtree("plan --synthetic " + path + " --quiet", "nosol");
+  EXPECT_EQ(r.exit_code, 1) << r.err;
+  EXPECT_NE(r.out.find("target not reached"), std::string::npos);
+}
+
+TEST(Cli, BadSyntheticFileExitsTwoWithItsLine) {
+  const std::string dir = TempDir("cli_badsyn");
+  const std::string path = qtree::testing::WriteFile(
+      dir + "/s.yaml", "target: T\nobjects: [A]\naccess:\n  A: [[B]]\n  T: [[A]]\n");
+  const auto r = RunQtree("plan --synthetic " + path, "badsyn");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find(path + ":4:"), std::string::npos) << r.err;
+  EXPECT_NE(RunQtree("plan --synthetic " + path + " --policy greedy", "badpol").err.find("--policy"),
+            std::string::npos);
+}
+
+TEST(Cli, PhysicsPlanningIsRefusedAsNotYet) {
+  const auto r = RunQtree("plan " + DataPath("scenes/scenario1.yaml"), "notyet");
+  EXPECT_EQ(r.exit_code, 3);
+  EXPECT_NE(r.err.find("not yet"), std::string::npos);
+}
+
+TEST(Cli, BenchPrintsThePapersTable) {
+  const std::string dir = TempDir("cli_bench");
+  const auto r = RunQtree("bench --synthetic " + DataPath("scenes/synthetic/paper_n5.yaml") +
+                              " --runs 5 --csv " + dir + "/runs.csv",
+                          "bench");
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.out.find("MP_call"), std::string::npos);
+  EXPECT_NE(r.out.find("heg"), std::string::npos);
+  EXPECT_TRUE(std::filesystem::exists(dir + "/runs.csv"));
+}
+
+}  // namespace
+}  // namespace qtree::cli

@@ -1,0 +1,128 @@
+// Repeated trainings from scratch, per policy.
+#include "taskplan/bench.h"
+
+#include <atomic>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <sstream>
+#include <thread>
+
+namespace qtree::taskplan {
+
+namespace {
+
+Stat StatOf(const std::vector<double>& xs) {
+  Stat s;
+  s.count = static_cast<int>(xs.size());
+  if (xs.empty()) return s;
+  for (double x : xs) s.mean += x;
+  s.mean /= xs.size();
+  for (double x : xs) s.std += (x - s.mean) * (x - s.mean);
+  s.std = xs.size() > 1 ? std::sqrt(s.std / (xs.size() - 1)) : 0.0;
+  return s;
+}
+
+}  // namespace
+
+std::vector<BenchRun> RunBench(const std::function<std::unique_ptr<FeasibilityOracle>()>& make_oracle,
+                               const std::vector<Policy>& policies, int runs,
+                               const QTreeOptions& base, const Sequence& optimum, int threads) {
+  std::vector<BenchRun> out(policies.size() * runs);
+  for (size_t p = 0; p < policies.size(); ++p) {
+    for (int r = 0; r < runs; ++r) {
+      out[p * runs + r].policy = policies[p];
+      out[p * runs + r].seed = static_cast<uint64_t>(r + 1);
+    }
+  }
+  // every run writes only its own slot, so the result does not depend on the thread count
+  std::atomic<size_t> next{0};
+  auto worker = [&] {
+    for (size_t i; (i = next.fetch_add(1)) < out.size();) {
+      BenchRun& run = out[i];
+      QTreeOptions options = base;
+      options.policy = run.policy;
+      options.seed = run.seed;
+      std::unique_ptr<FeasibilityOracle> oracle = make_oracle();
+      const auto start = std::chrono::steady_clock::now();
+      QTree tree(oracle.get(), options);
+      run.result = tree.Train();
+      run.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+      run.optimal = run.result.found && run.result.sequence == optimum;
+      run.first_optimal_episode = run.result.FirstOptimalEpisode(static_cast<int>(optimum.size()));
+    }
+  };
+  if (threads <= 0) threads = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  std::vector<std::thread> pool;
+  for (int t = 0; t < threads; ++t) pool.emplace_back(worker);
+  for (std::thread& t : pool) t.join();
+  return out;
+}
+
+std::vector<PolicySummary> Summarize(const std::vector<BenchRun>& runs) {
+  std::vector<PolicySummary> out;
+  for (Policy p : {Policy::kRnd, Policy::kLrnd, Policy::kHlrnd, Policy::kHeg}) {
+    std::vector<double> episodes, calls, first;
+    int optimal = 0, converged = 0, n = 0;
+    double seconds = 0.0;
+    for (const BenchRun& r : runs) {
+      if (r.policy != p) continue;
+      ++n;
+      episodes.push_back(r.result.episodes);
+      calls.push_back(r.result.oracle_calls);
+      if (r.first_optimal_episode > 0) first.push_back(r.first_optimal_episode);
+      optimal += r.optimal;
+      converged += r.result.converged;
+      seconds += r.seconds;
+    }
+    if (n == 0) continue;
+    PolicySummary s;
+    s.policy = p;
+    s.episodes = StatOf(episodes);
+    s.oracle_calls = StatOf(calls);
+    s.first_optimal = StatOf(first);
+    s.optimal_share = static_cast<double>(optimal) / n;
+    s.converged_share = static_cast<double>(converged) / n;
+    s.trainings_per_second = seconds > 0.0 ? n / seconds : 0.0;
+    out.push_back(s);
+  }
+  return out;
+}
+
+std::string FormatTable(const std::vector<PolicySummary>& summary) {
+  std::ostringstream t;
+  char line[256];
+  std::snprintf(line, sizeof line, "%-8s %18s %18s %18s %9s %10s\n", "policy", "episodes",
+                "MP_call", "1st*", "optimal", "converged");
+  t << line;
+  auto cell = [](const Stat& s) {
+    char buf[64];
+    if (s.count == 0) return std::string("-");
+    std::snprintf(buf, sizeof buf, "%.1f +- %.1f", s.mean, s.std);
+    return std::string(buf);
+  };
+  for (const PolicySummary& s : summary) {
+    std::snprintf(line, sizeof line, "%-8s %18s %18s %18s %8.0f%% %9.0f%%\n", PolicyName(s.policy),
+                  cell(s.episodes).c_str(), cell(s.oracle_calls).c_str(),
+                  cell(s.first_optimal).c_str(), 100.0 * s.optimal_share,
+                  100.0 * s.converged_share);
+    t << line;
+  }
+  return t.str();
+}
+
+std::string FormatCsv(const std::vector<BenchRun>& runs) {
+  std::ostringstream c;
+  c << "policy,seed,episodes,oracle_calls,first_optimal_episode,optimal,converged,tree_nodes,"
+       "sequence\n";
+  for (const BenchRun& r : runs) {
+    std::string seq;
+    for (const std::string& s : r.result.sequence) seq += (seq.empty() ? "" : " ") + s;
+    c << PolicyName(r.policy) << "," << r.seed << "," << r.result.episodes << ","
+      << r.result.oracle_calls << "," << r.first_optimal_episode << "," << r.optimal << ","
+      << r.result.converged << "," << r.result.tree_nodes << "," << seq << "\n";
+  }
+  return c.str();
+}
+
+}  // namespace qtree::taskplan

@@ -1,0 +1,51 @@
+// Repeated trainings from scratch, per policy: the paper's Tables 1-3.
+#pragma once
+
+#include <functional>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "taskplan/qtree.h"
+
+namespace qtree::taskplan {
+
+// One training of a benchmark.
+struct BenchRun {
+  Policy policy = Policy::kHeg;
+  uint64_t seed = 0;
+  TrainingResult result;
+  bool optimal = false;            // the extracted sequence is the optimum
+  int first_optimal_episode = -1;  // 1st*
+  double seconds = 0.0;            // wall time of the training
+};
+
+// Mean and standard deviation of one figure over the runs of a policy.
+struct Stat {
+  double mean = 0.0;
+  double std = 0.0;
+  int count = 0;
+};
+
+// Summary of a policy's runs.
+struct PolicySummary {
+  Policy policy = Policy::kHeg;
+  Stat episodes, oracle_calls, first_optimal;
+  double optimal_share = 0.0;    // runs whose extracted sequence is optimal
+  double converged_share = 0.0;  // runs that stopped at steady state
+  double trainings_per_second = 0.0;
+};
+
+// Runs `runs` trainings per policy with seeds 1..runs on `threads` threads (0 = all cores).
+// `make_oracle` gives each training a fresh oracle; results do not depend on `threads`.
+std::vector<BenchRun> RunBench(const std::function<std::unique_ptr<FeasibilityOracle>()>& make_oracle,
+                               const std::vector<Policy>& policies, int runs,
+                               const QTreeOptions& base, const Sequence& optimum, int threads);
+
+std::vector<PolicySummary> Summarize(const std::vector<BenchRun>& runs);
+
+// The summary as the paper's table (text), and every run as CSV.
+std::string FormatTable(const std::vector<PolicySummary>& summary);
+std::string FormatCsv(const std::vector<BenchRun>& runs);
+
+}  // namespace qtree::taskplan

@@ -1,0 +1,320 @@
+// The Q-Tree.
+#include "taskplan/qtree.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "common/error.h"
+
+namespace qtree::taskplan {
+
+const char* PolicyName(Policy policy) {
+  switch (policy) {
+    case Policy::kRnd: return "rnd";
+    case Policy::kLrnd: return "lrnd";
+    case Policy::kHlrnd: return "hlrnd";
+    case Policy::kHeg: return "heg";
+  }
+  return "?";
+}
+
+Policy ParsePolicy(const std::string& name) {
+  for (Policy p : {Policy::kRnd, Policy::kLrnd, Policy::kHlrnd, Policy::kHeg}) {
+    if (name == PolicyName(p)) return p;
+  }
+  throw InputError("--policy: expected rnd, lrnd, hlrnd or heg, got '" + name + "'");
+}
+
+void QTreeOptions::Validate() const {
+  auto bad = [](const std::string& what) { throw InputError("Q-Tree option " + what); };
+  if (!(alpha > 0.0 && alpha <= 1.0)) bad("alpha: expected a value in (0, 1]");
+  if (!(gamma > 0.0 && gamma < 1.0)) bad("gamma: expected a value in (0, 1)");
+  if (!(reward_refused < reward_relocated && reward_relocated < reward_target)) {
+    bad("rewards: expected refused < relocated < target");
+  }
+  if (max_episodes < 1) bad("max_episodes: expected at least 1");
+  if (!(eps0 > 0.0 && eps0 <= 1.0)) bad("eps0: expected a value in (0, 1]");
+  if (!(eps_min > 0.0 && eps_min <= eps0)) bad("eps_min: expected a value in (0, eps0]");
+  if (!(beta >= 0.0)) bad("beta: expected a non-negative threshold");
+  if (steady_episodes < 1) bad("steady_episodes: expected at least 1");
+}
+
+int TrainingResult::FirstOptimalEpisode(int optimal_length) const {
+  for (const auto& [episode, length] : target_discoveries) {
+    if (length == optimal_length) return episode;
+  }
+  return -1;
+}
+
+QTree::QTree(FeasibilityOracle* oracle, QTreeOptions options)
+    : oracle_(oracle), options_(options), rng_(options.seed) {
+  options_.Validate();
+  actions_ = oracle_->Obstacles();
+  actions_.push_back(oracle_->Target());
+  nodes_.push_back(Node{});
+}
+
+double QTree::Epsilon(const QTreeOptions& o, int episode) {
+  if (o.max_episodes <= 1) return o.eps0;
+  const double t = static_cast<double>(episode - 1) / (o.max_episodes - 1);
+  return o.eps0 * std::pow(o.eps_min / o.eps0, t);
+}
+
+double QTree::QBar() const {
+  double sum = 0.0;
+  for (const Node& n : nodes_) {
+    for (const Edge& e : n.edges) sum += std::abs(e.q);
+  }
+  return sum;
+}
+
+Sequence QTree::SequenceOf(int node) const {
+  Sequence seq;
+  while (node > 0) {
+    const int parent = nodes_[node].parent;
+    for (const Edge& e : nodes_[parent].edges) {
+      if (e.child == node) seq.push_back(actions_[e.action]);
+    }
+    node = parent;
+  }
+  std::reverse(seq.begin(), seq.end());
+  return seq;
+}
+
+const Edge* QTree::FindEdge(int node, int action) const {
+  for (const Edge& e : nodes_[node].edges) {
+    if (e.action == action) return &e;
+  }
+  return nullptr;
+}
+
+Edge* QTree::FindEdge(int node, int action) {
+  return const_cast<Edge*>(static_cast<const QTree*>(this)->FindEdge(node, action));
+}
+
+double QTree::MaxQ(int node) const {
+  if (nodes_[node].edges.empty()) return 0.0;
+  double best = -std::numeric_limits<double>::infinity();
+  for (const Edge& e : nodes_[node].edges) best = std::max(best, e.q);
+  return best;
+}
+
+std::vector<int> QTree::Available(int node) const {
+  std::vector<bool> used(actions_.size(), false);
+  for (int n = node; n > 0; n = nodes_[n].parent) {
+    for (const Edge& e : nodes_[nodes_[n].parent].edges) {
+      if (e.child == n) used[e.action] = true;
+    }
+  }
+  for (const Edge& e : nodes_[node].edges) {
+    if (e.reward == options_.reward_refused) used[e.action] = true;
+  }
+  std::vector<int> out;
+  for (size_t a = 0; a < actions_.size(); ++a) {
+    if (!used[a]) out.push_back(static_cast<int>(a));
+  }
+  return out;
+}
+
+int QTree::AddEdgeForTest(int node, int action, double q, double reward, bool terminal) {
+  Node child;
+  child.parent = node;
+  child.depth = nodes_[node].depth + 1;
+  child.terminal = terminal;
+  nodes_.push_back(child);
+  const int id = static_cast<int>(nodes_.size()) - 1;
+  nodes_[node].edges.push_back(Edge{action, id, q, reward});
+  return id;
+}
+
+Edge* QTree::Expand(int node, int action, TrainingResult* result) {
+  const Answer answer = oracle_->Ask(SequenceOf(node), actions_[action]);
+  ++oracle_calls_;
+  const bool is_target = action == target_action();
+  double reward = options_.reward_refused;
+  if (answer.feasible) reward = is_target ? options_.reward_target : options_.reward_relocated;
+  const int child = AddEdgeForTest(node, action, reward, reward, !answer.feasible || is_target);
+  (void)child;
+  if (answer.feasible && is_target && result != nullptr) {
+    result->target_discoveries.emplace_back(result->episodes, nodes_[node].depth + 1);
+  }
+  return &nodes_[node].edges.back();
+}
+
+int QTree::Choose(int node) {
+  const std::vector<int> available = Available(node);
+  const int target = target_action();
+  const bool target_untried = FindEdge(node, target) == nullptr &&
+                              std::find(available.begin(), available.end(), target) != available.end();
+  auto random_pick = [&] { return available[rng_.UniformIndex(available.size())]; };
+  switch (options_.policy) {
+    case Policy::kRnd:
+    case Policy::kLrnd:
+      return random_pick();
+    case Policy::kHlrnd:
+      return target_untried ? target : random_pick();
+    case Policy::kHeg: {
+      if (target_untried) return target;
+      if (episode_explores_) return random_pick();
+      // exploit: the highest Q among the available actions (untried ones count as 0)
+      double best = -std::numeric_limits<double>::infinity();
+      std::vector<int> ties;
+      for (int a : available) {
+        const Edge* e = FindEdge(node, a);
+        const double q = e != nullptr ? e->q : 0.0;
+        if (q > best + 1e-12) {
+          best = q;
+          ties.assign(1, a);
+        } else if (std::abs(q - best) <= 1e-12) {
+          ties.push_back(a);
+        }
+      }
+      return ties[rng_.UniformIndex(ties.size())];
+    }
+  }
+  return random_pick();
+}
+
+bool QTree::Episode(int k, TrainingResult* result) {
+  bool added = false;
+  int node = 0;
+  std::vector<Edge*> known;  // edges of this episode that existed before it
+  // H-eps-greedy draws once per episode whether it explores or exploits
+  episode_explores_ = options_.policy == Policy::kHeg && rng_.Uniform01() < Epsilon(options_, k);
+  while (true) {
+    if (Available(node).empty()) break;  // a dead end: every remaining object refused here
+    const int action = Choose(node);
+    Edge* edge = FindEdge(node, action);
+    if (edge == nullptr) {
+      edge = Expand(node, action, result);  // a new edge starts at its reward
+      added = true;
+    } else if (options_.update_order == UpdateOrder::kForward) {
+      Update(edge);
+    } else {
+      known.push_back(edge);
+    }
+    node = edge->child;
+    if (nodes_[node].terminal) break;
+  }
+  // Eq. 5 on the known edges, from the end of the episode back to the root
+  for (auto it = known.rbegin(); it != known.rend(); ++it) Update(*it);
+  return added;
+}
+
+void QTree::Update(Edge* edge) {
+  const double target = edge->reward + options_.gamma * MaxQ(edge->child);
+  edge->q += options_.alpha * (target - edge->q);
+}
+
+bool QTree::RandomWalk(int k, TrainingResult* result) {
+  (void)k;
+  int node = 0;
+  while (true) {
+    // the actions not relocated on this path; refusals are forgotten between walks
+    std::vector<int> candidates;
+    {
+      std::vector<bool> used(actions_.size(), false);
+      for (int n = node; n > 0; n = nodes_[n].parent) {
+        for (const Edge& e : nodes_[nodes_[n].parent].edges) {
+          if (e.child == n) used[e.action] = true;
+        }
+      }
+      for (size_t a = 0; a < actions_.size(); ++a) {
+        if (!used[a]) candidates.push_back(static_cast<int>(a));
+      }
+    }
+    int next = -1;
+    while (!candidates.empty()) {
+      const size_t pick = rng_.UniformIndex(candidates.size());
+      const int action = candidates[pick];
+      Edge* edge = FindEdge(node, action);
+      if (edge == nullptr) edge = Expand(node, action, result);
+      if (edge->reward != options_.reward_refused) {
+        next = edge->child;
+        if (action == target_action()) return true;
+        break;
+      }
+      candidates.erase(candidates.begin() + static_cast<long>(pick));
+    }
+    if (next < 0) return false;  // every remaining object refused: the walk is stuck
+    node = next;
+  }
+}
+
+TrainingResult QTree::Train(const std::function<void(const Progress&)>& progress) {
+  TrainingResult result;
+  int steady = 0;
+  double previous = QBar();
+  for (int k = 1; k <= options_.max_episodes; ++k) {
+    result.episodes = k;
+    result.final_epsilon = options_.policy == Policy::kHeg ? Epsilon(options_, k) : 0.0;
+    if (options_.policy == Policy::kRnd) {
+      if (RandomWalk(k, &result)) {
+        result.qbar.push_back(QBar());
+        break;
+      }
+      result.qbar.push_back(QBar());
+      continue;
+    }
+    const bool added = Episode(k, &result);
+    const double qbar = QBar();
+    result.qbar.push_back(qbar);
+    // steady state (Eq. 11): no node added and Qbar barely moved
+    steady = (!added && std::abs(qbar - previous) <= options_.beta) ? steady + 1 : 0;
+    previous = qbar;
+    if (progress && k % 100 == 0) {
+      progress(Progress{k, oracle_calls_, result.final_epsilon, qbar});
+    }
+    if (steady >= options_.steady_episodes) {
+      result.converged = true;
+      break;
+    }
+  }
+  result.oracle_calls = oracle_calls_;
+  result.tree_nodes = static_cast<int>(nodes_.size());
+  if (options_.policy == Policy::kRnd) {
+    // RND answers with the walk that reached the target (the last node created on it)
+    result.found = !result.target_discoveries.empty();
+    if (result.found) {
+      for (size_t n = nodes_.size(); n-- > 0;) {
+        const Sequence seq = SequenceOf(static_cast<int>(n));
+        if (!seq.empty() && seq.back() == actions_[target_action()]) {
+          // only feasible target nodes end a walk
+          const Edge* e = FindEdge(nodes_[n].parent, target_action());
+          if (e != nullptr && e->reward == options_.reward_target) {
+            result.sequence = seq;
+            break;
+          }
+        }
+      }
+    }
+  } else {
+    result.sequence = Extract(&result.found);
+  }
+  if (progress) progress(Progress{result.episodes, oracle_calls_, result.final_epsilon, QBar()});
+  return result;
+}
+
+Sequence QTree::Extract(bool* reaches_target) const {
+  *reaches_target = false;
+  int node = 0;
+  Sequence seq;
+  while (!nodes_[node].edges.empty()) {
+    // the highest Q; ties go to the first created edge
+    const Edge* best = &nodes_[node].edges.front();
+    for (const Edge& e : nodes_[node].edges) {
+      if (e.q > best->q) best = &e;
+    }
+    if (best->reward == options_.reward_refused) break;
+    seq.push_back(actions_[best->action]);
+    if (best->action == target_action()) {
+      *reaches_target = true;
+      break;
+    }
+    node = best->child;
+  }
+  return seq;
+}
+
+}  // namespace qtree::taskplan

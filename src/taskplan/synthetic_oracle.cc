@@ -1,0 +1,133 @@
+// The scripted oracle.
+#include "taskplan/synthetic_oracle.h"
+
+#include <algorithm>
+#include <fstream>
+#include <functional>
+#include <sstream>
+
+#include "common/error.h"
+#include "common/yaml_reader.h"
+
+namespace qtree::taskplan {
+
+SyntheticOracle::SyntheticOracle(std::string target, std::vector<std::string> obstacles,
+                                 std::map<std::string, std::vector<std::set<std::string>>> access,
+                                 std::string content_hash)
+    : target_(std::move(target)),
+      obstacles_(std::move(obstacles)),
+      access_(std::move(access)),
+      hash_(std::move(content_hash)) {}
+
+SyntheticOracle SyntheticOracle::FromFile(const std::string& path) {
+  const YAML::Node root = LoadYamlFile(path);
+  ProblemList problems(path);
+  MapReader r(root, "synthetic oracle", &problems);
+  if (!r.ok()) problems.ThrowIfAny();
+  const std::string target = r.String("target");
+  std::vector<std::string> objects;
+  std::set<std::string> known;
+  if (YAML::Node n = r.Child("objects", true); n.IsDefined()) {
+    if (!n.IsSequence()) {
+      r.ProblemAt(n, "objects: expected a list of names");
+    } else {
+      for (const YAML::Node& o : n) {
+        if (!o.IsScalar() || o.Scalar().empty()) {
+          r.ProblemAt(o, "objects: expected a name");
+        } else if (o.Scalar() == target) {
+          r.ProblemAt(o, "objects: the target '" + target + "' must not be listed as an obstacle");
+        } else if (!known.insert(o.Scalar()).second) {
+          r.ProblemAt(o, "objects: duplicate name '" + o.Scalar() + "'");
+        } else {
+          objects.push_back(o.Scalar());
+        }
+      }
+    }
+  }
+  if (!target.empty()) known.insert(target);
+  std::map<std::string, std::vector<std::set<std::string>>> access;
+  if (YAML::Node n = r.Child("access", true); n.IsDefined()) {
+    if (!n.IsMap()) {
+      r.ProblemAt(n, "access: expected a map from object to a list of sets");
+    } else {
+      for (const auto& entry : n) {
+        const std::string name = entry.first.as<std::string>("");
+        if (known.count(name) == 0) {
+          r.ProblemAt(entry.first, "access: unknown object '" + name + "'");
+          continue;
+        }
+        if (!entry.second.IsSequence()) {
+          r.ProblemAt(entry.second, "access." + name + ": expected a list of sets, e.g. [[A, B], [C]]");
+          continue;
+        }
+        std::vector<std::set<std::string>> sets;
+        for (const YAML::Node& set : entry.second) {
+          if (!set.IsSequence()) {
+            r.ProblemAt(set, "access." + name + ": expected a set as a list of names");
+            continue;
+          }
+          std::set<std::string> members;
+          for (const YAML::Node& m : set) {
+            const std::string member = m.IsScalar() ? m.Scalar() : "";
+            if (known.count(member) == 0) {
+              r.ProblemAt(m, "access." + name + ": unknown object '" + member + "'");
+            } else if (member == target) {
+              r.ProblemAt(m, "access." + name + ": the target cannot be relocated before others");
+            } else if (member == name) {
+              r.ProblemAt(m, "access." + name + ": an object cannot wait for itself");
+            } else {
+              members.insert(member);
+            }
+          }
+          sets.push_back(members);
+        }
+        access[name] = sets;
+      }
+      if (!target.empty() && access.count(target) == 0) {
+        r.ProblemAt(n, "access: the target '" + target + "' is missing (expected its access sets)");
+      }
+    }
+  }
+  r.Finish();
+  problems.ThrowIfAny();
+  // the content hash: the file's bytes (FNV-1a)
+  std::ifstream in(path, std::ios::binary);
+  std::stringstream bytes;
+  bytes << in.rdbuf();
+  uint64_t h = 1469598103934665603ull;
+  for (unsigned char c : bytes.str()) h = (h ^ c) * 1099511628211ull;
+  char hex[17];
+  std::snprintf(hex, sizeof hex, "%016llx", static_cast<unsigned long long>(h));
+  return SyntheticOracle(target, objects, access, std::string("synthetic:") + hex);
+}
+
+Answer SyntheticOracle::DoAsk(const Sequence& relocated, const std::string& object) {
+  const std::set<std::string> done(relocated.begin(), relocated.end());
+  Answer a;
+  auto it = access_.find(object);
+  if (done.count(object) > 0) {
+    a.reason = "already_relocated";
+    return a;
+  }
+  if (it == access_.end() || it->second.empty()) {
+    a.reason = "never_relocatable";
+    return a;
+  }
+  for (const std::set<std::string>& set : it->second) {
+    std::vector<std::string> missing;
+    for (const std::string& m : set) {
+      if (done.count(m) == 0) missing.push_back(m);
+    }
+    if (missing.empty()) {
+      a.feasible = true;
+      a.reason.clear();
+      a.blockers.clear();
+      return a;
+    }
+    a.blockers.push_back(missing);
+  }
+  a.reason = "occluded";
+  return a;
+}
+
+}  // namespace qtree::taskplan

@@ -1,0 +1,188 @@
+// Tests for qtree.
+#include "taskplan/qtree.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "taskplan/bench.h"
+#include "taskplan/exact_solver.h"
+#include "taskplan/synthetic_oracle.h"
+#include "test_util.h"
+
+namespace qtree::taskplan {
+namespace {
+
+SyntheticOracle Paper(int n) {
+  return SyntheticOracle::FromFile(
+      qtree::testing::DataPath("scenes/synthetic/paper_n" + std::to_string(n) + ".yaml"));
+}
+
+// One free obstacle A; the target needs A.
+SyntheticOracle Tiny() {
+  return SyntheticOracle("T", {"A"}, {{"A", {{}}}, {"T", {{"A"}}}});
+}
+
+TEST(QTree, EpsilonScheduleEndpoints) {
+  QTreeOptions o;
+  EXPECT_DOUBLE_EQ(QTree::Epsilon(o, 1), 1.0);
+  EXPECT_NEAR(QTree::Epsilon(o, 5000), 1e-4, 1e-12);
+  EXPECT_NEAR(QTree::Epsilon(o, 2500), std::pow(1e-4, 2499.0 / 4999.0), 1e-12);
+}
+
+TEST(QTree, RewardsAndTerminalNodesOnATinyScene) {
+  SyntheticOracle oracle = Tiny();
+  QTreeOptions o;
+  o.policy = Policy::kHlrnd;
+  o.seed = 3;
+  QTree tree(&oracle, o);
+  const TrainingResult r = tree.Train();
+  // root: T refused (-1, terminal), A relocated; A -> T relocated (100, terminal)
+  const Node& root = tree.nodes()[0];
+  ASSERT_EQ(root.edges.size(), 2u);
+  const Edge& refused = root.edges[0];
+  EXPECT_EQ(tree.actions()[refused.action], "T");
+  EXPECT_DOUBLE_EQ(refused.reward, -1.0);
+  EXPECT_DOUBLE_EQ(refused.q, -1.0);
+  EXPECT_TRUE(tree.nodes()[refused.child].terminal);
+  const Edge& a = root.edges[1];
+  EXPECT_DOUBLE_EQ(a.reward, 0.0);
+  EXPECT_FALSE(tree.nodes()[a.child].terminal);
+  ASSERT_EQ(tree.nodes()[a.child].edges.size(), 1u);
+  const Edge& t = tree.nodes()[a.child].edges[0];
+  EXPECT_DOUBLE_EQ(t.reward, 100.0);
+  EXPECT_DOUBLE_EQ(t.q, 100.0);  // Eq. 5 keeps a terminal edge at its reward
+  EXPECT_TRUE(tree.nodes()[t.child].terminal);
+  // three distinct questions, each asked once
+  EXPECT_EQ(r.oracle_calls, 3);
+  EXPECT_EQ(oracle.computed_calls(), 3);
+  EXPECT_EQ(r.sequence, (Sequence{"A", "T"}));
+  EXPECT_TRUE(r.converged);
+  EXPECT_NEAR(a.q, 0.9 * 100.0, 0.9 * 100.0 * 0.01);  // Eq. 17 with one obstacle before T
+}
+
+TEST(QTree, ExtractFollowsTheHighestWeights) {
+  SyntheticOracle oracle = Paper(5);
+  QTree tree(&oracle, QTreeOptions{});
+  // actions: O1..O5 = 0..4, T = 5; build root -> {O1: 60, O2: 70, T: -1}, O2 -> {T: 100, O1: 90}
+  tree.AddEdgeForTest(0, 0, 60.0, 0.0, false);
+  const int o2 = tree.AddEdgeForTest(0, 1, 70.0, 0.0, false);
+  tree.AddEdgeForTest(0, 5, -1.0, -1.0, true);
+  tree.AddEdgeForTest(o2, 5, 100.0, 100.0, true);
+  tree.AddEdgeForTest(o2, 0, 90.0, 0.0, false);
+  bool reaches = false;
+  EXPECT_EQ(tree.Extract(&reaches), (Sequence{"O2", "T"}));
+  EXPECT_TRUE(reaches);
+  // a best edge that is refused ends the sequence without the target
+  QTree other(&oracle, QTreeOptions{});
+  other.AddEdgeForTest(0, 0, -1.0, -1.0, true);
+  other.AddEdgeForTest(0, 1, -1.0, -1.0, true);
+  EXPECT_TRUE(other.Extract(&reaches).empty());
+  EXPECT_FALSE(reaches);
+}
+
+TEST(QTree, AsksTheOracleOncePerDistinctQuestion) {
+  for (Policy p : {Policy::kLrnd, Policy::kHlrnd, Policy::kHeg, Policy::kRnd}) {
+    SyntheticOracle oracle = Paper(10);
+    QTreeOptions o;
+    o.policy = p;
+    o.seed = 7;
+    QTree tree(&oracle, o);
+    const TrainingResult r = tree.Train();
+    int edges = 0;
+    for (const Node& n : tree.nodes()) edges += static_cast<int>(n.edges.size());
+    EXPECT_EQ(r.oracle_calls, edges) << PolicyName(p);
+    EXPECT_EQ(oracle.computed_calls(), edges) << PolicyName(p);
+    EXPECT_EQ(oracle.distinct_queries(), edges) << PolicyName(p);
+  }
+}
+
+TEST(QTree, SteadyStateRootWeightFollowsEquationSeventeen) {
+  // m obstacles before the target: Q(s_H, a*) = gamma^m r_T (the edge into T holds r_T)
+  for (int n : {5, 10, 15}) {
+    SyntheticOracle oracle = Paper(n);
+    const ScenarioAnalysis exact = AnalyzeExhaustive(&oracle);
+    SyntheticOracle fresh = Paper(n);
+    QTreeOptions o;
+    o.policy = Policy::kHeg;
+    o.seed = 1;
+    o.beta = 1e-6;
+    QTree tree(&fresh, o);
+    const TrainingResult r = tree.Train();
+    ASSERT_TRUE(r.converged) << n;
+    ASSERT_EQ(r.sequence, exact.optimal) << n;
+    double root_q = -1e9;
+    for (const Edge& e : tree.nodes()[0].edges) root_q = std::max(root_q, e.q);
+    const int m = exact.optimal_level - 1;
+    const double expected = std::pow(0.9, m) * 100.0;
+    EXPECT_NEAR(root_q, expected, 0.01 * expected) << "N = " << n;
+  }
+}
+
+TEST(QTree, SameSeedSameTraining) {
+  for (Policy p : {Policy::kLrnd, Policy::kHeg}) {
+    SyntheticOracle a = Paper(15), b = Paper(15);
+    QTreeOptions o;
+    o.policy = p;
+    o.seed = 42;
+    QTree ta(&a, o), tb(&b, o);
+    const TrainingResult ra = ta.Train(), rb = tb.Train();
+    EXPECT_EQ(ra.sequence, rb.sequence);
+    EXPECT_EQ(ra.episodes, rb.episodes);
+    EXPECT_EQ(ra.oracle_calls, rb.oracle_calls);
+    EXPECT_EQ(ra.qbar, rb.qbar);
+  }
+}
+
+// The statistical claim: every learning policy finds the unique optimum in >= 49 of 50
+// seeds on each paper-shaped scenario; RND finds it less often on N = 5.
+class PaperShaped : public ::testing::TestWithParam<int> {};
+
+TEST_P(PaperShaped, LearningPoliciesFindTheOptimum) {
+  const int n = GetParam();
+  SyntheticOracle proto = Paper(n);
+  const ScenarioAnalysis exact = AnalyzeExhaustive(&proto);
+  const std::vector<BenchRun> runs = RunBench(
+      [&] { return std::make_unique<SyntheticOracle>(proto); },
+      {Policy::kLrnd, Policy::kHlrnd, Policy::kHeg}, 50, QTreeOptions{}, exact.optimal, 2);
+  for (const PolicySummary& s : Summarize(runs)) {
+    EXPECT_GE(s.optimal_share * 50, 49.0) << PolicyName(s.policy) << " on N = " << n;
+    ::testing::Test::RecordProperty(std::string(PolicyName(s.policy)) + "_optimal_share",
+                                    std::to_string(s.optimal_share));
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(Synthetic, PaperShaped, ::testing::Values(5, 10, 15));
+
+TEST(QTree, RandomPolicyFindsTheOptimumLessOften) {
+  SyntheticOracle proto = Paper(5);
+  const ScenarioAnalysis exact = AnalyzeExhaustive(&proto);
+  const std::vector<BenchRun> runs =
+      RunBench([&] { return std::make_unique<SyntheticOracle>(proto); },
+               {Policy::kRnd, Policy::kHeg}, 50, QTreeOptions{}, exact.optimal, 2);
+  const std::vector<PolicySummary> s = Summarize(runs);
+  ASSERT_EQ(s.size(), 2u);
+  EXPECT_EQ(s[0].policy, Policy::kRnd);
+  std::printf("RND finds the optimum of paper_n5 in %.0f%% of 50 seeds\n", 100 * s[0].optimal_share);
+  ::testing::Test::RecordProperty("rnd_optimal_share", std::to_string(s[0].optimal_share));
+  EXPECT_LT(s[0].optimal_share, s[1].optimal_share);
+  EXPECT_GT(s[0].optimal_share, 0.0);  // but it does find it sometimes
+  // every RND run reaches the target (the walk always ends at a feasible sequence here)
+  for (const BenchRun& r : runs) {
+    if (r.policy == Policy::kRnd) {
+      EXPECT_TRUE(r.result.found) << r.seed;
+    }
+  }
+}
+
+TEST(QTree, ResultsDoNotDependOnThreadCount) {
+  SyntheticOracle proto = Paper(10);
+  const ScenarioAnalysis exact = AnalyzeExhaustive(&proto);
+  auto make = [&] { return std::make_unique<SyntheticOracle>(proto); };
+  const auto one = RunBench(make, {Policy::kHeg}, 8, QTreeOptions{}, exact.optimal, 1);
+  const auto two = RunBench(make, {Policy::kHeg}, 8, QTreeOptions{}, exact.optimal, 2);
+  EXPECT_EQ(FormatCsv(one), FormatCsv(two));
+}
+
+}  // namespace
+}  // namespace qtree::taskplan
