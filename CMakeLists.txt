@@ -43,8 +43,16 @@ target_link_libraries(qtree_scene PUBLIC qtree_common yaml-cpp tinyxml2::tinyxml
 
 add_library(qtree_sim STATIC
   src/sim/world.cc
-  src/sim/settle.cc)
-target_link_libraries(qtree_sim PUBLIC qtree_scene mujoco::mujoco)
+  src/sim/settle.cc
+  src/sim/arm_kinematics.cc)
+target_link_libraries(qtree_sim PUBLIC qtree_scene mujoco::mujoco Eigen3::Eigen)
+
+add_library(qtree_control STATIC
+  src/control/geometry.cc
+  src/control/stpik.cc
+  src/control/trajectory.cc
+  src/control/tracker.cc)
+target_link_libraries(qtree_control PUBLIC qtree_sim)
 
 add_library(qtree_taskplan STATIC
   src/taskplan/oracle.cc
@@ -56,7 +64,7 @@ target_link_libraries(qtree_taskplan PUBLIC qtree_common nlohmann_json::nlohmann
 
 add_library(qtree_cli STATIC
   src/cli/commands.cc)
-target_link_libraries(qtree_cli PUBLIC qtree_sim qtree_taskplan CLI11::CLI11 nlohmann_json::nlohmann_json)
+target_link_libraries(qtree_cli PUBLIC qtree_control qtree_taskplan CLI11::CLI11 nlohmann_json::nlohmann_json)
 
 add_executable(qtree src/cli/main.cc)
 target_link_libraries(qtree PRIVATE qtree_cli)
@@ -75,10 +83,13 @@ qtree_test(scene_tests tests/scene/scene_loader_test.cc tests/scene/scene_genera
 qtree_test(sim_tests tests/sim/world_test.cc)
 qtree_test(taskplan_tests tests/taskplan/synthetic_oracle_test.cc tests/taskplan/qtree_test.cc
   tests/taskplan/oracle_test.cc tests/taskplan/exact_solver_test.cc)
+qtree_test(control_tests tests/control/geometry_test.cc tests/control/stpik_test.cc)
 qtree_test(cli_tests tests/cli/commands_test.cc)
 
 # benchmarks (run on demand, never part of ctest)
 add_executable(qtree_bench_world tests/bench/world_bench.cc)
 target_link_libraries(qtree_bench_world PRIVATE qtree_sim benchmark::benchmark)
+add_executable(qtree_bench_stpik tests/bench/stpik_bench.cc)
+target_link_libraries(qtree_bench_stpik PRIVATE qtree_control benchmark::benchmark)
 add_executable(qtree_bench_taskplan tests/bench/taskplan_bench.cc)
 target_link_libraries(qtree_bench_taskplan PRIVATE qtree_taskplan benchmark::benchmark)

@@ -1,6 +1,7 @@
 // World: RAII over mjModel/mjData.
 #include "sim/world.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 #include <mutex>
@@ -86,6 +87,14 @@ void World::Init(const scene::ComposedModel& model) {
     const int j = mj_name2id(m_, mjOBJ_JOINT, ("joint_" + std::to_string(k)).c_str());
     if (j < 0) throw SimError("the model has no joint_" + std::to_string(k));
     arm_qpos_.push_back(m_->jnt_qposadr[j]);
+    arm_joint_dofs_.push_back(m_->jnt_dofadr[j]);
+    const int a = mj_name2id(m_, mjOBJ_ACTUATOR, ("act_joint_" + std::to_string(k)).c_str());
+    if (a < 0) throw SimError("the model has no act_joint_" + std::to_string(k));
+    arm_actuators_.push_back(a);
+  }
+  for (int k = 1; k <= 3; ++k) {
+    const int a = mj_name2id(m_, mjOBJ_ACTUATOR, ("act_finger_" + std::to_string(k)).c_str());
+    if (a >= 0) finger_actuators_.push_back(a);
   }
   for (int j = 0; j < m_->njnt; ++j) {
     if (m_->jnt_type[j] == mjJNT_FREE) continue;
@@ -184,6 +193,43 @@ std::vector<Contact> World::Contacts() const {
     out.push_back(k);
   }
   return out;
+}
+
+std::vector<double> World::ArmQ() const {
+  std::vector<double> q;
+  for (int a : arm_qpos_) q.push_back(d_->qpos[a]);
+  return q;
+}
+
+std::vector<double> World::ArmQdot() const {
+  std::vector<double> v;
+  for (int a : arm_joint_dofs_) v.push_back(d_->qvel[a]);
+  return v;
+}
+
+void World::SetArmTargets(const std::vector<double>& q_ref) {
+  for (size_t k = 0; k < arm_actuators_.size() && k < q_ref.size(); ++k) {
+    const int a = arm_actuators_[k];
+    d_->ctrl[a] = std::clamp(q_ref[k], m_->actuator_ctrlrange[2 * a], m_->actuator_ctrlrange[2 * a + 1]);
+  }
+}
+
+void World::SetFingerTargets(double q) {
+  for (int a : finger_actuators_) {
+    d_->ctrl[a] = std::clamp(q, m_->actuator_ctrlrange[2 * a], m_->actuator_ctrlrange[2 * a + 1]);
+  }
+}
+
+std::vector<double> World::ArmServoGains() const {
+  std::vector<double> kp;
+  for (int a : arm_actuators_) kp.push_back(m_->actuator_gainprm[a * mjNGAIN]);
+  return kp;
+}
+
+std::vector<double> World::ArmDamping() const {
+  std::vector<double> b;
+  for (int dof : arm_joint_dofs_) b.push_back(m_->dof_damping[dof]);
+  return b;
 }
 
 int World::BodyId(const std::string& name) const { return mj_name2id(m_, mjOBJ_BODY, name.c_str()); }

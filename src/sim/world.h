@@ -84,6 +84,17 @@ class World {
   // Tilt of a body's z axis from the world vertical (rad).
   double BodyTilt(int body) const;
 
+  // The 7 arm joints' positions and velocities.
+  std::vector<double> ArmQ() const;
+  std::vector<double> ArmQdot() const;
+  // Sets the 7 arm servos' targets (ctrl of act_joint_1..7, clamped to their ranges).
+  void SetArmTargets(const std::vector<double>& q_ref);
+  // Sets the 3 finger servos' targets (rad, 0 open .. 1.51 closed).
+  void SetFingerTargets(double q);
+  // Position gain and joint damping of each arm servo (N m/rad, N m s/rad).
+  std::vector<double> ArmServoGains() const;
+  std::vector<double> ArmDamping() const;
+
   // The arm's joints (qpos addresses of joint_1..joint_7) and its dofs (arm and fingers).
   const std::vector<int>& arm_qpos() const { return arm_qpos_; }
   const std::vector<int>& arm_dofs() const { return arm_dofs_; }
@@ -97,6 +108,9 @@ class World {
   bool gravity_compensation_ = true;
   std::vector<int> arm_qpos_;
   std::vector<int> arm_dofs_;
+  std::vector<int> arm_joint_dofs_;   // dof addresses of joint_1..7
+  std::vector<int> arm_actuators_;    // act_joint_1..7
+  std::vector<int> finger_actuators_;  // act_finger_1..3
 };
 
 }  // namespace qtree::sim

@@ -1,0 +1,149 @@
+// Running the hierarchy along a path.
+#include "control/tracker.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+
+#include "sim/settle.h"
+
+namespace qtree::control {
+
+namespace {
+
+constexpr double kRadToDeg = 180.0 / M_PI;
+
+std::string Fmt(const char* format, double a, double b = 0.0) {
+  char buf[160];
+  std::snprintf(buf, sizeof buf, format, a, b);
+  return buf;
+}
+
+// Common per-step bookkeeping; returns true when the run must stop.
+bool Judge(const StpikOptions& o, const StepResult& step, const sim::ArmVector& q,
+           const sim::ArmLimits& lim, double t, double duration, TrackResult* r) {
+  r->time = t;
+  r->min_obstacle_distance = std::min(r->min_obstacle_distance, step.min_obstacle_distance);
+  r->min_self_distance = std::min(r->min_self_distance, step.min_self_distance);
+  r->final_position_error = step.position_error;
+  r->final_orientation_error = step.orientation_error;
+  for (int k = 0; k < sim::kArmDof; ++k) {
+    if (q[k] < lim.lo[k] - 1e-9 || q[k] > lim.hi[k] + 1e-9) {
+      r->status = TrackStatus::kJointLimit;
+      r->reason = "joint_" + std::to_string(k + 1) + " left its range";
+      return true;
+    }
+  }
+  if (step.min_self_distance < o.self_minimum) {
+    r->status = TrackStatus::kSelfCollision;
+    r->reason = Fmt("links closer than %.1f mm", o.self_minimum * 1e3);
+    return true;
+  }
+  if (step.min_obstacle_distance < o.obstacle_minimum) {
+    r->status = TrackStatus::kCollision;
+    r->reason = step.closest_obstacle + Fmt(" clearance %.1f mm", step.min_obstacle_distance * 1e3);
+    return true;
+  }
+  if (t <= duration) {
+    r->max_position_error = std::max(r->max_position_error, step.position_error);
+    r->max_orientation_error = std::max(r->max_orientation_error, step.orientation_error);
+    if (step.position_error > o.path_position_tolerance ||
+        step.orientation_error > o.path_orientation_tolerance * M_PI / 180.0) {
+      r->status = TrackStatus::kTrackingError;
+      r->reason = Fmt("path lost: %.1f mm, %.1f deg off; ", step.position_error * 1e3,
+                      step.orientation_error * kRadToDeg) +
+                  "active set-based tasks: " + step.active.Describe();
+      return true;
+    }
+    return false;
+  }
+  if (step.position_error <= o.position_tolerance &&
+      step.orientation_error <= o.orientation_tolerance * M_PI / 180.0) {
+    r->status = TrackStatus::kOk;
+    r->reason.clear();
+    return true;
+  }
+  if (t > duration + o.settle_time) {
+    r->status = TrackStatus::kNotReached;
+    r->reason = Fmt("end pose not reached: residual %.2f mm, %.2f deg; ", step.position_error * 1e3,
+                    step.orientation_error * kRadToDeg) +
+                "active set-based tasks: " + step.active.Describe();
+    return true;
+  }
+  return false;
+}
+
+}  // namespace
+
+const char* TrackStatusName(TrackStatus s) {
+  switch (s) {
+    case TrackStatus::kOk: return "ok";
+    case TrackStatus::kJointLimit: return "joint_limit";
+    case TrackStatus::kSelfCollision: return "self_collision";
+    case TrackStatus::kCollision: return "collision";
+    case TrackStatus::kTrackingError: return "tracking_error";
+    case TrackStatus::kNotReached: return "not_reached";
+    case TrackStatus::kContact: return "contact";
+  }
+  return "?";
+}
+
+TrackResult Check(Stpik& stpik, const sim::ArmVector& q0, const CartesianPath& path) {
+  const StpikOptions& o = stpik.options();
+  const double dt = 1.0 / o.rate;
+  const sim::ArmLimits& lim = stpik.kinematics()->limits();
+  TrackResult r;
+  r.status = TrackStatus::kNotReached;
+  sim::ArmVector q = q0;
+  const int steps = static_cast<int>(std::ceil((path.duration() + o.settle_time) / dt)) + 1;
+  for (int i = 0; i <= steps; ++i) {
+    const double t = i * dt;
+    const StepResult step = stpik.Solve(q, path.At(t));
+    r.q.push_back(q);
+    if (Judge(o, step, q, lim, t, path.duration(), &r)) return r;
+    q += dt * step.qdot;
+  }
+  return r;
+}
+
+TrackResult Track(Stpik& stpik, sim::World& world, const CartesianPath& path,
+                  const std::vector<std::string>& allowed) {
+  const StpikOptions& o = stpik.options();
+  const double timestep = world.model()->opt.timestep;
+  const int substeps = std::max(1, static_cast<int>(std::lround(1.0 / (o.rate * timestep))));
+  const double dt = substeps * timestep;
+  const sim::ArmLimits& lim = stpik.kinematics()->limits();
+  const std::vector<double> kp = world.ArmServoGains(), damping = world.ArmDamping();
+  TrackResult r;
+  r.status = TrackStatus::kNotReached;
+  const std::vector<double> q_start = world.ArmQ();
+  sim::ArmVector q_ref = Eigen::Map<const sim::ArmVector>(q_start.data());
+  std::vector<double> command(sim::kArmDof);
+  const int steps = static_cast<int>(std::ceil((path.duration() + o.settle_time) / dt)) + 1;
+  for (int i = 0; i <= steps; ++i) {
+    const double t = i * dt;
+    const std::vector<double> q_meas = world.ArmQ();
+    const sim::ArmVector q = Eigen::Map<const sim::ArmVector>(q_meas.data());
+    const StepResult step = stpik.Solve(q, path.At(t));
+    r.q.push_back(q);
+    if (Judge(o, step, q, lim, t, path.duration(), &r)) return r;
+    // the servo target runs ahead by the damping's lag so that the joint moves at qdot
+    q_ref += dt * step.qdot;
+    for (int k = 0; k < sim::kArmDof; ++k) command[k] = q_ref[k] + damping[k] / kp[k] * step.qdot[k];
+    world.SetArmTargets(command);
+    world.Step(substeps);
+    for (const sim::Contact& c : world.Contacts()) {
+      const bool arm1 = sim::IsArmBody(c.body1), arm2 = sim::IsArmBody(c.body2);
+      if (arm1 == arm2) continue;
+      const std::string& other = arm1 ? c.body2 : c.body1;
+      if (std::find(allowed.begin(), allowed.end(), other) != allowed.end()) continue;
+      r.contacts.push_back((arm1 ? c.body1 : c.body2) + "/" + other);
+      r.status = TrackStatus::kContact;
+      r.reason = "the arm touched " + other;
+      return r;
+    }
+  }
+  return r;
+}
+
+}  // namespace qtree::control

@@ -1,0 +1,52 @@
+// Running the STPIK hierarchy along a path: kinematic check, and closed loop in MuJoCo.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "control/stpik.h"
+#include "control/trajectory.h"
+#include "sim/world.h"
+
+namespace qtree::control {
+
+// How a path ended.
+enum class TrackStatus {
+  kOk,               // tracked within tolerance, no constraint violated, final pose reached
+  kJointLimit,       // a joint left its range
+  kSelfCollision,    // two links came closer than self_minimum
+  kCollision,        // a link came closer than obstacle_minimum to an object or the table
+  kTrackingError,    // the path was lost (a higher-priority task held the end effector)
+  kNotReached,       // the end pose was not reached within settle_time
+  kContact,          // closed loop only: the arm touched something
+};
+
+const char* TrackStatusName(TrackStatus status);
+
+// The outcome of a check or a closed-loop run.
+struct TrackResult {
+  TrackStatus status = TrackStatus::kOk;
+  std::string reason;                  // what failed, which task, where
+  double time = 0.0;                   // s along the path when it ended or failed
+  double max_position_error = 0.0;     // m, along the path
+  double max_orientation_error = 0.0;  // rad, along the path
+  double final_position_error = 0.0;   // m
+  double final_orientation_error = 0.0;  // rad
+  double min_obstacle_distance = 1e9;  // m
+  double min_self_distance = 1e9;      // m
+  std::vector<sim::ArmVector> q;       // joint positions at every control step
+  std::vector<std::string> contacts;   // closed loop: "body/body" touched by the arm
+
+  bool ok() const { return status == TrackStatus::kOk; }
+};
+
+// Integrates the hierarchy's joint velocities along the path from q0, with no physics.
+TrackResult Check(Stpik& stpik, const sim::ArmVector& q0, const CartesianPath& path);
+
+// Drives the simulated arm along the path: at every control step reads the joint state, solves
+// the hierarchy and commands the servos (integrated reference plus damping feed-forward).
+// Contacts between the arm and anything not in `allowed` (body names) end the run.
+TrackResult Track(Stpik& stpik, sim::World& world, const CartesianPath& path,
+                  const std::vector<std::string>& allowed = {});
+
+}  // namespace qtree::control

@@ -1,0 +1,176 @@
+// Kinematics of the arm on a scratch mjData.
+#include "sim/arm_kinematics.h"
+
+#include <cmath>
+#include <cstring>
+
+namespace qtree::sim {
+
+namespace {
+
+Eigen::Matrix3d Mat(const mjtNum* m9) {
+  Eigen::Matrix3d r;
+  for (int i = 0; i < 3; ++i) {
+    for (int j = 0; j < 3; ++j) r(i, j) = m9[3 * i + j];
+  }
+  return r;
+}
+
+Eigen::Vector3d Vec(const mjtNum* v) { return Eigen::Vector3d(v[0], v[1], v[2]); }
+
+// Published maximum joint speeds (jaco2.md): 36 deg/s on joints 1-4, 48 deg/s on 5-7.
+constexpr double kSpeed14 = 36.0 * M_PI / 180.0;
+constexpr double kSpeed57 = 48.0 * M_PI / 180.0;
+
+}  // namespace
+
+ArmKinematics::ArmKinematics(const World& world) : m_(world.model()) {
+  d_ = mj_makeData(m_);
+  if (d_ == nullptr) throw SimError("cannot allocate mjData for kinematics");
+  mj_copyData(d_, m_, world.data());
+  tcp_site_ = mj_name2id(m_, mjOBJ_SITE, "tcp");
+  if (tcp_site_ < 0) throw SimError("the model has no tcp site");
+  for (int k = 0; k < kArmDof; ++k) {
+    const int j = mj_name2id(m_, mjOBJ_JOINT, ("joint_" + std::to_string(k + 1)).c_str());
+    qpos_.push_back(m_->jnt_qposadr[j]);
+    dofs_.push_back(m_->jnt_dofadr[j]);
+    limits_.lo[k] = m_->jnt_range[2 * j];
+    limits_.hi[k] = m_->jnt_range[2 * j + 1];
+    limits_.max_speed[k] = k < 4 ? kSpeed14 : kSpeed57;
+  }
+  const int home = mj_name2id(m_, mjOBJ_KEY, "home");
+  for (int k = 0; k < kArmDof; ++k) {
+    home_[k] = home >= 0 ? m_->key_qpos[home * m_->nq + qpos_[k]] : m_->qpos0[qpos_[k]];
+  }
+  // the arm's collision capsules (and the hand cylinder, as a capsule: conservative)
+  for (int g = 0; g < m_->ngeom; ++g) {
+    if (m_->geom_contype[g] == 0 && m_->geom_conaffinity[g] == 0) continue;
+    const int body = m_->geom_bodyid[g];
+    const char* bname = mj_id2name(m_, mjOBJ_BODY, body);
+    if (bname == nullptr) continue;
+    const std::string b(bname);
+    int link = 0;
+    if (b.rfind("j2s7s300_link_", 0) == 0) {
+      link = std::stoi(b.substr(14));
+    } else if (b.rfind("finger", 0) == 0) {
+      link = 8;
+    } else {
+      continue;  // the base is static; objects are not the arm
+    }
+    if (m_->geom_type[g] != mjGEOM_CAPSULE && m_->geom_type[g] != mjGEOM_CYLINDER) continue;
+    ArmCapsule c;
+    c.body = body;
+    c.link = link;
+    const char* gname = mj_id2name(m_, mjOBJ_GEOM, g);
+    c.name = gname ? gname : b;
+    c.radius = m_->geom_size[3 * g];
+    const double half = m_->geom_size[3 * g + 1];
+    mjtNum mat[9];
+    mju_quat2Mat(mat, m_->geom_quat + 4 * g);
+    const Eigen::Vector3d axis(mat[2], mat[5], mat[8]);
+    const Eigen::Vector3d centre = Vec(m_->geom_pos + 3 * g);
+    c.a_B = centre - half * axis;
+    c.b_B = centre + half * axis;
+    capsules_.push_back(c);
+  }
+  jac_.resize(3 * m_->nv);
+  jac_rot_.resize(3 * m_->nv);
+  SetQ(home_);
+}
+
+ArmKinematics::~ArmKinematics() {
+  if (d_ != nullptr) mj_deleteData(d_);
+}
+
+void ArmKinematics::SetQ(const ArmVector& q) {
+  q_ = q;
+  for (int k = 0; k < kArmDof; ++k) d_->qpos[qpos_[k]] = q[k];
+  mj_kinematics(m_, d_);
+  mj_comPos(m_, d_);
+}
+
+Eigen::Vector3d ArmKinematics::ToolPosition() const { return Vec(d_->site_xpos + 3 * tcp_site_); }
+
+Eigen::Matrix3d ArmKinematics::ToolRotation() const { return Mat(d_->site_xmat + 9 * tcp_site_); }
+
+Eigen::Matrix<double, 6, kArmDof> ArmKinematics::ToolJacobian() const {
+  std::vector<mjtNum>& jr = jac_rot_;
+  mj_jacSite(m_, d_, jac_.data(), jr.data(), tcp_site_);
+  Eigen::Matrix<double, 6, kArmDof> j;
+  for (int r = 0; r < 3; ++r) {
+    for (int k = 0; k < kArmDof; ++k) {
+      j(r, k) = jac_[r * m_->nv + dofs_[k]];
+      j(r + 3, k) = jr[r * m_->nv + dofs_[k]];
+    }
+  }
+  return j;
+}
+
+ArmJacobian ArmKinematics::PointJacobian(int body, const Eigen::Vector3d& p_W) const {
+  const mjtNum point[3] = {p_W.x(), p_W.y(), p_W.z()};
+  mj_jac(m_, d_, jac_.data(), nullptr, point, body);
+  ArmJacobian j;
+  for (int r = 0; r < 3; ++r) {
+    for (int k = 0; k < kArmDof; ++k) j(r, k) = jac_[r * m_->nv + dofs_[k]];
+  }
+  return j;
+}
+
+void ArmKinematics::CapsuleWorld(const ArmCapsule& c, Eigen::Vector3d* a_W,
+                                 Eigen::Vector3d* b_W) const {
+  const Eigen::Matrix3d R = Mat(d_->xmat + 9 * c.body);
+  const Eigen::Vector3d p = Vec(d_->xpos + 3 * c.body);
+  *a_W = p + R * c.a_B;
+  *b_W = p + R * c.b_B;
+}
+
+std::vector<ObstacleShape> ArmKinematics::Obstacles(const World& world) {
+  const mjModel* m = world.model();
+  const mjData* d = world.data();
+  std::vector<ObstacleShape> out;
+  for (int g = 0; g < m->ngeom; ++g) {
+    if (m->geom_contype[g] == 0 && m->geom_conaffinity[g] == 0) continue;
+    const int body = m->geom_bodyid[g];
+    const char* gname = mj_id2name(m, mjOBJ_GEOM, g);
+    ObstacleShape s;
+    s.name = gname ? gname : "";
+    if (m->geom_type[g] == mjGEOM_PLANE && body == 0) {
+      s.kind = ObstacleShape::Kind::kPlane;
+      s.height = d->geom_xpos[3 * g + 2];
+      out.push_back(s);
+      continue;
+    }
+    // movable objects only: bodies with a free joint
+    const int jnt = m->body_jntadr[body];
+    if (jnt < 0 || m->jnt_type[jnt] != mjJNT_FREE) continue;
+    const Eigen::Matrix3d R = Mat(d->geom_xmat + 9 * g);
+    const Eigen::Vector3d c = Vec(d->geom_xpos + 3 * g);
+    const double* size = m->geom_size + 3 * g;
+    switch (m->geom_type[g]) {
+      case mjGEOM_BOX:
+        s.kind = ObstacleShape::Kind::kBox;
+        s.a_W = c;
+        s.R_WB = R;
+        s.half = Eigen::Vector3d(size[0], size[1], size[2]);
+        break;
+      case mjGEOM_CYLINDER:
+      case mjGEOM_CAPSULE:
+        s.kind = ObstacleShape::Kind::kCapsule;
+        s.radius = size[0];
+        s.a_W = c - size[1] * R.col(2);
+        s.b_W = c + size[1] * R.col(2);
+        break;
+      default: {
+        // meshes and others: their bounding box, from MuJoCo's bounding sphere radius
+        s.kind = ObstacleShape::Kind::kCapsule;
+        s.radius = m->geom_rbound[g];
+        s.a_W = c;
+        s.b_W = c;
+      }
+    }
+    out.push_back(s);
+  }
+  return out;
+}
+
+}  // namespace qtree::sim

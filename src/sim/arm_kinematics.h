@@ -1,0 +1,93 @@
+// Kinematics of the arm at any joint configuration, on a scratch copy of a World's data:
+// tool pose, Jacobians and the collision primitives the set-based tasks measure.
+#pragma once
+
+#include <Eigen/Dense>
+
+#include <string>
+#include <vector>
+
+#include "sim/world.h"
+
+namespace qtree::sim {
+
+constexpr int kArmDof = 7;
+using ArmVector = Eigen::Matrix<double, kArmDof, 1>;
+using ArmJacobian = Eigen::Matrix<double, 3, kArmDof>;
+
+// A capsule of the arm's collision geometry, in its body's frame.
+struct ArmCapsule {
+  int body = -1;          // MuJoCo body id
+  int link = 0;           // 1..7 for the arm's links, 8 for the fingers (chain order)
+  std::string name;       // geom name
+  Eigen::Vector3d a_B;    // segment end points in the body frame (m)
+  Eigen::Vector3d b_B;
+  double radius = 0.0;    // m
+};
+
+// A static obstacle as the set-based tasks see it, in the world frame.
+struct ObstacleShape {
+  enum class Kind { kCapsule, kBox, kPlane } kind = Kind::kCapsule;
+  std::string name;
+  Eigen::Vector3d a_W = Eigen::Vector3d::Zero();  // capsule: segment ends; box: centre
+  Eigen::Vector3d b_W = Eigen::Vector3d::Zero();
+  double radius = 0.0;                            // capsule radius (m)
+  Eigen::Matrix3d R_WB = Eigen::Matrix3d::Identity();  // box orientation
+  Eigen::Vector3d half = Eigen::Vector3d::Zero();      // box half sizes (m)
+  double height = 0.0;                                 // plane: z of the plane (m)
+};
+
+// Joint limits of the arm (rad).
+struct ArmLimits {
+  ArmVector lo, hi;
+  ArmVector max_speed;  // rad/s, the published joint speeds
+};
+
+// Forward kinematics and Jacobians of the arm of a World, on its own mjData.
+class ArmKinematics {
+ public:
+  // Uses the world's model (not owned; it must outlive this object).
+  explicit ArmKinematics(const World& world);
+  ~ArmKinematics();
+  ArmKinematics(const ArmKinematics&) = delete;
+  ArmKinematics& operator=(const ArmKinematics&) = delete;
+
+  // Sets the 7 arm joints (fingers stay at the world's current values) and updates kinematics.
+  void SetQ(const ArmVector& q);
+  const ArmVector& q() const { return q_; }
+
+  // Pose of the tool centre (`tcp` site): position and rotation in the world frame.
+  Eigen::Vector3d ToolPosition() const;
+  Eigen::Matrix3d ToolRotation() const;
+  // 6x7 Jacobian of the tool centre: rows 0-2 linear, 3-5 angular (world frame).
+  Eigen::Matrix<double, 6, kArmDof> ToolJacobian() const;
+  // 3x7 Jacobian of a world point rigidly attached to `body`.
+  ArmJacobian PointJacobian(int body, const Eigen::Vector3d& p_W) const;
+
+  // Capsules of the arm's collision geometry and their current world end points.
+  const std::vector<ArmCapsule>& capsules() const { return capsules_; }
+  void CapsuleWorld(const ArmCapsule& c, Eigen::Vector3d* a_W, Eigen::Vector3d* b_W) const;
+
+  const ArmLimits& limits() const { return limits_; }
+  // The arm's home configuration (keyframe `home`).
+  const ArmVector& home() const { return home_; }
+
+  // Every object of the world (free bodies) and the table top, as obstacle shapes at their
+  // current poses in `world`. Cylinders become capsules spanning their height (conservative).
+  static std::vector<ObstacleShape> Obstacles(const World& world);
+
+ private:
+  const mjModel* m_;
+  mjData* d_ = nullptr;
+  int tcp_site_ = -1;
+  std::vector<int> qpos_;  // qpos addresses of joint_1..7
+  std::vector<int> dofs_;  // dof addresses of joint_1..7
+  ArmVector q_ = ArmVector::Zero();
+  ArmVector home_ = ArmVector::Zero();
+  ArmLimits limits_;
+  std::vector<ArmCapsule> capsules_;
+  mutable std::vector<mjtNum> jac_;      // 3 x nv scratch
+  mutable std::vector<mjtNum> jac_rot_;  // 3 x nv scratch
+};
+
+}  // namespace qtree::sim
