@@ -7,6 +7,9 @@
 #include <fstream>
 #include <string>
 
+#include <gtest/gtest.h>
+#include <unistd.h>
+
 #include "scene/mjcf_composer.h"
 
 namespace qtree::testing {
@@ -16,9 +19,16 @@ inline std::string DataPath(const std::string& relative) {
   return (std::filesystem::path(scene::DataDir()) / relative).string();
 }
 
-// A fresh temporary folder for one test.
+// A fresh temporary folder for one test: named after the running test and the process, so
+// that tests running in parallel (ctest -j) never share one.
 inline std::string TempDir(const std::string& name) {
-  const auto dir = std::filesystem::temp_directory_path() / ("qtree_test_" + name);
+  const ::testing::TestInfo* info = ::testing::UnitTest::GetInstance()->current_test_info();
+  std::string test = info ? std::string(info->test_suite_name()) + "." + info->name() : "none";
+  for (char& c : test) {
+    if (c == '/') c = '_';
+  }
+  const auto dir = std::filesystem::temp_directory_path() /
+                   ("qtree_test_" + test + "_" + std::to_string(::getpid()) + "_" + name);
   std::filesystem::remove_all(dir);
   std::filesystem::create_directories(dir);
   return dir.string();
