@@ -52,6 +52,9 @@ add_library(qtree_control STATIC
   src/control/stpik.cc
   src/control/trajectory.cc
   src/control/tracker.cc)
+add_library(qtree_motion STATIC
+  src/motion/grasp.cc)
+target_link_libraries(qtree_motion PUBLIC qtree_control)
 target_link_libraries(qtree_control PUBLIC qtree_sim)
 
 add_library(qtree_taskplan STATIC
@@ -64,7 +67,7 @@ target_link_libraries(qtree_taskplan PUBLIC qtree_common nlohmann_json::nlohmann
 
 add_library(qtree_cli STATIC
   src/cli/commands.cc)
-target_link_libraries(qtree_cli PUBLIC qtree_control qtree_taskplan CLI11::CLI11 nlohmann_json::nlohmann_json)
+target_link_libraries(qtree_cli PUBLIC qtree_motion qtree_taskplan CLI11::CLI11 nlohmann_json::nlohmann_json)
 
 add_executable(qtree src/cli/main.cc)
 target_link_libraries(qtree PRIVATE qtree_cli)

@@ -76,6 +76,7 @@ StpikOptions StpikOptions::FromYaml(const YAML::Node& node, const std::string& f
       *field = r.Number(key, *field, true);
     }
     o.limit_speed = r.Bool("limit_speed", o.limit_speed);
+    o.pose_one_level = r.Bool("pose_one_level", o.pose_one_level);
     r.Finish();
   }
   problems.ThrowIfAny();
@@ -258,8 +259,12 @@ sim::ArmVector Stpik::SolveHierarchy(const std::vector<const SetTask*>& active,
     }
     level(J, xdot);
   }
-  level(J_tool.topRows<3>(), xdot_tool.head<3>());
-  level(J_tool.bottomRows<3>(), xdot_tool.tail<3>());
+  if (options_.pose_one_level) {
+    level(J_tool, xdot_tool);
+  } else {
+    level(J_tool.topRows<3>(), xdot_tool.head<3>());
+    level(J_tool.bottomRows<3>(), xdot_tool.tail<3>());
+  }
   level(Eigen::MatrixXd::Identity(sim::kArmDof, sim::kArmDof),
         options_.k_posture * (kin_->home() - q));
   return qdot;

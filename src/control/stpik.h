@@ -29,6 +29,8 @@ struct StpikOptions {
   double singular_threshold = 0.05;    // singular value under which damping grows
   double damping_max = 0.05;           // largest damping of the pseudo-inverse
   bool limit_speed = true;             // scale joint velocities to the published joint speeds
+  bool pose_one_level = false;         // position and orientation share one level (else position
+                                       // above orientation)
   double position_tolerance = 0.001;   // end of path: reached when within (m)
   double orientation_tolerance = 1.0;  // end of path: reached when within (deg)
   double path_position_tolerance = 0.01;   // along the path (m)
