@@ -47,6 +47,13 @@ add_library(qtree_sim STATIC
   src/sim/arm_kinematics.cc)
 target_link_libraries(qtree_sim PUBLIC qtree_scene mujoco::mujoco Eigen3::Eigen)
 
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(OSMESA REQUIRED osmesa)
+add_library(qtree_render STATIC
+  src/render/renderer.cc)
+target_include_directories(qtree_render PUBLIC ${OSMESA_INCLUDE_DIRS})
+target_link_libraries(qtree_render PUBLIC qtree_sim ${OSMESA_LIBRARIES} PNG::PNG)
+
 add_library(qtree_control STATIC
   src/control/geometry.cc
   src/control/stpik.cc
@@ -67,7 +74,7 @@ target_link_libraries(qtree_taskplan PUBLIC qtree_common nlohmann_json::nlohmann
 
 add_library(qtree_cli STATIC
   src/cli/commands.cc)
-target_link_libraries(qtree_cli PUBLIC qtree_motion qtree_taskplan CLI11::CLI11 nlohmann_json::nlohmann_json)
+target_link_libraries(qtree_cli PUBLIC qtree_motion qtree_render qtree_taskplan CLI11::CLI11 nlohmann_json::nlohmann_json)
 
 add_executable(qtree src/cli/main.cc)
 target_link_libraries(qtree PRIVATE qtree_cli)
@@ -87,6 +94,7 @@ qtree_test(sim_tests tests/sim/world_test.cc)
 qtree_test(taskplan_tests tests/taskplan/synthetic_oracle_test.cc tests/taskplan/qtree_test.cc
   tests/taskplan/oracle_test.cc tests/taskplan/exact_solver_test.cc)
 qtree_test(control_tests tests/control/geometry_test.cc tests/control/stpik_test.cc)
+qtree_test(render_tests tests/render/renderer_test.cc)
 qtree_test(cli_tests tests/cli/commands_test.cc)
 
 # benchmarks (run on demand, never part of ctest)
@@ -94,5 +102,7 @@ add_executable(qtree_bench_world tests/bench/world_bench.cc)
 target_link_libraries(qtree_bench_world PRIVATE qtree_sim benchmark::benchmark)
 add_executable(qtree_bench_stpik tests/bench/stpik_bench.cc)
 target_link_libraries(qtree_bench_stpik PRIVATE qtree_control benchmark::benchmark)
+add_executable(qtree_bench_render tests/bench/render_bench.cc)
+target_link_libraries(qtree_bench_render PRIVATE qtree_render benchmark::benchmark)
 add_executable(qtree_bench_taskplan tests/bench/taskplan_bench.cc)
 target_link_libraries(qtree_bench_taskplan PRIVATE qtree_taskplan benchmark::benchmark)

@@ -15,6 +15,7 @@
 #include "scene/mjcf_composer.h"
 #include "scene/scene_generator.h"
 #include "scene/scene_loader.h"
+#include "render/renderer.h"
 #include "sim/settle.h"
 #include "sim/world.h"
 #include "taskplan/bench.h"
@@ -79,6 +80,27 @@ int SceneMjcf(const std::string& path, const std::string& out) {
   sim::World check(model);  // refuse to write a model MuJoCo would not load
   scene::WriteComposedModel(model, out);
   std::fprintf(stderr, "wrote %s (%zu mesh files)\n", out.c_str(), model.files.size());
+  return static_cast<int>(ExitCode::kOk);
+}
+
+int SceneRender(const std::string& path, const std::string& out, const std::string& camera,
+                int width, int height, double settle) {
+  scene::SceneSpec s = scene::LoadScene(path);
+  if (width < 16 || height < 16 || width > 4096 || height > 4096) {
+    throw InputError("--width/--height: expected 16 to 4096 pixels");
+  }
+  if (!(settle >= 0.0 && settle <= 10.0)) throw InputError("--settle: expected 0 to 10 s");
+  s.render_width = std::max(s.render_width, width);
+  s.render_height = std::max(s.render_height, height);
+  sim::World world(s);
+  if (settle > 0.0) world.Step(static_cast<int>(settle / world.model()->opt.timestep));
+  render::OffscreenRenderer renderer(world, width, height);
+  const render::Image image = renderer.Render(world, camera);
+  const std::string tmp = out + ".tmp.png";
+  render::WritePng(image, tmp);
+  fs::rename(tmp, out);
+  std::fprintf(stderr, "wrote %s (%dx%d, camera %s)\n", out.c_str(), width, height,
+               camera.empty() ? "default" : camera.c_str());
   return static_cast<int>(ExitCode::kOk);
 }
 
@@ -294,6 +316,17 @@ int Run(int argc, char** argv) {
   mjcf->add_option("SCENE", scene_path, "scene YAML file")->required();
   mjcf->add_option("-o,--out", out_path, "output MJCF file")->required();
   mjcf->callback([&] { code = SceneMjcf(scene_path, out_path); });
+  std::string camera;
+  int width = 640, height = 480;
+  double settle = 0.0;
+  CLI::App* shot = scene_cmd->add_subcommand("render", "render the scene at rest to one PNG");
+  shot->add_option("SCENE", scene_path, "scene YAML file")->required();
+  shot->add_option("-o,--out", out_path, "output PNG file")->required();
+  shot->add_option("--camera", camera, "camera name (default: the scene's first)");
+  shot->add_option("--width", width, "pixels (default 640)");
+  shot->add_option("--height", height, "pixels (default 480)");
+  shot->add_option("--settle", settle, "seconds of physics before the picture (default 0)");
+  shot->callback([&] { code = SceneRender(scene_path, out_path, camera, width, height, settle); });
   int obstacles = 5;
   uint64_t seed = 1;
   CLI::App* gen = scene_cmd->add_subcommand("generate", "write a random valid cluttered scene");
@@ -373,6 +406,9 @@ int Run(int argc, char** argv) {
   } catch (const NotYetError& e) {
     std::cerr << "not yet: " << e.what() << "\n";
     return static_cast<int>(ExitCode::kNotYet);
+  } catch (const render::RenderError& e) {
+    std::cerr << "error: " << e.what() << "\n";
+    return static_cast<int>(ExitCode::kBadInput);
   } catch (const sim::SimError& e) {
     std::cerr << "error: " << e.what() << "\n";
     return static_cast<int>(ExitCode::kBadInput);

@@ -87,7 +87,8 @@ ComposedModel ComposeMjcf(const SceneSpec& s) {
   headlight->SetAttribute("ambient", "0.35 0.35 0.35");
   headlight->SetAttribute("diffuse", "0.55 0.55 0.55");
   XMLElement* quality = visual->InsertNewChildElement("quality");
-  quality->SetAttribute("shadowsize", 2048);
+  quality->SetAttribute("shadowsize", 1024);
+  quality->SetAttribute("offsamples", 0);
 
   // assets: textures and meshes
   XMLElement* asset = Child(doc, root, "asset");

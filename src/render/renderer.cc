@@ -1,0 +1,151 @@
+// Off-screen rendering with OSMesa.
+#include "render/renderer.h"
+
+#include <GL/osmesa.h>
+#include <png.h>
+
+#include <cstdio>
+#include <cstring>
+
+#include "common/error.h"
+
+namespace qtree::render {
+
+struct OffscreenRenderer::Impl {
+  OSMesaContext gl = nullptr;
+  std::vector<uint8_t> gl_buffer;  // the context's own colour buffer (unused by MuJoCo's FBO)
+  mjvScene scene;
+  mjvCamera camera;
+  mjvOption option;
+  mjrContext context;
+  bool scene_made = false, context_made = false;
+  int width = 0, height = 0;
+};
+
+OffscreenRenderer::OffscreenRenderer(const sim::World& world, int width, int height)
+    : impl_(std::make_unique<Impl>()) {
+  const mjModel* m = world.model();
+  if (width < 1 || height < 1) throw RenderError("image size must be positive");
+  if (width > m->vis.global.offwidth || height > m->vis.global.offheight) {
+    throw RenderError("requested " + std::to_string(width) + "x" + std::to_string(height) +
+                      " exceeds the model's off-screen buffer " +
+                      std::to_string(m->vis.global.offwidth) + "x" +
+                      std::to_string(m->vis.global.offheight) +
+                      " (set render: {width, height} in the scene)");
+  }
+  impl_->width = width;
+  impl_->height = height;
+  // the GL context first, made current, then MuJoCo's contexts on it
+  impl_->gl = OSMesaCreateContextExt(OSMESA_RGBA, 24, 8, 8, nullptr);
+  if (impl_->gl == nullptr) throw RenderError("cannot create an OSMesa context (is libosmesa6 installed?)");
+  impl_->gl_buffer.resize(static_cast<size_t>(width) * height * 4);
+  if (!OSMesaMakeCurrent(impl_->gl, impl_->gl_buffer.data(), GL_UNSIGNED_BYTE, width, height)) {
+    OSMesaDestroyContext(impl_->gl);
+    throw RenderError("cannot make the OSMesa context current");
+  }
+  mjv_defaultScene(&impl_->scene);
+  mjv_defaultCamera(&impl_->camera);
+  mjv_defaultOption(&impl_->option);
+  mjr_defaultContext(&impl_->context);
+  mjv_makeScene(m, &impl_->scene, 4000);
+  impl_->scene_made = true;
+  mjr_makeContext(m, &impl_->context, mjFONTSCALE_100);
+  impl_->context_made = true;
+  mjr_setBuffer(mjFB_OFFSCREEN, &impl_->context);
+  if (impl_->context.currentBuffer != mjFB_OFFSCREEN) {
+    throw RenderError("MuJoCo could not select its off-screen buffer");
+  }
+}
+
+OffscreenRenderer::~OffscreenRenderer() {
+  if (impl_->context_made) mjr_freeContext(&impl_->context);
+  if (impl_->scene_made) mjv_freeScene(&impl_->scene);
+  if (impl_->gl != nullptr) OSMesaDestroyContext(impl_->gl);
+}
+
+Image OffscreenRenderer::Render(const sim::World& world, const std::string& camera) {
+  const mjModel* m = world.model();
+  mjvCamera& cam = impl_->camera;
+  if (camera.empty() && m->ncam == 0) {
+    mjv_defaultFreeCamera(m, &cam);
+  } else {
+    const int id = camera.empty() ? 0 : mj_name2id(m, mjOBJ_CAMERA, camera.c_str());
+    if (id < 0) throw RenderError("no camera named '" + camera + "' in the scene");
+    cam.type = mjCAMERA_FIXED;
+    cam.fixedcamid = id;
+  }
+  OSMesaMakeCurrent(impl_->gl, impl_->gl_buffer.data(), GL_UNSIGNED_BYTE, impl_->width, impl_->height);
+  mjv_updateScene(m, const_cast<mjData*>(world.data()), &impl_->option, nullptr, &cam, mjCAT_ALL,
+                  &impl_->scene);
+  const mjrRect viewport = {0, 0, impl_->width, impl_->height};
+  mjr_render(viewport, &impl_->scene, &impl_->context);
+  Image image;
+  image.width = impl_->width;
+  image.height = impl_->height;
+  std::vector<uint8_t> bottom_up(static_cast<size_t>(image.width) * image.height * 3);
+  mjr_readPixels(bottom_up.data(), nullptr, viewport, &impl_->context);
+  // MuJoCo reads rows bottom-up: flip them
+  image.rgb.resize(bottom_up.size());
+  const size_t row = static_cast<size_t>(image.width) * 3;
+  for (int y = 0; y < image.height; ++y) {
+    std::memcpy(&image.rgb[y * row], &bottom_up[(image.height - 1 - y) * row], row);
+  }
+  return image;
+}
+
+void WritePng(const Image& image, const std::string& path) {
+  FILE* f = std::fopen(path.c_str(), "wb");
+  if (f == nullptr) throw InputError({InputProblem{path, 0, 0, "cannot write file"}});
+  png_structp png = png_create_write_struct(PNG_LIBPNG_VER_STRING, nullptr, nullptr, nullptr);
+  png_infop info = png ? png_create_info_struct(png) : nullptr;
+  if (png == nullptr || info == nullptr || setjmp(png_jmpbuf(png))) {
+    png_destroy_write_struct(&png, &info);
+    std::fclose(f);
+    std::remove(path.c_str());
+    throw InputError({InputProblem{path, 0, 0, "cannot encode PNG"}});
+  }
+  png_init_io(png, f);
+  png_set_IHDR(png, info, image.width, image.height, 8, PNG_COLOR_TYPE_RGB, PNG_INTERLACE_NONE,
+               PNG_COMPRESSION_TYPE_DEFAULT, PNG_FILTER_TYPE_DEFAULT);
+  png_write_info(png, info);
+  for (int y = 0; y < image.height; ++y) {
+    png_write_row(png, const_cast<png_bytep>(image.At(0, y)));
+  }
+  png_write_end(png, nullptr);
+  png_destroy_write_struct(&png, &info);
+  if (std::fclose(f) != 0) {
+    std::remove(path.c_str());
+    throw InputError({InputProblem{path, 0, 0, "cannot write file"}});
+  }
+}
+
+Image ContactSheet(const std::vector<Image>& images, int columns, int scale) {
+  Image sheet;
+  if (images.empty()) return sheet;
+  const int w = images[0].width / scale, h = images[0].height / scale;
+  const int rows = (static_cast<int>(images.size()) + columns - 1) / columns;
+  const int cols = std::min(columns, static_cast<int>(images.size()));
+  sheet.width = cols * w;
+  sheet.height = rows * h;
+  sheet.rgb.assign(static_cast<size_t>(sheet.width) * sheet.height * 3, 255);
+  for (size_t i = 0; i < images.size(); ++i) {
+    const int ox = static_cast<int>(i % columns) * w, oy = static_cast<int>(i / columns) * h;
+    for (int y = 0; y < h; ++y) {
+      for (int x = 0; x < w; ++x) {
+        // box filter over the scale x scale block
+        int sum[3] = {0, 0, 0};
+        for (int dy = 0; dy < scale; ++dy) {
+          for (int dx = 0; dx < scale; ++dx) {
+            const uint8_t* p = images[i].At(x * scale + dx, y * scale + dy);
+            for (int c = 0; c < 3; ++c) sum[c] += p[c];
+          }
+        }
+        uint8_t* q = &sheet.rgb[3 * (static_cast<size_t>(oy + y) * sheet.width + ox + x)];
+        for (int c = 0; c < 3; ++c) q[c] = static_cast<uint8_t>(sum[c] / (scale * scale));
+      }
+    }
+  }
+  return sheet;
+}
+
+}  // namespace qtree::render
