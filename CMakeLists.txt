@@ -20,6 +20,7 @@ find_package(PNG REQUIRED)
 find_package(Threads REQUIRED)
 find_package(GTest REQUIRED)
 find_package(benchmark REQUIRED)
+find_package(ompl REQUIRED)
 
 # where the executable finds mjcf/, scenes/ and assets/ (override with QTREE_DATA_DIR)
 add_compile_definitions(QTREE_DATA_DIR="${CMAKE_SOURCE_DIR}")
@@ -60,8 +61,11 @@ add_library(qtree_control STATIC
   src/control/trajectory.cc
   src/control/tracker.cc)
 add_library(qtree_motion STATIC
-  src/motion/grasp.cc)
-target_link_libraries(qtree_motion PUBLIC qtree_control)
+  src/motion/grasp.cc
+  src/motion/cartesian_planner.cc
+  src/motion/relocator.cc)
+target_include_directories(qtree_motion PUBLIC ${OMPL_INCLUDE_DIRS})
+target_link_libraries(qtree_motion PUBLIC qtree_control ${OMPL_LIBRARIES})
 target_link_libraries(qtree_control PUBLIC qtree_sim)
 
 add_library(qtree_taskplan STATIC
@@ -73,7 +77,8 @@ add_library(qtree_taskplan STATIC
 target_link_libraries(qtree_taskplan PUBLIC qtree_common nlohmann_json::nlohmann_json Threads::Threads)
 
 add_library(qtree_cli STATIC
-  src/cli/commands.cc)
+  src/cli/commands.cc
+  src/cli/physics_oracle.cc)
 target_link_libraries(qtree_cli PUBLIC qtree_motion qtree_render qtree_taskplan CLI11::CLI11 nlohmann_json::nlohmann_json)
 
 add_executable(qtree src/cli/main.cc)

@@ -16,6 +16,7 @@
 #include "scene/scene_generator.h"
 #include "scene/scene_loader.h"
 #include "render/renderer.h"
+#include "cli/physics_oracle.h"
 #include "sim/settle.h"
 #include "sim/world.h"
 #include "taskplan/bench.h"
@@ -144,17 +145,39 @@ struct PlanArgs {
   std::string out;
   std::string cache;
   bool quiet = false;
+  bool no_physics = false;
 };
 
-// The oracle of a plan: synthetic for now; the physics oracle arrives with the motion layer.
-std::unique_ptr<taskplan::SyntheticOracle> MakeOracle(const PlanArgs& a) {
+// Forwards to another oracle (shared by the trainings of a bench on one physics scene).
+class ForwardingOracle : public taskplan::FeasibilityOracle {
+ public:
+  explicit ForwardingOracle(taskplan::FeasibilityOracle* inner) : inner_(inner) {}
+  std::vector<std::string> Obstacles() const override { return inner_->Obstacles(); }
+  std::string Target() const override { return inner_->Target(); }
+  std::string ContentHash() const override { return inner_->ContentHash(); }
+
+ protected:
+  taskplan::Answer DoAsk(const taskplan::Sequence& s, const std::string& o) override {
+    return inner_->Ask(s, o);
+  }
+
+ private:
+  taskplan::FeasibilityOracle* inner_;
+};
+
+motion::RelocationOptions RelocationOptionsOf(bool no_physics) {
+  motion::RelocationOptions o;
+  o.physics = !no_physics;
+  return o;
+}
+
+// The oracle of a plan: synthetic, or the motion layer on a scene.
+std::unique_ptr<taskplan::FeasibilityOracle> MakeOracle(const PlanArgs& a) {
   if (!a.synthetic.empty()) {
     return std::make_unique<taskplan::SyntheticOracle>(taskplan::SyntheticOracle::FromFile(a.synthetic));
   }
   if (a.scene.empty()) throw InputError("give a SCENE or --synthetic FILE");
-  scene::LoadScene(a.scene);  // bad scenes are still bad input
-  throw NotYetError(
-      "planning on a physics scene needs the motion layer (issue 4); use --synthetic FILE");
+  return std::make_unique<PhysicsOracle>(scene::LoadScene(a.scene), RelocationOptionsOf(a.no_physics));
 }
 
 taskplan::QTreeOptions OptionsOf(const PlanArgs& a) {
@@ -186,7 +209,7 @@ void WriteText(const std::string& path, const std::string& text) {
 
 int Plan(const PlanArgs& a) {
   const taskplan::QTreeOptions options = OptionsOf(a);
-  std::unique_ptr<taskplan::SyntheticOracle> oracle = MakeOracle(a);
+  std::unique_ptr<taskplan::FeasibilityOracle> oracle = MakeOracle(a);
   if (!a.cache.empty()) oracle->LoadCache(a.cache);
   std::fprintf(stderr, "plan: policy %s, seed %llu, Ep_max %d, beta %g\n", a.policy.c_str(),
                static_cast<unsigned long long>(a.seed), options.max_episodes, options.beta);
@@ -202,10 +225,10 @@ int Plan(const PlanArgs& a) {
     }
   });
   const double train_seconds = elapsed();
-  // the optimum by exhaustive search, for 1st* and the optimality flag (on a separate oracle so
-  // that the training's call counts stay its own)
-  std::unique_ptr<taskplan::SyntheticOracle> judge = MakeOracle(a);
-  const taskplan::ScenarioAnalysis exact = taskplan::AnalyzeExhaustive(judge.get());
+  // the optimum by exhaustive search, for 1st* and the optimality flag; on the same oracle,
+  // after training, so that the training's call count stays its own and physics answers are
+  // reused
+  const taskplan::ScenarioAnalysis exact = taskplan::AnalyzeExhaustive(oracle.get());
   if (!a.cache.empty()) oracle->SaveCache(a.cache);
   ordered_json j;
   j["source"] = a.synthetic.empty() ? a.scene : a.synthetic;
@@ -243,10 +266,12 @@ int Plan(const PlanArgs& a) {
 }
 
 int Analyze(const PlanArgs& a) {
-  std::unique_ptr<taskplan::SyntheticOracle> oracle = MakeOracle(a);
+  std::unique_ptr<taskplan::FeasibilityOracle> oracle = MakeOracle(a);
+  if (!a.cache.empty()) oracle->LoadCache(a.cache);
   const taskplan::ScenarioAnalysis x = taskplan::AnalyzeExhaustive(oracle.get());
   ordered_json j;
-  j["source"] = a.synthetic;
+  if (!a.cache.empty()) oracle->SaveCache(a.cache);
+  j["source"] = a.synthetic.empty() ? a.scene : a.synthetic;
   j["obstacles"] = oracle->Obstacles().size();
   j["solvable"] = x.solvable;
   j["optimal"] = x.optimal;
@@ -273,25 +298,77 @@ int Analyze(const PlanArgs& a) {
 }
 
 int Bench(const PlanArgs& a, int runs, const std::vector<std::string>& policy_names,
-          const std::string& csv, const std::string& plot, int threads) {
+          const std::string& csv, const std::string& plot, int threads_wanted) {
+  int threads = threads_wanted;
   if (runs < 1) throw InputError("--runs: expected at least 1");
   if (!plot.empty()) throw NotYetError("--plot (Fig. 4 and 5 as PNG) is not implemented yet");
   const taskplan::QTreeOptions options = OptionsOf(a);
   std::vector<taskplan::Policy> policies;
   for (const std::string& p : policy_names) policies.push_back(taskplan::ParsePolicy(p));
-  std::unique_ptr<taskplan::SyntheticOracle> proto = MakeOracle(a);
+  std::unique_ptr<taskplan::FeasibilityOracle> proto = MakeOracle(a);
   const taskplan::ScenarioAnalysis exact = taskplan::AnalyzeExhaustive(proto.get());
+  auto* synthetic = dynamic_cast<taskplan::SyntheticOracle*>(proto.get());
+  if (synthetic == nullptr) threads = 1;  // one physics world, answers shared by every training
   std::fprintf(stderr, "bench: %d runs per policy, seeds 1..%d, optimum level %d\n", runs, runs,
                exact.optimal_level);
   const auto start = std::chrono::steady_clock::now();
   const std::vector<taskplan::BenchRun> result = taskplan::RunBench(
-      [&] { return std::make_unique<taskplan::SyntheticOracle>(*proto); }, policies, runs,
+      [&]() -> std::unique_ptr<taskplan::FeasibilityOracle> {
+        if (synthetic != nullptr) return std::make_unique<taskplan::SyntheticOracle>(*synthetic);
+        return std::make_unique<ForwardingOracle>(proto.get());
+      },
+      policies, runs,
       options, exact.optimal, threads);
   const double seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   std::cout << taskplan::FormatTable(taskplan::Summarize(result));
   std::fprintf(stderr, "bench: %zu trainings in %.3f s\n", result.size(), seconds);
   if (!csv.empty()) WriteText(csv, taskplan::FormatCsv(result));
+  return static_cast<int>(ExitCode::kOk);
+}
+
+int Relocate(const std::string& path, const std::string& object, const std::string& after,
+             bool json, bool no_physics) {
+  const scene::SceneSpec s = scene::LoadScene(path);
+  taskplan::Sequence prefix;
+  std::string part;
+  for (char c : after + ",") {
+    if (c == ',') {
+      if (!part.empty()) prefix.push_back(part);
+      part.clear();
+    } else {
+      part += c;
+    }
+  }
+  for (const std::string& name : prefix) {
+    if (s.Find(name) == nullptr) throw InputError("--after: no object named '" + name + "' in " + path);
+  }
+  if (s.Find(object) == nullptr) throw InputError("--object: no object named '" + object + "' in " + path);
+  PhysicsOracle oracle(s, RelocationOptionsOf(no_physics));
+  const taskplan::Answer a = oracle.Ask(prefix, object);
+  const motion::Relocation& r = oracle.last();
+  if (a.reason == "prefix_infeasible") throw InputError("--after: " + r.detail);
+  ordered_json j;
+  j["object"] = object;
+  j["after"] = prefix;
+  j["feasible"] = a.feasible;
+  j["reason"] = a.reason;
+  j["detail"] = r.detail;
+  j["blockers"] = a.blockers;
+  j["physics"] = !no_physics;
+  j["trajectory_steps"] = r.trajectory.size();
+  j["timing"] = r.timing;
+  if (json) {
+    std::cout << j.dump(2) << "\n";
+  } else {
+    std::printf("%s: %s%s%s (%s)\n", object.c_str(), a.feasible ? "feasible" : "infeasible",
+                a.reason.empty() ? "" : ", ", a.reason.c_str(), r.detail.c_str());
+    for (const auto& set : a.blockers) {
+      std::string names;
+      for (const std::string& n : set) names += (names.empty() ? "" : " + ") + n;
+      std::printf("  blocked until relocated: %s\n", names.c_str());
+    }
+  }
   return static_cast<int>(ExitCode::kOk);
 }
 
@@ -342,6 +419,9 @@ int Run(int argc, char** argv) {
     cmd->add_option("--synthetic", plan_args.synthetic, "synthetic oracle YAML instead of a scene");
     cmd->add_option("--max-episodes", plan_args.max_episodes, "Ep_max (default 5000)");
     cmd->add_option("--beta", plan_args.beta, "steady-state threshold on Qbar (default 1e-3)");
+    cmd->add_flag("--no-physics", plan_args.no_physics,
+                  "scene oracle: plan and STPIK-check only, no MuJoCo run");
+    cmd->add_option("--cache", plan_args.cache, "persistent oracle cache file");
     cmd->add_option("--steady-episodes", plan_args.steady_episodes,
                     "consecutive steady episodes that stop training (default 100)");
   };
@@ -351,11 +431,14 @@ int Run(int argc, char** argv) {
   plan->add_option("--seed", plan_args.seed, "random seed (default 1)");
   plan->add_flag("--json", plan_args.json, "print the result as JSON");
   plan->add_option("--out", plan_args.out, "also write the result JSON to this file");
-  plan->add_option("--cache", plan_args.cache, "persistent oracle cache file");
   plan->add_flag("--quiet", plan_args.quiet, "no progress on stderr");
   plan->callback([&] { code = Plan(plan_args); });
 
   CLI::App* analyze = app.add_subcommand("analyze", "exhaustive search: optimum, xi, xi_t");
+  CLI::App* scene_analyze = scene_cmd->add_subcommand("analyze", "exhaustive search on a scene");
+  add_plan_options(scene_analyze);
+  scene_analyze->add_flag("--json", plan_args.json, "print the result as JSON");
+  scene_analyze->callback([&] { code = Analyze(plan_args); });
   add_plan_options(analyze);
   analyze->add_flag("--json", plan_args.json, "print the result as JSON");
   analyze->callback([&] { code = Analyze(plan_args); });
@@ -373,15 +456,15 @@ int Run(int argc, char** argv) {
   bench->callback([&] { code = Bench(plan_args, runs, policies, csv, plot, threads); });
 
   // capabilities of later issues: present in the interface, refused clearly until they exist
-  std::string object_name;
-  CLI::App* relocate = app.add_subcommand("relocate", "ask the motion layer one relocation (not yet)");
+  std::string object_name, after;
+  bool no_physics = false;
+  CLI::App* relocate = app.add_subcommand("relocate", "ask the motion layer one relocation");
   relocate->add_option("SCENE", scene_path, "scene YAML file")->required();
   relocate->add_option("--object", object_name, "object to relocate")->required();
-  relocate->allow_extras();
-  relocate->callback([&] {
-    scene::LoadScene(scene_path);
-    throw NotYetError("relocate needs the motion layer (issue 4)");
-  });
+  relocate->add_option("--after", after, "objects relocated before, in order (A,B,...)");
+  relocate->add_flag("--json", json, "print the answer as JSON");
+  relocate->add_flag("--no-physics", no_physics, "plan and STPIK-check only, no MuJoCo run");
+  relocate->callback([&] { code = Relocate(scene_path, object_name, after, json, no_physics); });
   CLI::App* render = app.add_subcommand("render", "render a plan to PNG frames (not yet)");
   render->add_option("SCENE", scene_path, "scene YAML file")->required();
   render->allow_extras();

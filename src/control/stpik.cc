@@ -29,6 +29,7 @@ void StpikOptions::Validate() const {
   positive(continuous_range, "continuous_range");
   positive(self_threshold, "self_threshold");
   positive(obstacle_threshold, "obstacle_threshold");
+  positive(table_threshold, "table_threshold");
   positive(singular_threshold, "singular_threshold");
   positive(damping_max, "damping_max");
   positive(position_tolerance, "position_tolerance");
@@ -66,6 +67,8 @@ StpikOptions StpikOptions::FromYaml(const YAML::Node& node, const std::string& f
              {"self_minimum", &o.self_minimum},
              {"obstacle_threshold", &o.obstacle_threshold},
              {"obstacle_minimum", &o.obstacle_minimum},
+             {"table_threshold", &o.table_threshold},
+             {"table_minimum", &o.table_minimum},
              {"singular_threshold", &o.singular_threshold},
              {"damping_max", &o.damping_max},
              {"position_tolerance", &o.position_tolerance},
@@ -212,15 +215,19 @@ void Stpik::CollectSetTasks(StepResult* result, std::vector<SetTask>* tasks) {
         }
       }
       const Proximity p = CapsuleObstacle(a[i], b[i], caps[i].radius, o);
-      if (p.distance < result->min_obstacle_distance) {
-        result->min_obstacle_distance = p.distance;
+      const bool plane = o.kind == sim::ObstacleShape::Kind::kPlane;
+      const double threshold = plane ? options_.table_threshold : options_.obstacle_threshold;
+      // the judged clearance is relative to each kind's own minimum
+      const double margin = p.distance - (plane ? options_.table_minimum : options_.obstacle_minimum);
+      if (margin + options_.obstacle_minimum < result->min_obstacle_distance) {
+        result->min_obstacle_distance = margin + options_.obstacle_minimum;
         result->closest_obstacle = caps[i].name + "/" + o.name;
       }
-      if (p.distance > options_.obstacle_threshold + horizon) continue;
+      if (p.distance > threshold + horizon) continue;
       SetTask t;
       t.level = 1;
       t.value = p.distance;
-      t.threshold = options_.obstacle_threshold;
+      t.threshold = threshold;
       t.upper = false;
       t.row = p.normal.transpose() * kin_->PointJacobian(caps[i].body, p.p1);
       t.name = caps[i].name + "/" + o.name;

@@ -26,6 +26,8 @@ struct StpikOptions {
   double self_minimum = 0.002;         // below this the check reports a self-hit (m)
   double obstacle_threshold = 0.03;    // activation clearance to objects and the table (m)
   double obstacle_minimum = 0.005;     // below this the check reports a collision (m)
+  double table_threshold = 0.012;      // activation clearance to the table top (m)
+  double table_minimum = 0.002;        // below this the check reports a collision (m)
   double singular_threshold = 0.05;    // singular value under which damping grows
   double damping_max = 0.05;           // largest damping of the pseudo-inverse
   bool limit_speed = true;             // scale joint velocities to the published joint speeds

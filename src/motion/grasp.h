@@ -28,7 +28,7 @@ struct GraspOptions {
   double max_off_bearing = 1.6;   // largest angle between heading and the base's bearing (rad)
   double standoff = 0.12;         // pre-grasp distance back along the approach (m)
   double lift = 0.08;             // lift height (m)
-  double min_height = 0.055;      // lowest grasp height above the table (m)
+  double min_height = 0.07;       // lowest grasp height above the table (m)
 };
 
 // Candidates for an object at (x, y): headings that the arm can come from (within

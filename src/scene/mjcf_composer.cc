@@ -218,6 +218,16 @@ ComposedModel ComposeMjcf(const SceneSpec& s) {
     key_qpos += " " + Nums(c[0], c[1], c[2], q[0], q[1], q[2], q[3]);
   }
 
+  // one inactive weld per object: the hand holds what the fingers hold (see World::SetWeld)
+  XMLElement* equality = Child(doc, root, "equality");
+  for (const ObjectSpec* o : s.Objects()) {
+    XMLElement* weld = equality->InsertNewChildElement("weld");
+    weld->SetAttribute("name", ("hold_" + o->name).c_str());
+    weld->SetAttribute("body1", "j2s7s300_link_7");
+    weld->SetAttribute("body2", o->name.c_str());
+    weld->SetAttribute("active", "false");
+  }
+
   // cameras; a default one framing the table and arm when the scene names none
   std::vector<CameraSpec> cameras = s.cameras;
   if (cameras.empty()) {

@@ -93,8 +93,10 @@ struct SceneSpec {
 // Horizontal reach of the arm for a side grasp, measured from the base axis (m).
 // The Jaco2 7-DoF reaches 0.90 m from the shoulder; the hand's standoff takes the rest.
 constexpr double kArmReach = 0.80;
-// Objects closer than this to the base axis cannot be side-grasped (m).
-constexpr double kArmMinReach = 0.22;
+// Objects closer than this to the base axis cannot be side-grasped (m): the tool centre sits
+// 0.28 m beyond the wrist, so a low horizontal approach nearer the base folds the elbow past its
+// limit (measured with the STPIK check from home).
+constexpr double kArmMinReach = 0.62;
 // Radius of the arm base on the table (m).
 constexpr double kBaseRadius = 0.06;
 // Smallest gap allowed between footprints of objects at rest (m).

@@ -1,6 +1,7 @@
 // Kinematics of the arm on a scratch mjData.
 #include "sim/arm_kinematics.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 
@@ -64,7 +65,10 @@ ArmKinematics::ArmKinematics(const World& world) : m_(world.model()) {
     const char* gname = mj_id2name(m_, mjOBJ_GEOM, g);
     c.name = gname ? gname : b;
     c.radius = m_->geom_size[3 * g];
-    const double half = m_->geom_size[3 * g + 1];
+    // a cylinder becomes a capsule whose rounded ends reach half a radius past its flat ends
+    const double half = m_->geom_type[g] == mjGEOM_CYLINDER
+                            ? std::max(0.0, m_->geom_size[3 * g + 1] - 0.5 * c.radius)
+                            : m_->geom_size[3 * g + 1];
     mjtNum mat[9];
     mju_quat2Mat(mat, m_->geom_quat + 4 * g);
     const Eigen::Vector3d axis(mat[2], mat[5], mat[8]);

@@ -220,6 +220,25 @@ void World::SetFingerTargets(double q) {
   }
 }
 
+bool World::SetWeld(const std::string& object, bool on) {
+  const int eq = mj_name2id(m_, mjOBJ_EQUALITY, ("hold_" + object).c_str());
+  if (eq < 0) return false;
+  if (on) {
+    // relpose: body2's pose in body1's frame (anchor at body2's origin)
+    const int b1 = m_->eq_obj1id[eq], b2 = m_->eq_obj2id[eq];
+    mjtNum* data = m_->eq_data + eq * mjNEQDATA;
+    mjtNum diff[3], inv1[4];
+    mju_sub3(diff, d_->xpos + 3 * b2, d_->xpos + 3 * b1);
+    mju_mulMatTVec(data + 3, d_->xmat + 9 * b1, diff, 3, 3);
+    mju_negQuat(inv1, d_->xquat + 4 * b1);
+    mju_mulQuat(data + 6, inv1, d_->xquat + 4 * b2);
+    data[0] = data[1] = data[2] = 0.0;
+    data[10] = 1.0;  // torque scale
+  }
+  m_->eq_active[eq] = on ? 1 : 0;
+  return true;
+}
+
 std::vector<double> World::ArmServoGains() const {
   std::vector<double> kp;
   for (int a : arm_actuators_) kp.push_back(m_->actuator_gainprm[a * mjNGAIN]);

@@ -91,6 +91,10 @@ class World {
   void SetArmTargets(const std::vector<double>& q_ref);
   // Sets the 3 finger servos' targets (rad, 0 open .. 1.51 closed).
   void SetFingerTargets(double q);
+  // Activates (with the current relative pose) or releases the weld `hold_<object>` between the
+  // hand and an object. Returns false when the model has no such weld.
+  bool SetWeld(const std::string& object, bool on);
+
   // Position gain and joint damping of each arm servo (N m/rad, N m s/rad).
   std::vector<double> ArmServoGains() const;
   std::vector<double> ArmDamping() const;

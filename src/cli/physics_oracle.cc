@@ -1,0 +1,96 @@
+// The physics-backed feasibility oracle.
+#include "cli/physics_oracle.h"
+
+#include <cstdio>
+#include <fstream>
+#include <sstream>
+
+namespace qtree::cli {
+
+namespace {
+
+std::string PrefixKey(const taskplan::Sequence& s) {
+  std::string k;
+  for (const std::string& x : s) k += x + ",";
+  return k;
+}
+
+uint64_t Fnv(const std::string& bytes, uint64_t h = 1469598103934665603ull) {
+  for (unsigned char c : bytes) h = (h ^ c) * 1099511628211ull;
+  return h;
+}
+
+std::string FileBytes(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+}  // namespace
+
+PhysicsOracle::PhysicsOracle(const scene::SceneSpec& scene, motion::RelocationOptions options)
+    : scene_(scene), relocator_(scene, options), world_(std::make_unique<sim::World>(scene)) {
+  after_[""] = world_->Save();
+  // everything the answers depend on: the scene file, the arm model and the options
+  uint64_t h = Fnv(FileBytes(scene.source_file));
+  h = Fnv(FileBytes(scene::ArmModelPath()), h);
+  char opts[256];
+  std::snprintf(opts, sizeof opts, "%d %g %g %g %d", options.physics, options.linear_speed,
+                options.angular_speed, options.safe_height, options.grasp.headings);
+  h = Fnv(opts, h);
+  char hex[32];
+  std::snprintf(hex, sizeof hex, "scene:%016llx", static_cast<unsigned long long>(h));
+  hash_ = hex;
+}
+
+std::vector<std::string> PhysicsOracle::Obstacles() const {
+  std::vector<std::string> names;
+  for (const scene::ObjectSpec& o : scene_.obstacles) names.push_back(o.name);
+  return names;
+}
+
+std::array<double, 2> PhysicsOracle::Destination(const std::string& object, size_t index) const {
+  if (object == scene_.target.name) return scene_.target_place;
+  return scene_.zone.slots[std::min(index, scene_.zone.slots.size() - 1)];
+}
+
+bool PhysicsOracle::Reach(const taskplan::Sequence& prefix, std::string* why) {
+  // the longest cached prefix, then relocate the rest in order
+  size_t known = prefix.size();
+  while (after_.count(PrefixKey(taskplan::Sequence(prefix.begin(), prefix.begin() + known))) == 0) --known;
+  world_->Restore(after_.at(PrefixKey(taskplan::Sequence(prefix.begin(), prefix.begin() + known))));
+  for (size_t i = known; i < prefix.size(); ++i) {
+    const motion::Relocation r = relocator_.Relocate(*world_, prefix[i], Destination(prefix[i], i));
+    if (!r.feasible) {
+      *why = prefix[i] + " cannot be relocated after the ones before it (" + r.reason + ")";
+      return false;
+    }
+    after_[PrefixKey(taskplan::Sequence(prefix.begin(), prefix.begin() + i + 1))] = world_->Save();
+  }
+  return true;
+}
+
+taskplan::Answer PhysicsOracle::DoAsk(const taskplan::Sequence& relocated, const std::string& object) {
+  taskplan::Answer a;
+  std::string why;
+  if (!Reach(relocated, &why)) {
+    a.reason = "prefix_infeasible";
+    last_ = motion::Relocation{};
+    last_.reason = a.reason;
+    last_.detail = why;
+    return a;
+  }
+  last_ = relocator_.Relocate(*world_, object, Destination(object, relocated.size()));
+  a.feasible = last_.feasible;
+  a.reason = last_.reason;
+  a.blockers = last_.blockers;
+  if (last_.feasible) {
+    taskplan::Sequence next = relocated;
+    next.push_back(object);
+    after_[PrefixKey(next)] = world_->Save();
+  }
+  return a;
+}
+
+}  // namespace qtree::cli

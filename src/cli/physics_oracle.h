@@ -1,0 +1,45 @@
+// The feasibility oracle backed by the motion layer: the composition of taskplan's interface
+// with motion's relocator (kept here so that taskplan never sees MuJoCo or OMPL).
+#pragma once
+
+#include <map>
+#include <memory>
+#include <string>
+
+#include "motion/relocator.h"
+#include "scene/scene_spec.h"
+#include "sim/world.h"
+#include "taskplan/oracle.h"
+
+namespace qtree::cli {
+
+// Answers "relocate X after these" by replaying the prefix in MuJoCo (from cached snapshots)
+// and relocating X: obstacles go to the relocation slots in order, the target to p_t,f.
+class PhysicsOracle : public taskplan::FeasibilityOracle {
+ public:
+  PhysicsOracle(const scene::SceneSpec& scene, motion::RelocationOptions options);
+
+  std::vector<std::string> Obstacles() const override;
+  std::string Target() const override { return scene_.target.name; }
+  std::string ContentHash() const override { return hash_; }
+
+  // The full answer of the last computed call (timings, trajectory).
+  const motion::Relocation& last() const { return last_; }
+
+ protected:
+  taskplan::Answer DoAsk(const taskplan::Sequence& relocated, const std::string& object) override;
+
+ private:
+  // Brings the world to the state after `prefix`; false when some step of it is infeasible.
+  bool Reach(const taskplan::Sequence& prefix, std::string* why);
+  std::array<double, 2> Destination(const std::string& object, size_t index) const;
+
+  scene::SceneSpec scene_;
+  motion::Relocator relocator_;
+  std::unique_ptr<sim::World> world_;
+  std::map<std::string, sim::Snapshot> after_;  // state after each feasible prefix
+  std::string hash_;
+  motion::Relocation last_;
+};
+
+}  // namespace qtree::cli

@@ -1,0 +1,421 @@
+// Relocating one object.
+#include "motion/relocator.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
+#include <cmath>
+
+#include "control/tracker.h"
+#include "sim/arm_kinematics.h"
+#include "sim/settle.h"
+
+namespace qtree::motion {
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+double Seconds(Clock::time_point since) {
+  return std::chrono::duration<double>(Clock::now() - since).count();
+}
+
+// Obstacles without the named ones.
+std::vector<sim::ObstacleShape> Without(const std::vector<sim::ObstacleShape>& all,
+                                        const std::set<std::string>& names) {
+  std::vector<sim::ObstacleShape> out;
+  for (const sim::ObstacleShape& o : all) {
+    if (names.count(o.name) == 0) out.push_back(o);
+  }
+  return out;
+}
+
+// A timed path through tool states, starting from a full pose; each segment's duration
+// follows from its length and turn at the given mean speeds.
+control::CartesianPath PathThrough(const Eigen::Vector3d& p0, const Eigen::Matrix3d& R0,
+                                   const std::vector<ToolState>& states, double v, double w) {
+  std::vector<control::Waypoint> wps;
+  wps.push_back({0.0, p0, Eigen::Quaterniond(R0)});
+  double t = 0.0;
+  for (const ToolState& s : states) {
+    const Eigen::Quaterniond q(SideGraspRotation(s.yaw));
+    const double d = (s.p - wps.back().p).norm();
+    const double a = wps.back().q.angularDistance(q);
+    if (d < 1e-6 && a < 1e-6) continue;
+    t += std::max({0.3, 1.875 * d / v, 1.875 * a / w});
+    wps.push_back({t, s.p, q});
+  }
+  return control::CartesianPath(wps);
+}
+
+std::string ReasonOf(control::TrackStatus s) {
+  switch (s) {
+    case control::TrackStatus::kOk: return "";
+    case control::TrackStatus::kJointLimit: return "joint_limit";
+    case control::TrackStatus::kSelfCollision: return "self_collision";
+    case control::TrackStatus::kCollision: return "collision";
+    case control::TrackStatus::kContact: return "collision";
+    case control::TrackStatus::kTrackingError:
+    case control::TrackStatus::kNotReached: return "no_ik";
+  }
+  return "no_ik";
+}
+
+// The object named in a clearance failure ("link_4_col/O3 clearance ..." -> "O3").
+std::string ObstacleIn(const std::string& reason) {
+  const size_t slash = reason.find('/');
+  if (slash == std::string::npos) return "";
+  const size_t end = reason.find(' ', slash);
+  return reason.substr(slash + 1, end == std::string::npos ? std::string::npos : end - slash - 1);
+}
+
+// Finger bodies touching the object.
+std::set<std::string> FingersOn(const sim::World& world, const std::string& object) {
+  std::set<std::string> fingers;
+  for (const sim::Contact& c : world.Contacts()) {
+    if (c.body1 == object && c.body2.rfind("finger", 0) == 0) fingers.insert(c.body2);
+    if (c.body2 == object && c.body1.rfind("finger", 0) == 0) fingers.insert(c.body1);
+  }
+  return fingers;
+}
+
+}  // namespace
+
+std::vector<std::vector<std::string>> MinimalSets(std::vector<std::vector<std::string>> sets) {
+  for (auto& s : sets) {
+    std::sort(s.begin(), s.end());
+    s.erase(std::unique(s.begin(), s.end()), s.end());
+  }
+  std::sort(sets.begin(), sets.end(), [](const auto& a, const auto& b) {
+    return a.size() != b.size() ? a.size() < b.size() : a < b;
+  });
+  std::vector<std::vector<std::string>> out;
+  for (const auto& s : sets) {
+    bool covered = false;
+    for (const auto& kept : out) {
+      covered = covered || std::includes(s.begin(), s.end(), kept.begin(), kept.end());
+    }
+    if (!covered) out.push_back(s);
+  }
+  return out;
+}
+
+Relocator::Relocator(const scene::SceneSpec& scene, RelocationOptions options)
+    : scene_(scene), options_(std::move(options)) {
+  options_.stpik.Validate();
+}
+
+Relocation Relocator::Relocate(sim::World& world, const std::string& object,
+                               const std::array<double, 2>& destination) const {
+  const auto start_time = Clock::now();
+  Relocation out;
+  const scene::ObjectSpec* spec = scene_.Find(object);
+  const int body = world.BodyId(object);
+  if (spec == nullptr || body < 0) {
+    out.reason = "unknown_object";
+    out.detail = "no object named '" + object + "'";
+    return out;
+  }
+  const sim::Snapshot before = world.Save();
+  const auto xyz = world.BodyPosition(body);
+  const std::array<double, 2> here = {xyz[0], xyz[1]};
+  const double table = scene_.table.height;
+
+  // the world as obstacles, and the planner's bounds over the table
+  const std::vector<sim::ObstacleShape> all = sim::ArmKinematics::Obstacles(world);
+  PlannerOptions po = options_.planner;
+  po.table_height = table;
+  po.lo = Eigen::Vector3d(scene_.table.center[0] - 0.5 * scene_.table.size[0],
+                          scene_.table.center[1] - 0.5 * scene_.table.size[1], table + 0.03);
+  po.hi = Eigen::Vector3d(scene_.table.center[0] + 0.5 * scene_.table.size[0],
+                          scene_.table.center[1] + 0.5 * scene_.table.size[1], table + 0.6);
+  const CartesianPlanner with_object(all, po);                   // X is an obstacle
+  const CartesianPlanner without_object(Without(all, {object}), po);  // X is being handled
+  std::vector<sim::ObstacleShape> table_only;
+  for (const sim::ObstacleShape& o : all) {
+    if (o.kind == sim::ObstacleShape::Kind::kPlane) table_only.push_back(o);
+  }
+  const CartesianPlanner movables_ignored(table_only, po);
+
+  const std::vector<GraspCandidate> candidates = SideGrasps(scene_, *spec, here, options_.grasp);
+  HandVolume hand;
+  HandVolume carrying = hand;
+  carrying.carrying = true;
+
+  // the place: the same grasp height above the destination, approached along its bearing
+  const double place_yaw =
+      std::atan2(destination[1] - scene_.robot_xy[1], destination[0] - scene_.robot_xy[0]);
+
+  sim::ArmKinematics kin(world);
+  kin.SetQ(kin.home());
+  const Eigen::Vector3d p_home = kin.ToolPosition();
+  const Eigen::Matrix3d R_home = kin.ToolRotation();
+  control::Stpik stpik(&kin, options_.stpik);
+
+  std::vector<std::vector<std::string>> blockers;
+  std::string last_reason = "occluded", last_detail;
+  int physics_tries = 0;
+  out.timing["grasps"] = 0.0;
+  for (const GraspCandidate& g : candidates) {
+    auto t0 = Clock::now();
+    // the approach corridor with the movable objects ignored: what would it touch?
+    const ToolState pre{g.pre_grasp, g.yaw}, grasp{g.grasp, g.yaw}, lift{g.lift, g.yaw};
+    if (!movables_ignored.SegmentValid(pre, grasp, hand) ||
+        !movables_ignored.SegmentValid(grasp, lift, carrying)) {
+      continue;  // the table itself is in the way: no relocation of others helps
+    }
+    std::set<std::string> in_way;
+    const int n = 24;
+    for (int i = 0; i <= n; ++i) {
+      const double u = static_cast<double>(i) / n;
+      const ToolState s{pre.p + u * (grasp.p - pre.p), g.yaw};
+      for (const sim::ObstacleShape& o : all) {
+        if (o.name == object || o.kind == sim::ObstacleShape::Kind::kPlane) continue;
+        const CartesianPlanner single({o}, po);
+        if (single.Collides(s, hand)) in_way.insert(o.name);
+      }
+    }
+    out.timing["grasps"] += Seconds(t0);
+    if (!in_way.empty()) {
+      blockers.emplace_back(in_way.begin(), in_way.end());
+      continue;
+    }
+
+    // plan the tool's path: home -> above the pre-grasp -> pre-grasp -> grasp
+    t0 = Clock::now();
+    carrying.object_radius = spec->FootprintRadius();
+    carrying.object_below = g.grasp_height;
+    carrying.object_above = spec->height - g.grasp_height;
+    const double safe = table + std::max(options_.safe_height, spec->height + 0.12);
+    const ToolState above_pre{Eigen::Vector3d(pre.p.x(), pre.p.y(), safe), g.yaw};
+    const ToolState home_state{p_home, g.yaw};
+    const Eigen::Vector3d place_p(destination[0], destination[1], table + g.grasp_height + 0.004);
+    const ToolState place{place_p, place_yaw};
+    const ToolState above_place{Eigen::Vector3d(place_p.x(), place_p.y(), safe), place_yaw};
+    const Eigen::Vector3d back_dir(std::cos(place_yaw), std::sin(place_yaw), 0.0);
+    const ToolState retreat{place_p - options_.grasp.standoff * back_dir, place_yaw};
+    const ToolState above_retreat{Eigen::Vector3d(retreat.p.x(), retreat.p.y(), safe), place_yaw};
+
+    PlanResult to_pre = with_object.Plan(home_state, above_pre, hand);
+    PlanResult carry = without_object.Plan(ToolState{lift.p, g.yaw}, above_place, carrying);
+    const bool straight_ok = with_object.SegmentValid(above_pre, pre, hand) &&
+                             without_object.SegmentValid(above_place, place, carrying);
+    out.timing["planning"] += Seconds(t0);
+    if (to_pre.status != PlanStatus::kOk || carry.status != PlanStatus::kOk || !straight_ok) {
+      last_reason = "no_path";
+      last_detail = std::string("no collision-free tool path (") + PlanStatusName(to_pre.status) +
+                    ", carry " + PlanStatusName(carry.status) + ")";
+      if (!carry.blocking.empty()) blockers.push_back({carry.blocking});
+      continue;
+    }
+    std::vector<ToolState> phase_a(to_pre.waypoints.begin() + 1, to_pre.waypoints.end());
+    phase_a.push_back(pre);
+    phase_a.push_back(grasp);
+    std::vector<ToolState> phase_b(carry.waypoints.begin() + 1, carry.waypoints.end());
+    phase_b.push_back(place);
+    const std::vector<ToolState> phase_c = {retreat, above_retreat, ToolState{p_home, place_yaw}};
+    const double v = options_.linear_speed, w = options_.angular_speed;
+    const control::CartesianPath path_a = PathThrough(p_home, R_home, phase_a, v, w);
+    const control::CartesianPath path_lift =
+        PathThrough(grasp.p, SideGraspRotation(g.yaw), {lift}, v, w);
+    const control::CartesianPath path_b =
+        PathThrough(lift.p, SideGraspRotation(g.yaw), phase_b, v, w);
+    control::CartesianPath path_c = PathThrough(place.p, SideGraspRotation(place_yaw), phase_c, v, w);
+
+    if (std::getenv("QTREE_DEBUG_PATHS") != nullptr) {
+      for (const control::Waypoint& wp : path_a.waypoints()) {
+        std::fprintf(stderr, "  A t=%.2f p=(%.3f %.3f %.3f)\n", wp.t, wp.p.x(), wp.p.y(), wp.p.z());
+      }
+    }
+    // STPIK check of the whole arm before any physics (fail fast)
+    t0 = Clock::now();
+    const std::vector<sim::ObstacleShape> others = Without(all, {object});
+    stpik.SetObstacles(all, {object});
+    std::string phase = "approach";
+    control::TrackResult check = control::Check(stpik, kin.home(), path_a);
+    if (check.ok()) {
+      phase = "lift";
+      check = control::Check(stpik, check.q.back(), path_lift);
+    }
+    if (check.ok()) {
+      phase = "carry";
+      check = control::Check(stpik, check.q.back(), path_b);
+    }
+    sim::ArmVector q_after_b = check.q.empty() ? kin.home() : check.q.back();
+    if (check.ok()) {
+      phase = "retreat";
+      stpik.SetObstacles(all, {object});
+      check = control::Check(stpik, q_after_b, path_c);
+    }
+    out.timing["stpik_check"] += Seconds(t0);
+    if (!check.ok()) {
+      last_reason = ReasonOf(check.status);
+      char at[64];
+      std::snprintf(at, sizeof at, " at %.1f s", check.time);
+      last_detail = "STPIK check, " + phase + at + ": " + check.reason;
+      const std::string hit = ObstacleIn(check.reason);
+      if (!hit.empty() && hit != "table_top" && hit != object) blockers.push_back({hit});
+      continue;
+    }
+    out.approach_yaw = g.yaw;
+    if (!options_.physics) {
+      out.feasible = true;
+      out.reason.clear();
+      out.detail = "planned and checked (no physics)";
+      out.timing["total"] = Seconds(start_time);
+      return out;
+    }
+    if (physics_tries++ >= options_.physics_attempts) break;
+
+    // execution in MuJoCo with the same controller; the path tolerances are looser in closed
+    // loop (servo lag under load), contacts decide
+    t0 = Clock::now();
+    control::StpikOptions loop_options = options_.stpik;
+    loop_options.path_position_tolerance = std::max(loop_options.path_position_tolerance, 0.03);
+    loop_options.path_orientation_tolerance = std::max(loop_options.path_orientation_tolerance, 10.0);
+    loop_options.position_tolerance = std::max(loop_options.position_tolerance, 0.004);
+    loop_options.orientation_tolerance = std::max(loop_options.orientation_tolerance, 2.0);
+    control::Stpik loop(&kin, loop_options);
+    std::vector<std::array<double, 3>> start_pos;
+    const std::vector<const scene::ObjectSpec*> objects = scene_.Objects();
+    for (const scene::ObjectSpec* o : objects) start_pos.push_back(world.BodyPosition(world.BodyId(o->name)));
+    std::string failure, failure_detail;
+    double top = xyz[2];
+    try {
+      world.SetFingerTargets(0.0);
+      loop.SetObstacles(all, {object});
+      control::TrackResult run = control::Track(loop, world, path_a, {object});
+      out.trajectory.insert(out.trajectory.end(), run.q.begin(), run.q.end());
+      if (!run.ok()) {
+        failure = ReasonOf(run.status);
+        failure_detail = "approach: " + run.reason;
+      }
+      if (failure.empty()) {
+        // close the fingers gently, then let the hand hold what they hold
+        const int steps = static_cast<int>(options_.close_time / world.model()->opt.timestep);
+        for (int i = 0; i < steps; ++i) {
+          world.SetFingerTargets(options_.finger_close * (i + 1) / steps);
+          world.Step(1);
+        }
+        world.Step(100);
+        const std::set<std::string> fingers = FingersOn(world, object);
+        if (fingers.size() < 2) {
+          failure = "grasp_failed";
+          failure_detail = std::to_string(fingers.size()) + " finger(s) touch the object";
+        } else {
+          world.SetWeld(object, true);
+        }
+      }
+      if (failure.empty()) {
+        loop.SetObstacles(all, {object});
+        control::TrackResult run_lift = control::Track(loop, world, path_lift, {object});
+        out.trajectory.insert(out.trajectory.end(), run_lift.q.begin(), run_lift.q.end());
+        top = std::max(top, world.BodyPosition(body)[2]);
+        control::TrackResult run_b = run_lift;
+        if (run_lift.ok()) {
+          run_b = control::Track(loop, world, path_b, {object});
+          out.trajectory.insert(out.trajectory.end(), run_b.q.begin(), run_b.q.end());
+        }
+        if (!run_b.ok()) {
+          failure = ReasonOf(run_b.status);
+          failure_detail = "carry: " + run_b.reason;
+        } else if (FingersOn(world, object).size() < 2) {
+          failure = "grasp_slipped";
+          failure_detail = "the fingers lost the object during the carry";
+        }
+      }
+      if (failure.empty()) {
+        world.SetWeld(object, false);
+        const int steps = static_cast<int>(options_.close_time / world.model()->opt.timestep);
+        for (int i = 0; i < steps; ++i) {
+          world.SetFingerTargets(options_.finger_close * (steps - i - 1) / steps);
+          world.Step(1);
+        }
+        // the retreat starts with the open fingers around the object: it is left out of the
+        // clearance tasks, and any contact with it still fails the move
+        loop.SetObstacles(sim::ArmKinematics::Obstacles(world), {object});
+        control::TrackResult run_c = control::Track(loop, world, path_c, {});
+        out.trajectory.insert(out.trajectory.end(), run_c.q.begin(), run_c.q.end());
+        if (!run_c.ok()) {
+          failure = ReasonOf(run_c.status);
+          failure_detail = "retreat: " + run_c.reason;
+        }
+        // back to the home configuration in joint space (the Cartesian retreat ends at the home
+        // pose, but redundancy may leave the elbow elsewhere), the servos interpolating
+        if (failure.empty()) {
+          const std::vector<double> q0 = world.ArmQ();
+          double span = 0.0;
+          for (int k = 0; k < sim::kArmDof; ++k) span = std::max(span, std::abs(kin.home()[k] - q0[k]));
+          const int steps = std::max(1, static_cast<int>(span / 0.4 / world.model()->opt.timestep));
+          std::vector<double> target(sim::kArmDof);
+          for (int i = 1; i <= steps + 500 && failure.empty(); ++i) {
+            const double u = std::min(1.0, static_cast<double>(i) / steps);
+            for (int k = 0; k < sim::kArmDof; ++k) target[k] = q0[k] + u * (kin.home()[k] - q0[k]);
+            world.SetArmTargets(target);
+            world.Step(1);
+            for (const sim::Contact& c : world.Contacts()) {
+              if (sim::IsArmBody(c.body1) != sim::IsArmBody(c.body2)) {
+                failure = "collision";
+                failure_detail = "homing: the arm touched " + (sim::IsArmBody(c.body1) ? c.body2 : c.body1);
+              }
+            }
+          }
+        }
+        world.Step(200);
+      }
+    } catch (const sim::SimError& e) {
+      failure = "unstable";
+      failure_detail = e.what();
+    }
+    // contacts decide: lifted, placed upright, nobody else moved
+    if (failure.empty()) {
+      const auto end = world.BodyPosition(body);
+      // the peak height during the carry: the lift phase raised the object at least this much
+      if (top - xyz[2] < options_.lift_min) {
+        failure = "grasp_slipped";
+        failure_detail = "the object was not lifted";
+      } else if (std::hypot(end[0] - destination[0], end[1] - destination[1]) > options_.place_tolerance) {
+        failure = "misplaced";
+        failure_detail = "the object ended off its place";
+      } else if (world.BodyTilt(body) * 180.0 / M_PI > options_.max_tilt_deg) {
+        failure = "misplaced";
+        failure_detail = "the object ended tilted";
+      } else {
+        for (size_t i = 0; i < objects.size(); ++i) {
+          if (objects[i]->name == object) continue;
+          const auto p = world.BodyPosition(world.BodyId(objects[i]->name));
+          const double moved = std::hypot(p[0] - start_pos[i][0], p[1] - start_pos[i][1], p[2] - start_pos[i][2]);
+          if (moved > options_.others_tolerance) {
+            failure = "disturbed_others";
+            failure_detail = objects[i]->name + " moved " + std::to_string(moved * 1e3) + " mm";
+            break;
+          }
+        }
+      }
+    }
+    out.timing["physics"] += Seconds(t0);
+    if (failure.empty()) {
+      out.feasible = true;
+      out.detail = "relocated";
+      out.timing["total"] = Seconds(start_time);
+      return out;
+    }
+    last_reason = failure;
+    last_detail = failure_detail;
+    out.trajectory.clear();
+    world.SetWeld(object, false);
+    world.Restore(before);
+  }
+  out.feasible = false;
+  out.blockers = MinimalSets(blockers);
+  out.reason = last_reason;
+  out.detail = last_detail.empty() ? (blockers.empty() ? "no side grasp can reach the object"
+                                                       : "every approach is blocked")
+                                   : last_detail;
+  if (blockers.empty() && last_reason == "occluded") out.reason = "no_grasp";
+  out.timing["total"] = Seconds(start_time);
+  return out;
+}
+
+}  // namespace qtree::motion

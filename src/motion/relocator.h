@@ -1,0 +1,69 @@
+// Relocating one object: side grasp, OMPL Cartesian paths, STPIK check, then execution in
+// MuJoCo driven by the STPIK controller, validated by contacts.
+#pragma once
+
+#include <map>
+#include <set>
+#include <string>
+#include <vector>
+
+#include "control/stpik.h"
+#include "motion/cartesian_planner.h"
+#include "motion/grasp.h"
+#include "scene/scene_spec.h"
+#include "sim/world.h"
+
+namespace qtree::motion {
+
+// Options of a relocation; defaults suit the bundled scenes.
+struct RelocationOptions {
+  GraspOptions grasp;
+  PlannerOptions planner;
+  control::StpikOptions stpik;
+  double linear_speed = 0.1;     // mean tool speed along a segment (m/s)
+  double angular_speed = 0.2;    // mean tool turn rate (rad/s)
+  double safe_height = 0.24;     // transfers run this high above the table (m)
+  double finger_close = 1.3;     // finger servo target when closed (rad)
+  double close_time = 1.0;       // time to close the fingers (s)
+  double lift_min = 0.03;        // the object must rise at least this much (m)
+  double others_tolerance = 0.005;  // every other object must move less (m)
+  double place_tolerance = 0.02;    // the object must end this close to its place (m)
+  double max_tilt_deg = 10.0;       // and stand upright within this
+  int physics_attempts = 2;         // approaches tried in physics before giving up
+  bool physics = true;              // execute in MuJoCo (false: planning and STPIK check only)
+};
+
+// The answer for one relocation.
+struct Relocation {
+  bool feasible = false;
+  std::string reason;  // "" when feasible: occluded, no_path, no_ik, joint_limit, collision,
+                       // self_collision, grasp_failed, grasp_slipped, disturbed_others,
+                       // misplaced, unstable
+  std::string detail;  // a sentence on what happened
+  std::vector<std::vector<std::string>> blockers;  // alternatives (see the motion issue)
+  std::map<std::string, double> timing;            // seconds by phase
+  std::vector<sim::ArmVector> trajectory;          // executed joint positions per control step
+  double approach_yaw = 0.0;                       // heading of the approach used
+};
+
+// Relocates objects of a scene in a world whose arm is at home.
+class Relocator {
+ public:
+  Relocator(const scene::SceneSpec& scene, RelocationOptions options);
+
+  // Moves `object` to `destination` (x, y on the table). On success the world is left in the
+  // state after the move (arm back at home); on failure it is restored to where it was.
+  Relocation Relocate(sim::World& world, const std::string& object,
+                      const std::array<double, 2>& destination) const;
+
+  const RelocationOptions& options() const { return options_; }
+
+ private:
+  scene::SceneSpec scene_;
+  RelocationOptions options_;
+};
+
+// Keeps only the minimal sets (drops duplicates and supersets), each sorted.
+std::vector<std::vector<std::string>> MinimalSets(std::vector<std::vector<std::string>> sets);
+
+}  // namespace qtree::motion
