@@ -1,12 +1,10 @@
-# Scenario 3 (after the paper's Sect. 4): 15 obstacles around a green target cylinder.
-# Intended structure: a chain O5 -> O4 -> O3 -> O2 -> O1 in front of the target (unique
-# optimum at tree level 6), flanked by O6..O15 that close the lateral approaches.
-# Side grasps only. Until the motion layer (issue 4) exists this structure is the design
-# intent, not a measured fact; `qtree scene analyze` will check it and the figures go here.
+# Scenario 3 (after the paper's Sect. 4): 15 obstacles in two rows around a green target.
+# Side grasps only, every object inside the arm's side-grasp band (0.62 .. 0.80 m from the base).
+# The structure claimed here is the design intent; `qtree scene analyze` measures it (see README).
 name: scenario3
 table:
-  size: [1.0, 1.4]
-  center: [0.42, 0.0]
+  size: [1.1, 1.8]
+  center: [0.45, 0.0]
   height: 0.7
 robot:
   base: [0.0, 0.0]
@@ -15,43 +13,43 @@ target:
   shape: cylinder
   radius: 0.03
   height: 0.14
-  position: [0.700, 0.0]
-  place: [0.3, -0.3]
+  position: [0.778, 0.049]
+  place: [0.529, -0.394]
   mass: 0.2
   color: [0.15, 0.75, 0.2, 1]
 obstacles:
-  - {name: O1, shape: cylinder, radius: 0.03, height: 0.15, position: [0.615, 0.000], mass: 0.2}
-  - {name: O2, shape: cylinder, radius: 0.03, height: 0.15, position: [0.530, 0.000], mass: 0.2}
-  - {name: O3, shape: cylinder, radius: 0.03, height: 0.15, position: [0.445, 0.000], mass: 0.2}
-  - {name: O4, shape: cylinder, radius: 0.03, height: 0.15, position: [0.360, 0.000], mass: 0.2}
-  - {name: O5, shape: cylinder, radius: 0.03, height: 0.15, position: [0.275, 0.000], mass: 0.2}
-  - {name: O6, shape: box, size: [0.05, 0.05, 0.15], position: [0.700, 0.085], mass: 0.3}
-  - {name: O7, shape: cylinder, radius: 0.03, height: 0.15, position: [0.700, -0.085], mass: 0.2}
-  - {name: O8, shape: cylinder, radius: 0.03, height: 0.15, position: [0.615, 0.085], mass: 0.2}
-  - {name: O9, shape: box, size: [0.05, 0.05, 0.15], position: [0.615, -0.085], mass: 0.3}
-  - {name: O10, shape: cylinder, radius: 0.03, height: 0.15, position: [0.530, 0.085], mass: 0.2}
-  - {name: O11, shape: cylinder, radius: 0.03, height: 0.15, position: [0.530, -0.085], mass: 0.2}
-  - {name: O12, shape: box, size: [0.05, 0.05, 0.15], position: [0.445, 0.085], mass: 0.3}
-  - {name: O13, shape: cylinder, radius: 0.03, height: 0.15, position: [0.445, -0.085], mass: 0.2}
-  - {name: O14, shape: cylinder, radius: 0.03, height: 0.15, position: [0.360, 0.085], mass: 0.2}
-  - {name: O15, shape: box, size: [0.05, 0.05, 0.15], position: [0.360, -0.085], mass: 0.3}
+  - {name: O1, shape: cylinder, radius: 0.03, height: 0.15, position: [0.684, 0.043], mass: 0.2}
+  - {name: O2, shape: cylinder, radius: 0.03, height: 0.15, position: [0.778, -0.049], mass: 0.2}
+  - {name: O3, shape: box, size: [0.05, 0.05, 0.15], position: [0.766, 0.145], mass: 0.3}
+  - {name: O4, shape: cylinder, radius: 0.03, height: 0.15, position: [0.684, -0.043], mass: 0.2}
+  - {name: O5, shape: cylinder, radius: 0.03, height: 0.15, position: [0.673, 0.128], mass: 0.2}
+  - {name: O6, shape: box, size: [0.05, 0.05, 0.15], position: [0.766, -0.145], mass: 0.3}
+  - {name: O7, shape: cylinder, radius: 0.03, height: 0.15, position: [0.742, 0.240], mass: 0.2}
+  - {name: O8, shape: cylinder, radius: 0.03, height: 0.15, position: [0.673, -0.128], mass: 0.2}
+  - {name: O9, shape: box, size: [0.05, 0.05, 0.15], position: [0.652, 0.211], mass: 0.3}
+  - {name: O10, shape: cylinder, radius: 0.03, height: 0.15, position: [0.742, -0.240], mass: 0.2}
+  - {name: O11, shape: cylinder, radius: 0.03, height: 0.15, position: [0.707, 0.330], mass: 0.2}
+  - {name: O12, shape: box, size: [0.05, 0.05, 0.15], position: [0.652, -0.211], mass: 0.3}
+  - {name: O13, shape: cylinder, radius: 0.03, height: 0.15, position: [0.620, 0.290], mass: 0.2}
+  - {name: O14, shape: cylinder, radius: 0.03, height: 0.15, position: [0.707, -0.330], mass: 0.2}
+  - {name: O15, shape: box, size: [0.05, 0.05, 0.15], position: [0.620, -0.290], mass: 0.3}
 relocation_zone:
   slots:
-    - [0.20, 0.45]
-    - [0.32, 0.45]
-    - [0.44, 0.45]
-    - [0.56, 0.45]
-    - [0.20, -0.45]
-    - [0.32, -0.45]
-    - [0.44, -0.45]
-    - [0.56, -0.45]
-    - [0.20, 0.57]
-    - [0.32, 0.57]
-    - [0.44, 0.57]
-    - [0.56, 0.57]
-    - [0.20, -0.57]
-    - [0.32, -0.57]
-    - [0.44, -0.57]
+    - [0.483, 0.478]
+    - [0.483, -0.478]
+    - [0.423, 0.533]
+    - [0.423, -0.533]
+    - [0.356, 0.579]
+    - [0.356, -0.579]
+    - [0.284, 0.618]
+    - [0.284, -0.618]
+    - [0.555, 0.549]
+    - [0.555, -0.549]
+    - [0.485, 0.611]
+    - [0.485, -0.611]
+    - [0.408, 0.665]
+    - [0.408, -0.665]
+    - [0.326, 0.709]
 cameras:
-  - {name: front, position: [1.45, -0.9, 1.55], lookat: [0.45, 0.0, 0.75], fovy: 45}
-  - {name: top, position: [0.45, 0.0, 2.3], lookat: [0.45, 0.0, 0.7], fovy: 45}
+  - {name: front, position: [1.55, -0.95, 1.55], lookat: [0.5, 0.0, 0.75], fovy: 45}
+  - {name: top, position: [0.5, 0.0, 2.3], lookat: [0.5, 0.0, 0.7], fovy: 45}

@@ -177,6 +177,11 @@ Relocation Relocator::Relocate(sim::World& world, const std::string& object,
       }
     }
     out.timing["grasps"] += Seconds(t0);
+    if (std::getenv("QTREE_DEBUG_PATHS") != nullptr) {
+      std::string names;
+      for (const std::string& n : in_way) names += " " + n;
+      std::fprintf(stderr, "  candidate yaw %.2f: in the way:%s\n", g.yaw, names.c_str());
+    }
     if (!in_way.empty()) {
       blockers.emplace_back(in_way.begin(), in_way.end());
       continue;

@@ -42,11 +42,12 @@ void WriteObject(std::ostringstream& y, const ObjectSpec& o, const std::string& 
 
 SceneSpec GenerateScene(int n, uint64_t seed) {
   if (n < 1 || n > 16) throw InputError("--obstacles: expected 1 to 16, got " + std::to_string(n));
+  // (16 slots fit the band beside the clutter)
   Rng rng(seed);
   SceneSpec s;
   s.name = "generated_n" + std::to_string(n) + "_s" + std::to_string(seed);
-  s.table.size = {1.0, 1.4};
-  s.table.center = {0.42, 0.0};
+  s.table.size = {1.1, 1.8};
+  s.table.center = {0.45, 0.0};
   s.table.height = 0.7;
   s.robot_xy = {0.0, 0.0};
   s.target.name = "target";
@@ -54,11 +55,13 @@ SceneSpec GenerateScene(int n, uint64_t seed) {
   s.target.radius = 0.03;
   s.target.height = 0.12;
   s.target.rgba = {0.15, 0.75, 0.2, 1.0};
-  s.target.xy = {rng.Uniform(0.55, 0.68), rng.Uniform(-0.1, 0.1)};
-  s.target_place = {0.3, -0.3};
-  for (int side : {1, -1}) {
-    for (double y : {0.45, 0.57}) {
-      for (double x : {0.2, 0.32, 0.44, 0.56}) s.zone.slots.push_back({x, side * y});
+  // everything in the arm's side-grasp band, the clutter around the target's bearing
+  auto polar = [](double r, double b) { return std::array<double, 2>{r * std::cos(b), r * std::sin(b)}; };
+  s.target.xy = polar(rng.Uniform(0.74, 0.78), rng.Uniform(-0.1, 0.1));
+  s.target_place = polar(0.66, -0.64);
+  for (double r : {0.68, 0.78}) {
+    for (double b : {0.78, 0.90, 1.02, 1.14}) {
+      for (int side : {1, -1}) s.zone.slots.push_back(polar(r, side * b));
     }
   }
   // rejection sampling around the target, checked with the loader's own layout rules
@@ -78,9 +81,7 @@ SceneSpec GenerateScene(int n, uint64_t seed) {
       o.height = o.box[2];
       o.yaw = rng.Uniform(-0.6, 0.6);
     }
-    const double r = rng.Uniform(0.09, 0.09 + 0.03 * n);
-    const double a = rng.Uniform(-M_PI, M_PI);
-    o.xy = {s.target.xy[0] + r * std::cos(a), s.target.xy[1] + r * std::sin(a)};
+    o.xy = polar(rng.Uniform(kArmMinReach + 0.01, kArmReach - 0.01), rng.Uniform(-0.5, 0.5));
     o.mass = rng.Uniform(0.15, 0.4);
     o.friction = 1.0;
     o.rgba = {rng.Uniform(0.6, 0.9), rng.Uniform(0.1, 0.3), rng.Uniform(0.1, 0.3), 1.0};

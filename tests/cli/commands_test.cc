@@ -106,10 +106,15 @@ TEST(Cli, BadSyntheticFileExitsTwoWithItsLine) {
             std::string::npos);
 }
 
-TEST(Cli, PhysicsPlanningIsRefusedAsNotYet) {
-  const auto r = RunQtree("plan " + DataPath("scenes/scenario1.yaml"), "notyet");
-  EXPECT_EQ(r.exit_code, 3);
-  EXPECT_NE(r.err.find("not yet"), std::string::npos);
+TEST(Cli, RelocateAnswersWithReasonAndBlockers) {
+  const std::string scene = DataPath("scenes/free_test.yaml");
+  const auto blocked = RunQtree("relocate " + scene + " --object target --no-physics --json", "reloc");
+  ASSERT_EQ(blocked.exit_code, 0) << blocked.err;
+  EXPECT_NE(blocked.out.find("\"feasible\": false"), std::string::npos) << blocked.out;
+  EXPECT_NE(blocked.out.find("\"blockers\""), std::string::npos);
+  EXPECT_NE(blocked.out.find("\"timing\""), std::string::npos);
+  EXPECT_EQ(RunQtree("relocate " + scene + " --object nosuch", "reloc_bad").exit_code, 2);
+  EXPECT_EQ(RunQtree("relocate " + scene + " --object target --after Z", "reloc_bad2").exit_code, 2);
 }
 
 TEST(Cli, BenchPrintsThePapersTable) {

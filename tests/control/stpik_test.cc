@@ -37,8 +37,8 @@ class ArmOnly : public ::testing::Test {
     while (static_cast<int>(out.size()) < count) {
       ArmVector q = kin_.home();
       for (int k = 0; k < sim::kArmDof; ++k) {
-        q[k] = std::clamp(q[k] + rng.Uniform(-0.6, 0.6), kin_.limits().lo[k] + 0.2,
-                          kin_.limits().hi[k] - 0.2);
+        q[k] = std::clamp(q[k] + rng.Uniform(-0.45, 0.45), kin_.limits().lo[k] + 0.3,
+                          kin_.limits().hi[k] - 0.3);
       }
       const StepResult s = probe.Solve(q, PoseTarget{});
       if (kin_.ToolPosition().z() < 0.15 || s.min_self_distance < 0.05) continue;
@@ -133,23 +133,27 @@ TEST_F(ArmOnly, KeepsClearanceFromAnObstacleInTheForearmsWay) {
   const Eigen::Matrix3d R0 = kin_.ToolRotation();
   const Eigen::Vector3d p1 = p0 + Eigen::Vector3d(0.0, 0.3, -0.1);
   const CartesianPath path = CartesianPath::Line(p0, R0, p1, R0);
-  // a pole where the forearm (link 4) passes at 70 % of the unconstrained motion
+  // a pole where the forearm (link 4) passes late in the unconstrained motion, clear of the
+  // arm at the start and hit by the unconstrained motion
   const TrackResult unconstrained = Check(free_run, kin_.home(), path);
   ASSERT_TRUE(unconstrained.ok()) << unconstrained.reason;
-  kin_.SetQ(unconstrained.q[static_cast<size_t>(0.7 * path.duration() * o.rate)]);
-  Eigen::Vector3d a, b;
-  for (const sim::ArmCapsule& c : kin_.capsules()) {
-    if (c.name == "link_4_col") kin_.CapsuleWorld(c, &a, &b);
-  }
   sim::ObstacleShape pole;
   pole.kind = sim::ObstacleShape::Kind::kCapsule;
   pole.name = "pole";
   pole.radius = 0.02;
-  const Eigen::Vector3d mid = 0.5 * (a + b);
-  pole.a_W = mid - Eigen::Vector3d(0, 0, 0.05);
-  pole.b_W = mid + Eigen::Vector3d(0, 0, 0.05);
-  // clear at the start, hit by the unconstrained motion
-  ASSERT_GT(Clearance(kin_, kin_.home(), pole), o.obstacle_threshold + 0.02);
+  bool placed = false;
+  for (double fraction = 0.5; fraction <= 1.0 && !placed; fraction += 0.05) {
+    kin_.SetQ(unconstrained.q[static_cast<size_t>(fraction * path.duration() * o.rate)]);
+    Eigen::Vector3d a, b;
+    for (const sim::ArmCapsule& c : kin_.capsules()) {
+      if (c.name == "link_4_col") kin_.CapsuleWorld(c, &a, &b);
+    }
+    const Eigen::Vector3d mid = 0.5 * (a + b);
+    pole.a_W = mid - Eigen::Vector3d(0, 0, 0.05);
+    pole.b_W = mid + Eigen::Vector3d(0, 0, 0.05);
+    placed = Clearance(kin_, kin_.home(), pole) > o.obstacle_threshold + 0.02;
+  }
+  ASSERT_TRUE(placed);
   double swept = 1e9;
   for (const ArmVector& q : unconstrained.q) swept = std::min(swept, Clearance(kin_, q, pole));
   ASSERT_LT(swept, 0.0);

@@ -18,8 +18,8 @@ using qtree::testing::WriteFile;
 // A valid scene; tests replace one line to make it bad. Line numbers are noted at the right.
 const char* kGood = R"(name: small
 table:
-  size: [1.0, 1.4]
-  center: [0.42, 0.0]
+  size: [1.1, 1.6]
+  center: [0.45, 0.0]
   height: 0.7
 robot:
   base: [0.0, 0.0]
@@ -28,13 +28,13 @@ target:
   shape: cylinder
   radius: 0.03
   height: 0.12
-  position: [0.6, 0.0]
-  place: [0.3, -0.3]
+  position: [0.76, 0.0]
+  place: [0.5, -0.45]
 obstacles:
-  - {name: A, shape: cylinder, radius: 0.03, height: 0.12, position: [0.5, 0.0]}
-  - {name: B, shape: box, size: [0.05, 0.05, 0.12], position: [0.6, 0.1]}
+  - {name: A, shape: cylinder, radius: 0.03, height: 0.12, position: [0.66, 0.0]}
+  - {name: B, shape: box, size: [0.05, 0.05, 0.12], position: [0.74, 0.12]}
 relocation_zone:
-  slots: [[0.3, 0.45], [0.42, 0.45]]
+  slots: [[0.4, 0.55], [0.5, 0.45]]
 )";
 
 // Replaces the text `from` by `to` in the good scene, writes it, and returns the error.
@@ -71,7 +71,7 @@ TEST(SceneLoader, LoadsAGoodScene) {
   EXPECT_DOUBLE_EQ(s.obstacles[1].height, 0.12);
   EXPECT_EQ(s.obstacles[1].line, 17);
   EXPECT_EQ(s.zone.slots.size(), 2u);
-  EXPECT_DOUBLE_EQ(s.target_place[1], -0.3);
+  EXPECT_DOUBLE_EQ(s.target_place[1], -0.45);
 }
 
 TEST(SceneLoader, LoadsTheBundledScenarios) {
@@ -105,7 +105,7 @@ TEST(SceneLoader, RefusesYamlSyntaxWithItsLine) {
 TEST(SceneLoader, RefusesUnknownAndMissingKeys) {
   InputError unknown = LoadBad("  height: 0.7\n", "  height: 0.7\n  colour: red\n");
   EXPECT_TRUE(HasProblem(unknown, 6, "unknown key 'colour'"));
-  InputError missing = LoadBad("  position: [0.6, 0.0]\n", "");
+  InputError missing = LoadBad("  position: [0.76, 0.0]\n", "");
   EXPECT_TRUE(HasProblem(missing, 9, "target.position: missing"));
 }
 
@@ -113,7 +113,7 @@ TEST(SceneLoader, RefusesWrongTypesAndNonFiniteNumbers) {
   EXPECT_TRUE(HasProblem(LoadBad("height: 0.7", "height: tall"), 5, "expected a number"));
   EXPECT_TRUE(HasProblem(LoadBad("radius: 0.03\n  height", "radius: .nan\n  height"), 11,
                          "finite"));
-  EXPECT_TRUE(HasProblem(LoadBad("size: [1.0, 1.4]", "size: [1.0]"), 3, "list of 2 numbers"));
+  EXPECT_TRUE(HasProblem(LoadBad("size: [1.1, 1.6]", "size: [1.1]"), 3, "list of 2 numbers"));
 }
 
 TEST(SceneLoader, RefusesNonPositiveSizesAndOutOfRangeNumbers) {
@@ -129,16 +129,16 @@ TEST(SceneLoader, RefusesDuplicateNames) {
 }
 
 TEST(SceneLoader, RefusesOverlapsOffTableAndOutOfReach) {
-  EXPECT_TRUE(HasProblem(LoadBad("position: [0.5, 0.0]", "position: [0.57, 0.0]"), 16,
+  EXPECT_TRUE(HasProblem(LoadBad("position: [0.66, 0.0]", "position: [0.72, 0.0]"), 16,
                          "overlap"));
-  EXPECT_TRUE(HasProblem(LoadBad("position: [0.6, 0.1]", "position: [0.6, 0.69]"), 17,
+  EXPECT_TRUE(HasProblem(LoadBad("position: [0.74, 0.12]", "position: [0.6, 0.79]"), 17,
                          "off the table"));
-  EXPECT_TRUE(HasProblem(LoadBad("position: [0.6, 0.1]", "position: [0.93, 0.1]"), 17,
+  EXPECT_TRUE(HasProblem(LoadBad("position: [0.74, 0.12]", "position: [0.5, 0.12]"), 17,
                          "arm's side-grasp reach"));
 }
 
 TEST(SceneLoader, RefusesACollidingFinalPlace) {
-  EXPECT_TRUE(HasProblem(LoadBad("place: [0.3, -0.3]", "place: [0.5, 0.02]"), 14,
+  EXPECT_TRUE(HasProblem(LoadBad("place: [0.5, -0.45]", "place: [0.66, 0.02]"), 14,
                          "p_t,f collides with obstacle 'A'"));
 }
 

@@ -69,12 +69,12 @@ TEST(World, ReportsContactsByBodyName) {
     }
   }
   EXPECT_GT(on_table, 0);
-  // O1 weighs 0.25 kg: the table carries its weight
+  // O1 weighs 0.2 kg: the table carries its weight
   double force = 0.0;
   for (const Contact& c : world.Contacts()) {
     if (c.body1 == "O1" || c.body2 == "O1") force += c.normal_force;
   }
-  EXPECT_NEAR(force, 0.25 * 9.81, 0.1);
+  EXPECT_NEAR(force, 0.2 * 9.81, 0.1);
 }
 
 TEST(World, RefusesAModelMujocoCannotCompile) {
