@@ -99,6 +99,7 @@ qtree_test(sim_tests tests/sim/world_test.cc)
 qtree_test(taskplan_tests tests/taskplan/synthetic_oracle_test.cc tests/taskplan/qtree_test.cc
   tests/taskplan/oracle_test.cc tests/taskplan/exact_solver_test.cc)
 qtree_test(control_tests tests/control/geometry_test.cc tests/control/stpik_test.cc)
+qtree_test(motion_tests tests/motion/relocator_test.cc tests/motion/cartesian_planner_test.cc)
 qtree_test(render_tests tests/render/renderer_test.cc)
 qtree_test(cli_tests tests/cli/commands_test.cc)
 

@@ -107,7 +107,7 @@ TrackResult Check(Stpik& stpik, const sim::ArmVector& q0, const CartesianPath& p
 }
 
 TrackResult Track(Stpik& stpik, sim::World& world, const CartesianPath& path,
-                  const std::vector<std::string>& allowed) {
+                  const std::vector<std::string>& allowed, bool stop_on_contact) {
   const StpikOptions& o = stpik.options();
   const double timestep = world.model()->opt.timestep;
   const int substeps = std::max(1, static_cast<int>(std::lround(1.0 / (o.rate * timestep))));
@@ -126,7 +126,13 @@ TrackResult Track(Stpik& stpik, sim::World& world, const CartesianPath& path,
     const sim::ArmVector q = Eigen::Map<const sim::ArmVector>(q_meas.data());
     const StepResult step = stpik.Solve(q, path.At(t));
     r.q.push_back(q);
-    if (Judge(o, step, q, lim, t, path.duration(), &r)) return r;
+    if (Judge(o, step, q, lim, t, path.duration(), &r)) {
+      if (!r.contacts.empty()) {
+        r.status = TrackStatus::kContact;
+        r.reason = "the arm touched " + r.contacts.front();
+      }
+      return r;
+    }
     // the servo target runs ahead by the damping's lag so that the joint moves at qdot
     q_ref += dt * step.qdot;
     for (int k = 0; k < sim::kArmDof; ++k) command[k] = q_ref[k] + damping[k] / kp[k] * step.qdot[k];
@@ -137,10 +143,15 @@ TrackResult Track(Stpik& stpik, sim::World& world, const CartesianPath& path,
       if (arm1 == arm2) continue;
       const std::string& other = arm1 ? c.body2 : c.body1;
       if (std::find(allowed.begin(), allowed.end(), other) != allowed.end()) continue;
-      r.contacts.push_back((arm1 ? c.body1 : c.body2) + "/" + other);
-      r.status = TrackStatus::kContact;
-      r.reason = "the arm touched " + other;
-      return r;
+      const std::string pair = (arm1 ? c.body1 : c.body2) + "/" + other;
+      if (std::find(r.contacts.begin(), r.contacts.end(), pair) == r.contacts.end()) {
+        r.contacts.push_back(pair);
+      }
+      if (stop_on_contact) {
+        r.status = TrackStatus::kContact;
+        r.reason = "the arm touched " + other;
+        return r;
+      }
     }
   }
   return r;

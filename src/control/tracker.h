@@ -45,8 +45,9 @@ TrackResult Check(Stpik& stpik, const sim::ArmVector& q0, const CartesianPath& p
 
 // Drives the simulated arm along the path: at every control step reads the joint state, solves
 // the hierarchy and commands the servos (integrated reference plus damping feed-forward).
-// Contacts between the arm and anything not in `allowed` (body names) end the run.
+// Contacts between the arm and anything not in `allowed` (body names) end the run, or, with
+// `stop_on_contact` false, are recorded (once each) while the run goes on to the end.
 TrackResult Track(Stpik& stpik, sim::World& world, const CartesianPath& path,
-                  const std::vector<std::string>& allowed = {});
+                  const std::vector<std::string>& allowed = {}, bool stop_on_contact = true);
 
 }  // namespace qtree::control

@@ -82,6 +82,45 @@ std::set<std::string> FingersOn(const sim::World& world, const std::string& obje
 
 }  // namespace
 
+std::map<std::string, std::array<double, 3>> ObjectPositions(const sim::World& world,
+                                                             const scene::SceneSpec& scene) {
+  std::map<std::string, std::array<double, 3>> out;
+  for (const scene::ObjectSpec* o : scene.Objects()) out[o->name] = world.BodyPosition(world.BodyId(o->name));
+  return out;
+}
+
+std::string JudgeOutcome(const sim::World& world, const scene::SceneSpec& scene,
+                         const std::string& object,
+                         const std::map<std::string, std::array<double, 3>>& start,
+                         double peak_z, const std::array<double, 2>& destination,
+                         const RelocationOptions& options, std::string* detail) {
+  for (const auto& [name, p0] : start) {
+    if (name == object) continue;
+    const auto p = world.BodyPosition(world.BodyId(name));
+    const double moved = std::hypot(p[0] - p0[0], p[1] - p0[1], p[2] - p0[2]);
+    if (moved > options.others_tolerance) {
+      *detail = name + " moved " + std::to_string(static_cast<int>(moved * 1e3)) + " mm";
+      return "disturbed_others";
+    }
+  }
+  const int body = world.BodyId(object);
+  const auto end = world.BodyPosition(body);
+  if (peak_z - start.at(object)[2] < options.lift_min) {
+    *detail = "the object was not lifted";
+    return "grasp_slipped";
+  }
+  if (std::hypot(end[0] - destination[0], end[1] - destination[1]) > options.place_tolerance) {
+    *detail = "the object ended off its place";
+    return "misplaced";
+  }
+  if (world.BodyTilt(body) * 180.0 / M_PI > options.max_tilt_deg) {
+    *detail = "the object ended tilted";
+    return "misplaced";
+  }
+  (void)scene;
+  return "";
+}
+
 std::vector<std::vector<std::string>> MinimalSets(std::vector<std::vector<std::string>> sets) {
   for (auto& s : sets) {
     std::sort(s.begin(), s.end());
@@ -139,7 +178,7 @@ Relocation Relocator::Relocate(sim::World& world, const std::string& object,
   const CartesianPlanner movables_ignored(table_only, po);
 
   const std::vector<GraspCandidate> candidates = SideGrasps(scene_, *spec, here, options_.grasp);
-  HandVolume hand;
+  const HandVolume hand = options_.hand;
   HandVolume carrying = hand;
   carrying.carrying = true;
 
@@ -282,15 +321,13 @@ Relocation Relocator::Relocate(sim::World& world, const std::string& object,
     loop_options.position_tolerance = std::max(loop_options.position_tolerance, 0.004);
     loop_options.orientation_tolerance = std::max(loop_options.orientation_tolerance, 2.0);
     control::Stpik loop(&kin, loop_options);
-    std::vector<std::array<double, 3>> start_pos;
-    const std::vector<const scene::ObjectSpec*> objects = scene_.Objects();
-    for (const scene::ObjectSpec* o : objects) start_pos.push_back(world.BodyPosition(world.BodyId(o->name)));
+    const std::map<std::string, std::array<double, 3>> start_pos = ObjectPositions(world, scene_);
     std::string failure, failure_detail;
     double top = xyz[2];
     try {
       world.SetFingerTargets(0.0);
       loop.SetObstacles(all, {object});
-      control::TrackResult run = control::Track(loop, world, path_a, {object});
+      control::TrackResult run = control::Track(loop, world, path_a, {object}, false);
       out.trajectory.insert(out.trajectory.end(), run.q.begin(), run.q.end());
       if (!run.ok()) {
         failure = ReasonOf(run.status);
@@ -314,12 +351,12 @@ Relocation Relocator::Relocate(sim::World& world, const std::string& object,
       }
       if (failure.empty()) {
         loop.SetObstacles(all, {object});
-        control::TrackResult run_lift = control::Track(loop, world, path_lift, {object});
+        control::TrackResult run_lift = control::Track(loop, world, path_lift, {object}, false);
         out.trajectory.insert(out.trajectory.end(), run_lift.q.begin(), run_lift.q.end());
         top = std::max(top, world.BodyPosition(body)[2]);
         control::TrackResult run_b = run_lift;
         if (run_lift.ok()) {
-          run_b = control::Track(loop, world, path_b, {object});
+          run_b = control::Track(loop, world, path_b, {object}, false);
           out.trajectory.insert(out.trajectory.end(), run_b.q.begin(), run_b.q.end());
         }
         if (!run_b.ok()) {
@@ -340,7 +377,7 @@ Relocation Relocator::Relocate(sim::World& world, const std::string& object,
         // the retreat starts with the open fingers around the object: it is left out of the
         // clearance tasks, and any contact with it still fails the move
         loop.SetObstacles(sim::ArmKinematics::Obstacles(world), {object});
-        control::TrackResult run_c = control::Track(loop, world, path_c, {});
+        control::TrackResult run_c = control::Track(loop, world, path_c, {}, false);
         out.trajectory.insert(out.trajectory.end(), run_c.q.begin(), run_c.q.end());
         if (!run_c.ok()) {
           failure = ReasonOf(run_c.status);
@@ -373,30 +410,15 @@ Relocation Relocator::Relocate(sim::World& world, const std::string& object,
       failure = "unstable";
       failure_detail = e.what();
     }
-    // contacts decide: lifted, placed upright, nobody else moved
-    if (failure.empty()) {
-      const auto end = world.BodyPosition(body);
-      // the peak height during the carry: the lift phase raised the object at least this much
-      if (top - xyz[2] < options_.lift_min) {
-        failure = "grasp_slipped";
-        failure_detail = "the object was not lifted";
-      } else if (std::hypot(end[0] - destination[0], end[1] - destination[1]) > options_.place_tolerance) {
-        failure = "misplaced";
-        failure_detail = "the object ended off its place";
-      } else if (world.BodyTilt(body) * 180.0 / M_PI > options_.max_tilt_deg) {
-        failure = "misplaced";
-        failure_detail = "the object ended tilted";
-      } else {
-        for (size_t i = 0; i < objects.size(); ++i) {
-          if (objects[i]->name == object) continue;
-          const auto p = world.BodyPosition(world.BodyId(objects[i]->name));
-          const double moved = std::hypot(p[0] - start_pos[i][0], p[1] - start_pos[i][1], p[2] - start_pos[i][2]);
-          if (moved > options_.others_tolerance) {
-            failure = "disturbed_others";
-            failure_detail = objects[i]->name + " moved " + std::to_string(moved * 1e3) + " mm";
-            break;
-          }
-        }
+    // contacts decide: nobody else moved, no unplanned contact, lifted, placed upright
+    if (failure.empty() || failure == "collision") {
+      world.Step(250);  // let whatever was touched come to rest
+      std::string detail;
+      const std::string verdict =
+          JudgeOutcome(world, scene_, object, start_pos, top, destination, options_, &detail);
+      if (verdict == "disturbed_others" || (failure.empty() && !verdict.empty())) {
+        failure = verdict;
+        failure_detail = detail + (failure_detail.empty() ? "" : " (" + failure_detail + ")");
       }
     }
     out.timing["physics"] += Seconds(t0);
@@ -419,6 +441,9 @@ Relocation Relocator::Relocate(sim::World& world, const std::string& object,
                                                        : "every approach is blocked")
                                    : last_detail;
   if (blockers.empty() && last_reason == "occluded") out.reason = "no_grasp";
+  // objects in the way of some approaches, and the others impossible whatever is moved:
+  // occluded (the detail says why the clear approaches failed)
+  if (!out.blockers.empty()) out.reason = "occluded";
   out.timing["total"] = Seconds(start_time);
   return out;
 }

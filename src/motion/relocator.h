@@ -18,6 +18,7 @@ namespace qtree::motion {
 // Options of a relocation; defaults suit the bundled scenes.
 struct RelocationOptions {
   GraspOptions grasp;
+  HandVolume hand;                // the planner's model of the hand and wrist
   PlannerOptions planner;
   control::StpikOptions stpik;
   double linear_speed = 0.1;     // mean tool speed along a segment (m/s)
@@ -62,6 +63,21 @@ class Relocator {
   scene::SceneSpec scene_;
   RelocationOptions options_;
 };
+
+// Where every object of a scene is, by name.
+std::map<std::string, std::array<double, 3>> ObjectPositions(const sim::World& world,
+                                                             const scene::SceneSpec& scene);
+
+// The verdict on a relocation from the physics state it left: every other object moved less
+// than `others_tolerance`, `object` was lifted (its peak height `peak_z` at least `lift_min`
+// above its start), stands within `place_tolerance` of `destination` and upright. Returns ""
+// when all hold, else the reason ("disturbed_others", "grasp_slipped", "misplaced") with a
+// sentence in *detail.
+std::string JudgeOutcome(const sim::World& world, const scene::SceneSpec& scene,
+                         const std::string& object,
+                         const std::map<std::string, std::array<double, 3>>& start,
+                         double peak_z, const std::array<double, 2>& destination,
+                         const RelocationOptions& options, std::string* detail);
 
 // Keeps only the minimal sets (drops duplicates and supersets), each sorted.
 std::vector<std::vector<std::string>> MinimalSets(std::vector<std::vector<std::string>> sets);

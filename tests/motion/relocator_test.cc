@@ -1,0 +1,136 @@
+// Tests for relocator.
+#include "motion/relocator.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "scene/scene_loader.h"
+#include "test_util.h"
+
+namespace qtree::motion {
+namespace {
+
+using qtree::testing::DataPath;
+
+class FreeTest : public ::testing::Test {
+ protected:
+  FreeTest() : scene_(scene::LoadScene(DataPath("scenes/free_test.yaml"))) {}
+  scene::SceneSpec scene_;
+};
+
+TEST_F(FreeTest, AFreeObstacleIsRelocatedInPhysics) {
+  sim::World world(scene_);
+  const auto start = ObjectPositions(world, scene_);
+  Relocator relocator(scene_, RelocationOptions{});
+  const std::array<double, 2> slot = scene_.zone.slots[0];
+  const Relocation r = relocator.Relocate(world, "B", slot);
+  ASSERT_TRUE(r.feasible) << r.reason << ": " << r.detail;
+  EXPECT_TRUE(r.reason.empty());
+  EXPECT_GT(r.trajectory.size(), 1000u);
+  EXPECT_GT(r.timing.at("physics"), 0.0);
+  // B stands upright in its slot; nothing else moved; the arm is back at home
+  const int b = world.BodyId("B");
+  const auto p = world.BodyPosition(b);
+  EXPECT_LT(std::hypot(p[0] - slot[0], p[1] - slot[1]), 0.02);
+  EXPECT_LT(world.BodyTilt(b) * 180.0 / M_PI, 10.0);
+  for (const char* other : {"A", "target"}) {
+    const auto q = world.BodyPosition(world.BodyId(other));
+    const auto& q0 = start.at(other);
+    EXPECT_LT(std::hypot(q[0] - q0[0], q[1] - q0[1], q[2] - q0[2]), 0.005) << other;
+  }
+  const sim::ArmKinematics kin(world);
+  const std::vector<double> q = world.ArmQ();
+  for (int k = 0; k < sim::kArmDof; ++k) EXPECT_NEAR(q[k], kin.home()[k], 0.02) << k;
+  // every executed configuration inside the joint ranges
+  for (const sim::ArmVector& qs : r.trajectory) {
+    for (int k = 0; k < sim::kArmDof; ++k) {
+      ASSERT_GE(qs[k], kin.limits().lo[k]);
+      ASSERT_LE(qs[k], kin.limits().hi[k]);
+    }
+  }
+}
+
+TEST_F(FreeTest, TheOccludedTargetBecomesFeasibleOnceItsBlockerIsMoved) {
+  sim::World world(scene_);
+  Relocator relocator(scene_, RelocationOptions{});
+  const Relocation blocked = relocator.Relocate(world, "target", scene_.target_place);
+  EXPECT_FALSE(blocked.feasible);
+  EXPECT_EQ(blocked.reason, "occluded");
+  ASSERT_FALSE(blocked.blockers.empty());
+  // B alone is one of the alternatives
+  bool has_b = false;
+  for (const auto& set : blocked.blockers) has_b = has_b || set == std::vector<std::string>{"B"};
+  EXPECT_TRUE(has_b);
+  ASSERT_TRUE(relocator.Relocate(world, "B", scene_.zone.slots[0]).feasible);
+  const Relocation after = relocator.Relocate(world, "target", scene_.target_place);
+  EXPECT_TRUE(after.feasible) << after.reason << ": " << after.detail;
+  const auto p = world.BodyPosition(world.BodyId("target"));
+  EXPECT_LT(std::hypot(p[0] - scene_.target_place[0], p[1] - scene_.target_place[1]), 0.02);
+}
+
+TEST_F(FreeTest, BlockersAreSound) {
+  // for each refused move, relocating one of its blocker sets makes it feasible or changes
+  // the answer (planning and STPIK check only, to keep the test short)
+  RelocationOptions options;
+  options.physics = false;
+  Relocator relocator(scene_, options);
+  sim::World world(scene_);
+  const sim::Snapshot start = world.Save();
+  const Relocation refused = relocator.Relocate(world, "target", scene_.target_place);
+  ASSERT_FALSE(refused.feasible);
+  RelocationOptions physical;
+  Relocator mover(scene_, physical);
+  for (const auto& set : refused.blockers) {
+    world.Restore(start);
+    bool moved_all = true;
+    for (size_t i = 0; i < set.size(); ++i) {
+      moved_all = moved_all && mover.Relocate(world, set[i], scene_.zone.slots[i]).feasible;
+    }
+    if (!moved_all) continue;  // a set that cannot be relocated itself says nothing
+    const Relocation again = relocator.Relocate(world, "target", scene_.target_place);
+    EXPECT_TRUE(again.feasible || again.reason != refused.reason || again.blockers != refused.blockers)
+        << "relocating " << set.front() << " changed nothing";
+  }
+}
+
+TEST_F(FreeTest, SameInputsGiveIdenticalAnswersAndTrajectories) {
+  std::vector<Relocation> runs;
+  for (int i = 0; i < 2; ++i) {
+    sim::World world(scene_);
+    runs.push_back(Relocator(scene_, RelocationOptions{}).Relocate(world, "B", scene_.zone.slots[0]));
+  }
+  EXPECT_EQ(runs[0].feasible, runs[1].feasible);
+  EXPECT_EQ(runs[0].reason, runs[1].reason);
+  ASSERT_EQ(runs[0].trajectory.size(), runs[1].trajectory.size());
+  for (size_t i = 0; i < runs[0].trajectory.size(); ++i) {
+    ASSERT_EQ(runs[0].trajectory[i], runs[1].trajectory[i]) << i;
+  }
+}
+
+TEST_F(FreeTest, AKnockedOverNeighbourIsJudgedDisturbed) {
+  // the verdict that ends every relocation: knock A over in the simulation, then judge
+  sim::World world(scene_);
+  const auto start = ObjectPositions(world, scene_);
+  const int a = world.BodyId("A");
+  const int dof = world.model()->jnt_dofadr[world.model()->body_jntadr[a]];
+  world.mutable_data()->qvel[dof + 1] = 0.6;  // a sideways shove
+  world.mutable_data()->qvel[dof + 3] = 8.0;  // and a tip
+  world.Step(500);
+  ASSERT_GT(world.BodyTilt(a), 0.3);  // it really fell
+  std::string detail;
+  const std::string verdict = JudgeOutcome(world, scene_, "B", start, start.at("B")[2] + 0.1,
+                                           {start.at("B")[0], start.at("B")[1]},
+                                           RelocationOptions{}, &detail);
+  EXPECT_EQ(verdict, "disturbed_others");
+  EXPECT_NE(detail.find("A moved"), std::string::npos);
+}
+
+TEST(MinimalSets, DropsSupersetsAndDuplicates) {
+  const auto sets = MinimalSets({{"B", "A"}, {"A"}, {"C", "D"}, {"D", "C"}, {"A", "C"}});
+  const std::vector<std::vector<std::string>> expected = {{"A"}, {"C", "D"}};
+  EXPECT_EQ(sets, expected);
+}
+
+}  // namespace
+}  // namespace qtree::motion
