@@ -1,6 +1,6 @@
 # Scenario 3 (after the paper's Sect. 4): 15 obstacles in two rows around a green target.
 # Side grasps only, every object inside the arm's side-grasp band (0.62 .. 0.80 m from the base).
-# The structure claimed here is the design intent; `qtree scene analyze` measures it (see README).
+# Not yet measured with the motion layer: the structure of the paper's scenario is the intent only.
 name: scenario3
 table:
   size: [1.1, 1.8]
@@ -35,21 +35,21 @@ obstacles:
   - {name: O15, shape: box, size: [0.05, 0.05, 0.15], position: [0.620, -0.290], mass: 0.3}
 relocation_zone:
   slots:
-    - [0.483, 0.478]
-    - [0.483, -0.478]
-    - [0.423, 0.533]
-    - [0.423, -0.533]
-    - [0.356, 0.579]
-    - [0.356, -0.579]
-    - [0.284, 0.618]
-    - [0.284, -0.618]
-    - [0.555, 0.549]
-    - [0.555, -0.549]
-    - [0.485, 0.611]
-    - [0.485, -0.611]
-    - [0.408, 0.665]
-    - [0.408, -0.665]
-    - [0.326, 0.709]
+    - [0.348, 0.607]
+    - [0.348, -0.607]
+    - [0.273, 0.645]
+    - [0.273, -0.645]
+    - [0.194, 0.673]
+    - [0.194, -0.673]
+    - [0.112, 0.691]
+    - [0.112, -0.691]
+    - [0.388, 0.677]
+    - [0.388, -0.677]
+    - [0.304, 0.718]
+    - [0.304, -0.718]
+    - [0.216, 0.749]
+    - [0.216, -0.749]
+    - [0.125, 0.770]
 cameras:
   - {name: front, position: [1.55, -0.95, 1.55], lookat: [0.5, 0.0, 0.75], fovy: 45}
   - {name: top, position: [0.5, 0.0, 2.3], lookat: [0.5, 0.0, 0.7], fovy: 45}

@@ -327,6 +327,63 @@ int Bench(const PlanArgs& a, int runs, const std::vector<std::string>& policy_na
   return static_cast<int>(ExitCode::kOk);
 }
 
+// The main job: check the scene, plan with H-eps-greedy on the physics oracle, and render the
+// keyframes of the plan (before, after each relocation) to renders/<scene>/keyframes.png.
+int MainJob(const std::string& path) {
+  const int checked = SceneCheck(path, false);
+  if (checked != 0) return checked;
+  PlanArgs a;
+  a.scene = path;
+  std::printf("\nplanning with H-eps-greedy on the physics oracle (seed 1)\n");
+  const scene::SceneSpec s = scene::LoadScene(path);
+  PhysicsOracle oracle(s, RelocationOptionsOf(false));
+  taskplan::QTreeOptions options = OptionsOf(a);
+  const auto start = std::chrono::steady_clock::now();
+  taskplan::QTree tree(&oracle, options);
+  const taskplan::TrainingResult r = tree.Train([&](const taskplan::Progress& p) {
+    std::fprintf(stderr, "  episode %5d  oracle calls %5d  eps %.4f  Qbar %10.3f  %.1f s\n", p.episode,
+                 p.oracle_calls, p.epsilon, p.qbar,
+                 std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
+  });
+  std::string seq;
+  for (const std::string& x : r.sequence) seq += (seq.empty() ? "" : " -> ") + x;
+  std::printf("sequence: %s%s\nepisodes %d, oracle calls %d, %s\n", seq.empty() ? "(none)" : seq.c_str(),
+              r.found ? "" : "  (target not reached)", r.episodes, r.oracle_calls,
+              r.converged ? "steady state" : "stopped at Ep_max");
+  if (!r.found) {
+    const taskplan::Answer t = oracle.Ask({}, s.target.name);
+    std::printf("the target from the start: %s", t.reason.c_str());
+    for (const auto& set : t.blockers) {
+      std::string names;
+      for (const std::string& n : set) names += (names.empty() ? "" : " + ") + n;
+      std::printf("; blocked until %s", names.c_str());
+    }
+    std::printf("\n");
+    return static_cast<int>(ExitCode::kNoSolution);
+  }
+  // keyframes: the scene before, and after each relocation of the plan
+  std::vector<render::Image> frames;
+  {
+    render::OffscreenRenderer renderer(oracle.world(), std::min(480, s.render_width),
+                                       std::min(360, s.render_height));
+    const std::string camera = s.cameras.empty() ? "" : s.cameras.front().name;
+    for (size_t k = 0; k <= r.sequence.size(); ++k) {
+      std::string why;
+      if (!oracle.ShowStateAfter(taskplan::Sequence(r.sequence.begin(), r.sequence.begin() + k), &why)) {
+        throw std::runtime_error("replaying the plan failed: " + why);
+      }
+      frames.push_back(renderer.Render(oracle.world(), camera));
+    }
+  }
+  const fs::path dir = fs::path(scene::DataDir()) / "renders" / s.name;
+  fs::create_directories(dir);
+  const std::string sheet = (dir / "keyframes.png").string();
+  render::WritePng(render::ContactSheet(frames, std::min<int>(3, frames.size()), 2), sheet + ".tmp.png");
+  fs::rename(sheet + ".tmp.png", sheet);
+  std::printf("keyframes: %s\n", sheet.c_str());
+  return static_cast<int>(ExitCode::kOk);
+}
+
 int Relocate(const std::string& path, const std::string& object, const std::string& after,
              bool json, bool no_physics) {
   const scene::SceneSpec s = scene::LoadScene(path);
@@ -474,9 +531,9 @@ int Run(int argc, char** argv) {
   });
 
   // the main job
-  CLI::App* run = app.add_subcommand("run", "the main job on a scene (for now: check it)");
+  CLI::App* run = app.add_subcommand("run", "the main job: check, plan with physics, keyframes");
   run->add_option("SCENE", scene_path, "scene YAML file")->required();
-  run->callback([&] { code = SceneCheck(scene_path, false); });
+  run->callback([&] { code = MainJob(scene_path); });
 
   try {
     app.parse(argc, argv);

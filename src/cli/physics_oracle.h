@@ -23,6 +23,11 @@ class PhysicsOracle : public taskplan::FeasibilityOracle {
   std::string Target() const override { return scene_.target.name; }
   std::string ContentHash() const override { return hash_; }
 
+  // Puts the oracle's world in the state after `prefix` (relocating what is not cached yet);
+  // false, with the reason in *why, when some step of it is infeasible.
+  bool ShowStateAfter(const taskplan::Sequence& prefix, std::string* why) { return Reach(prefix, why); }
+  const sim::World& world() const { return *world_; }
+
   // The full answer of the last computed call (timings, trajectory).
   const motion::Relocation& last() const { return last_; }
 

@@ -2,6 +2,7 @@
 #include "motion/relocator.h"
 
 #include <algorithm>
+#include <cctype>
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
@@ -62,12 +63,24 @@ std::string ReasonOf(control::TrackStatus s) {
   return "no_ik";
 }
 
-// The object named in a clearance failure ("link_4_col/O3 clearance ..." -> "O3").
-std::string ObstacleIn(const std::string& reason) {
-  const size_t slash = reason.find('/');
-  if (slash == std::string::npos) return "";
-  const size_t end = reason.find(' ', slash);
-  return reason.substr(slash + 1, end == std::string::npos ? std::string::npos : end - slash - 1);
+// The objects named in a failure's active tasks ("link_4_col/O3, finger_1_col/O2 ..." -> O3, O2),
+// keeping only names of the scene's objects.
+std::vector<std::string> ObstaclesIn(const std::string& reason, const scene::SceneSpec& scene) {
+  std::vector<std::string> out;
+  size_t at = 0;
+  while ((at = reason.find('/', at)) != std::string::npos) {
+    size_t end = at + 1;
+    while (end < reason.size() && (std::isalnum(static_cast<unsigned char>(reason[end])) ||
+                                   reason[end] == '_' || reason[end] == '-')) {
+      ++end;
+    }
+    const std::string name = reason.substr(at + 1, end - at - 1);
+    if (scene.Find(name) != nullptr && std::find(out.begin(), out.end(), name) == out.end()) {
+      out.push_back(name);
+    }
+    at = end;
+  }
+  return out;
 }
 
 // Finger bodies touching the object.
@@ -298,12 +311,16 @@ Relocation Relocator::Relocate(sim::World& world, const std::string& object,
       char at[64];
       std::snprintf(at, sizeof at, " at %.1f s", check.time);
       last_detail = "STPIK check, " + phase + at + ": " + check.reason;
-      const std::string hit = ObstacleIn(check.reason);
-      if (!hit.empty() && hit != "table_top" && hit != object) blockers.push_back({hit});
+      // the objects that held the arm: moving them (all) opens this approach
+      std::vector<std::string> hit = ObstaclesIn(check.reason, scene_);
+      hit.erase(std::remove(hit.begin(), hit.end(), object), hit.end());
+      if (!hit.empty()) blockers.push_back(hit);
       continue;
     }
     out.approach_yaw = g.yaw;
     if (!options_.physics) {
+      // planning only: the object is set down at its place without simulating the move
+      world.PlaceBody(object, {destination[0], destination[1], table + 0.5 * spec->height});
       out.feasible = true;
       out.reason.clear();
       out.detail = "planned and checked (no physics)";

@@ -220,6 +220,22 @@ void World::SetFingerTargets(double q) {
   }
 }
 
+void World::PlaceBody(const std::string& body, const std::array<double, 3>& position) {
+  const int b = BodyId(body);
+  if (b < 0 || m_->body_jntnum[b] < 1 || m_->jnt_type[m_->body_jntadr[b]] != mjJNT_FREE) {
+    throw SimError("no free body named '" + body + "'");
+  }
+  const int j = m_->body_jntadr[b];
+  mjtNum* q = d_->qpos + m_->jnt_qposadr[j];
+  q[0] = position[0];
+  q[1] = position[1];
+  q[2] = position[2];
+  q[3] = 1.0;
+  q[4] = q[5] = q[6] = 0.0;
+  for (int k = 0; k < 6; ++k) d_->qvel[m_->jnt_dofadr[j] + k] = 0.0;
+  mj_forward(m_, d_);
+}
+
 bool World::SetWeld(const std::string& object, bool on) {
   const int eq = mj_name2id(m_, mjOBJ_EQUALITY, ("hold_" + object).c_str());
   if (eq < 0) return false;

@@ -91,6 +91,10 @@ class World {
   void SetArmTargets(const std::vector<double>& q_ref);
   // Sets the 3 finger servos' targets (rad, 0 open .. 1.51 closed).
   void SetFingerTargets(double q);
+  // Puts a free body at rest at a position, upright (its free joint's qpos, zero velocity),
+  // then recomputes the kinematics. For planning without physics.
+  void PlaceBody(const std::string& body, const std::array<double, 3>& position);
+
   // Activates (with the current relative pose) or releases the weld `hold_<object>` between the
   // hand and an object. Returns false when the model has no such weld.
   bool SetWeld(const std::string& object, bool on);
