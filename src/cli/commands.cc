@@ -378,7 +378,7 @@ int MainJob(const std::string& path) {
   const fs::path dir = fs::path(scene::DataDir()) / "renders" / s.name;
   fs::create_directories(dir);
   const std::string sheet = (dir / "keyframes.png").string();
-  render::WritePng(render::ContactSheet(frames, std::min<int>(3, frames.size()), 2), sheet + ".tmp.png");
+  render::WritePng(render::ContactSheet(frames, std::min<int>(4, frames.size()), 2), sheet + ".tmp.png");
   fs::rename(sheet + ".tmp.png", sheet);
   std::printf("keyframes: %s\n", sheet.c_str());
   return static_cast<int>(ExitCode::kOk);

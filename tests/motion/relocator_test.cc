@@ -134,3 +134,24 @@ TEST(MinimalSets, DropsSupersetsAndDuplicates) {
 
 }  // namespace
 }  // namespace qtree::motion
+
+namespace qtree::motion {
+namespace {
+
+TEST(Scenario1, TargetIsOccludedUntilItsOptimalSequenceIsRelocated) {
+  const scene::SceneSpec s = scene::LoadScene(qtree::testing::DataPath("scenes/scenario1.yaml"));
+  sim::World world(s);
+  const Relocator relocator(s, RelocationOptions{});
+  const Relocation first = relocator.Relocate(world, "target", s.target_place);
+  EXPECT_FALSE(first.feasible);
+  EXPECT_EQ(first.reason, "occluded");
+  EXPECT_FALSE(first.blockers.empty());
+  // the measured optimum (qtree scene analyze): O5, O4, then the target
+  ASSERT_TRUE(relocator.Relocate(world, "O5", s.zone.slots[0]).feasible);
+  ASSERT_TRUE(relocator.Relocate(world, "O4", s.zone.slots[1]).feasible);
+  const Relocation last = relocator.Relocate(world, "target", s.target_place);
+  EXPECT_TRUE(last.feasible) << last.reason << ": " << last.detail;
+}
+
+}  // namespace
+}  // namespace qtree::motion
