@@ -84,6 +84,23 @@ int SceneMjcf(const std::string& path, const std::string& out) {
   return static_cast<int>(ExitCode::kOk);
 }
 
+// Writes a text file atomically (a temporary file renamed into place); InputError otherwise.
+void WriteText(const std::string& path, const std::string& text) {
+  const fs::path p(path);
+  if (p.has_parent_path() && !fs::is_directory(p.parent_path())) {
+    throw InputError({InputProblem{path, 0, 0, "output folder does not exist"}});
+  }
+  const std::string tmp = path + ".tmp";
+  std::ofstream f(tmp);
+  f << text;
+  f.close();
+  if (!f) {
+    fs::remove(tmp);
+    throw InputError({InputProblem{path, 0, 0, "cannot write file"}});
+  }
+  fs::rename(tmp, path);
+}
+
 int SceneRender(const std::string& path, const std::string& out, const std::string& camera,
                 int width, int height, double settle) {
   scene::SceneSpec s = scene::LoadScene(path);
@@ -113,19 +130,7 @@ int SceneGenerate(int obstacles, uint64_t seed, const std::string& out) {
   if (out.empty() || out == "-") {
     std::cout << text;
   } else {
-    const fs::path p(out);
-    if (p.has_parent_path() && !fs::is_directory(p.parent_path())) {
-      throw InputError({InputProblem{out, 0, 0, "output folder does not exist"}});
-    }
-    const std::string tmp = out + ".tmp";
-    std::ofstream f(tmp);
-    f << text;
-    f.close();
-    if (!f) {
-      fs::remove(tmp);
-      throw InputError({InputProblem{out, 0, 0, "cannot write file"}});
-    }
-    fs::rename(tmp, out);
+    WriteText(out, text);
     std::fprintf(stderr, "wrote %s (%d obstacles, seed %llu)\n", out.c_str(), obstacles,
                  static_cast<unsigned long long>(seed));
   }
@@ -189,22 +194,6 @@ taskplan::QTreeOptions OptionsOf(const PlanArgs& a) {
   o.steady_episodes = a.steady_episodes;
   o.Validate();
   return o;
-}
-
-void WriteText(const std::string& path, const std::string& text) {
-  const fs::path p(path);
-  if (p.has_parent_path() && !fs::is_directory(p.parent_path())) {
-    throw InputError({InputProblem{path, 0, 0, "output folder does not exist"}});
-  }
-  const std::string tmp = path + ".tmp";
-  std::ofstream f(tmp);
-  f << text;
-  f.close();
-  if (!f) {
-    fs::remove(tmp);
-    throw InputError({InputProblem{path, 0, 0, "cannot write file"}});
-  }
-  fs::rename(tmp, path);
 }
 
 int Plan(const PlanArgs& a) {
