@@ -78,7 +78,8 @@ target_link_libraries(qtree_taskplan PUBLIC qtree_common nlohmann_json::nlohmann
 
 add_library(qtree_cli STATIC
   src/cli/commands.cc
-  src/cli/physics_oracle.cc)
+  src/cli/physics_oracle.cc
+  src/cli/plot.cc)
 target_link_libraries(qtree_cli PUBLIC qtree_motion qtree_render qtree_taskplan CLI11::CLI11 nlohmann_json::nlohmann_json)
 
 add_executable(qtree src/cli/main.cc)

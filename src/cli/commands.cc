@@ -17,6 +17,7 @@
 #include "scene/scene_loader.h"
 #include "render/renderer.h"
 #include "cli/physics_oracle.h"
+#include "cli/plot.h"
 #include "sim/settle.h"
 #include "sim/world.h"
 #include "taskplan/bench.h"
@@ -290,7 +291,12 @@ int Bench(const PlanArgs& a, int runs, const std::vector<std::string>& policy_na
           const std::string& csv, const std::string& plot, int threads_wanted) {
   int threads = threads_wanted;
   if (runs < 1) throw InputError("--runs: expected at least 1");
-  if (!plot.empty()) throw NotYetError("--plot (Fig. 4 and 5 as PNG) is not implemented yet");
+  if (!plot.empty()) {
+    const fs::path p(plot);
+    if (p.has_parent_path() && !fs::is_directory(p.parent_path())) {
+      throw InputError({InputProblem{plot, 0, 0, "output folder does not exist"}});
+    }
+  }
   const taskplan::QTreeOptions options = OptionsOf(a);
   std::vector<taskplan::Policy> policies;
   for (const std::string& p : policy_names) policies.push_back(taskplan::ParsePolicy(p));
@@ -310,7 +316,21 @@ int Bench(const PlanArgs& a, int runs, const std::vector<std::string>& policy_na
       options, exact.optimal, threads);
   const double seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  std::cout << taskplan::FormatTable(taskplan::Summarize(result));
+  const std::vector<taskplan::PolicySummary> summary = taskplan::Summarize(result);
+  std::cout << taskplan::FormatTable(summary);
+  if (!plot.empty()) {
+    // Fig. 4 (first time the optimum is reached) and Fig. 5 (episodes to steady state)
+    Panel first{"1st* episode", {}}, converge{"episodes", {}}, calls{"mp calls", {}};
+    for (const taskplan::PolicySummary& ps : summary) {
+      first.bars.push_back({taskplan::PolicyName(ps.policy), ps.first_optimal.mean, ps.first_optimal.std});
+      converge.bars.push_back({taskplan::PolicyName(ps.policy), ps.episodes.mean, ps.episodes.std});
+      calls.bars.push_back({taskplan::PolicyName(ps.policy), ps.oracle_calls.mean, ps.oracle_calls.std});
+    }
+    const std::string tmp = plot + ".tmp.png";
+    render::WritePng(BarChart({first, converge, calls}), tmp);
+    fs::rename(tmp, plot);
+    std::fprintf(stderr, "bench: wrote %s\n", plot.c_str());
+  }
   std::fprintf(stderr, "bench: %zu trainings in %.3f s\n", result.size(), seconds);
   if (!csv.empty()) WriteText(csv, taskplan::FormatCsv(result));
   return static_cast<int>(ExitCode::kOk);
@@ -497,7 +517,7 @@ int Run(int argc, char** argv) {
   bench->add_option("--runs", runs, "trainings per policy, seeds 1..runs (default 50)");
   bench->add_option("--policies", policies, "policies to compare (default lrnd hlrnd heg)");
   bench->add_option("--csv", csv, "write every run as CSV");
-  bench->add_option("--plot", plot, "write Fig. 4 and 5 as PNG (not yet)");
+  bench->add_option("--plot", plot, "write Fig. 4 and 5 (1st*, episodes, MP calls) as PNG");
   bench->add_option("--threads", threads, "worker threads (default: all cores)");
   bench->callback([&] { code = Bench(plan_args, runs, policies, csv, plot, threads); });
 

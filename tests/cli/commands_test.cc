@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
+#include <fstream>
 
 #include "test_util.h"
 
@@ -126,6 +127,20 @@ TEST(Cli, BenchPrintsThePapersTable) {
   EXPECT_NE(r.out.find("MP_call"), std::string::npos);
   EXPECT_NE(r.out.find("heg"), std::string::npos);
   EXPECT_TRUE(std::filesystem::exists(dir + "/runs.csv"));
+  // Fig. 4 and 5 as a PNG
+  const auto plotted = RunQtree("bench --synthetic " + DataPath("scenes/synthetic/paper_n5.yaml") +
+                                    " --runs 5 --plot " + dir + "/fig.png",
+                                "bench_plot");
+  EXPECT_EQ(plotted.exit_code, 0) << plotted.err;
+  std::ifstream png(dir + "/fig.png", std::ios::binary);
+  std::string magic(4, '\0');
+  png.read(&magic[0], 4);
+  EXPECT_EQ(magic.substr(1, 3), "PNG");
+  EXPECT_EQ(RunQtree("bench --synthetic " + DataPath("scenes/synthetic/paper_n5.yaml") +
+                         " --runs 2 --plot /nonexistent/dir/fig.png",
+                     "bench_plot_bad")
+                .exit_code,
+            2);
 }
 
 }  // namespace
