@@ -10,6 +10,7 @@
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <unistd.h>
 
 #include "common/error.h"
 #include "scene/mjcf_composer.h"
@@ -197,6 +198,24 @@ taskplan::QTreeOptions OptionsOf(const PlanArgs& a) {
   return o;
 }
 
+// Where every object stands after each step of a plan (for replays to compare against).
+ordered_json StepsOf(PhysicsOracle* oracle, const taskplan::Sequence& sequence) {
+  ordered_json steps = ordered_json::array();
+  for (size_t k = 1; k <= sequence.size(); ++k) {
+    std::string why;
+    if (!oracle->ShowStateAfter(taskplan::Sequence(sequence.begin(), sequence.begin() + k), &why)) {
+      throw std::runtime_error("the planned sequence does not replay: " + why);
+    }
+    ordered_json positions;
+    for (const auto& [name, p] : motion::ObjectPositions(oracle->world(), oracle->scene())) {
+      positions[name] = {std::round(p[0] * 1e6) / 1e6, std::round(p[1] * 1e6) / 1e6,
+                         std::round(p[2] * 1e6) / 1e6};
+    }
+    steps.push_back({{"object", sequence[k - 1]}, {"positions", positions}});
+  }
+  return steps;
+}
+
 int Plan(const PlanArgs& a) {
   const taskplan::QTreeOptions options = OptionsOf(a);
   std::unique_ptr<taskplan::FeasibilityOracle> oracle = MakeOracle(a);
@@ -238,6 +257,10 @@ int Plan(const PlanArgs& a) {
                      {"optimal_level", exact.optimal_level},
                      {"feasible_sequences", exact.feasible_count},
                      {"xi_t", exact.total_sequences}};
+  if (auto* physics = dynamic_cast<PhysicsOracle*>(oracle.get()); physics != nullptr && r.found) {
+    j["scene"] = a.scene;
+    j["steps"] = StepsOf(physics, r.sequence);
+  }
   j["timing"] = {{"train_seconds", train_seconds}};
   if (!a.out.empty()) WriteText(a.out, j.dump(2) + "\n");
   if (a.json) {
@@ -336,6 +359,145 @@ int Bench(const PlanArgs& a, int runs, const std::vector<std::string>& policy_na
   return static_cast<int>(ExitCode::kOk);
 }
 
+// Options of `qtree render`.
+struct RenderArgs {
+  std::string scene, plan, out_dir, camera, video;
+  int fps = 30, width = 640, height = 480;
+};
+
+// Replays a plan's relocations in physics from the initial state and writes numbered frames,
+// a keyframes sheet and the per-step outcome into args.out_dir (all or nothing).
+int RenderPlan(const RenderArgs& args) {
+  // every input is checked before any work
+  scene::SceneSpec s = scene::LoadScene(args.scene);
+  std::ifstream in(args.plan);
+  if (!in) throw InputError({InputProblem{args.plan, 0, 0, "cannot open the plan file"}});
+  ordered_json plan;
+  try {
+    plan = ordered_json::parse(in);
+  } catch (const std::exception& e) {
+    throw InputError({InputProblem{args.plan, 0, 0, std::string("not a JSON plan: ") + e.what()}});
+  }
+  if (!plan.contains("sequence") || !plan["sequence"].is_array() || plan["sequence"].empty()) {
+    throw InputError({InputProblem{args.plan, 0, 0, "expected a non-empty \"sequence\" of object names"}});
+  }
+  taskplan::Sequence sequence;
+  std::vector<InputProblem> problems;
+  for (const auto& x : plan["sequence"]) {
+    if (!x.is_string() || s.Find(x.get<std::string>()) == nullptr) {
+      problems.push_back({args.plan, 0, 0, "\"sequence\" names " + x.dump() + ", not an object of " + args.scene});
+    } else {
+      sequence.push_back(x.get<std::string>());
+    }
+  }
+  if (!problems.empty()) throw InputError(problems);
+  if (args.fps < 1 || args.fps > 120) throw InputError("--fps: expected 1 to 120");
+  if (args.width < 16 || args.height < 16 || args.width > 4096 || args.height > 4096) {
+    throw InputError("--width/--height: expected 16 to 4096 pixels");
+  }
+  if (!args.video.empty() && std::system("command -v ffmpeg >/dev/null 2>&1") != 0) {
+    throw InputError("--video: ffmpeg is not installed");
+  }
+  const fs::path out(args.out_dir);
+  const fs::path parent = out.has_parent_path() ? out.parent_path() : fs::path(".");
+  std::error_code ec;
+  if (!fs::is_directory(parent, ec)) {
+    throw InputError({InputProblem{args.out_dir, 0, 0, "the output folder's parent does not exist"}});
+  }
+  // frames go to a scratch folder first, moved into place only when everything succeeded
+  const fs::path scratch = parent / (".qtree-render-" + std::to_string(::getpid()));
+  fs::remove_all(scratch, ec);
+  if (!fs::create_directories(scratch, ec) || ec) {
+    throw InputError({InputProblem{args.out_dir, 0, 0, "cannot write in the output folder"}});
+  }
+  struct Cleanup {
+    fs::path dir;
+    ~Cleanup() {
+      std::error_code e;
+      if (!dir.empty()) fs::remove_all(dir, e);
+    }
+  } cleanup{scratch};
+
+  s.render_width = std::max(s.render_width, args.width);
+  s.render_height = std::max(s.render_height, args.height);
+  sim::World world(s);
+  render::OffscreenRenderer renderer(world, args.width, args.height);
+  const std::string camera = !args.camera.empty() ? args.camera : (s.cameras.empty() ? "" : s.cameras.front().name);
+  int frame = 0;
+  double next_time = 0.0;
+  auto shoot = [&](const sim::World& w) {
+    char name[32];
+    std::snprintf(name, sizeof name, "frame_%05d.png", frame++);
+    render::WritePng(renderer.Render(w, camera), (scratch / name).string());
+  };
+  world.set_step_observer([&](const sim::World& w) {
+    if (w.data()->time + 1e-9 >= next_time) {
+      shoot(w);
+      next_time += 1.0 / args.fps;
+    }
+  });
+  std::vector<render::Image> keyframes = {renderer.Render(world, camera)};
+  shoot(world);
+  PhysicsOracle destinations(s, RelocationOptionsOf(false));  // slots and p_t,f, in plan order
+  const motion::Relocator relocator(s, RelocationOptionsOf(false));
+  ordered_json steps = ordered_json::array();
+  for (size_t k = 0; k < sequence.size(); ++k) {
+    const std::string& object = sequence[k];
+    const motion::Relocation r = relocator.Relocate(world, object, destinations.Destination(object, k));
+    if (!r.feasible) {
+      throw InputError({InputProblem{args.plan, 0, 0, "the plan is infeasible in " + args.scene + ": step " +
+                                                          std::to_string(k + 1) + " (" + object + ") " +
+                                                          r.reason + ": " + r.detail}});
+    }
+    // the replay must reach the states planning reached
+    if (plan.contains("steps") && plan["steps"].size() > k) {
+      const auto& recorded = plan["steps"][k]["positions"];
+      for (const auto& [name, p] : motion::ObjectPositions(world, s)) {
+        if (!recorded.contains(name)) continue;
+        const auto q = recorded[name].get<std::vector<double>>();
+        const double d = std::hypot(p[0] - q[0], p[1] - q[1], p[2] - q[2]);
+        if (d > 1e-4) {
+          throw std::runtime_error("the replay diverged from the plan at step " + std::to_string(k + 1) +
+                                   ": " + name + " is " + std::to_string(d * 1e3) + " mm away");
+        }
+      }
+    }
+    keyframes.push_back(renderer.Render(world, camera));
+    steps.push_back({{"object", object}, {"feasible", true}, {"detail", r.detail},
+                     {"control_steps", r.trajectory.size()}});
+    std::fprintf(stderr, "render: step %zu/%zu %s relocated, %d frames\n", k + 1, sequence.size(),
+                 object.c_str(), frame);
+  }
+  world.set_step_observer(nullptr);
+  render::WritePng(render::ContactSheet(keyframes, std::min<int>(4, keyframes.size()), 2),
+                   (scratch / "keyframes.png").string());
+  ordered_json report;
+  report["scene"] = args.scene;
+  report["sequence"] = sequence;
+  report["steps"] = steps;
+  report["frames"] = frame;
+  report["fps"] = args.fps;
+  std::ofstream(scratch / "plan.json") << report.dump(2) << "\n";
+  // into place: old frames out, new files in
+  fs::create_directories(out, ec);
+  if (ec) throw InputError({InputProblem{args.out_dir, 0, 0, "cannot create the output folder"}});
+  for (const auto& entry : fs::directory_iterator(out)) {
+    const std::string n = entry.path().filename().string();
+    if (n.rfind("frame_", 0) == 0) fs::remove(entry.path(), ec);
+  }
+  for (const auto& entry : fs::directory_iterator(scratch)) {
+    fs::rename(entry.path(), out / entry.path().filename(), ec);
+    if (ec) throw InputError({InputProblem{args.out_dir, 0, 0, "cannot write in the output folder"}});
+  }
+  if (!args.video.empty()) {
+    const std::string cmd = "ffmpeg -loglevel error -y -framerate " + std::to_string(args.fps) + " -i '" +
+                            (out / "frame_%05d.png").string() + "' -pix_fmt yuv420p '" + args.video + "'";
+    if (std::system(cmd.c_str()) != 0) throw InputError({InputProblem{args.video, 0, 0, "ffmpeg failed"}});
+  }
+  std::fprintf(stderr, "render: %d frames, keyframes.png and plan.json in %s\n", frame, args.out_dir.c_str());
+  return static_cast<int>(ExitCode::kOk);
+}
+
 // The main job: check the scene, plan with H-eps-greedy on the physics oracle, and render the
 // keyframes of the plan (before, after each relocation) to renders/<scene>/keyframes.png.
 int MainJob(const std::string& path) {
@@ -370,26 +532,23 @@ int MainJob(const std::string& path) {
     std::printf("\n");
     return static_cast<int>(ExitCode::kNoSolution);
   }
-  // keyframes: the scene before, and after each relocation of the plan
-  std::vector<render::Image> frames;
-  {
-    render::OffscreenRenderer renderer(oracle.world(), std::min(480, s.render_width),
-                                       std::min(360, s.render_height));
-    const std::string camera = s.cameras.empty() ? "" : s.cameras.front().name;
-    for (size_t k = 0; k <= r.sequence.size(); ++k) {
-      std::string why;
-      if (!oracle.ShowStateAfter(taskplan::Sequence(r.sequence.begin(), r.sequence.begin() + k), &why)) {
-        throw std::runtime_error("replaying the plan failed: " + why);
-      }
-      frames.push_back(renderer.Render(oracle.world(), camera));
-    }
-  }
+  // render the plan (frames, keyframes, plan.json) by replaying it in physics
   const fs::path dir = fs::path(scene::DataDir()) / "renders" / s.name;
   fs::create_directories(dir);
-  const std::string sheet = (dir / "keyframes.png").string();
-  render::WritePng(render::ContactSheet(frames, std::min<int>(4, frames.size()), 2), sheet + ".tmp.png");
-  fs::rename(sheet + ".tmp.png", sheet);
-  std::printf("keyframes: %s\n", sheet.c_str());
+  ordered_json plan_json;
+  plan_json["sequence"] = r.sequence;
+  plan_json["steps"] = StepsOf(&oracle, r.sequence);
+  const std::string plan_path = (dir / "plan_trained.json").string();
+  WriteText(plan_path, plan_json.dump(2) + "\n");
+  RenderArgs ra;
+  ra.scene = path;
+  ra.plan = plan_path;
+  ra.out_dir = dir.string();
+  ra.fps = 10;
+  ra.width = 480;
+  ra.height = 360;
+  RenderPlan(ra);
+  std::printf("rendered: %s (frames, keyframes.png, plan.json)\n", dir.string().c_str());
   return static_cast<int>(ExitCode::kOk);
 }
 
@@ -531,13 +690,17 @@ int Run(int argc, char** argv) {
   relocate->add_flag("--json", json, "print the answer as JSON");
   relocate->add_flag("--no-physics", no_physics, "plan and STPIK-check only, no MuJoCo run");
   relocate->callback([&] { code = Relocate(scene_path, object_name, after, json, no_physics); });
-  CLI::App* render = app.add_subcommand("render", "render a plan to PNG frames (not yet)");
-  render->add_option("SCENE", scene_path, "scene YAML file")->required();
-  render->allow_extras();
-  render->callback([&] {
-    scene::LoadScene(scene_path);
-    throw NotYetError("render needs off-screen rendering (issue 6)");
-  });
+  RenderArgs render_args;
+  CLI::App* render = app.add_subcommand("render", "replay a plan in physics and render PNG frames");
+  render->add_option("SCENE", render_args.scene, "scene YAML file")->required();
+  render->add_option("--plan", render_args.plan, "plan JSON (qtree plan --out)")->required();
+  render->add_option("-o,--out", render_args.out_dir, "output folder")->required();
+  render->add_option("--fps", render_args.fps, "frames per simulated second (default 30)");
+  render->add_option("--width", render_args.width, "pixels (default 640)");
+  render->add_option("--height", render_args.height, "pixels (default 480)");
+  render->add_option("--camera", render_args.camera, "camera name (default: the scene's first)");
+  render->add_option("--video", render_args.video, "also encode an MP4 with ffmpeg");
+  render->callback([&] { code = RenderPlan(render_args); });
 
   // the main job
   CLI::App* run = app.add_subcommand("run", "the main job: check, plan with physics, keyframes");

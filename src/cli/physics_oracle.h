@@ -27,6 +27,9 @@ class PhysicsOracle : public taskplan::FeasibilityOracle {
   // false, with the reason in *why, when some step of it is infeasible.
   bool ShowStateAfter(const taskplan::Sequence& prefix, std::string* why) { return Reach(prefix, why); }
   const sim::World& world() const { return *world_; }
+  const scene::SceneSpec& scene() const { return scene_; }
+  // Where object `object` goes when it is the `index`-th relocated (slots in order, or p_t,f).
+  std::array<double, 2> Destination(const std::string& object, size_t index) const;
 
   // The full answer of the last computed call (timings, trajectory).
   const motion::Relocation& last() const { return last_; }
@@ -37,7 +40,6 @@ class PhysicsOracle : public taskplan::FeasibilityOracle {
  private:
   // Brings the world to the state after `prefix`; false when some step of it is infeasible.
   bool Reach(const taskplan::Sequence& prefix, std::string* why);
-  std::array<double, 2> Destination(const std::string& object, size_t index) const;
 
   scene::SceneSpec scene_;
   motion::Relocator relocator_;

@@ -125,6 +125,7 @@ void World::Step(int steps) {
       for (int dof : arm_dofs_) d_->qfrc_applied[dof] = d_->qfrc_bias[dof];
     }
     mj_step2(m_, d_);
+    if (observer_) observer_(*this);
   }
   for (int w = 0; w < mjNWARNING; ++w) {
     if (d_->warning[w].number > 0) {

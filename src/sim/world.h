@@ -3,6 +3,7 @@
 
 #include <mujoco/mujoco.h>
 
+#include <functional>
 #include <memory>
 #include <stdexcept>
 #include <string>
@@ -67,6 +68,9 @@ class World {
   // (qfrc_applied = qfrc_bias on the arm's dofs) when enabled. Throws SimError if MuJoCo
   // raised a warning (instability, contact buffer full) during the steps.
   void Step(int steps = 1);
+  // Called after every physics step (e.g. to record frames); empty to stop.
+  void set_step_observer(std::function<void(const World&)> observer) { observer_ = std::move(observer); }
+
   // Whether the arm's dofs get bias compensation at each step (default on).
   void set_gravity_compensation(bool on) { gravity_compensation_ = on; }
 
@@ -114,6 +118,7 @@ class World {
   mjData* d_ = nullptr;
   int home_key_ = -1;
   bool gravity_compensation_ = true;
+  std::function<void(const World&)> observer_;
   std::vector<int> arm_qpos_;
   std::vector<int> arm_dofs_;
   std::vector<int> arm_joint_dofs_;   // dof addresses of joint_1..7

@@ -145,3 +145,60 @@ TEST(Cli, BenchPrintsThePapersTable) {
 
 }  // namespace
 }  // namespace qtree::cli
+
+namespace qtree::cli {
+namespace {
+
+std::string Slurp(const std::string& path) {
+  std::ifstream f(path, std::ios::binary);
+  return std::string((std::istreambuf_iterator<char>(f)), std::istreambuf_iterator<char>());
+}
+
+TEST(Cli, RenderReplaysAPlanIdenticallyTwice) {
+  const std::string dir = TempDir("render_plan");
+  const std::string plan = qtree::testing::WriteFile(dir + "/plan.json", "{\"sequence\": [\"B\"]}\n");
+  const std::string args = "render " + DataPath("scenes/free_test.yaml") + " --plan " + plan +
+                           " --fps 1 --width 160 --height 120 -o ";
+  const auto a = RunQtree(args + dir + "/a", "render_a");
+  ASSERT_EQ(a.exit_code, 0) << a.err;
+  const auto b = RunQtree(args + dir + "/b", "render_b");
+  ASSERT_EQ(b.exit_code, 0) << b.err;
+  int frames = 0;
+  for (const auto& e : std::filesystem::directory_iterator(dir + "/a")) {
+    const std::string name = e.path().filename().string();
+    if (name.rfind("frame_", 0) != 0) continue;
+    ++frames;
+    EXPECT_EQ(Slurp(e.path().string()), Slurp(dir + "/b/" + name)) << name;
+  }
+  EXPECT_GT(frames, 10);
+  EXPECT_TRUE(std::filesystem::exists(dir + "/a/keyframes.png"));
+  EXPECT_NE(Slurp(dir + "/a/plan.json").find("\"feasible\": true"), std::string::npos);
+}
+
+TEST(Cli, RenderRefusesBadPlansWithNothingWritten) {
+  const std::string dir = TempDir("render_bad");
+  const std::string scene = DataPath("scenes/free_test.yaml");
+  auto run = [&](const std::string& plan, const std::string& out, const std::string& tag) {
+    return RunQtree("render " + scene + " --plan " + plan + " --fps 1 -o " + out, tag);
+  };
+  EXPECT_EQ(run(dir + "/missing.json", dir + "/o1", "r_missing").exit_code, 2);
+  const std::string unknown = qtree::testing::WriteFile(dir + "/u.json", "{\"sequence\": [\"Z\"]}");
+  const auto u = run(unknown, dir + "/o2", "r_unknown");
+  EXPECT_EQ(u.exit_code, 2);
+  EXPECT_NE(u.err.find("\"Z\""), std::string::npos) << u.err;
+  // the target first is occluded in this scene
+  const std::string infeasible = qtree::testing::WriteFile(dir + "/i.json", "{\"sequence\": [\"target\"]}");
+  const auto i = run(infeasible, dir + "/o3", "r_infeasible");
+  EXPECT_EQ(i.exit_code, 2);
+  EXPECT_NE(i.err.find("infeasible"), std::string::npos) << i.err;
+  EXPECT_FALSE(std::filesystem::exists(dir + "/o3"));
+  const std::string good = qtree::testing::WriteFile(dir + "/g.json", "{\"sequence\": [\"B\"]}");
+  EXPECT_EQ(run(good, "/nonexistent/dir/out", "r_unwritable").exit_code, 2);
+  // no scratch folders left behind
+  for (const auto& e : std::filesystem::directory_iterator(dir)) {
+    EXPECT_EQ(e.path().filename().string().find(".qtree-render"), std::string::npos);
+  }
+}
+
+}  // namespace
+}  // namespace qtree::cli
