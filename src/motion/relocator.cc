@@ -5,7 +5,6 @@
 #include <cctype>
 #include <chrono>
 #include <cstdio>
-#include <cstdlib>
 #include <cmath>
 
 #include "control/tracker.h"
@@ -102,8 +101,7 @@ std::map<std::string, std::array<double, 3>> ObjectPositions(const sim::World& w
   return out;
 }
 
-std::string JudgeOutcome(const sim::World& world, const scene::SceneSpec& scene,
-                         const std::string& object,
+std::string JudgeOutcome(const sim::World& world, const std::string& object,
                          const std::map<std::string, std::array<double, 3>>& start,
                          double peak_z, const std::array<double, 2>& destination,
                          const RelocationOptions& options, std::string* detail) {
@@ -130,7 +128,6 @@ std::string JudgeOutcome(const sim::World& world, const scene::SceneSpec& scene,
     *detail = "the object ended tilted";
     return "misplaced";
   }
-  (void)scene;
   return "";
 }
 
@@ -229,11 +226,6 @@ Relocation Relocator::Relocate(sim::World& world, const std::string& object,
       }
     }
     out.timing["grasps"] += Seconds(t0);
-    if (std::getenv("QTREE_DEBUG_PATHS") != nullptr) {
-      std::string names;
-      for (const std::string& n : in_way) names += " " + n;
-      std::fprintf(stderr, "  candidate yaw %.2f: in the way:%s\n", g.yaw, names.c_str());
-    }
     if (!in_way.empty()) {
       blockers.emplace_back(in_way.begin(), in_way.end());
       continue;
@@ -280,11 +272,6 @@ Relocation Relocator::Relocate(sim::World& world, const std::string& object,
         PathThrough(lift.p, SideGraspRotation(g.yaw), phase_b, v, w);
     control::CartesianPath path_c = PathThrough(place.p, SideGraspRotation(place_yaw), phase_c, v, w);
 
-    if (std::getenv("QTREE_DEBUG_PATHS") != nullptr) {
-      for (const control::Waypoint& wp : path_a.waypoints()) {
-        std::fprintf(stderr, "  A t=%.2f p=(%.3f %.3f %.3f)\n", wp.t, wp.p.x(), wp.p.y(), wp.p.z());
-      }
-    }
     // STPIK check of the whole arm before any physics (fail fast)
     t0 = Clock::now();
     const std::vector<sim::ObstacleShape> others = Without(all, {object});
@@ -432,7 +419,7 @@ Relocation Relocator::Relocate(sim::World& world, const std::string& object,
       world.Step(250);  // let whatever was touched come to rest
       std::string detail;
       const std::string verdict =
-          JudgeOutcome(world, scene_, object, start_pos, top, destination, options_, &detail);
+          JudgeOutcome(world, object, start_pos, top, destination, options_, &detail);
       if (verdict == "disturbed_others" || (failure.empty() && !verdict.empty())) {
         failure = verdict;
         failure_detail = detail + (failure_detail.empty() ? "" : " (" + failure_detail + ")");

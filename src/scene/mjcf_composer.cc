@@ -39,10 +39,9 @@ std::string Nums(T... xs) {
 
 std::string Rgba(const std::array<double, 4>& c) { return Nums(c[0], c[1], c[2], c[3]); }
 
-XMLElement* Child(XMLDocument& doc, XMLElement* parent, const char* tag) {
+XMLElement* Child(XMLElement* parent, const char* tag) {
   XMLElement* e = parent->FirstChildElement(tag);
   if (e == nullptr) e = parent->InsertNewChildElement(tag);
-  (void)doc;
   return e;
 }
 
@@ -71,7 +70,7 @@ ComposedModel ComposeMjcf(const SceneSpec& s) {
   ComposedModel out;
 
   // physics options
-  XMLElement* option = Child(doc, root, "option");
+  XMLElement* option = Child(root, "option");
   option->SetAttribute("timestep", Num(s.physics.timestep).c_str());
   option->SetAttribute("integrator", s.physics.integrator.c_str());
   option->SetAttribute("impratio", Num(s.physics.impratio).c_str());
@@ -91,7 +90,7 @@ ComposedModel ComposeMjcf(const SceneSpec& s) {
   quality->SetAttribute("offsamples", 0);
 
   // assets: textures and meshes
-  XMLElement* asset = Child(doc, root, "asset");
+  XMLElement* asset = Child(root, "asset");
   XMLElement* tex = asset->InsertNewChildElement("texture");
   tex->SetAttribute("name", "table_tex");
   tex->SetAttribute("type", "2d");
@@ -114,7 +113,7 @@ ComposedModel ComposeMjcf(const SceneSpec& s) {
   }
 
   // world: light, floor, table (top plane and legs), arm base placement, objects, cameras
-  XMLElement* world = Child(doc, root, "worldbody");
+  XMLElement* world = Child(root, "worldbody");
   XMLElement* arm = world->FirstChildElement("body");
   if (arm == nullptr) throw std::runtime_error("arm model " + arm_path + " has no body");
   arm->SetAttribute("pos", Nums(s.robot_xy[0], s.robot_xy[1], s.table.height).c_str());
@@ -219,7 +218,7 @@ ComposedModel ComposeMjcf(const SceneSpec& s) {
   }
 
   // one inactive weld per object: the hand holds what the fingers hold (see World::SetWeld)
-  XMLElement* equality = Child(doc, root, "equality");
+  XMLElement* equality = Child(root, "equality");
   for (const ObjectSpec* o : s.Objects()) {
     XMLElement* weld = equality->InsertNewChildElement("weld");
     weld->SetAttribute("name", ("hold_" + o->name).c_str());

@@ -134,8 +134,7 @@ Edge* QTree::Expand(int node, int action, TrainingResult* result) {
   const bool is_target = action == target_action();
   double reward = options_.reward_refused;
   if (answer.feasible) reward = is_target ? options_.reward_target : options_.reward_relocated;
-  const int child = AddEdgeForTest(node, action, reward, reward, !answer.feasible || is_target);
-  (void)child;
+  AddEdgeForTest(node, action, reward, reward, !answer.feasible || is_target);
   if (answer.feasible && is_target && result != nullptr) {
     result->target_discoveries.emplace_back(result->episodes, nodes_[node].depth + 1);
   }
@@ -207,8 +206,7 @@ void QTree::Update(Edge* edge) {
   edge->q += options_.alpha * (target - edge->q);
 }
 
-bool QTree::RandomWalk(int k, TrainingResult* result) {
-  (void)k;
+bool QTree::RandomWalk(TrainingResult* result) {
   int node = 0;
   while (true) {
     // the actions not relocated on this path; refusals are forgotten between walks
@@ -250,7 +248,7 @@ TrainingResult QTree::Train(const std::function<void(const Progress&)>& progress
     result.episodes = k;
     result.final_epsilon = options_.policy == Policy::kHeg ? Epsilon(options_, k) : 0.0;
     if (options_.policy == Policy::kRnd) {
-      if (RandomWalk(k, &result)) {
+      if (RandomWalk(&result)) {
         result.qbar.push_back(QBar());
         break;
       }

@@ -118,7 +118,7 @@ class QTree {
   // Runs one episode; returns whether a node was added.
   bool Episode(int k, TrainingResult* result);
   // Runs one RND walk; returns whether the target was relocated.
-  bool RandomWalk(int k, TrainingResult* result);
+  bool RandomWalk(TrainingResult* result);
   Sequence SequenceOf(int node) const;
   const Edge* FindEdge(int node, int action) const;
   Edge* FindEdge(int node, int action);

@@ -119,7 +119,7 @@ TEST_F(FreeTest, AKnockedOverNeighbourIsJudgedDisturbed) {
   world.Step(500);
   ASSERT_GT(world.BodyTilt(a), 0.3);  // it really fell
   std::string detail;
-  const std::string verdict = JudgeOutcome(world, scene_, "B", start, start.at("B")[2] + 0.1,
+  const std::string verdict = JudgeOutcome(world, "B", start, start.at("B")[2] + 0.1,
                                            {start.at("B")[0], start.at("B")[1]},
                                            RelocationOptions{}, &detail);
   EXPECT_EQ(verdict, "disturbed_others");
