@@ -155,3 +155,41 @@ TEST(Scenario1, TargetIsOccludedUntilItsOptimalSequenceIsRelocated) {
 
 }  // namespace
 }  // namespace qtree::motion
+
+namespace qtree::motion {
+namespace {
+
+// For each move refused at the start of scenario 1, relocating one of its blocker sets (where
+// its objects are relocatable) makes it feasible or changes the answer. Planning and STPIK
+// check only, to keep the test short.
+TEST(Scenario1, BlockersAreSoundForEveryRefusedMove) {
+  const scene::SceneSpec s = scene::LoadScene(qtree::testing::DataPath("scenes/scenario1.yaml"));
+  RelocationOptions options;
+  options.physics = false;
+  const Relocator relocator(s, options);
+  sim::World world(s);
+  const sim::Snapshot start = world.Save();
+  int checked = 0;
+  for (const scene::ObjectSpec* o : s.Objects()) {
+    world.Restore(start);
+    const auto destination = o->is_target ? s.target_place : s.zone.slots.back();
+    const Relocation refused = relocator.Relocate(world, o->name, destination);
+    if (refused.feasible) continue;
+    for (const auto& set : refused.blockers) {
+      world.Restore(start);
+      bool moved_all = true;
+      for (size_t i = 0; i < set.size() && moved_all; ++i) {
+        moved_all = relocator.Relocate(world, set[i], s.zone.slots[i]).feasible;
+      }
+      if (!moved_all) continue;
+      const Relocation again = relocator.Relocate(world, o->name, destination);
+      EXPECT_TRUE(again.feasible || again.reason != refused.reason || again.blockers != refused.blockers)
+          << o->name << " after relocating " << set.front();
+      ++checked;
+    }
+  }
+  EXPECT_GT(checked, 0);
+}
+
+}  // namespace
+}  // namespace qtree::motion
