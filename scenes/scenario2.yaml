@@ -1,6 +1,7 @@
-# Scenario 2 (after the paper's Sect. 4): 10 obstacles in two rows around a green target.
+# Scenario 2 (after the paper's Sect. 4): 10 obstacles in an arc around a green target cylinder.
 # Side grasps only, every object inside the arm's side-grasp band (0.62 .. 0.80 m from the base).
-# Not yet measured with the motion layer: the structure of the paper's scenario is the intent only.
+# Scenario 1's five obstacles plus 5 more on the far side of the arc; measured with the motion
+# layer: see the README's scene table (the paper's optimum is at level 5; not reached yet).
 name: scenario2
 table:
   size: [1.1, 1.8]
@@ -13,31 +14,31 @@ target:
   shape: cylinder
   radius: 0.03
   height: 0.14
-  position: [0.778, 0.049]
-  place: [0.529, -0.394]
+  position: [0.740, 0.000]
+  place: [0.553, -0.395]
   mass: 0.2
   color: [0.15, 0.75, 0.2, 1]
 obstacles:
-  - {name: O1, shape: cylinder, radius: 0.03, height: 0.15, position: [0.684, 0.043], mass: 0.2}
-  - {name: O2, shape: cylinder, radius: 0.03, height: 0.15, position: [0.778, -0.049], mass: 0.2}
-  - {name: O3, shape: box, size: [0.05, 0.05, 0.15], position: [0.766, 0.145], mass: 0.3}
-  - {name: O4, shape: cylinder, radius: 0.03, height: 0.15, position: [0.684, -0.043], mass: 0.2}
-  - {name: O5, shape: cylinder, radius: 0.03, height: 0.15, position: [0.673, 0.128], mass: 0.2}
-  - {name: O6, shape: box, size: [0.05, 0.05, 0.15], position: [0.766, -0.145], mass: 0.3}
-  - {name: O7, shape: cylinder, radius: 0.03, height: 0.15, position: [0.742, 0.240], mass: 0.2}
-  - {name: O8, shape: cylinder, radius: 0.03, height: 0.15, position: [0.673, -0.128], mass: 0.2}
-  - {name: O9, shape: box, size: [0.05, 0.05, 0.15], position: [0.652, 0.211], mass: 0.3}
-  - {name: O10, shape: cylinder, radius: 0.03, height: 0.15, position: [0.742, -0.240], mass: 0.2}
+  - {name: O1, shape: cylinder, radius: 0.03, height: 0.15, position: [0.733, 0.100], mass: 0.2}
+  - {name: O2, shape: cylinder, radius: 0.03, height: 0.15, position: [0.713, 0.197], mass: 0.2}
+  - {name: O3, shape: cylinder, radius: 0.03, height: 0.15, position: [0.680, 0.292], mass: 0.2}
+  - {name: O4, shape: cylinder, radius: 0.03, height: 0.15, position: [0.733, -0.100], mass: 0.2}
+  - {name: O5, shape: cylinder, radius: 0.03, height: 0.15, position: [0.713, -0.197], mass: 0.2}
+  - {name: O6, shape: cylinder, radius: 0.03, height: 0.15, position: [0.635, 0.380], mass: 0.2}
+  - {name: O7, shape: box, size: [0.05, 0.05, 0.15], position: [0.578, 0.462], mass: 0.3}
+  - {name: O8, shape: cylinder, radius: 0.03, height: 0.15, position: [0.641, 0.137], mass: 0.2}
+  - {name: O9, shape: cylinder, radius: 0.03, height: 0.15, position: [0.616, 0.222], mass: 0.2}
+  - {name: O10, shape: box, size: [0.05, 0.05, 0.15], position: [0.581, 0.302], mass: 0.3}
 relocation_zone:
   slots:
     - [0.348, 0.607]
     - [0.348, -0.607]
-    - [0.273, 0.645]
-    - [0.273, -0.645]
-    - [0.194, 0.673]
-    - [0.194, -0.673]
-    - [0.112, 0.691]
-    - [0.112, -0.691]
+    - [0.254, 0.652]
+    - [0.254, -0.652]
+    - [0.153, 0.683]
+    - [0.153, -0.683]
+    - [0.050, 0.698]
+    - [0.050, -0.698]
     - [0.388, 0.677]
     - [0.388, -0.677]
 cameras:

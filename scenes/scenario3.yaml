@@ -1,6 +1,7 @@
-# Scenario 3 (after the paper's Sect. 4): 15 obstacles in two rows around a green target.
+# Scenario 3 (after the paper's Sect. 4): 15 obstacles in an arc around a green target cylinder.
 # Side grasps only, every object inside the arm's side-grasp band (0.62 .. 0.80 m from the base).
-# Not yet measured with the motion layer: the structure of the paper's scenario is the intent only.
+# Scenario 1's five obstacles plus 10 more on the far side of the arc; measured with the motion
+# layer: see the README's scene table (the paper's optimum is at level 6; not reached yet).
 name: scenario3
 table:
   size: [1.1, 1.8]
@@ -13,43 +14,43 @@ target:
   shape: cylinder
   radius: 0.03
   height: 0.14
-  position: [0.778, 0.049]
-  place: [0.529, -0.394]
+  position: [0.740, 0.000]
+  place: [0.553, -0.395]
   mass: 0.2
   color: [0.15, 0.75, 0.2, 1]
 obstacles:
-  - {name: O1, shape: cylinder, radius: 0.03, height: 0.15, position: [0.684, 0.043], mass: 0.2}
-  - {name: O2, shape: cylinder, radius: 0.03, height: 0.15, position: [0.778, -0.049], mass: 0.2}
-  - {name: O3, shape: box, size: [0.05, 0.05, 0.15], position: [0.766, 0.145], mass: 0.3}
-  - {name: O4, shape: cylinder, radius: 0.03, height: 0.15, position: [0.684, -0.043], mass: 0.2}
-  - {name: O5, shape: cylinder, radius: 0.03, height: 0.15, position: [0.673, 0.128], mass: 0.2}
-  - {name: O6, shape: box, size: [0.05, 0.05, 0.15], position: [0.766, -0.145], mass: 0.3}
-  - {name: O7, shape: cylinder, radius: 0.03, height: 0.15, position: [0.742, 0.240], mass: 0.2}
-  - {name: O8, shape: cylinder, radius: 0.03, height: 0.15, position: [0.673, -0.128], mass: 0.2}
-  - {name: O9, shape: box, size: [0.05, 0.05, 0.15], position: [0.652, 0.211], mass: 0.3}
-  - {name: O10, shape: cylinder, radius: 0.03, height: 0.15, position: [0.742, -0.240], mass: 0.2}
-  - {name: O11, shape: cylinder, radius: 0.03, height: 0.15, position: [0.707, 0.330], mass: 0.2}
-  - {name: O12, shape: box, size: [0.05, 0.05, 0.15], position: [0.652, -0.211], mass: 0.3}
-  - {name: O13, shape: cylinder, radius: 0.03, height: 0.15, position: [0.620, 0.290], mass: 0.2}
-  - {name: O14, shape: cylinder, radius: 0.03, height: 0.15, position: [0.707, -0.330], mass: 0.2}
-  - {name: O15, shape: box, size: [0.05, 0.05, 0.15], position: [0.620, -0.290], mass: 0.3}
+  - {name: O1, shape: cylinder, radius: 0.03, height: 0.15, position: [0.733, 0.100], mass: 0.2}
+  - {name: O2, shape: cylinder, radius: 0.03, height: 0.15, position: [0.713, 0.197], mass: 0.2}
+  - {name: O3, shape: cylinder, radius: 0.03, height: 0.15, position: [0.680, 0.292], mass: 0.2}
+  - {name: O4, shape: cylinder, radius: 0.03, height: 0.15, position: [0.733, -0.100], mass: 0.2}
+  - {name: O5, shape: cylinder, radius: 0.03, height: 0.15, position: [0.713, -0.197], mass: 0.2}
+  - {name: O6, shape: cylinder, radius: 0.03, height: 0.15, position: [0.635, 0.380], mass: 0.2}
+  - {name: O7, shape: box, size: [0.05, 0.05, 0.15], position: [0.578, 0.462], mass: 0.3}
+  - {name: O8, shape: cylinder, radius: 0.03, height: 0.15, position: [0.641, 0.137], mass: 0.2}
+  - {name: O9, shape: cylinder, radius: 0.03, height: 0.15, position: [0.616, 0.222], mass: 0.2}
+  - {name: O10, shape: box, size: [0.05, 0.05, 0.15], position: [0.581, 0.302], mass: 0.3}
+  - {name: O11, shape: cylinder, radius: 0.03, height: 0.15, position: [0.535, 0.378], mass: 0.2}
+  - {name: O12, shape: cylinder, radius: 0.03, height: 0.15, position: [0.656, 0.449], mass: 0.2}
+  - {name: O13, shape: box, size: [0.05, 0.05, 0.15], position: [0.707, 0.364], mass: 0.3}
+  - {name: O14, shape: cylinder, radius: 0.03, height: 0.15, position: [0.479, 0.446], mass: 0.2}
+  - {name: O15, shape: cylinder, radius: 0.03, height: 0.15, position: [0.510, 0.536], mass: 0.2}
 relocation_zone:
   slots:
     - [0.348, 0.607]
     - [0.348, -0.607]
-    - [0.273, 0.645]
-    - [0.273, -0.645]
-    - [0.194, 0.673]
-    - [0.194, -0.673]
-    - [0.112, 0.691]
-    - [0.112, -0.691]
+    - [0.254, 0.652]
+    - [0.254, -0.652]
+    - [0.153, 0.683]
+    - [0.153, -0.683]
+    - [0.050, 0.698]
+    - [0.050, -0.698]
     - [0.388, 0.677]
     - [0.388, -0.677]
-    - [0.304, 0.718]
-    - [0.304, -0.718]
-    - [0.216, 0.749]
-    - [0.216, -0.749]
-    - [0.125, 0.770]
+    - [0.283, 0.727]
+    - [0.283, -0.727]
+    - [0.171, 0.761]
+    - [0.171, -0.761]
+    - [0.055, 0.778]
 cameras:
   - {name: front, position: [1.55, -0.95, 1.55], lookat: [0.5, 0.0, 0.75], fovy: 45}
   - {name: top, position: [0.5, 0.0, 2.3], lookat: [0.5, 0.0, 0.7], fovy: 45}

@@ -237,7 +237,11 @@ int Plan(const PlanArgs& a) {
   // the optimum by exhaustive search, for 1st* and the optimality flag; on the same oracle,
   // after training, so that the training's call count stays its own and physics answers are
   // reused
-  const taskplan::ScenarioAnalysis exact = taskplan::AnalyzeExhaustive(oracle.get());
+  // on a physics scene the search is bounded (each answer costs a relocation): a truncated
+  // search cannot judge optimality
+  const bool is_scene = a.synthetic.empty();
+  const taskplan::ScenarioAnalysis exact =
+      taskplan::AnalyzeExhaustive(oracle.get(), is_scene ? 200 : 10000000);
   if (!a.cache.empty()) oracle->SaveCache(a.cache);
   ordered_json j;
   j["source"] = a.synthetic.empty() ? a.scene : a.synthetic;
@@ -245,7 +249,11 @@ int Plan(const PlanArgs& a) {
   j["seed"] = a.seed;
   j["sequence"] = r.sequence;
   j["found"] = r.found;
-  j["optimal"] = r.found && r.sequence == exact.optimal;
+  if (exact.truncated) {
+    j["optimal"] = nullptr;  // unknown: the exhaustive search stopped at its bound
+  } else {
+    j["optimal"] = r.found && r.sequence.size() == exact.optimal.size();
+  }
   j["episodes"] = r.episodes;
   j["oracle_calls"] = r.oracle_calls;
   j["first_optimal_episode"] = r.FirstOptimalEpisode(exact.optimal_level);
@@ -256,6 +264,7 @@ int Plan(const PlanArgs& a) {
   j["exhaustive"] = {{"optimal", exact.optimal},
                      {"optimal_level", exact.optimal_level},
                      {"feasible_sequences", exact.feasible_count},
+                     {"truncated", exact.truncated},
                      {"xi_t", exact.total_sequences}};
   if (auto* physics = dynamic_cast<PhysicsOracle*>(oracle.get()); physics != nullptr && r.found) {
     j["scene"] = a.scene;
@@ -268,9 +277,11 @@ int Plan(const PlanArgs& a) {
   } else {
     std::string seq;
     for (const std::string& s : r.sequence) seq += (seq.empty() ? "" : " -> ") + s;
-    std::printf("sequence: %s%s\n", seq.empty() ? "(none)" : seq.c_str(),
-                r.found ? (j["optimal"].get<bool>() ? "  (optimal)" : "  (not optimal)")
-                        : "  (target not reached)");
+    const char* verdict = !r.found                ? "  (target not reached)"
+                          : j["optimal"].is_null() ? "  (optimality unknown)"
+                          : j["optimal"].get<bool>() ? "  (optimal)"
+                                                     : "  (not optimal)";
+    std::printf("sequence: %s%s\n", seq.empty() ? "(none)" : seq.c_str(), verdict);
     std::printf("episodes %d, oracle calls %d, 1st* %d, %s, tree nodes %d, %.3f s\n", r.episodes,
                 r.oracle_calls, j["first_optimal_episode"].get<int>(),
                 r.converged ? "steady state" : "stopped at Ep_max", r.tree_nodes, train_seconds);
