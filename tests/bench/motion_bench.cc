@@ -22,27 +22,11 @@ void BM_InfeasibleInPlanning(benchmark::State& state) {
 }
 BENCHMARK(BM_InfeasibleInPlanning)->Unit(benchmark::kMillisecond)->MinTime(2.0)->UseRealTime();
 
-// A free obstacle relocated with full physics (free_test's box B to its slot), from a fresh
-// world each time.
-void BM_FeasibleWithPhysics(benchmark::State& state) {
-  const auto scene = qtree::scene::LoadScene(Scene("free_test"));
-  const Relocator relocator(scene, RelocationOptions{});
-  bool feasible = false;
-  for (auto _ : state) {
-    state.PauseTiming();
-    qtree::sim::World world(scene);
-    state.ResumeTiming();
-    feasible = relocator.Relocate(world, "B", scene.zone.slots[0]).feasible;
-  }
-  state.counters["feasible"] = feasible;
-}
-BENCHMARK(BM_FeasibleWithPhysics)->Unit(benchmark::kMillisecond)->Iterations(5)->UseRealTime();
-
-// The same move planned and STPIK-checked only.
-void BM_FeasiblePlanningOnly(benchmark::State& state) {
+// free_test's box B to its slot from a fresh world each time, with or without physics.
+void RelocateB(benchmark::State& state, bool physics) {
   const auto scene = qtree::scene::LoadScene(Scene("free_test"));
   RelocationOptions options;
-  options.physics = false;
+  options.physics = physics;
   const Relocator relocator(scene, options);
   bool feasible = false;
   for (auto _ : state) {
@@ -53,6 +37,12 @@ void BM_FeasiblePlanningOnly(benchmark::State& state) {
   }
   state.counters["feasible"] = feasible;
 }
+
+void BM_FeasibleWithPhysics(benchmark::State& state) { RelocateB(state, true); }
+BENCHMARK(BM_FeasibleWithPhysics)->Unit(benchmark::kMillisecond)->Iterations(5)->UseRealTime();
+
+// The same move planned and STPIK-checked only.
+void BM_FeasiblePlanningOnly(benchmark::State& state) { RelocateB(state, false); }
 BENCHMARK(BM_FeasiblePlanningOnly)->Unit(benchmark::kMillisecond)->Iterations(5)->UseRealTime();
 
 }  // namespace
