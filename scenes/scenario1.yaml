@@ -1,8 +1,8 @@
 # Scenario 1 (after the paper's Sect. 4): 5 obstacles in an arc around a green target cylinder.
 # Side grasps only, every object inside the arm's side-grasp band (0.62 .. 0.80 m from the base).
-# Measured with the motion layer (`qtree scene analyze scenes/scenario1.yaml`, physics on):
-#   see the README's scene table. The paper's scenario 1 has its optimum at level 4 and 10
-#   feasible sequences; this layout does not reach that yet (see the README).
+# Measured with the motion layer, physics on (`qtree scene analyze scenes/scenario1.yaml`):
+#   unique optimum O3 -> O5 -> O4 -> target (tree level 4, as in the paper), 1 feasible sequence
+#   of xi_t = 325 (the paper: 10), 28 oracle calls.
 name: scenario1
 table:
   size: [1.1, 1.8]
@@ -22,17 +22,17 @@ target:
 obstacles:
   - {name: O1, shape: cylinder, radius: 0.03, height: 0.15, position: [0.733, 0.100], mass: 0.2}
   - {name: O2, shape: cylinder, radius: 0.03, height: 0.15, position: [0.713, 0.197], mass: 0.2}
-  - {name: O3, shape: cylinder, radius: 0.03, height: 0.15, position: [0.680, 0.292], mass: 0.2}
+  - {name: O3, shape: cylinder, radius: 0.03, height: 0.15, position: [0.657, -0.294], mass: 0.2}
   - {name: O4, shape: cylinder, radius: 0.03, height: 0.15, position: [0.733, -0.100], mass: 0.2}
   - {name: O5, shape: cylinder, radius: 0.03, height: 0.15, position: [0.713, -0.197], mass: 0.2}
 relocation_zone:
   slots:
     - [0.348, 0.607]
     - [0.348, -0.607]
-    - [0.254, 0.652]
-    - [0.254, -0.652]
-    - [0.153, 0.683]
-    - [0.153, -0.683]
+    - [0.187, -0.674]
+    - [0.119, 0.690]
+    - [0.268, 0.732]
+    - [0.040, -0.779]
 cameras:
   - {name: front, position: [1.55, -0.95, 1.55], lookat: [0.5, 0.0, 0.75], fovy: 45}
   - {name: top, position: [0.5, 0.0, 2.3], lookat: [0.5, 0.0, 0.7], fovy: 45}

@@ -200,7 +200,12 @@ Relocation Relocator::Relocate(sim::World& world, const std::string& object,
   kin.SetQ(kin.home());
   const Eigen::Vector3d p_home = kin.ToolPosition();
   const Eigen::Matrix3d R_home = kin.ToolRotation();
-  control::Stpik stpik(&kin, options_.stpik);
+  // along the path the check allows the lag that the published joint speeds cause in free space
+  // (clearance and joint limits are tasks, not tolerances); the end of every path is strict
+  control::StpikOptions check_options = options_.stpik;
+  check_options.path_position_tolerance = std::max(check_options.path_position_tolerance, 0.03);
+  check_options.path_orientation_tolerance = std::max(check_options.path_orientation_tolerance, 10.0);
+  control::Stpik stpik(&kin, check_options);
 
   std::vector<std::vector<std::string>> blockers;
   std::string last_reason = "occluded", last_detail;

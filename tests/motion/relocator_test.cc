@@ -146,9 +146,14 @@ TEST(Scenario1, TargetIsOccludedUntilItsOptimalSequenceIsRelocated) {
   EXPECT_FALSE(first.feasible);
   EXPECT_EQ(first.reason, "occluded");
   EXPECT_FALSE(first.blockers.empty());
-  // the measured optimum (qtree scene analyze): O5, O4, then the target
-  ASSERT_TRUE(relocator.Relocate(world, "O5", s.zone.slots[0]).feasible);
-  ASSERT_TRUE(relocator.Relocate(world, "O4", s.zone.slots[1]).feasible);
+  // the measured optimum (qtree scene analyze): O3, O5, O4, then the target
+  const char* optimum[] = {"O3", "O5", "O4"};
+  for (int k = 0; k < 3; ++k) {
+    const Relocation r = relocator.Relocate(world, optimum[k], s.zone.slots[k]);
+    ASSERT_TRUE(r.feasible) << optimum[k] << ": " << r.reason << ": " << r.detail;
+    // and the target stays refused until the whole chain is gone
+    if (k < 2) EXPECT_FALSE(relocator.Relocate(world, "target", s.target_place).feasible) << k;
+  }
   const Relocation last = relocator.Relocate(world, "target", s.target_place);
   EXPECT_TRUE(last.feasible) << last.reason << ": " << last.detail;
 }
