@@ -468,8 +468,10 @@ int RenderPlan(const RenderArgs& args) {
         const auto q = recorded[name].get<std::vector<double>>();
         const double d = std::hypot(p[0] - q[0], p[1] - q[1], p[2] - q[2]);
         if (d > 1e-4) {
-          throw std::runtime_error("the replay diverged from the plan at step " + std::to_string(k + 1) +
-                                   ": " + name + " is " + std::to_string(d * 1e3) + " mm away");
+          throw InputError({InputProblem{args.plan, 0, 0,
+                                         "the replay diverged from the plan at step " +
+                                             std::to_string(k + 1) + ": " + name + " is " +
+                                             std::to_string(d * 1e3) + " mm from where planning put it"}});
         }
       }
     }
@@ -726,9 +728,6 @@ int Run(int argc, char** argv) {
   } catch (const InputError& e) {
     std::cerr << "error: " << e.what() << "\n";
     return static_cast<int>(ExitCode::kBadInput);
-  } catch (const NotYetError& e) {
-    std::cerr << "not yet: " << e.what() << "\n";
-    return static_cast<int>(ExitCode::kNotYet);
   } catch (const render::RenderError& e) {
     std::cerr << "error: " << e.what() << "\n";
     return static_cast<int>(ExitCode::kBadInput);

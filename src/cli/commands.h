@@ -7,7 +7,7 @@
 namespace qtree::cli {
 
 // Runs the qtree command line with argv-style arguments; returns the process exit code
-// (0 success, 1 no solution, 2 bad input or usage, 3 not yet implemented). Never throws.
+// (0 success, 1 no solution, 2 bad input or usage). Never throws.
 int Run(int argc, char** argv);
 
 }  // namespace qtree::cli

@@ -56,13 +56,6 @@ enum class ExitCode : int {
   kOk = 0,            // success
   kNoSolution = 1,    // the question has no solution (e.g. no feasible sequence)
   kBadInput = 2,      // bad input or usage
-  kNotYet = 3,        // the capability asked for is not implemented yet
-};
-
-// Thrown when a capability is asked for that this build does not have yet.
-class NotYetError : public std::runtime_error {
- public:
-  using std::runtime_error::runtime_error;
 };
 
 }  // namespace qtree
