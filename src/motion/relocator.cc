@@ -275,11 +275,10 @@ Relocation Relocator::Relocate(sim::World& world, const std::string& object,
         PathThrough(grasp.p, SideGraspRotation(g.yaw), {lift}, v, w);
     const control::CartesianPath path_b =
         PathThrough(lift.p, SideGraspRotation(g.yaw), phase_b, v, w);
-    control::CartesianPath path_c = PathThrough(place.p, SideGraspRotation(place_yaw), phase_c, v, w);
+    const control::CartesianPath path_c = PathThrough(place.p, SideGraspRotation(place_yaw), phase_c, v, w);
 
     // STPIK check of the whole arm before any physics (fail fast)
     t0 = Clock::now();
-    const std::vector<sim::ObstacleShape> others = Without(all, {object});
     stpik.SetObstacles(all, {object});
     std::string phase = "approach";
     control::TrackResult check = control::Check(stpik, kin.home(), path_a);
@@ -291,11 +290,11 @@ Relocation Relocator::Relocate(sim::World& world, const std::string& object,
       phase = "carry";
       check = control::Check(stpik, check.q.back(), path_b);
     }
-    sim::ArmVector q_after_b = check.q.empty() ? kin.home() : check.q.back();
     if (check.ok()) {
+      // the retreat starts with the open fingers around the set-down object: it stays out of
+      // the clearance tasks (as in the physics run, where any contact with it still fails)
       phase = "retreat";
-      stpik.SetObstacles(all, {object});
-      check = control::Check(stpik, q_after_b, path_c);
+      check = control::Check(stpik, check.q.back(), path_c);
     }
     out.timing["stpik_check"] += Seconds(t0);
     if (!check.ok()) {
