@@ -71,13 +71,7 @@ double QTree::QBar() const {
 
 Sequence QTree::SequenceOf(int node) const {
   Sequence seq;
-  while (node > 0) {
-    const int parent = nodes_[node].parent;
-    for (const Edge& e : nodes_[parent].edges) {
-      if (e.child == node) seq.push_back(actions_[e.action]);
-    }
-    node = parent;
-  }
+  for (; node > 0; node = nodes_[node].parent) seq.push_back(actions_[nodes_[node].action]);
   std::reverse(seq.begin(), seq.end());
   return seq;
 }
@@ -100,13 +94,14 @@ double QTree::MaxQ(int node) const {
   return best;
 }
 
+std::vector<bool> QTree::TakenOnPath(int node) const {
+  std::vector<bool> taken(actions_.size(), false);
+  for (; node > 0; node = nodes_[node].parent) taken[nodes_[node].action] = true;
+  return taken;
+}
+
 std::vector<int> QTree::Available(int node) const {
-  std::vector<bool> used(actions_.size(), false);
-  for (int n = node; n > 0; n = nodes_[n].parent) {
-    for (const Edge& e : nodes_[nodes_[n].parent].edges) {
-      if (e.child == n) used[e.action] = true;
-    }
-  }
+  std::vector<bool> used = TakenOnPath(node);
   for (const Edge& e : nodes_[node].edges) {
     if (e.reward == options_.reward_refused) used[e.action] = true;
   }
@@ -120,6 +115,7 @@ std::vector<int> QTree::Available(int node) const {
 int QTree::AddEdgeForTest(int node, int action, double q, double reward, bool terminal) {
   Node child;
   child.parent = node;
+  child.action = action;
   child.depth = nodes_[node].depth + 1;
   child.terminal = terminal;
   nodes_.push_back(child);
@@ -206,21 +202,14 @@ void QTree::Update(Edge* edge) {
   edge->q += options_.alpha * (target - edge->q);
 }
 
-bool QTree::RandomWalk(TrainingResult* result) {
+int QTree::RandomWalk(TrainingResult* result) {
   int node = 0;
   while (true) {
     // the actions not relocated on this path; refusals are forgotten between walks
     std::vector<int> candidates;
-    {
-      std::vector<bool> used(actions_.size(), false);
-      for (int n = node; n > 0; n = nodes_[n].parent) {
-        for (const Edge& e : nodes_[nodes_[n].parent].edges) {
-          if (e.child == n) used[e.action] = true;
-        }
-      }
-      for (size_t a = 0; a < actions_.size(); ++a) {
-        if (!used[a]) candidates.push_back(static_cast<int>(a));
-      }
+    const std::vector<bool> used = TakenOnPath(node);
+    for (size_t a = 0; a < actions_.size(); ++a) {
+      if (!used[a]) candidates.push_back(static_cast<int>(a));
     }
     int next = -1;
     while (!candidates.empty()) {
@@ -230,12 +219,12 @@ bool QTree::RandomWalk(TrainingResult* result) {
       if (edge == nullptr) edge = Expand(node, action, result);
       if (edge->reward != options_.reward_refused) {
         next = edge->child;
-        if (action == target_action()) return true;
+        if (action == target_action()) return next;
         break;
       }
       candidates.erase(candidates.begin() + static_cast<long>(pick));
     }
-    if (next < 0) return false;  // every remaining object refused: the walk is stuck
+    if (next < 0) return -1;  // every remaining object refused: the walk is stuck
     node = next;
   }
 }
@@ -243,16 +232,15 @@ bool QTree::RandomWalk(TrainingResult* result) {
 TrainingResult QTree::Train(const std::function<void(const Progress&)>& progress) {
   TrainingResult result;
   int steady = 0;
+  int rnd_target = -1;  // RND: the node where a walk relocated the target
   double previous = QBar();
   for (int k = 1; k <= options_.max_episodes; ++k) {
     result.episodes = k;
     result.final_epsilon = options_.policy == Policy::kHeg ? Epsilon(options_, k) : 0.0;
     if (options_.policy == Policy::kRnd) {
-      if (RandomWalk(&result)) {
-        result.qbar.push_back(QBar());
-        break;
-      }
+      rnd_target = RandomWalk(&result);
       result.qbar.push_back(QBar());
+      if (rnd_target >= 0) break;
       continue;
     }
     const bool added = Episode(k, &result);
@@ -272,21 +260,9 @@ TrainingResult QTree::Train(const std::function<void(const Progress&)>& progress
   result.oracle_calls = oracle_calls_;
   result.tree_nodes = static_cast<int>(nodes_.size());
   if (options_.policy == Policy::kRnd) {
-    // RND answers with the walk that reached the target (the last node created on it)
-    result.found = !result.target_discoveries.empty();
-    if (result.found) {
-      for (size_t n = nodes_.size(); n-- > 0;) {
-        const Sequence seq = SequenceOf(static_cast<int>(n));
-        if (!seq.empty() && seq.back() == actions_[target_action()]) {
-          // only feasible target nodes end a walk
-          const Edge* e = FindEdge(nodes_[n].parent, target_action());
-          if (e != nullptr && e->reward == options_.reward_target) {
-            result.sequence = seq;
-            break;
-          }
-        }
-      }
-    }
+    // RND answers with the walk that reached the target
+    result.found = rnd_target >= 0;
+    if (result.found) result.sequence = SequenceOf(rnd_target);
   } else {
     result.sequence = Extract(&result.found);
   }

@@ -85,6 +85,7 @@ struct Edge {
 // A node: the sequence of actions from the root.
 struct Node {
   int parent = -1;
+  int action = -1;          // the action of the edge from the parent (-1 at the root)
   int depth = 0;
   std::vector<Edge> edges;  // in creation order
   bool terminal = false;    // refused or target node
@@ -117,8 +118,10 @@ class QTree {
  private:
   // Runs one episode; returns whether a node was added.
   bool Episode(int k, TrainingResult* result);
-  // Runs one RND walk; returns whether the target was relocated.
-  bool RandomWalk(TrainingResult* result);
+  // Runs one RND walk; returns the node where the target was relocated, or -1 when stuck.
+  int RandomWalk(TrainingResult* result);
+  // Which actions the path from the root to `node` has taken.
+  std::vector<bool> TakenOnPath(int node) const;
   Sequence SequenceOf(int node) const;
   const Edge* FindEdge(int node, int action) const;
   Edge* FindEdge(int node, int action);
