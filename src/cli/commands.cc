@@ -198,6 +198,12 @@ taskplan::QTreeOptions OptionsOf(const PlanArgs& a) {
   return o;
 }
 
+// One progress line of a training on stderr.
+void PrintProgress(const taskplan::Progress& p, double seconds) {
+  std::fprintf(stderr, "  episode %5d  oracle calls %5d  eps %.4f  Qbar %10.3f  %.2f s\n", p.episode,
+               p.oracle_calls, p.epsilon, p.qbar, seconds);
+}
+
 // Where every object stands after each step of a plan (for replays to compare against).
 ordered_json StepsOf(PhysicsOracle* oracle, const taskplan::Sequence& sequence) {
   ordered_json steps = ordered_json::array();
@@ -228,10 +234,7 @@ int Plan(const PlanArgs& a) {
   };
   taskplan::QTree tree(oracle.get(), options);
   const taskplan::TrainingResult r = tree.Train([&](const taskplan::Progress& p) {
-    if (!a.quiet) {
-      std::fprintf(stderr, "  episode %5d  oracle calls %5d  eps %.4f  Qbar %10.3f  %.2f s\n",
-                   p.episode, p.oracle_calls, p.epsilon, p.qbar, elapsed());
-    }
+    if (!a.quiet) PrintProgress(p, elapsed());
   });
   const double train_seconds = elapsed();
   // the optimum by exhaustive search, for 1st* and the optimality flag; on the same oracle,
@@ -525,9 +528,7 @@ int MainJob(const std::string& path) {
   const auto start = std::chrono::steady_clock::now();
   taskplan::QTree tree(&oracle, options);
   const taskplan::TrainingResult r = tree.Train([&](const taskplan::Progress& p) {
-    std::fprintf(stderr, "  episode %5d  oracle calls %5d  eps %.4f  Qbar %10.3f  %.1f s\n", p.episode,
-                 p.oracle_calls, p.epsilon, p.qbar,
-                 std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
+    PrintProgress(p, std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
   });
   std::string seq;
   for (const std::string& x : r.sequence) seq += (seq.empty() ? "" : " -> ") + x;
@@ -672,14 +673,13 @@ int Run(int argc, char** argv) {
   plan->add_flag("--quiet", plan_args.quiet, "no progress on stderr");
   plan->callback([&] { code = Plan(plan_args); });
 
-  CLI::App* analyze = app.add_subcommand("analyze", "exhaustive search: optimum, xi, xi_t");
-  CLI::App* scene_analyze = scene_cmd->add_subcommand("analyze", "exhaustive search on a scene");
-  add_plan_options(scene_analyze);
-  scene_analyze->add_flag("--json", plan_args.json, "print the result as JSON");
-  scene_analyze->callback([&] { code = Analyze(plan_args); });
-  add_plan_options(analyze);
-  analyze->add_flag("--json", plan_args.json, "print the result as JSON");
-  analyze->callback([&] { code = Analyze(plan_args); });
+  // exhaustive search, on a synthetic oracle (qtree analyze) or a scene (qtree scene analyze)
+  for (CLI::App* analyze : {app.add_subcommand("analyze", "exhaustive search: optimum, xi, xi_t"),
+                            scene_cmd->add_subcommand("analyze", "exhaustive search on a scene")}) {
+    add_plan_options(analyze);
+    analyze->add_flag("--json", plan_args.json, "print the result as JSON");
+    analyze->callback([&] { code = Analyze(plan_args); });
+  }
 
   int runs = 50, threads = 0;
   std::vector<std::string> policies = {"lrnd", "hlrnd", "heg"};
@@ -693,7 +693,7 @@ int Run(int argc, char** argv) {
   bench->add_option("--threads", threads, "worker threads (default: all cores)");
   bench->callback([&] { code = Bench(plan_args, runs, policies, csv, plot, threads); });
 
-  // capabilities of later issues: present in the interface, refused clearly until they exist
+  // one motion-layer call, and rendering a plan
   std::string object_name, after;
   bool no_physics = false;
   CLI::App* relocate = app.add_subcommand("relocate", "ask the motion layer one relocation");
@@ -716,7 +716,7 @@ int Run(int argc, char** argv) {
   render->callback([&] { code = RenderPlan(render_args); });
 
   // the main job
-  CLI::App* run = app.add_subcommand("run", "the main job: check, plan with physics, keyframes");
+  CLI::App* run = app.add_subcommand("run", "the main job: check, plan with physics, render");
   run->add_option("SCENE", scene_path, "scene YAML file")->required();
   run->callback([&] { code = MainJob(scene_path); });
 

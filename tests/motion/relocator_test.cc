@@ -81,6 +81,7 @@ TEST_F(FreeTest, BlockersAreSound) {
   ASSERT_FALSE(refused.feasible);
   RelocationOptions physical;
   Relocator mover(scene_, physical);
+  int checked = 0;
   for (const auto& set : refused.blockers) {
     world.Restore(start);
     bool moved_all = true;
@@ -91,7 +92,9 @@ TEST_F(FreeTest, BlockersAreSound) {
     const Relocation again = relocator.Relocate(world, "target", scene_.target_place);
     EXPECT_TRUE(again.feasible || again.reason != refused.reason || again.blockers != refused.blockers)
         << "relocating " << set.front() << " changed nothing";
+    ++checked;
   }
+  EXPECT_GT(checked, 0);  // at least one set was relocatable and tried
 }
 
 TEST_F(FreeTest, SameInputsGiveIdenticalAnswersAndTrajectories) {
@@ -152,7 +155,9 @@ TEST(Scenario1, TargetIsOccludedUntilItsOptimalSequenceIsRelocated) {
     const Relocation r = relocator.Relocate(world, optimum[k], s.zone.slots[k]);
     ASSERT_TRUE(r.feasible) << optimum[k] << ": " << r.reason << ": " << r.detail;
     // and the target stays refused until the whole chain is gone
-    if (k < 2) EXPECT_FALSE(relocator.Relocate(world, "target", s.target_place).feasible) << k;
+    if (k < 2) {
+      EXPECT_FALSE(relocator.Relocate(world, "target", s.target_place).feasible) << k;
+    }
   }
   const Relocation last = relocator.Relocate(world, "target", s.target_place);
   EXPECT_TRUE(last.feasible) << last.reason << ": " << last.detail;
