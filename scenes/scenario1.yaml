@@ -1,8 +1,8 @@
 # Scenario 1 (after the paper's Sect. 4): 5 obstacles in an arc around a green target cylinder.
 # Side grasps only, every object inside the arm's side-grasp band (0.62 .. 0.80 m from the base).
 # Measured with the motion layer, physics on (`qtree scene analyze scenes/scenario1.yaml`):
-#   unique optimum O3 -> O5 -> O4 -> target (tree level 4, as in the paper), 1 feasible sequence
-#   of xi_t = 325 (the paper: 10), 28 oracle calls.
+#   unique optimum O3 -> O5 -> O4 -> target (tree level 4, as in the paper), 2 feasible
+#   sequences of xi_t = 325 (the paper: 10), 53 oracle calls.
 name: scenario1
 table:
   size: [1.1, 1.8]

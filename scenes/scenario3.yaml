@@ -1,7 +1,11 @@
-# Scenario 3 (after the paper's Sect. 4): 15 obstacles in an arc around a green target cylinder.
+# Scenario 3 (after the paper's Sect. 4): 15 obstacles around a green target cylinder.
 # Side grasps only, every object inside the arm's side-grasp band (0.62 .. 0.80 m from the base).
-# Scenario 1's five obstacles plus 10 more on the far side of the arc. The paper's optimum is at
-# level 6; this layout's is not (see the README's scene table for what was measured).
+# A chain on the arm's right: O4, O5, O3, O6 and O7 in an arc from the target outwards; O1, O2
+# and eight more (O8 .. O15) crowd the left. Five slots on the 0.76 m ring: one per move of the
+# optimum (a zone can hold fewer objects than the scene has).
+# Measured with the motion layer, physics on (`qtree scene analyze scenes/scenario3.yaml`):
+#   unique optimum O7 -> O6 -> O3 -> O5 -> O4 -> target (tree level 6, as in the paper),
+#   1 feasible sequence of xi_t = 3.55e12 (the paper: 20), 81 oracle calls.
 name: scenario3
 table:
   size: [1.1, 1.8]
@@ -15,7 +19,7 @@ target:
   radius: 0.03
   height: 0.14
   position: [0.740, 0.000]
-  place: [0.553, -0.395]
+  place: [0.436, -0.623]
   mass: 0.2
   color: [0.15, 0.75, 0.2, 1]
 obstacles:
@@ -24,33 +28,23 @@ obstacles:
   - {name: O3, shape: cylinder, radius: 0.03, height: 0.15, position: [0.657, -0.294], mass: 0.2}
   - {name: O4, shape: cylinder, radius: 0.03, height: 0.15, position: [0.733, -0.100], mass: 0.2}
   - {name: O5, shape: cylinder, radius: 0.03, height: 0.15, position: [0.713, -0.197], mass: 0.2}
-  - {name: O6, shape: box, size: [0.05, 0.05, 0.15], position: [0.635, 0.380], mass: 0.3}
-  - {name: O7, shape: cylinder, radius: 0.03, height: 0.15, position: [0.578, 0.462], mass: 0.2}
-  - {name: O8, shape: cylinder, radius: 0.03, height: 0.15, position: [0.641, 0.137], mass: 0.2}
-  - {name: O9, shape: box, size: [0.05, 0.05, 0.15], position: [0.616, 0.222], mass: 0.3}
-  - {name: O10, shape: cylinder, radius: 0.03, height: 0.15, position: [0.581, 0.302], mass: 0.2}
-  - {name: O11, shape: cylinder, radius: 0.03, height: 0.15, position: [0.535, 0.378], mass: 0.2}
-  - {name: O12, shape: box, size: [0.05, 0.05, 0.15], position: [0.656, 0.449], mass: 0.3}
-  - {name: O13, shape: cylinder, radius: 0.03, height: 0.15, position: [0.680, 0.292], mass: 0.2}
-  - {name: O14, shape: cylinder, radius: 0.03, height: 0.15, position: [0.479, 0.446], mass: 0.2}
-  - {name: O15, shape: box, size: [0.05, 0.05, 0.15], position: [0.510, 0.536], mass: 0.3}
+  - {name: O6, shape: cylinder, radius: 0.03, height: 0.15, position: [0.593, -0.372], mass: 0.2}
+  - {name: O7, shape: cylinder, radius: 0.03, height: 0.15, position: [0.526, -0.462], mass: 0.2}
+  - {name: O8, shape: box, size: [0.05, 0.05, 0.15], position: [0.680, 0.292], mass: 0.3}
+  - {name: O9, shape: cylinder, radius: 0.03, height: 0.15, position: [0.635, 0.380], mass: 0.2}
+  - {name: O10, shape: cylinder, radius: 0.03, height: 0.15, position: [0.642, 0.130], mass: 0.2}
+  - {name: O11, shape: box, size: [0.05, 0.05, 0.15], position: [0.618, 0.218], mass: 0.3}
+  - {name: O12, shape: cylinder, radius: 0.03, height: 0.15, position: [0.581, 0.302], mass: 0.2}
+  - {name: O13, shape: box, size: [0.05, 0.05, 0.15], position: [0.607, 0.490], mass: 0.3}
+  - {name: O14, shape: cylinder, radius: 0.03, height: 0.15, position: [0.537, 0.383], mass: 0.2}
+  - {name: O15, shape: box, size: [0.05, 0.05, 0.15], position: [0.478, 0.455], mass: 0.3}
 relocation_zone:
   slots:
-    - [0.348, 0.607]
-    - [0.348, -0.607]
-    - [0.187, -0.674]
-    - [0.119, 0.690]
-    - [0.268, 0.732]
-    - [0.040, -0.779]
-    - [0.256, 0.587]
-    - [0.256, -0.587]
-    - [0.109, -0.631]
-    - [0.032, 0.639]
-    - [-0.006, -0.640]
-    - [-0.007, 0.720]
-    - [0.354, 0.695]
-    - [0.354, -0.695]
-    - [0.268, -0.732]
+    - [0.275, -0.708]
+    - [0.084, -0.755]
+    - [0.358, 0.670]
+    - [0.174, 0.740]
+    - [-0.022, 0.760]
 cameras:
   - {name: front, position: [1.55, -0.95, 1.55], lookat: [0.5, 0.0, 0.75], fovy: 45}
   - {name: top, position: [0.5, 0.0, 2.3], lookat: [0.5, 0.0, 0.7], fovy: 45}

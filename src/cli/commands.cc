@@ -295,7 +295,19 @@ int Plan(const PlanArgs& a) {
 int Analyze(const PlanArgs& a) {
   std::unique_ptr<taskplan::FeasibilityOracle> oracle = MakeOracle(a);
   if (!a.cache.empty()) oracle->LoadCache(a.cache);
-  const taskplan::ScenarioAnalysis x = taskplan::AnalyzeExhaustive(oracle.get());
+  const auto start = std::chrono::steady_clock::now();
+  double printed = -1.0;
+  const taskplan::ScenarioAnalysis x =
+      taskplan::AnalyzeExhaustive(oracle.get(), 10000000, [&](const taskplan::AnalysisProgress& p) {
+        const double t = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+        if (t - printed < 1.0) return;  // at most a line a second
+        printed = t;
+        std::fprintf(stderr, "  analyze: oracle calls %5d  prefixes %6lld  feasible sequences %6lld  best level %d  %.1f s\n",
+                     p.oracle_calls, static_cast<long long>(p.prefixes), static_cast<long long>(p.feasible_count),
+                     p.best_level, t);
+      });
+  std::fprintf(stderr, "  analyze: done, %d oracle calls, %.1f s\n", x.oracle_calls,
+               std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
   ordered_json j;
   if (!a.cache.empty()) oracle->SaveCache(a.cache);
   j["source"] = a.synthetic.empty() ? a.scene : a.synthetic;
@@ -452,12 +464,11 @@ int RenderPlan(const RenderArgs& args) {
   });
   std::vector<render::Image> keyframes = {renderer.Render(world, camera)};
   shoot(world);
-  PhysicsOracle destinations(s, RelocationOptionsOf(false));  // slots and p_t,f, in plan order
   const motion::Relocator relocator(s, RelocationOptionsOf(false));
   ordered_json steps = ordered_json::array();
   for (size_t k = 0; k < sequence.size(); ++k) {
     const std::string& object = sequence[k];
-    const motion::Relocation r = relocator.Relocate(world, object, destinations.Destination(object, k));
+    const motion::Relocation r = relocator.Relocate(world, object, motion::FreeDestinations(world, s, object));
     if (!r.feasible) {
       throw InputError({InputProblem{args.plan, 0, 0, "the plan is infeasible in " + args.scene + ": step " +
                                                           std::to_string(k + 1) + " (" + object + ") " +
@@ -480,7 +491,7 @@ int RenderPlan(const RenderArgs& args) {
     }
     keyframes.push_back(renderer.Render(world, camera));
     steps.push_back({{"object", object}, {"feasible", true}, {"detail", r.detail},
-                     {"control_steps", r.trajectory.size()}});
+                     {"destination", r.destination}, {"control_steps", r.trajectory.size()}});
     std::fprintf(stderr, "render: step %zu/%zu %s relocated, %d frames\n", k + 1, sequence.size(),
                  object.c_str(), frame);
   }
@@ -594,6 +605,7 @@ int Relocate(const std::string& path, const std::string& object, const std::stri
   j["reason"] = a.reason;
   j["detail"] = r.detail;
   j["blockers"] = a.blockers;
+  if (a.feasible) j["destination"] = r.destination;
   j["physics"] = !no_physics;
   j["trajectory_steps"] = r.trajectory.size();
   j["timing"] = r.timing;

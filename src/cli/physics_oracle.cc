@@ -50,18 +50,13 @@ std::vector<std::string> PhysicsOracle::Obstacles() const {
   return names;
 }
 
-std::array<double, 2> PhysicsOracle::Destination(const std::string& object, size_t index) const {
-  if (object == scene_.target.name) return scene_.target_place;
-  return scene_.zone.slots[std::min(index, scene_.zone.slots.size() - 1)];
-}
-
 bool PhysicsOracle::Reach(const taskplan::Sequence& prefix, std::string* why) {
   // the longest cached prefix, then relocate the rest in order
   size_t known = prefix.size();
   while (after_.count(PrefixKey(taskplan::Sequence(prefix.begin(), prefix.begin() + known))) == 0) --known;
   world_->Restore(after_.at(PrefixKey(taskplan::Sequence(prefix.begin(), prefix.begin() + known))));
   for (size_t i = known; i < prefix.size(); ++i) {
-    const motion::Relocation r = relocator_.Relocate(*world_, prefix[i], Destination(prefix[i], i));
+    const motion::Relocation r = relocator_.Relocate(*world_, prefix[i], motion::FreeDestinations(*world_, scene_, prefix[i]));
     if (!r.feasible) {
       *why = prefix[i] + " cannot be relocated after the ones before it (" + r.reason + ")";
       return false;
@@ -81,7 +76,7 @@ taskplan::Answer PhysicsOracle::DoAsk(const taskplan::Sequence& relocated, const
     last_.detail = why;
     return a;
   }
-  last_ = relocator_.Relocate(*world_, object, Destination(object, relocated.size()));
+  last_ = relocator_.Relocate(*world_, object, motion::FreeDestinations(*world_, scene_, object));
   a.feasible = last_.feasible;
   a.reason = last_.reason;
   a.blockers = last_.blockers;

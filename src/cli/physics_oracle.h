@@ -14,7 +14,8 @@
 namespace qtree::cli {
 
 // Answers "relocate X after these" by replaying the prefix in MuJoCo (from cached snapshots)
-// and relocating X: obstacles go to the relocation slots in order, the target to p_t,f.
+// and relocating X: an obstacle goes to the first free relocation slot that works, the target
+// to p_t,f.
 class PhysicsOracle : public taskplan::FeasibilityOracle {
  public:
   PhysicsOracle(const scene::SceneSpec& scene, motion::RelocationOptions options);
@@ -28,8 +29,6 @@ class PhysicsOracle : public taskplan::FeasibilityOracle {
   bool ShowStateAfter(const taskplan::Sequence& prefix, std::string* why) { return Reach(prefix, why); }
   const sim::World& world() const { return *world_; }
   const scene::SceneSpec& scene() const { return scene_; }
-  // Where object `object` goes when it is the `index`-th relocated (slots in order, or p_t,f).
-  std::array<double, 2> Destination(const std::string& object, size_t index) const;
 
   // The full answer of the last computed call (timings, trajectory).
   const motion::Relocation& last() const { return last_; }

@@ -94,6 +94,24 @@ std::set<std::string> FingersOn(const sim::World& world, const std::string& obje
 
 }  // namespace
 
+std::vector<std::array<double, 2>> FreeDestinations(const sim::World& world, const scene::SceneSpec& scene,
+                                                    const std::string& object) {
+  if (object == scene.target.name) return {scene.target_place};
+  const scene::ObjectSpec* spec = scene.Find(object);
+  const double r = spec != nullptr ? spec->FootprintRadius() : 0.0;
+  std::vector<std::array<double, 2>> out;
+  for (const std::array<double, 2>& slot : scene.zone.slots) {
+    bool taken = false;
+    for (const scene::ObjectSpec* o : scene.Objects()) {
+      if (o->name == object) continue;
+      const auto p = world.BodyPosition(world.BodyId(o->name));
+      taken = taken || std::hypot(p[0] - slot[0], p[1] - slot[1]) < r + o->FootprintRadius() + kSlotGap;
+    }
+    if (!taken) out.push_back(slot);
+  }
+  return out;
+}
+
 std::map<std::string, std::array<double, 3>> ObjectPositions(const sim::World& world,
                                                              const scene::SceneSpec& scene) {
   std::map<std::string, std::array<double, 3>> out;
@@ -156,9 +174,14 @@ Relocator::Relocator(const scene::SceneSpec& scene, RelocationOptions options)
 }
 
 Relocation Relocator::Relocate(sim::World& world, const std::string& object,
-                               const std::array<double, 2>& destination) const {
+                               const std::vector<std::array<double, 2>>& destinations) const {
   const auto start_time = Clock::now();
   Relocation out;
+  if (destinations.empty()) {
+    out.reason = "no_place";
+    out.detail = "no free place to put the object";
+    return out;
+  }
   const scene::ObjectSpec* spec = scene_.Find(object);
   const int body = world.BodyId(object);
   if (spec == nullptr || body < 0) {
@@ -191,10 +214,6 @@ Relocation Relocator::Relocate(sim::World& world, const std::string& object,
   const HandVolume hand = options_.hand;
   HandVolume carrying = hand;
   carrying.carrying = true;
-
-  // the place: the same grasp height above the destination, approached along its bearing
-  const double place_yaw =
-      std::atan2(destination[1] - scene_.robot_xy[1], destination[0] - scene_.robot_xy[0]);
 
   sim::ArmKinematics kin(world);
   kin.SetQ(kin.home());
@@ -236,7 +255,7 @@ Relocation Relocator::Relocate(sim::World& world, const std::string& object,
       continue;
     }
 
-    // plan the tool's path: home -> above the pre-grasp -> pre-grasp -> grasp
+    // plan the tool's path to the grasp: home -> above the pre-grasp -> pre-grasp -> grasp
     t0 = Clock::now();
     carrying.object_radius = spec->FootprintRadius();
     carrying.object_below = g.grasp_height;
@@ -244,60 +263,26 @@ Relocation Relocator::Relocate(sim::World& world, const std::string& object,
     const double safe = table + std::max(options_.safe_height, spec->height + 0.12);
     const ToolState above_pre{Eigen::Vector3d(pre.p.x(), pre.p.y(), safe), g.yaw};
     const ToolState home_state{p_home, g.yaw};
-    const Eigen::Vector3d place_p(destination[0], destination[1], table + g.grasp_height + 0.004);
-    const ToolState place{place_p, place_yaw};
-    const ToolState above_place{Eigen::Vector3d(place_p.x(), place_p.y(), safe), place_yaw};
-    const Eigen::Vector3d back_dir(std::cos(place_yaw), std::sin(place_yaw), 0.0);
-    const ToolState retreat{place_p - options_.grasp.standoff * back_dir, place_yaw};
-    const ToolState above_retreat{Eigen::Vector3d(retreat.p.x(), retreat.p.y(), safe), place_yaw};
-
-    PlanResult to_pre = with_object.Plan(home_state, above_pre, hand);
-    PlanResult carry = without_object.Plan(ToolState{lift.p, g.yaw}, above_place, carrying);
-    const bool straight_ok = with_object.SegmentValid(above_pre, pre, hand) &&
-                             without_object.SegmentValid(above_place, place, carrying);
+    const PlanResult to_pre = with_object.Plan(home_state, above_pre, hand);
+    const bool down_ok = with_object.SegmentValid(above_pre, pre, hand);
     out.timing["planning"] += Seconds(t0);
-    if (to_pre.status != PlanStatus::kOk || carry.status != PlanStatus::kOk || !straight_ok) {
+    if (to_pre.status != PlanStatus::kOk || !down_ok) {
       last_reason = "no_path";
-      last_detail = std::string("no collision-free tool path (") + PlanStatusName(to_pre.status) +
-                    ", carry " + PlanStatusName(carry.status) + ")";
-      if (!carry.blocking.empty()) blockers.push_back({carry.blocking});
+      last_detail = std::string("no collision-free tool path to the pre-grasp (") +
+                    PlanStatusName(to_pre.status) + ")";
       continue;
     }
     std::vector<ToolState> phase_a(to_pre.waypoints.begin() + 1, to_pre.waypoints.end());
     phase_a.push_back(pre);
     phase_a.push_back(grasp);
-    std::vector<ToolState> phase_b(carry.waypoints.begin() + 1, carry.waypoints.end());
-    phase_b.push_back(place);
-    const std::vector<ToolState> phase_c = {retreat, above_retreat, ToolState{p_home, place_yaw}};
     const double v = options_.linear_speed, w = options_.angular_speed;
     const control::CartesianPath path_a = PathThrough(p_home, R_home, phase_a, v, w);
     const control::CartesianPath path_lift =
         PathThrough(grasp.p, SideGraspRotation(g.yaw), {lift}, v, w);
-    const control::CartesianPath path_b =
-        PathThrough(lift.p, SideGraspRotation(g.yaw), phase_b, v, w);
-    const control::CartesianPath path_c = PathThrough(place.p, SideGraspRotation(place_yaw), phase_c, v, w);
 
-    // STPIK check of the whole arm before any physics (fail fast)
-    t0 = Clock::now();
-    stpik.SetObstacles(all, {object});
-    std::string phase = "approach";
-    control::TrackResult check = control::Check(stpik, kin.home(), path_a);
-    if (check.ok()) {
-      phase = "lift";
-      check = control::Check(stpik, check.q.back(), path_lift);
-    }
-    if (check.ok()) {
-      phase = "carry";
-      check = control::Check(stpik, check.q.back(), path_b);
-    }
-    if (check.ok()) {
-      // the retreat starts with the open fingers around the set-down object: it stays out of
-      // the clearance tasks (as in the physics run, where any contact with it still fails)
-      phase = "retreat";
-      check = control::Check(stpik, check.q.back(), path_c);
-    }
-    out.timing["stpik_check"] += Seconds(t0);
-    if (!check.ok()) {
+    // STPIK check of the whole arm before any physics (fail fast): approach and lift once,
+    // then the carry and retreat to each destination
+    auto refused_by_check = [&](const std::string& phase, const control::TrackResult& check) {
       last_reason = ReasonOf(check.status);
       char at[64];
       std::snprintf(at, sizeof at, " at %.1f s", check.time);
@@ -306,141 +291,194 @@ Relocation Relocator::Relocate(sim::World& world, const std::string& object,
       std::vector<std::string> hit = ObstaclesIn(check.reason, scene_);
       hit.erase(std::remove(hit.begin(), hit.end(), object), hit.end());
       if (!hit.empty()) blockers.push_back(hit);
+    };
+    t0 = Clock::now();
+    stpik.SetObstacles(all, {object});
+    control::TrackResult check = control::Check(stpik, kin.home(), path_a);
+    const bool approach_ok = check.ok();
+    if (approach_ok) check = control::Check(stpik, check.q.back(), path_lift);
+    out.timing["stpik_check"] += Seconds(t0);
+    if (!check.ok()) {
+      refused_by_check(approach_ok ? "lift" : "approach", check);
       continue;
     }
-    out.approach_yaw = g.yaw;
-    if (!options_.physics) {
-      // planning only: the object is set down at its place without simulating the move
-      world.PlaceBody(object, {destination[0], destination[1], table + 0.5 * spec->height});
-      out.feasible = true;
-      out.reason.clear();
-      out.detail = "planned and checked (no physics)";
-      out.timing["total"] = Seconds(start_time);
-      return out;
-    }
-    if (physics_tries++ >= options_.physics_attempts) break;
+    const sim::ArmVector q_lifted = check.q.back();
 
-    // execution in MuJoCo with the same controller; the path tolerances are looser in closed
-    // loop (servo lag under load), contacts decide
-    t0 = Clock::now();
-    control::StpikOptions loop_options = options_.stpik;
-    loop_options.path_position_tolerance = std::max(loop_options.path_position_tolerance, 0.03);
-    loop_options.path_orientation_tolerance = std::max(loop_options.path_orientation_tolerance, 10.0);
-    loop_options.position_tolerance = std::max(loop_options.position_tolerance, 0.004);
-    loop_options.orientation_tolerance = std::max(loop_options.orientation_tolerance, 2.0);
-    control::Stpik loop(&kin, loop_options);
-    const std::map<std::string, std::array<double, 3>> start_pos = ObjectPositions(world, scene_);
-    std::string failure, failure_detail;
-    double top = xyz[2];
-    try {
-      world.SetFingerTargets(0.0);
-      loop.SetObstacles(all, {object});
-      control::TrackResult run = control::Track(loop, world, path_a, {object}, false);
-      out.trajectory.insert(out.trajectory.end(), run.q.begin(), run.q.end());
-      if (!run.ok()) {
-        failure = ReasonOf(run.status);
-        failure_detail = "approach: " + run.reason;
+    for (const std::array<double, 2>& destination : destinations) {
+      // the place: the same grasp height above the destination, approached along its bearing
+      t0 = Clock::now();
+      const double place_yaw =
+          std::atan2(destination[1] - scene_.robot_xy[1], destination[0] - scene_.robot_xy[0]);
+      const Eigen::Vector3d place_p(destination[0], destination[1], table + g.grasp_height + 0.004);
+      const ToolState place{place_p, place_yaw};
+      const ToolState above_place{Eigen::Vector3d(place_p.x(), place_p.y(), safe), place_yaw};
+      const Eigen::Vector3d back_dir(std::cos(place_yaw), std::sin(place_yaw), 0.0);
+      const ToolState retreat{place_p - options_.grasp.standoff * back_dir, place_yaw};
+      const ToolState above_retreat{Eigen::Vector3d(retreat.p.x(), retreat.p.y(), safe), place_yaw};
+      const PlanResult carry = without_object.Plan(ToolState{lift.p, g.yaw}, above_place, carrying);
+      const bool set_down_ok = without_object.SegmentValid(above_place, place, carrying);
+      out.timing["planning"] += Seconds(t0);
+      if (carry.status != PlanStatus::kOk || !set_down_ok) {
+        last_reason = "no_path";
+        last_detail = std::string("no collision-free carry (") + PlanStatusName(carry.status) + ")";
+        if (!carry.blocking.empty()) blockers.push_back({carry.blocking});
+        continue;
       }
-      if (failure.empty()) {
-        // close the fingers gently, then let the hand hold what they hold
-        const int steps = static_cast<int>(options_.close_time / world.model()->opt.timestep);
-        for (int i = 0; i < steps; ++i) {
-          world.SetFingerTargets(options_.finger_close * (i + 1) / steps);
-          world.Step(1);
-        }
-        world.Step(100);
-        const std::set<std::string> fingers = FingersOn(world, object);
-        if (fingers.size() < 2) {
-          failure = "grasp_failed";
-          failure_detail = std::to_string(fingers.size()) + " finger(s) touch the object";
-        } else {
-          world.SetWeld(object, true);
-        }
+      std::vector<ToolState> phase_b(carry.waypoints.begin() + 1, carry.waypoints.end());
+      phase_b.push_back(place);
+      const std::vector<ToolState> phase_c = {retreat, above_retreat, ToolState{p_home, place_yaw}};
+      const control::CartesianPath path_b =
+          PathThrough(lift.p, SideGraspRotation(g.yaw), phase_b, v, w);
+      const control::CartesianPath path_c =
+          PathThrough(place.p, SideGraspRotation(place_yaw), phase_c, v, w);
+
+      t0 = Clock::now();
+      control::TrackResult tail = control::Check(stpik, q_lifted, path_b);
+      const bool carry_ok = tail.ok();
+      // the retreat starts with the open fingers around the set-down object: it stays out of
+      // the clearance tasks (as in the physics run, where any contact with it still fails)
+      if (carry_ok) tail = control::Check(stpik, tail.q.back(), path_c);
+      out.timing["stpik_check"] += Seconds(t0);
+      if (!tail.ok()) {
+        refused_by_check(carry_ok ? "retreat" : "carry", tail);
+        continue;
       }
-      if (failure.empty()) {
+      out.approach_yaw = g.yaw;
+      out.destination = destination;
+      if (!options_.physics) {
+        // planning only: the object is set down at its place without simulating the move
+        world.PlaceBody(object, {destination[0], destination[1], table + 0.5 * spec->height});
+        out.feasible = true;
+        out.reason.clear();
+        out.detail = "planned and checked (no physics)";
+        out.timing["total"] = Seconds(start_time);
+        return out;
+      }
+      if (physics_tries++ >= options_.physics_attempts) break;
+
+      // execution in MuJoCo with the same controller; the path tolerances are looser in closed
+      // loop (servo lag under load), contacts decide
+      t0 = Clock::now();
+      control::StpikOptions loop_options = options_.stpik;
+      loop_options.path_position_tolerance = std::max(loop_options.path_position_tolerance, 0.03);
+      loop_options.path_orientation_tolerance = std::max(loop_options.path_orientation_tolerance, 10.0);
+      loop_options.position_tolerance = std::max(loop_options.position_tolerance, 0.004);
+      loop_options.orientation_tolerance = std::max(loop_options.orientation_tolerance, 2.0);
+      control::Stpik loop(&kin, loop_options);
+      const std::map<std::string, std::array<double, 3>> start_pos = ObjectPositions(world, scene_);
+      std::string failure, failure_detail;
+      double top = xyz[2];
+      try {
+        world.SetFingerTargets(0.0);
         loop.SetObstacles(all, {object});
-        control::TrackResult run_lift = control::Track(loop, world, path_lift, {object}, false);
-        out.trajectory.insert(out.trajectory.end(), run_lift.q.begin(), run_lift.q.end());
-        top = std::max(top, world.BodyPosition(body)[2]);
-        control::TrackResult run_b = run_lift;
-        if (run_lift.ok()) {
-          run_b = control::Track(loop, world, path_b, {object}, false);
-          out.trajectory.insert(out.trajectory.end(), run_b.q.begin(), run_b.q.end());
+        control::TrackResult run = control::Track(loop, world, path_a, {object}, false);
+        out.trajectory.insert(out.trajectory.end(), run.q.begin(), run.q.end());
+        if (!run.ok()) {
+          failure = ReasonOf(run.status);
+          failure_detail = "approach: " + run.reason;
         }
-        if (!run_b.ok()) {
-          failure = ReasonOf(run_b.status);
-          failure_detail = "carry: " + run_b.reason;
-        } else if (FingersOn(world, object).size() < 2) {
-          failure = "grasp_slipped";
-          failure_detail = "the fingers lost the object during the carry";
-        }
-      }
-      if (failure.empty()) {
-        world.SetWeld(object, false);
-        const int steps = static_cast<int>(options_.close_time / world.model()->opt.timestep);
-        for (int i = 0; i < steps; ++i) {
-          world.SetFingerTargets(options_.finger_close * (steps - i - 1) / steps);
-          world.Step(1);
-        }
-        // the retreat starts with the open fingers around the object: it is left out of the
-        // clearance tasks, and any contact with it still fails the move
-        loop.SetObstacles(sim::ArmKinematics::Obstacles(world), {object});
-        control::TrackResult run_c = control::Track(loop, world, path_c, {}, false);
-        out.trajectory.insert(out.trajectory.end(), run_c.q.begin(), run_c.q.end());
-        if (!run_c.ok()) {
-          failure = ReasonOf(run_c.status);
-          failure_detail = "retreat: " + run_c.reason;
-        }
-        // back to the home configuration in joint space (the Cartesian retreat ends at the home
-        // pose, but redundancy may leave the elbow elsewhere), the servos interpolating
         if (failure.empty()) {
-          const std::vector<double> q0 = world.ArmQ();
-          double span = 0.0;
-          for (int k = 0; k < sim::kArmDof; ++k) span = std::max(span, std::abs(kin.home()[k] - q0[k]));
-          const int steps = std::max(1, static_cast<int>(span / 0.4 / world.model()->opt.timestep));
-          std::vector<double> target(sim::kArmDof);
-          for (int i = 1; i <= steps + 500 && failure.empty(); ++i) {
-            const double u = std::min(1.0, static_cast<double>(i) / steps);
-            for (int k = 0; k < sim::kArmDof; ++k) target[k] = q0[k] + u * (kin.home()[k] - q0[k]);
-            world.SetArmTargets(target);
+          // close the fingers gently, then let the hand hold what they hold
+          const int steps = static_cast<int>(options_.close_time / world.model()->opt.timestep);
+          for (int i = 0; i < steps; ++i) {
+            world.SetFingerTargets(options_.finger_close * (i + 1) / steps);
             world.Step(1);
-            for (const sim::Contact& c : world.Contacts()) {
-              if (sim::IsArmBody(c.body1) != sim::IsArmBody(c.body2)) {
-                failure = "collision";
-                failure_detail = "homing: the arm touched " + (sim::IsArmBody(c.body1) ? c.body2 : c.body1);
+          }
+          world.Step(100);
+          const std::set<std::string> fingers = FingersOn(world, object);
+          if (fingers.size() < 2) {
+            failure = "grasp_failed";
+            failure_detail = std::to_string(fingers.size()) + " finger(s) touch the object";
+          } else {
+            world.SetWeld(object, true);
+          }
+        }
+        if (failure.empty()) {
+          loop.SetObstacles(all, {object});
+          control::TrackResult run_lift = control::Track(loop, world, path_lift, {object}, false);
+          out.trajectory.insert(out.trajectory.end(), run_lift.q.begin(), run_lift.q.end());
+          top = std::max(top, world.BodyPosition(body)[2]);
+          control::TrackResult run_b = run_lift;
+          if (run_lift.ok()) {
+            run_b = control::Track(loop, world, path_b, {object}, false);
+            out.trajectory.insert(out.trajectory.end(), run_b.q.begin(), run_b.q.end());
+          }
+          if (!run_b.ok()) {
+            failure = ReasonOf(run_b.status);
+            failure_detail = "carry: " + run_b.reason;
+          } else if (FingersOn(world, object).size() < 2) {
+            failure = "grasp_slipped";
+            failure_detail = "the fingers lost the object during the carry";
+          }
+        }
+        if (failure.empty()) {
+          world.SetWeld(object, false);
+          const int steps = static_cast<int>(options_.close_time / world.model()->opt.timestep);
+          for (int i = 0; i < steps; ++i) {
+            world.SetFingerTargets(options_.finger_close * (steps - i - 1) / steps);
+            world.Step(1);
+          }
+          // the retreat starts with the open fingers around the object: it is left out of the
+          // clearance tasks, and any contact with it still fails the move
+          loop.SetObstacles(sim::ArmKinematics::Obstacles(world), {object});
+          control::TrackResult run_c = control::Track(loop, world, path_c, {}, false);
+          out.trajectory.insert(out.trajectory.end(), run_c.q.begin(), run_c.q.end());
+          if (!run_c.ok()) {
+            failure = ReasonOf(run_c.status);
+            failure_detail = "retreat: " + run_c.reason;
+          }
+          // back to the home configuration in joint space (the Cartesian retreat ends at the home
+          // pose, but redundancy may leave the elbow elsewhere), the servos interpolating
+          if (failure.empty()) {
+            const std::vector<double> q0 = world.ArmQ();
+            double span = 0.0;
+            for (int k = 0; k < sim::kArmDof; ++k) span = std::max(span, std::abs(kin.home()[k] - q0[k]));
+            const int steps = std::max(1, static_cast<int>(span / 0.4 / world.model()->opt.timestep));
+            std::vector<double> target(sim::kArmDof);
+            for (int i = 1; i <= steps + 500 && failure.empty(); ++i) {
+              const double u = std::min(1.0, static_cast<double>(i) / steps);
+              for (int k = 0; k < sim::kArmDof; ++k) target[k] = q0[k] + u * (kin.home()[k] - q0[k]);
+              world.SetArmTargets(target);
+              world.Step(1);
+              for (const sim::Contact& c : world.Contacts()) {
+                if (sim::IsArmBody(c.body1) != sim::IsArmBody(c.body2)) {
+                  failure = "collision";
+                  failure_detail = "homing: the arm touched " + (sim::IsArmBody(c.body1) ? c.body2 : c.body1);
+                }
               }
             }
           }
+          world.Step(200);
         }
-        world.Step(200);
+      } catch (const sim::SimError& e) {
+        failure = "unstable";
+        failure_detail = e.what();
       }
-    } catch (const sim::SimError& e) {
-      failure = "unstable";
-      failure_detail = e.what();
-    }
-    // contacts decide: nobody else moved, no unplanned contact, lifted, placed upright
-    if (failure.empty() || failure == "collision") {
-      world.Step(250);  // let whatever was touched come to rest
-      std::string detail;
-      const std::string verdict =
-          JudgeOutcome(world, object, start_pos, top, destination, options_, &detail);
-      if (verdict == "disturbed_others" || (failure.empty() && !verdict.empty())) {
-        failure = verdict;
-        failure_detail = detail + (failure_detail.empty() ? "" : " (" + failure_detail + ")");
+      // contacts decide: nobody else moved, no unplanned contact, lifted, placed upright
+      if (failure.empty() || failure == "collision") {
+        world.Step(250);  // let whatever was touched come to rest
+        std::string detail;
+        const std::string verdict =
+            JudgeOutcome(world, object, start_pos, top, destination, options_, &detail);
+        if (verdict == "disturbed_others" || (failure.empty() && !verdict.empty())) {
+          failure = verdict;
+          failure_detail = detail + (failure_detail.empty() ? "" : " (" + failure_detail + ")");
+        }
       }
+      out.timing["physics"] += Seconds(t0);
+      if (failure.empty()) {
+        out.feasible = true;
+        out.detail = "relocated";
+        out.timing["total"] = Seconds(start_time);
+        return out;
+      }
+      last_reason = failure;
+      last_detail = failure_detail;
+      out.trajectory.clear();
+      world.SetWeld(object, false);
+      world.Restore(before);
     }
-    out.timing["physics"] += Seconds(t0);
-    if (failure.empty()) {
-      out.feasible = true;
-      out.detail = "relocated";
-      out.timing["total"] = Seconds(start_time);
-      return out;
-    }
-    last_reason = failure;
-    last_detail = failure_detail;
-    out.trajectory.clear();
-    world.SetWeld(object, false);
-    world.Restore(before);
+    if (physics_tries > options_.physics_attempts) break;
   }
   out.feasible = false;
   out.blockers = MinimalSets(blockers);

@@ -45,6 +45,7 @@ struct Relocation {
   std::map<std::string, double> timing;            // seconds by phase
   std::vector<sim::ArmVector> trajectory;          // executed joint positions per control step
   double approach_yaw = 0.0;                       // heading of the approach used
+  std::array<double, 2> destination = {0.0, 0.0};  // where the object was put
 };
 
 // Relocates objects of a scene in a world whose arm is at home.
@@ -52,10 +53,15 @@ class Relocator {
  public:
   Relocator(const scene::SceneSpec& scene, RelocationOptions options);
 
-  // Moves `object` to `destination` (x, y on the table). On success the world is left in the
-  // state after the move (arm back at home); on failure it is restored to where it was.
+  // Moves `object` to the first of `destinations` (x, y on the table) that some approach can
+  // reach, trying them in order for each approach. On success the world is left in the state
+  // after the move (arm back at home); on failure it is restored to where it was.
   Relocation Relocate(sim::World& world, const std::string& object,
-                      const std::array<double, 2>& destination) const;
+                      const std::vector<std::array<double, 2>>& destinations) const;
+  Relocation Relocate(sim::World& world, const std::string& object,
+                      const std::array<double, 2>& destination) const {
+    return Relocate(world, object, std::vector<std::array<double, 2>>{destination});
+  }
 
   const RelocationOptions& options() const { return options_; }
 
@@ -63,6 +69,14 @@ class Relocator {
   scene::SceneSpec scene_;
   RelocationOptions options_;
 };
+
+// Free space kept between an object set down in a slot and any other object's footprint (m).
+constexpr double kSlotGap = 0.03;
+
+// Where `object` may go in the world's present state: p_t,f for the target; else the relocation
+// slots that no other object stands on (footprints kSlotGap apart), in the scene's order.
+std::vector<std::array<double, 2>> FreeDestinations(const sim::World& world, const scene::SceneSpec& scene,
+                                                    const std::string& object);
 
 // Where every object of a scene is, by name.
 std::map<std::string, std::array<double, 3>> ObjectPositions(const sim::World& world,

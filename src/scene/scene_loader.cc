@@ -264,10 +264,9 @@ void CheckLayout(const SceneSpec& s) {
   }
 
   // relocation slots: each must hold the largest obstacle clear of everything else
-  if (s.zone.slots.size() < s.obstacles.size()) {
-    add(0, "relocation_zone has " + std::to_string(s.zone.slots.size()) +
-               " slots; expected at least one per obstacle (" +
-               std::to_string(s.obstacles.size()) + ")");
+  // (a zone may hold fewer objects than the scene has: a move with no free slot left is refused)
+  if (s.zone.slots.empty() && !s.obstacles.empty()) {
+    add(0, "relocation_zone has no slots; expected at least one");
   }
   std::vector<Footprint> slot_prints;
   for (size_t k = 0; k < s.zone.slots.size(); ++k) {

@@ -15,7 +15,8 @@ double TotalSequences(int n) {
   return total;
 }
 
-ScenarioAnalysis AnalyzeExhaustive(FeasibilityOracle* oracle, int64_t limit) {
+ScenarioAnalysis AnalyzeExhaustive(FeasibilityOracle* oracle, int64_t limit,
+                                   const std::function<void(const AnalysisProgress&)>& progress) {
   ScenarioAnalysis a;
   const std::vector<std::string> obstacles = oracle->Obstacles();
   const std::string target = oracle->Target();
@@ -24,12 +25,24 @@ ScenarioAnalysis AnalyzeExhaustive(FeasibilityOracle* oracle, int64_t limit) {
   std::vector<int64_t> by_level(obstacles.size() + 2, 0);
   Sequence prefix;
   std::vector<bool> used(obstacles.size(), false);
+  AnalysisProgress at;
+  auto ask = [&](const std::string& object) {
+    const bool feasible = oracle->Ask(prefix, object).feasible;
+    if (progress && oracle->distinct_queries() - before != at.oracle_calls) {
+      at.oracle_calls = oracle->distinct_queries() - before;
+      at.feasible_count = a.feasible_count;
+      at.best_level = a.optimal_level;
+      progress(at);
+    }
+    return feasible;
+  };
   std::function<void()> visit = [&] {
+    ++at.prefixes;
     if (a.feasible_count >= limit) {
       a.truncated = true;
       return;
     }
-    if (oracle->Ask(prefix, target).feasible) {
+    if (ask(target)) {
       ++a.feasible_count;
       const int level = static_cast<int>(prefix.size()) + 1;
       ++by_level[level];
@@ -41,7 +54,7 @@ ScenarioAnalysis AnalyzeExhaustive(FeasibilityOracle* oracle, int64_t limit) {
       }
     }
     for (size_t i = 0; i < obstacles.size(); ++i) {
-      if (used[i] || !oracle->Ask(prefix, obstacles[i]).feasible) continue;
+      if (used[i] || !ask(obstacles[i])) continue;
       used[i] = true;
       prefix.push_back(obstacles[i]);
       visit();

@@ -2,6 +2,7 @@
 #pragma once
 
 #include <cstdint>
+#include <functional>
 
 #include "taskplan/oracle.h"
 
@@ -25,8 +26,18 @@ struct ScenarioAnalysis {
 // Eq. 7: sum over i = 1..n of i! C(n, i).
 double TotalSequences(int obstacles);
 
+// Where an exhaustive search is, for progress reports.
+struct AnalysisProgress {
+  int oracle_calls = 0;         // distinct questions asked so far
+  int64_t prefixes = 0;         // feasible prefixes visited
+  int64_t feasible_count = 0;   // feasible sequences found
+  int best_level = 0;           // shortest found so far (0: none yet)
+};
+
 // Depth-first over every feasible prefix, asking the oracle for the target and each remaining
-// obstacle. Stops after `limit` feasible sequences (truncated = true).
-ScenarioAnalysis AnalyzeExhaustive(FeasibilityOracle* oracle, int64_t limit = 10000000);
+// obstacle. Stops after `limit` feasible sequences (truncated = true). `progress`, when given,
+// is called after every question that reached the oracle (not its cache).
+ScenarioAnalysis AnalyzeExhaustive(FeasibilityOracle* oracle, int64_t limit = 10000000,
+                                   const std::function<void(const AnalysisProgress&)>& progress = {});
 
 }  // namespace qtree::taskplan

@@ -141,26 +141,75 @@ TEST(MinimalSets, DropsSupersetsAndDuplicates) {
 namespace qtree::motion {
 namespace {
 
-TEST(Scenario1, TargetIsOccludedUntilItsOptimalSequenceIsRelocated) {
-  const scene::SceneSpec s = scene::LoadScene(qtree::testing::DataPath("scenes/scenario1.yaml"));
+// The bundled scenarios' measured optima (`qtree scene analyze`, physics on).
+struct Chain {
+  const char* scene;
+  std::vector<std::string> optimum;  // the obstacles, in order, before the target
+};
+
+void PrintTo(const Chain& c, std::ostream* os) { *os << c.scene; }
+
+class ScenarioChain : public ::testing::TestWithParam<Chain> {};
+
+// In physics, as the oracle does it (each obstacle to the first free slot that works): the
+// target is occluded at the start and after every proper prefix of its optimal sequence, and
+// feasible after the whole; every object ends upright where the answer says it was put.
+TEST_P(ScenarioChain, TargetIsOccludedUntilItsOptimalSequenceIsRelocated) {
+  const scene::SceneSpec s = scene::LoadScene(DataPath(std::string("scenes/") + GetParam().scene + ".yaml"));
   sim::World world(s);
   const Relocator relocator(s, RelocationOptions{});
-  const Relocation first = relocator.Relocate(world, "target", s.target_place);
+  const Relocation first = relocator.Relocate(world, "target", FreeDestinations(world, s, "target"));
   EXPECT_FALSE(first.feasible);
   EXPECT_EQ(first.reason, "occluded");
   EXPECT_FALSE(first.blockers.empty());
-  // the measured optimum (qtree scene analyze): O3, O5, O4, then the target
-  const char* optimum[] = {"O3", "O5", "O4"};
-  for (int k = 0; k < 3; ++k) {
-    const Relocation r = relocator.Relocate(world, optimum[k], s.zone.slots[k]);
+  const std::vector<std::string>& optimum = GetParam().optimum;
+  for (size_t k = 0; k < optimum.size(); ++k) {
+    const Relocation r = relocator.Relocate(world, optimum[k], FreeDestinations(world, s, optimum[k]));
     ASSERT_TRUE(r.feasible) << optimum[k] << ": " << r.reason << ": " << r.detail;
-    // and the target stays refused until the whole chain is gone
-    if (k < 2) {
-      EXPECT_FALSE(relocator.Relocate(world, "target", s.target_place).feasible) << k;
+    const int body = world.BodyId(optimum[k]);
+    const auto p = world.BodyPosition(body);
+    EXPECT_LT(std::hypot(p[0] - r.destination[0], p[1] - r.destination[1]), 0.02) << optimum[k];
+    EXPECT_LT(world.BodyTilt(body) * 180.0 / M_PI, 10.0) << optimum[k];
+    if (k + 1 < optimum.size()) {
+      const Relocation early = relocator.Relocate(world, "target", s.target_place);
+      EXPECT_FALSE(early.feasible) << "after " << k + 1 << " of the chain";
+      EXPECT_EQ(early.reason, "occluded") << "after " << k + 1 << " of the chain";
     }
   }
-  const Relocation last = relocator.Relocate(world, "target", s.target_place);
-  EXPECT_TRUE(last.feasible) << last.reason << ": " << last.detail;
+  const Relocation last = relocator.Relocate(world, "target", FreeDestinations(world, s, "target"));
+  ASSERT_TRUE(last.feasible) << last.reason << ": " << last.detail;
+  const auto t = world.BodyPosition(world.BodyId("target"));
+  EXPECT_LT(std::hypot(t[0] - s.target_place[0], t[1] - s.target_place[1]), 0.02);
+}
+
+INSTANTIATE_TEST_SUITE_P(Bundled, ScenarioChain,
+                         ::testing::Values(Chain{"scenario1", {"O3", "O5", "O4"}},
+                                           Chain{"scenario2", {"O6", "O3", "O5", "O4"}},
+                                           Chain{"scenario3", {"O7", "O6", "O3", "O5", "O4"}}),
+                         [](const auto& info) { return std::string(info.param.scene); });
+
+// Free slots: the target goes to p_t,f; a slot with an object on it is skipped; with every slot
+// taken the move is refused as no_place and the world is left as it was.
+TEST(FreeDestinations, SkipTakenSlotsAndRefuseWhenNoneIsLeft) {
+  const scene::SceneSpec s = scene::LoadScene(DataPath("scenes/free_test.yaml"));
+  sim::World world(s);
+  ASSERT_GE(s.zone.slots.size(), 2u);
+  const auto target = FreeDestinations(world, s, s.target.name);
+  ASSERT_EQ(target.size(), 1u);
+  EXPECT_EQ(target.front(), s.target_place);
+  EXPECT_EQ(FreeDestinations(world, s, "B").size(), s.zone.slots.size());
+  const double table = s.table.height;
+  world.PlaceBody("A", {s.zone.slots[0][0], s.zone.slots[0][1], table + 0.5 * s.Find("A")->height});
+  const auto left = FreeDestinations(world, s, "B");
+  ASSERT_EQ(left.size(), s.zone.slots.size() - 1);
+  EXPECT_EQ(left.front(), s.zone.slots[1]);
+  RelocationOptions options;
+  options.physics = false;
+  const auto before = ObjectPositions(world, s);
+  const Relocation none = Relocator(s, options).Relocate(world, "B", std::vector<std::array<double, 2>>{});
+  EXPECT_FALSE(none.feasible);
+  EXPECT_EQ(none.reason, "no_place");
+  EXPECT_EQ(ObjectPositions(world, s), before);
 }
 
 }  // namespace
