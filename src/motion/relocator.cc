@@ -195,7 +195,7 @@ Relocation Relocator::Relocate(sim::World& world, const std::string& object,
   const double table = scene_.table.height;
 
   // the world as obstacles, and the planner's bounds over the table
-  const std::vector<sim::ObstacleShape> all = sim::ArmKinematics::Obstacles(world);
+  const std::vector<sim::ObstacleShape> all = Without(sim::ArmKinematics::Obstacles(world), options_.unperceived);
   PlannerOptions po = options_.planner;
   po.table_height = table;
   po.lo = Eigen::Vector3d(scene_.table.center[0] - 0.5 * scene_.table.size[0],
@@ -420,7 +420,7 @@ Relocation Relocator::Relocate(sim::World& world, const std::string& object,
           }
           // the retreat starts with the open fingers around the object: it is left out of the
           // clearance tasks, and any contact with it still fails the move
-          loop.SetObstacles(sim::ArmKinematics::Obstacles(world), {object});
+          loop.SetObstacles(Without(sim::ArmKinematics::Obstacles(world), options_.unperceived), {object});
           control::TrackResult run_c = control::Track(loop, world, path_c, {}, false);
           out.trajectory.insert(out.trajectory.end(), run_c.q.begin(), run_c.q.end());
           if (!run_c.ok()) {

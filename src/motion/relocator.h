@@ -32,6 +32,9 @@ struct RelocationOptions {
   double max_tilt_deg = 10.0;       // and stand upright within this
   int physics_attempts = 2;         // approaches tried in physics before giving up
   bool physics = true;              // execute in MuJoCo (false: planning and STPIK check only)
+  // Objects that planning and the STPIK check do not know about (as when perception misses
+  // them); the physics still has them, and the contacts judge what the arm did to them.
+  std::set<std::string> unperceived;
 };
 
 // The answer for one relocation.

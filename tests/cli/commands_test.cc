@@ -2,6 +2,7 @@
 #include "cli/commands.h"
 
 #include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
 
 #include <filesystem>
 #include <fstream>
@@ -116,6 +117,34 @@ TEST(Cli, RelocateAnswersWithReasonAndBlockers) {
   EXPECT_NE(blocked.out.find("\"timing\""), std::string::npos);
   EXPECT_EQ(RunQtree("relocate " + scene + " --object nosuch", "reloc_bad").exit_code, 2);
   EXPECT_EQ(RunQtree("relocate " + scene + " --object target --after Z", "reloc_bad2").exit_code, 2);
+}
+
+// The bundled scenarios have the structure their files claim: a unique optimum at the paper's
+// level, found by exhaustive search with the motion layer (planning and STPIK check, the same
+// answers as with physics for these scenes), with a known number of oracle calls.
+TEST(Cli, SceneAnalyzeFindsTheBundledScenariosChains) {
+  struct Expected {
+    const char* scene;
+    std::vector<std::string> optimal;
+    int calls;
+  };
+  const std::vector<Expected> all = {
+      {"scenario1", {"O3", "O5", "O4", "target"}, 53},
+      {"scenario2", {"O6", "O3", "O5", "O4", "target"}, 45},
+      {"scenario3", {"O7", "O6", "O3", "O5", "O4", "target"}, 81}};
+  for (const Expected& e : all) {
+    const auto r = RunQtree("scene analyze " + DataPath(std::string("scenes/") + e.scene + ".yaml") +
+                                " --no-physics --json",
+                            std::string("analyze_") + e.scene);
+    ASSERT_EQ(r.exit_code, 0) << e.scene << ": " << r.err;
+    const auto j = nlohmann::json::parse(r.out);
+    EXPECT_EQ(j["optimal"].get<std::vector<std::string>>(), e.optimal) << e.scene;
+    EXPECT_EQ(j["optimal_level"].get<int>(), static_cast<int>(e.optimal.size())) << e.scene;
+    EXPECT_EQ(j["optimal_sequences"].get<int>(), 1) << e.scene;
+    EXPECT_EQ(j["oracle_calls"].get<int>(), e.calls) << e.scene;
+    EXPECT_FALSE(j["truncated"].get<bool>());
+    EXPECT_NE(r.err.find("analyze: done"), std::string::npos) << r.err;  // progress on stderr
+  }
 }
 
 TEST(Cli, BenchPrintsThePapersTable) {

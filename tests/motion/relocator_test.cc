@@ -129,6 +129,24 @@ TEST_F(FreeTest, AKnockedOverNeighbourIsJudgedDisturbed) {
   EXPECT_NE(detail.find("A moved"), std::string::npos);
 }
 
+// The whole relocation, when planning is blind to a neighbour (as when perception misses it):
+// B stands in the target's approach; the hand runs into it in physics, and the contacts refuse
+// the move as disturbed_others, with the world restored.
+TEST_F(FreeTest, ARelocationThatKnocksANeighbourIsRefusedAsDisturbed) {
+  sim::World world(scene_);
+  const auto start = ObjectPositions(world, scene_);
+  RelocationOptions options;
+  options.unperceived = {"B"};
+  options.grasp.max_off_bearing = 0.0;  // the one approach straight through B
+  options.physics_attempts = 1;
+  const Relocation r = Relocator(scene_, options).Relocate(world, "target", scene_.target_place);
+  EXPECT_FALSE(r.feasible);
+  EXPECT_EQ(r.reason, "disturbed_others") << r.detail;
+  EXPECT_NE(r.detail.find("B moved"), std::string::npos) << r.detail;
+  EXPECT_GT(r.timing.at("physics"), 0.0);  // decided by the simulation, not by planning
+  EXPECT_EQ(ObjectPositions(world, scene_), start);
+}
+
 TEST(MinimalSets, DropsSupersetsAndDuplicates) {
   const auto sets = MinimalSets({{"B", "A"}, {"A"}, {"C", "D"}, {"D", "C"}, {"A", "C"}});
   const std::vector<std::vector<std::string>> expected = {{"A"}, {"C", "D"}};
