@@ -1,10 +1,11 @@
 # Scenario 2 (after the paper's Sect. 4): 10 obstacles around a green target cylinder.
 # Side grasps only, every object inside the arm's side-grasp band (0.62 .. 0.80 m from the base).
 # A chain on the arm's right (negative bearings): O4 and O5 flank the target's right side, O3
-# and O6 continue the arc; O1, O2 and four more (O7 .. O10) crowd the left and stay put.
+# and O6 continue the arc. O1, O2 and O7 .. O9 crowd the left and stay put; O10, at the left
+# end, can be moved at any time (the alternatives).
 # Measured with the motion layer, physics on (`qtree scene analyze scenes/scenario2.yaml`):
-#   unique optimum O6 -> O3 -> O5 -> O4 -> target (tree level 5, as in the paper), 1 feasible
-#   sequence of xi_t = 9864100 (the paper: 20), 45 oracle calls.
+#   unique optimum O6 -> O3 -> O5 -> O4 -> target (tree level 5, as in the paper), 4 feasible
+#   sequences of xi_t = 9864100 (the paper: 20), 136 oracle calls.
 name: scenario2
 table:
   size: [1.1, 1.8]
@@ -31,7 +32,7 @@ obstacles:
   - {name: O7, shape: box, size: [0.05, 0.05, 0.15], position: [0.680, 0.292], mass: 0.3}
   - {name: O8, shape: cylinder, radius: 0.03, height: 0.15, position: [0.635, 0.380], mass: 0.2}
   - {name: O9, shape: cylinder, radius: 0.03, height: 0.15, position: [0.581, 0.302], mass: 0.2}
-  - {name: O10, shape: box, size: [0.05, 0.05, 0.15], position: [0.535, 0.378], mass: 0.3}
+  - {name: O10, shape: box, size: [0.05, 0.05, 0.15], position: [0.556, 0.488], mass: 0.3}
 relocation_zone:
   slots:
     - [0.348, -0.607]

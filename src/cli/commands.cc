@@ -4,7 +4,9 @@
 #include <CLI/CLI.hpp>
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
 #include <chrono>
+#include <map>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -322,6 +324,19 @@ int Analyze(const PlanArgs& a) {
   j["xi_over_xi_t"] = x.FeasibleRatio();
   j["oracle_calls"] = x.oracle_calls;
   j["truncated"] = x.truncated;
+  if (const auto* physics = dynamic_cast<const PhysicsOracle*>(oracle.get())) {
+    // wall time per motion-layer call by how it ended (stderr: timings are not part of the
+    // deterministic answer)
+    std::map<std::string, std::vector<double>> by_outcome;
+    for (const PhysicsOracle::CallRecord& c : physics->calls()) by_outcome[c.outcome].push_back(c.seconds);
+    for (auto& [outcome, t] : by_outcome) {
+      std::sort(t.begin(), t.end());
+      const size_t m = t.size() / 2;
+      const double median = t.size() % 2 == 1 ? t[m] : 0.5 * (t[m - 1] + t[m]);
+      std::fprintf(stderr, "  calls %-20s %4zu  median %7.3f s  max %7.3f s\n", outcome.c_str(), t.size(),
+                   median, t.back());
+    }
+  }
   if (a.json) {
     std::cout << j.dump(2) << "\n";
   } else {

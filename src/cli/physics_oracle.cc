@@ -77,6 +77,14 @@ taskplan::Answer PhysicsOracle::DoAsk(const taskplan::Sequence& relocated, const
     return a;
   }
   last_ = relocator_.Relocate(*world_, object, motion::FreeDestinations(*world_, scene_, object));
+  CallRecord record;
+  record.seconds = last_.timing.count("total") != 0 ? last_.timing.at("total") : 0.0;
+  auto spent = [&](const char* phase) { return last_.timing.count(phase) != 0 && last_.timing.at(phase) > 0.0; };
+  record.outcome = last_.feasible        ? "feasible"
+                   : spent("physics")    ? "refused_in_physics"
+                   : spent("stpik_check") ? "refused_in_check"
+                                          : "refused_in_planning";
+  calls_.push_back(record);
   a.feasible = last_.feasible;
   a.reason = last_.reason;
   a.blockers = last_.blockers;

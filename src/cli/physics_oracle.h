@@ -5,6 +5,7 @@
 #include <map>
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "motion/relocator.h"
 #include "scene/scene_spec.h"
@@ -33,6 +34,14 @@ class PhysicsOracle : public taskplan::FeasibilityOracle {
   // The full answer of the last computed call (timings, trajectory).
   const motion::Relocation& last() const { return last_; }
 
+  // Every computed call (not the cached ones): how it ended and its wall time.
+  struct CallRecord {
+    std::string outcome;  // feasible, refused_in_planning, refused_in_check, refused_in_physics,
+                          // prefix_infeasible
+    double seconds = 0.0;
+  };
+  const std::vector<CallRecord>& calls() const { return calls_; }
+
  protected:
   taskplan::Answer DoAsk(const taskplan::Sequence& relocated, const std::string& object) override;
 
@@ -46,6 +55,7 @@ class PhysicsOracle : public taskplan::FeasibilityOracle {
   std::map<std::string, sim::Snapshot> after_;  // state after each feasible prefix
   std::string hash_;
   motion::Relocation last_;
+  std::vector<CallRecord> calls_;
 };
 
 }  // namespace qtree::cli

@@ -19,14 +19,11 @@ std::string Fmt(const char* format, double a, double b = 0.0) {
   return buf;
 }
 
-// Common per-step bookkeeping; returns true when the run must stop.
-bool Judge(const StpikOptions& o, const StepResult& step, const sim::ArmVector& q,
-           const sim::ArmLimits& lim, double t, double duration, TrackResult* r) {
-  r->time = t;
+// Joint ranges, self-hits and clearance at one step; true (with the status) when one failed.
+bool JudgeSafety(const StpikOptions& o, const StepResult& step, const sim::ArmVector& q,
+                 const sim::ArmLimits& lim, TrackResult* r) {
   r->min_obstacle_distance = std::min(r->min_obstacle_distance, step.min_obstacle_distance);
   r->min_self_distance = std::min(r->min_self_distance, step.min_self_distance);
-  r->final_position_error = step.position_error;
-  r->final_orientation_error = step.orientation_error;
   for (int k = 0; k < sim::kArmDof; ++k) {
     if (q[k] < lim.lo[k] - 1e-9 || q[k] > lim.hi[k] + 1e-9) {
       r->status = TrackStatus::kJointLimit;
@@ -44,6 +41,16 @@ bool Judge(const StpikOptions& o, const StepResult& step, const sim::ArmVector& 
     r->reason = step.closest_obstacle + Fmt(" clearance %.1f mm", step.min_obstacle_distance * 1e3);
     return true;
   }
+  return false;
+}
+
+// Common per-step bookkeeping; returns true when the run must stop.
+bool Judge(const StpikOptions& o, const StepResult& step, const sim::ArmVector& q,
+           const sim::ArmLimits& lim, double t, double duration, TrackResult* r) {
+  r->time = t;
+  r->final_position_error = step.position_error;
+  r->final_orientation_error = step.orientation_error;
+  if (JudgeSafety(o, step, q, lim, r)) return true;
   if (t <= duration) {
     r->max_position_error = std::max(r->max_position_error, step.position_error);
     r->max_orientation_error = std::max(r->max_orientation_error, step.orientation_error);
@@ -102,6 +109,26 @@ TrackResult Check(Stpik& stpik, const sim::ArmVector& q0, const CartesianPath& p
     r.q.push_back(q);
     if (Judge(o, step, q, lim, t, path.duration(), &r)) return r;
     q += dt * step.qdot;
+  }
+  return r;
+}
+
+TrackResult CheckJointLine(Stpik& stpik, const sim::ArmVector& q0, const sim::ArmVector& q1, double speed) {
+  const double dt = 1.0 / stpik.options().rate;
+  const sim::ArmLimits& lim = stpik.kinematics()->limits();
+  const double duration = (q1 - q0).cwiseAbs().maxCoeff() / speed;
+  const int steps = std::max(1, static_cast<int>(std::ceil(duration / dt)));
+  TrackResult r;
+  r.status = TrackStatus::kOk;
+  for (int i = 0; i <= steps; ++i) {
+    const sim::ArmVector q = q0 + (static_cast<double>(i) / steps) * (q1 - q0);
+    stpik.kinematics()->SetQ(q);
+    // a solve toward where the tool already is: its distances, no motion
+    const PoseTarget here{stpik.kinematics()->ToolPosition(), stpik.kinematics()->ToolRotation()};
+    const StepResult step = stpik.Solve(q, here);
+    r.q.push_back(q);
+    r.time = i * dt;
+    if (JudgeSafety(stpik.options(), step, q, lim, &r)) return r;
   }
   return r;
 }

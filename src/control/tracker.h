@@ -43,6 +43,11 @@ struct TrackResult {
 // Integrates the hierarchy's joint velocities along the path from q0, with no physics.
 TrackResult Check(Stpik& stpik, const sim::ArmVector& q0, const CartesianPath& path);
 
+// A straight line in joint space from q0 to q1, no joint faster than `speed` (rad/s), checked
+// at the controller's rate for joint limits, self-hits and clearance (no task acts on it).
+// `duration` of the result's time is the line's.
+TrackResult CheckJointLine(Stpik& stpik, const sim::ArmVector& q0, const sim::ArmVector& q1, double speed);
+
 // Drives the simulated arm along the path: at every control step reads the joint state, solves
 // the hierarchy and commands the servos (integrated reference plus damping feed-forward).
 // Contacts between the arm and anything not in `allowed` (body names) end the run, or, with

@@ -49,6 +49,12 @@ control::CartesianPath PathThrough(const Eigen::Vector3d& p0, const Eigen::Matri
   return control::CartesianPath(wps);
 }
 
+// A phase's timed path and the STPIK check's verdict on it.
+struct TimedPath {
+  control::CartesianPath path;
+  control::TrackResult check;
+};
+
 std::string ReasonOf(control::TrackStatus s) {
   switch (s) {
     case control::TrackStatus::kOk: return "";
@@ -225,6 +231,21 @@ Relocation Relocator::Relocate(sim::World& world, const std::string& object,
   check_options.path_position_tolerance = std::max(check_options.path_position_tolerance, 0.03);
   check_options.path_orientation_tolerance = std::max(check_options.path_orientation_tolerance, 10.0);
   control::Stpik stpik(&kin, check_options);
+  // each phase starts and ends at rest: it is timed at the brisk speeds if the check passes
+  // them, else at the careful ones (whose failure is the one reported)
+  const std::array<std::array<double, 2>, 2> timings = {
+      std::array<double, 2>{options_.linear_speed, options_.angular_speed},
+      std::array<double, 2>{options_.careful_linear_speed, options_.careful_angular_speed}};
+  auto CheckTimed = [&](control::Stpik& checker, const sim::ArmVector& q0, const Eigen::Vector3d& p0,
+                        const Eigen::Matrix3d& R0, const std::vector<ToolState>& states) {
+    TimedPath out;
+    for (const auto& [v, w] : timings) {
+      out.path = PathThrough(p0, R0, states, v, w);
+      out.check = control::Check(checker, q0, out.path);
+      if (out.check.ok()) break;
+    }
+    return out;
+  };
 
   std::vector<std::vector<std::string>> blockers;
   std::string last_reason = "occluded", last_detail;
@@ -275,10 +296,6 @@ Relocation Relocator::Relocate(sim::World& world, const std::string& object,
     std::vector<ToolState> phase_a(to_pre.waypoints.begin() + 1, to_pre.waypoints.end());
     phase_a.push_back(pre);
     phase_a.push_back(grasp);
-    const double v = options_.linear_speed, w = options_.angular_speed;
-    const control::CartesianPath path_a = PathThrough(p_home, R_home, phase_a, v, w);
-    const control::CartesianPath path_lift =
-        PathThrough(grasp.p, SideGraspRotation(g.yaw), {lift}, v, w);
 
     // STPIK check of the whole arm before any physics (fail fast): approach and lift once,
     // then the carry and retreat to each destination
@@ -294,9 +311,13 @@ Relocation Relocator::Relocate(sim::World& world, const std::string& object,
     };
     t0 = Clock::now();
     stpik.SetObstacles(all, {object});
-    control::TrackResult check = control::Check(stpik, kin.home(), path_a);
-    const bool approach_ok = check.ok();
-    if (approach_ok) check = control::Check(stpik, check.q.back(), path_lift);
+    const TimedPath path_a = CheckTimed(stpik, kin.home(), p_home, R_home, phase_a);
+    const bool approach_ok = path_a.check.ok();
+    TimedPath path_lift;
+    if (approach_ok) {
+      path_lift = CheckTimed(stpik, path_a.check.q.back(), grasp.p, SideGraspRotation(g.yaw), {lift});
+    }
+    const control::TrackResult& check = approach_ok ? path_lift.check : path_a.check;
     out.timing["stpik_check"] += Seconds(t0);
     if (!check.ok()) {
       refused_by_check(approach_ok ? "lift" : "approach", check);
@@ -326,21 +347,26 @@ Relocation Relocator::Relocate(sim::World& world, const std::string& object,
       }
       std::vector<ToolState> phase_b(carry.waypoints.begin() + 1, carry.waypoints.end());
       phase_b.push_back(place);
-      const std::vector<ToolState> phase_c = {retreat, above_retreat, ToolState{p_home, place_yaw}};
-      const control::CartesianPath path_b =
-          PathThrough(lift.p, SideGraspRotation(g.yaw), phase_b, v, w);
-      const control::CartesianPath path_c =
-          PathThrough(place.p, SideGraspRotation(place_yaw), phase_c, v, w);
-
+      const std::vector<ToolState> phase_c = {retreat, above_retreat};
       t0 = Clock::now();
-      control::TrackResult tail = control::Check(stpik, q_lifted, path_b);
-      const bool carry_ok = tail.ok();
+      const TimedPath path_b = CheckTimed(stpik, q_lifted, lift.p, SideGraspRotation(g.yaw), phase_b);
+      const bool carry_ok = path_b.check.ok();
       // the retreat starts with the open fingers around the set-down object: it stays out of
       // the clearance tasks (as in the physics run, where any contact with it still fails)
-      if (carry_ok) tail = control::Check(stpik, tail.q.back(), path_c);
+      TimedPath path_c;
+      if (carry_ok) {
+        path_c = CheckTimed(stpik, path_b.check.q.back(), place.p, SideGraspRotation(place_yaw), phase_c);
+      }
+      const bool retreat_ok = carry_ok && path_c.check.ok();
+      // then home in joint space, at the homing speed
+      control::TrackResult homing;
+      if (retreat_ok) {
+        homing = control::CheckJointLine(stpik, path_c.check.q.back(), kin.home(), options_.homing_speed);
+      }
+      const control::TrackResult& tail = retreat_ok ? homing : carry_ok ? path_c.check : path_b.check;
       out.timing["stpik_check"] += Seconds(t0);
       if (!tail.ok()) {
-        refused_by_check(carry_ok ? "retreat" : "carry", tail);
+        refused_by_check(retreat_ok ? "homing" : carry_ok ? "retreat" : "carry", tail);
         continue;
       }
       out.approach_yaw = g.yaw;
@@ -371,7 +397,7 @@ Relocation Relocator::Relocate(sim::World& world, const std::string& object,
       try {
         world.SetFingerTargets(0.0);
         loop.SetObstacles(all, {object});
-        control::TrackResult run = control::Track(loop, world, path_a, {object}, false);
+        control::TrackResult run = control::Track(loop, world, path_a.path, {object}, false);
         out.trajectory.insert(out.trajectory.end(), run.q.begin(), run.q.end());
         if (!run.ok()) {
           failure = ReasonOf(run.status);
@@ -395,12 +421,12 @@ Relocation Relocator::Relocate(sim::World& world, const std::string& object,
         }
         if (failure.empty()) {
           loop.SetObstacles(all, {object});
-          control::TrackResult run_lift = control::Track(loop, world, path_lift, {object}, false);
+          control::TrackResult run_lift = control::Track(loop, world, path_lift.path, {object}, false);
           out.trajectory.insert(out.trajectory.end(), run_lift.q.begin(), run_lift.q.end());
           top = std::max(top, world.BodyPosition(body)[2]);
           control::TrackResult run_b = run_lift;
           if (run_lift.ok()) {
-            run_b = control::Track(loop, world, path_b, {object}, false);
+            run_b = control::Track(loop, world, path_b.path, {object}, false);
             out.trajectory.insert(out.trajectory.end(), run_b.q.begin(), run_b.q.end());
           }
           if (!run_b.ok()) {
@@ -421,21 +447,21 @@ Relocation Relocator::Relocate(sim::World& world, const std::string& object,
           // the retreat starts with the open fingers around the object: it is left out of the
           // clearance tasks, and any contact with it still fails the move
           loop.SetObstacles(Without(sim::ArmKinematics::Obstacles(world), options_.unperceived), {object});
-          control::TrackResult run_c = control::Track(loop, world, path_c, {}, false);
+          control::TrackResult run_c = control::Track(loop, world, path_c.path, {}, false);
           out.trajectory.insert(out.trajectory.end(), run_c.q.begin(), run_c.q.end());
           if (!run_c.ok()) {
             failure = ReasonOf(run_c.status);
             failure_detail = "retreat: " + run_c.reason;
           }
-          // back to the home configuration in joint space (the Cartesian retreat ends at the home
-          // pose, but redundancy may leave the elbow elsewhere), the servos interpolating
+          // back to the home configuration in joint space, the servos interpolating (as checked)
           if (failure.empty()) {
             const std::vector<double> q0 = world.ArmQ();
             double span = 0.0;
             for (int k = 0; k < sim::kArmDof; ++k) span = std::max(span, std::abs(kin.home()[k] - q0[k]));
-            const int steps = std::max(1, static_cast<int>(span / 0.4 / world.model()->opt.timestep));
+            const int steps =
+                std::max(1, static_cast<int>(span / options_.homing_speed / world.model()->opt.timestep));
             std::vector<double> target(sim::kArmDof);
-            for (int i = 1; i <= steps + 500 && failure.empty(); ++i) {
+            for (int i = 1; i <= steps + 250 && failure.empty(); ++i) {
               const double u = std::min(1.0, static_cast<double>(i) / steps);
               for (int k = 0; k < sim::kArmDof; ++k) target[k] = q0[k] + u * (kin.home()[k] - q0[k]);
               world.SetArmTargets(target);
@@ -448,7 +474,7 @@ Relocation Relocator::Relocate(sim::World& world, const std::string& object,
               }
             }
           }
-          world.Step(200);
+          world.Step(100);
         }
       } catch (const sim::SimError& e) {
         failure = "unstable";

@@ -21,11 +21,17 @@ struct RelocationOptions {
   HandVolume hand;                // the planner's model of the hand and wrist
   PlannerOptions planner;
   control::StpikOptions stpik;
-  double linear_speed = 0.1;     // mean tool speed along a segment (m/s)
-  double angular_speed = 0.2;    // mean tool turn rate (rad/s)
+  // Mean tool speed and turn rate along a segment (quintic timing: peaks 1.875 times these).
+  // A phase runs briskly (peaks 0.375 m/s, 0.56 rad/s, under the published 36 deg/s of joints
+  // 1-4) when the STPIK check passes it so, else carefully.
+  double linear_speed = 0.2;             // m/s
+  double angular_speed = 0.3;            // rad/s
+  double careful_linear_speed = 0.1;     // m/s
+  double careful_angular_speed = 0.2;    // rad/s
+  double homing_speed = 0.4;             // fastest joint going home in joint space (rad/s)
   double safe_height = 0.24;     // transfers run this high above the table (m)
   double finger_close = 1.3;     // finger servo target when closed (rad)
-  double close_time = 1.0;       // time to close the fingers (s)
+  double close_time = 0.5;       // time to close (and to open) the fingers (s)
   double lift_min = 0.03;        // the object must rise at least this much (m)
   double others_tolerance = 0.005;  // every other object must move less (m)
   double place_tolerance = 0.02;    // the object must end this close to its place (m)

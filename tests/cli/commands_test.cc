@@ -129,8 +129,8 @@ TEST(Cli, SceneAnalyzeFindsTheBundledScenariosChains) {
     int calls;
   };
   const std::vector<Expected> all = {
-      {"scenario1", {"O3", "O5", "O4", "target"}, 53},
-      {"scenario2", {"O6", "O3", "O5", "O4", "target"}, 45},
+      {"scenario1", {"O3", "O5", "O4", "target"}, 18},
+      {"scenario2", {"O6", "O3", "O5", "O4", "target"}, 136},
       {"scenario3", {"O7", "O6", "O3", "O5", "O4", "target"}, 81}};
   for (const Expected& e : all) {
     const auto r = RunQtree("scene analyze " + DataPath(std::string("scenes/") + e.scene + ".yaml") +

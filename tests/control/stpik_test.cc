@@ -189,6 +189,34 @@ TEST_F(ArmOnly, KeepsClearanceFromAnObstacleInTheForearmsWay) {
   EXPECT_GT(c.min_obstacle_distance, o.obstacle_threshold - 0.002);
 }
 
+// A joint-space line: clear, it passes with one sample per control step at the given speed; with
+// a pole where the hand passes half way, it is refused as a collision naming the pole.
+TEST_F(ArmOnly, ChecksAJointLineForClearance) {
+  const StpikOptions o;
+  Stpik stpik(&kin_, o);
+  ArmVector q1 = kin_.home();
+  q1[0] += 0.8;  // swing the base joint
+  const TrackResult clear = CheckJointLine(stpik, kin_.home(), q1, 0.4);
+  EXPECT_TRUE(clear.ok()) << clear.reason;
+  EXPECT_EQ(clear.q.size(), static_cast<size_t>(std::ceil(0.8 / 0.4 * o.rate)) + 1);
+  EXPECT_NEAR((clear.q.back() - q1).norm(), 0.0, 1e-12);
+  // the tool centre half way along the swing, inside a pole
+  kin_.SetQ(kin_.home() + 0.5 * (q1 - kin_.home()));
+  const Eigen::Vector3d mid = kin_.ToolPosition();
+  sim::ObstacleShape pole;
+  pole.kind = sim::ObstacleShape::Kind::kCapsule;
+  pole.name = "pole";
+  pole.radius = 0.02;
+  pole.a_W = mid - Eigen::Vector3d(0, 0, 0.05);
+  pole.b_W = mid + Eigen::Vector3d(0, 0, 0.05);
+  stpik.SetObstacles({pole});
+  const TrackResult hit = CheckJointLine(stpik, kin_.home(), q1, 0.4);
+  EXPECT_EQ(hit.status, TrackStatus::kCollision);
+  EXPECT_NE(hit.reason.find("pole"), std::string::npos) << hit.reason;
+  EXPECT_LT(hit.time, 0.8 / 0.4);  // stopped on the way
+  EXPECT_LT(Clearance(kin_, hit.q.back(), pole), o.obstacle_minimum);
+}
+
 TEST_F(ArmOnly, TracksAThirtyCentimetreLineInClosedLoop) {
   Stpik stpik(&kin_, StpikOptions{});
   world_.ResetHome();
