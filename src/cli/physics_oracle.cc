@@ -76,7 +76,8 @@ taskplan::Answer PhysicsOracle::DoAsk(const taskplan::Sequence& relocated, const
     last_.detail = why;
     return a;
   }
-  last_ = relocator_.Relocate(*world_, object, motion::FreeDestinations(*world_, scene_, object));
+  last_ = relocator_.Relocate(*world_, object, motion::FreeDestinations(*world_, scene_, object),
+                              std::set<std::string>(relocated.begin(), relocated.end()));
   CallRecord record;
   record.seconds = last_.timing.count("total") != 0 ? last_.timing.at("total") : 0.0;
   auto spent = [&](const char* phase) { return last_.timing.count(phase) != 0 && last_.timing.at(phase) > 0.0; };

@@ -180,7 +180,8 @@ Relocator::Relocator(const scene::SceneSpec& scene, RelocationOptions options)
 }
 
 Relocation Relocator::Relocate(sim::World& world, const std::string& object,
-                               const std::vector<std::array<double, 2>>& destinations) const {
+                               const std::vector<std::array<double, 2>>& destinations,
+                               const std::set<std::string>& settled) const {
   const auto start_time = Clock::now();
   Relocation out;
   if (destinations.empty()) {
@@ -507,6 +508,14 @@ Relocation Relocator::Relocate(sim::World& world, const std::string& object,
     if (physics_tries > options_.physics_attempts) break;
   }
   out.feasible = false;
+  // a set naming an object that is not to be moved again cannot clear its approach
+  blockers.erase(std::remove_if(blockers.begin(), blockers.end(),
+                                [&](const std::vector<std::string>& set) {
+                                  return std::any_of(set.begin(), set.end(), [&](const std::string& n) {
+                                    return settled.count(n) != 0;
+                                  });
+                                }),
+                 blockers.end());
   out.blockers = MinimalSets(blockers);
   out.reason = last_reason;
   out.detail = last_detail.empty() ? (blockers.empty() ? "no side grasp can reach the object"

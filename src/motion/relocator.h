@@ -64,9 +64,11 @@ class Relocator {
 
   // Moves `object` to the first of `destinations` (x, y on the table) that some approach can
   // reach, trying them in order for each approach. On success the world is left in the state
-  // after the move (arm back at home); on failure it is restored to where it was.
+  // after the move (arm back at home); on failure it is restored to where it was. `settled`
+  // objects (already relocated) are not to be moved again: no blocker set names them.
   Relocation Relocate(sim::World& world, const std::string& object,
-                      const std::vector<std::array<double, 2>>& destinations) const;
+                      const std::vector<std::array<double, 2>>& destinations,
+                      const std::set<std::string>& settled = {}) const;
   Relocation Relocate(sim::World& world, const std::string& object,
                       const std::array<double, 2>& destination) const {
     return Relocate(world, object, std::vector<std::array<double, 2>>{destination});

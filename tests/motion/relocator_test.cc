@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <set>
 
 #include "scene/scene_loader.h"
 #include "test_util.h"
@@ -236,11 +237,14 @@ TEST(FreeDestinations, SkipTakenSlotsAndRefuseWhenNoneIsLeft) {
 namespace qtree::motion {
 namespace {
 
-// For each move refused at the start of scenario 1, relocating one of its blocker sets (where
-// its objects are relocatable) makes it feasible or changes the answer. Planning and STPIK
+// For each move refused at the start of a bundled scenario, relocating one of its blocker sets
+// (where its objects are relocatable, as the oracle does it) makes it feasible or changes the
+// answer, and the new answer never names a relocated object as a blocker. Planning and STPIK
 // check only, to keep the test short.
-TEST(Scenario1, BlockersAreSoundForEveryRefusedMove) {
-  const scene::SceneSpec s = scene::LoadScene(qtree::testing::DataPath("scenes/scenario1.yaml"));
+class BlockerSoundness : public ::testing::TestWithParam<const char*> {};
+
+TEST_P(BlockerSoundness, RelocatingABlockerSetChangesTheAnswer) {
+  const scene::SceneSpec s = scene::LoadScene(DataPath(std::string("scenes/") + GetParam() + ".yaml"));
   RelocationOptions options;
   options.physics = false;
   const Relocator relocator(s, options);
@@ -249,24 +253,31 @@ TEST(Scenario1, BlockersAreSoundForEveryRefusedMove) {
   int checked = 0;
   for (const scene::ObjectSpec* o : s.Objects()) {
     world.Restore(start);
-    const auto destination = o->is_target ? s.target_place : s.zone.slots.back();
-    const Relocation refused = relocator.Relocate(world, o->name, destination);
+    const Relocation refused = relocator.Relocate(world, o->name, FreeDestinations(world, s, o->name));
     if (refused.feasible) continue;
     for (const auto& set : refused.blockers) {
       world.Restore(start);
-      bool moved_all = true;
-      for (size_t i = 0; i < set.size() && moved_all; ++i) {
-        moved_all = relocator.Relocate(world, set[i], s.zone.slots[i]).feasible;
+      std::set<std::string> moved;
+      for (size_t i = 0; i < set.size() && moved.size() == i; ++i) {
+        if (relocator.Relocate(world, set[i], FreeDestinations(world, s, set[i]), moved).feasible) {
+          moved.insert(set[i]);
+        }
       }
-      if (!moved_all) continue;
-      const Relocation again = relocator.Relocate(world, o->name, destination);
+      if (moved.size() != set.size()) continue;
+      const Relocation again = relocator.Relocate(world, o->name, FreeDestinations(world, s, o->name), moved);
       EXPECT_TRUE(again.feasible || again.reason != refused.reason || again.blockers != refused.blockers)
           << o->name << " after relocating " << set.front();
+      for (const auto& other : again.blockers) {
+        for (const std::string& name : other) EXPECT_EQ(moved.count(name), 0u) << o->name << ": " << name;
+      }
       ++checked;
     }
   }
   EXPECT_GT(checked, 0);
 }
+
+INSTANTIATE_TEST_SUITE_P(Bundled, BlockerSoundness, ::testing::Values("scenario1", "scenario2", "scenario3"),
+                         [](const auto& info) { return std::string(info.param); });
 
 }  // namespace
 }  // namespace qtree::motion
