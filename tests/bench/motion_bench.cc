@@ -11,15 +11,21 @@ using qtree::motion::Relocator;
 
 std::string Scene(const char* name) { return std::string(QTREE_DATA_DIR) + "/scenes/" + name + ".yaml"; }
 
-// The target of scenario 3 at the start: refused during planning (occluded).
-void BM_InfeasibleInPlanning(benchmark::State& state) {
+// Scenario 3 at the start: O8 (in the crowd on the left) refused during planning, every
+// approach blocked; the target refused too, its clear headings failing the STPIK check.
+void Refused(benchmark::State& state, const char* object) {
   const auto scene = qtree::scene::LoadScene(Scene("scenario3"));
   qtree::sim::World world(scene);
   const Relocator relocator(scene, RelocationOptions{});
   bool feasible = true;
-  for (auto _ : state) feasible = relocator.Relocate(world, scene.target.name, scene.target_place).feasible;
+  for (auto _ : state) {
+    feasible = relocator.Relocate(world, object, qtree::motion::FreeDestinations(world, scene, object)).feasible;
+  }
   state.counters["feasible"] = feasible;
 }
+void BM_InfeasibleInPlanning(benchmark::State& state) { Refused(state, "O8"); }
+void BM_TargetInfeasibleInCheck(benchmark::State& state) { Refused(state, "target"); }
+BENCHMARK(BM_TargetInfeasibleInCheck)->Unit(benchmark::kMillisecond)->MinTime(2.0)->UseRealTime();
 BENCHMARK(BM_InfeasibleInPlanning)->Unit(benchmark::kMillisecond)->MinTime(2.0)->UseRealTime();
 
 // free_test's box B to its slot from a fresh world each time, with or without physics.
@@ -44,6 +50,28 @@ BENCHMARK(BM_FeasibleWithPhysics)->Unit(benchmark::kMillisecond)->Iterations(5)-
 // The same move planned and STPIK-checked only.
 void BM_FeasiblePlanningOnly(benchmark::State& state) { RelocateB(state, false); }
 BENCHMARK(BM_FeasiblePlanningOnly)->Unit(benchmark::kMillisecond)->Iterations(5)->UseRealTime();
+
+// Scenario 3 at the start, as the oracle asks (free slots): O7 (the chain's free end) with
+// physics, and O6 (occluded by O7; its clear headings fail the STPIK check).
+void RelocateInScenario3(benchmark::State& state, const char* object, bool expect) {
+  const auto scene = qtree::scene::LoadScene(Scene("scenario3"));
+  const Relocator relocator(scene, RelocationOptions{});
+  bool feasible = !expect;
+  for (auto _ : state) {
+    state.PauseTiming();
+    qtree::sim::World world(scene);
+    state.ResumeTiming();
+    feasible = relocator.Relocate(world, object, qtree::motion::FreeDestinations(world, scene, object)).feasible;
+  }
+  state.counters["feasible"] = feasible;
+  if (feasible != expect) state.SkipWithError("the scene no longer has the measured structure");
+}
+
+void BM_Scenario3FeasibleWithPhysics(benchmark::State& state) { RelocateInScenario3(state, "O7", true); }
+BENCHMARK(BM_Scenario3FeasibleWithPhysics)->Unit(benchmark::kMillisecond)->Iterations(3)->UseRealTime();
+
+void BM_Scenario3RefusedInCheck(benchmark::State& state) { RelocateInScenario3(state, "O6", false); }
+BENCHMARK(BM_Scenario3RefusedInCheck)->Unit(benchmark::kMillisecond)->Iterations(5)->UseRealTime();
 
 }  // namespace
 
