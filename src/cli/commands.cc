@@ -629,6 +629,7 @@ int Relocate(const std::string& path, const std::string& object, const std::stri
   } else {
     std::printf("%s: %s%s%s (%s)\n", object.c_str(), a.feasible ? "feasible" : "infeasible",
                 a.reason.empty() ? "" : ", ", a.reason.c_str(), r.detail.c_str());
+    if (a.feasible) std::printf("  put at (%.3f, %.3f)\n", r.destination[0], r.destination[1]);
     for (const auto& set : a.blockers) {
       std::string names;
       for (const std::string& n : set) names += (names.empty() ? "" : " + ") + n;

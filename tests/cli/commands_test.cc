@@ -144,6 +144,8 @@ TEST(Cli, SceneAnalyzeFindsTheBundledScenariosChains) {
     EXPECT_EQ(j["oracle_calls"].get<int>(), e.calls) << e.scene;
     EXPECT_FALSE(j["truncated"].get<bool>());
     EXPECT_NE(r.err.find("analyze: done"), std::string::npos) << r.err;  // progress on stderr
+    EXPECT_NE(r.err.find("calls feasible"), std::string::npos) << r.err;  // wall time by outcome
+    EXPECT_NE(r.err.find("calls refused_in_check"), std::string::npos) << r.err;
   }
 }
 
