@@ -237,7 +237,7 @@ Relocation Relocator::Relocate(sim::World& world, const std::string& object,
   const std::array<std::array<double, 2>, 2> timings = {
       std::array<double, 2>{options_.linear_speed, options_.angular_speed},
       std::array<double, 2>{options_.careful_linear_speed, options_.careful_angular_speed}};
-  auto CheckTimed = [&](control::Stpik& checker, const sim::ArmVector& q0, const Eigen::Vector3d& p0,
+  auto check_timed = [&](control::Stpik& checker, const sim::ArmVector& q0, const Eigen::Vector3d& p0,
                         const Eigen::Matrix3d& R0, const std::vector<ToolState>& states) {
     TimedPath out;
     for (const auto& [v, w] : timings) {
@@ -312,11 +312,11 @@ Relocation Relocator::Relocate(sim::World& world, const std::string& object,
     };
     t0 = Clock::now();
     stpik.SetObstacles(all, {object});
-    const TimedPath path_a = CheckTimed(stpik, kin.home(), p_home, R_home, phase_a);
+    const TimedPath path_a = check_timed(stpik, kin.home(), p_home, R_home, phase_a);
     const bool approach_ok = path_a.check.ok();
     TimedPath path_lift;
     if (approach_ok) {
-      path_lift = CheckTimed(stpik, path_a.check.q.back(), grasp.p, SideGraspRotation(g.yaw), {lift});
+      path_lift = check_timed(stpik, path_a.check.q.back(), grasp.p, SideGraspRotation(g.yaw), {lift});
     }
     const control::TrackResult& check = approach_ok ? path_lift.check : path_a.check;
     out.timing["stpik_check"] += Seconds(t0);
@@ -350,13 +350,13 @@ Relocation Relocator::Relocate(sim::World& world, const std::string& object,
       phase_b.push_back(place);
       const std::vector<ToolState> phase_c = {retreat, above_retreat};
       t0 = Clock::now();
-      const TimedPath path_b = CheckTimed(stpik, q_lifted, lift.p, SideGraspRotation(g.yaw), phase_b);
+      const TimedPath path_b = check_timed(stpik, q_lifted, lift.p, SideGraspRotation(g.yaw), phase_b);
       const bool carry_ok = path_b.check.ok();
       // the retreat starts with the open fingers around the set-down object: it stays out of
       // the clearance tasks (as in the physics run, where any contact with it still fails)
       TimedPath path_c;
       if (carry_ok) {
-        path_c = CheckTimed(stpik, path_b.check.q.back(), place.p, SideGraspRotation(place_yaw), phase_c);
+        path_c = check_timed(stpik, path_b.check.q.back(), place.p, SideGraspRotation(place_yaw), phase_c);
       }
       const bool retreat_ok = carry_ok && path_c.check.ok();
       // then home in joint space, at the homing speed
