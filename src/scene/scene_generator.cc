@@ -42,7 +42,6 @@ void WriteObject(std::ostringstream& y, const ObjectSpec& o, const std::string& 
 
 SceneSpec GenerateScene(int n, uint64_t seed) {
   if (n < 1 || n > 16) throw InputError("--obstacles: expected 1 to 16, got " + std::to_string(n));
-  // (16 slots fit the band beside the clutter)
   Rng rng(seed);
   SceneSpec s;
   s.name = "generated_n" + std::to_string(n) + "_s" + std::to_string(seed);
@@ -59,10 +58,10 @@ SceneSpec GenerateScene(int n, uint64_t seed) {
   auto polar = [](double r, double b) { return std::array<double, 2>{r * std::cos(b), r * std::sin(b)}; };
   s.target.xy = polar(rng.Uniform(0.74, 0.78), rng.Uniform(-0.1, 0.1));
   s.target_place = polar(0.66, -0.64);
-  for (double r : {0.68, 0.78}) {
-    for (double b : {0.78, 0.90, 1.02, 1.14}) {
-      for (int side : {1, -1}) s.zone.slots.push_back(polar(r, side * b));
-    }
+  // slots 0.19 m apart on the 0.76 m ring, right side first (where the arm works best); a grid
+  // of single moves showed that the inner part of the band never takes a set-down
+  for (double b : {0.85, 1.10, 1.35, 1.60}) {
+    for (int side : {-1, 1}) s.zone.slots.push_back(polar(0.76, side * b));
   }
   // rejection sampling around the target, checked with the loader's own layout rules
   int placed = 0, tries = 0;
@@ -88,14 +87,13 @@ SceneSpec GenerateScene(int n, uint64_t seed) {
     s.obstacles.push_back(o);
     try {
       SceneSpec probe = s;
-      probe.zone.slots.resize(std::max(probe.zone.slots.size(), probe.obstacles.size()));
       CheckLayout(probe);
       ++placed;
     } catch (const InputError&) {
       s.obstacles.pop_back();
     }
   }
-  s.zone.slots.resize(std::max<size_t>(n, 1));
+  s.zone.slots.resize(std::min<size_t>(n, s.zone.slots.size()));
   CheckLayout(s);
   return s;
 }
