@@ -231,6 +231,7 @@ Relocation Relocator::Relocate(sim::World& world, const std::string& object,
   control::StpikOptions check_options = options_.stpik;
   check_options.path_position_tolerance = std::max(check_options.path_position_tolerance, 0.03);
   check_options.path_orientation_tolerance = std::max(check_options.path_orientation_tolerance, 10.0);
+  check_options.rate = options_.check_rate;
   control::Stpik stpik(&kin, check_options);
   // each phase starts and ends at rest: it is timed at the brisk speeds if the check passes
   // them, else at the careful ones (whose failure is the one reported)

@@ -29,6 +29,10 @@ struct RelocationOptions {
   double careful_linear_speed = 0.1;     // m/s
   double careful_angular_speed = 0.2;    // rad/s
   double homing_speed = 0.4;             // fastest joint going home in joint space (rad/s)
+  // The STPIK check integrates the paths at this rate (Hz); the physics loop runs at the
+  // controller's (stpik.rate, 500 Hz). At 250 Hz a joint at full speed moves 3.4 mrad a step,
+  // about 2.5 mm at the tool, against 30 mm clearance thresholds.
+  double check_rate = 250.0;
   double safe_height = 0.24;     // transfers run this high above the table (m)
   double finger_close = 1.3;     // finger servo target when closed (rad)
   double close_time = 0.5;       // time to close (and to open) the fingers (s)
