@@ -6,6 +6,7 @@
 #include <chrono>
 #include <cstdio>
 #include <cmath>
+#include <optional>
 
 #include "control/tracker.h"
 #include "sim/arm_kinematics.h"
@@ -196,7 +197,9 @@ Relocation Relocator::Relocate(sim::World& world, const std::string& object,
     out.detail = "no object named '" + object + "'";
     return out;
   }
-  const sim::Snapshot before = world.Save();
+  // the state to go back to after a failed physics attempt (saved before the first one: a full
+  // mjData copy costs more than a refusal in planning)
+  std::optional<sim::Snapshot> before;
   const auto xyz = world.BodyPosition(body);
   const std::array<double, 2> here = {xyz[0], xyz[1]};
   const double table = scene_.table.height;
@@ -222,7 +225,12 @@ Relocation Relocator::Relocate(sim::World& world, const std::string& object,
   HandVolume carrying = hand;
   carrying.carrying = true;
 
-  sim::ArmKinematics kin(world);
+  if (kin_ == nullptr || kin_world_ != world.id()) {
+    kin_ = std::make_shared<sim::ArmKinematics>(world);
+    kin_world_ = world.id();
+  }
+  sim::ArmKinematics& kin = *kin_;
+  kin.SyncPositions(world);
   kin.SetQ(kin.home());
   const Eigen::Vector3d p_home = kin.ToolPosition();
   const Eigen::Matrix3d R_home = kin.ToolRotation();
@@ -393,6 +401,7 @@ Relocation Relocator::Relocate(sim::World& world, const std::string& object,
       loop_options.position_tolerance = std::max(loop_options.position_tolerance, 0.004);
       loop_options.orientation_tolerance = std::max(loop_options.orientation_tolerance, 2.0);
       control::Stpik loop(&kin, loop_options);
+      if (!before) before = world.Save();
       const std::map<std::string, std::array<double, 3>> start_pos = ObjectPositions(world, scene_);
       std::string failure, failure_detail;
       double top = xyz[2];
@@ -504,7 +513,7 @@ Relocation Relocator::Relocate(sim::World& world, const std::string& object,
       last_detail = failure_detail;
       out.trajectory.clear();
       world.SetWeld(object, false);
-      world.Restore(before);
+      world.Restore(*before);
     }
     if (physics_tries > options_.physics_attempts) break;
   }

@@ -3,6 +3,7 @@
 #pragma once
 
 #include <map>
+#include <memory>
 #include <set>
 #include <string>
 #include <vector>
@@ -11,6 +12,7 @@
 #include "motion/cartesian_planner.h"
 #include "motion/grasp.h"
 #include "scene/scene_spec.h"
+#include "sim/arm_kinematics.h"
 #include "sim/world.h"
 
 namespace qtree::motion {
@@ -83,6 +85,9 @@ class Relocator {
  private:
   scene::SceneSpec scene_;
   RelocationOptions options_;
+  // the arm's kinematics for the last world relocated in (its mjData is costly to make anew)
+  mutable std::shared_ptr<sim::ArmKinematics> kin_;
+  mutable uint64_t kin_world_ = 0;
 };
 
 // Free space kept between an object set down in a slot and any other object's footprint (m).

@@ -86,6 +86,11 @@ ArmKinematics::~ArmKinematics() {
   if (d_ != nullptr) mj_deleteData(d_);
 }
 
+void ArmKinematics::SyncPositions(const World& world) {
+  std::copy(world.data()->qpos, world.data()->qpos + m_->nq, d_->qpos);
+  for (int k = 0; k < kArmDof; ++k) d_->qpos[qpos_[k]] = q_[k];
+}
+
 void ArmKinematics::SetQ(const ArmVector& q) {
   q_ = q;
   for (int k = 0; k < kArmDof; ++k) d_->qpos[qpos_[k]] = q[k];

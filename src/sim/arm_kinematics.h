@@ -54,6 +54,9 @@ class ArmKinematics {
 
   // Sets the 7 arm joints (fingers stay at the world's current values) and updates kinematics.
   void SetQ(const ArmVector& q);
+  // Takes every joint position (fingers, objects) from a world of the same model, keeping the
+  // arm's joints; SetQ updates the kinematics.
+  void SyncPositions(const World& world);
   const ArmVector& q() const { return q_; }
 
   // Pose of the tool centre (`tcp` site): position and rotation in the world frame.

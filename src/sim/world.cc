@@ -1,6 +1,8 @@
 // World: RAII over mjModel/mjData.
 #include "sim/world.h"
 
+#include <atomic>
+
 #include <algorithm>
 #include <cmath>
 #include <cstring>
@@ -53,9 +55,13 @@ std::string LastMujocoWarning() {
   return g_last_warning;
 }
 
-World::World(const scene::ComposedModel& model) { Init(model); }
+namespace {
+std::atomic<uint64_t> next_world_id{1};
+}  // namespace
 
-World::World(const scene::SceneSpec& scene) { Init(scene::ComposeMjcf(scene)); }
+World::World(const scene::ComposedModel& model) : id_(next_world_id++) { Init(model); }
+
+World::World(const scene::SceneSpec& scene) : id_(next_world_id++) { Init(scene::ComposeMjcf(scene)); }
 
 void World::Init(const scene::ComposedModel& model) {
   InstallMujocoHandlers();

@@ -59,6 +59,8 @@ class World {
   World& operator=(const World&) = delete;
 
   const mjModel* model() const { return m_; }
+  // Unique among the worlds of this process (for caches keyed by world).
+  uint64_t id() const { return id_; }
   const mjData* data() const { return d_; }
   mjData* mutable_data() { return d_; }
 
@@ -116,6 +118,7 @@ class World {
 
   mjModel* m_ = nullptr;
   mjData* d_ = nullptr;
+  uint64_t id_ = 0;
   int home_key_ = -1;
   bool gravity_compensation_ = true;
   std::function<void(const World&)> observer_;
