@@ -368,10 +368,19 @@ Relocation Relocator::Relocate(sim::World& world, const std::string& object,
         path_c = check_timed(stpik, path_b.check.q.back(), place.p, SideGraspRotation(place_yaw), phase_c);
       }
       const bool retreat_ok = carry_ok && path_c.check.ok();
-      // then home in joint space, at the homing speed
+      // then home in joint space, at the homing speed, clear of the object where it now stands
       control::TrackResult homing;
       if (retreat_ok) {
+        std::vector<sim::ObstacleShape> placed = all;
+        const Eigen::Vector3d shift(destination[0] - here[0], destination[1] - here[1], 0.0);
+        for (sim::ObstacleShape& o : placed) {
+          if (o.name != object) continue;
+          o.a_W += shift;
+          o.b_W += shift;
+        }
+        stpik.SetObstacles(placed);
         homing = control::CheckJointLine(stpik, path_c.check.q.back(), kin.home(), options_.homing_speed);
+        stpik.SetObstacles(all, {object});
       }
       const control::TrackResult& tail = retreat_ok ? homing : carry_ok ? path_c.check : path_b.check;
       out.timing["stpik_check"] += Seconds(t0);
