@@ -266,24 +266,25 @@ void CheckLayout(const SceneSpec& s) {
   // relocation slots: each must hold the largest obstacle clear of everything else
   // (a zone may hold fewer objects than the scene has: a move with no free slot left is refused)
   if (s.zone.slots.empty() && !s.obstacles.empty()) {
-    add(0, "relocation_zone has no slots; expected at least one");
+    add(s.zone.line, "relocation_zone has no slots; expected at least one");
   }
   std::vector<Footprint> slot_prints;
   for (size_t k = 0; k < s.zone.slots.size(); ++k) {
     const auto& p = s.zone.slots[k];
     Footprint f = Circle(p[0], p[1], largest_obstacle);
     const std::string what = "relocation slot " + std::to_string(k + 1);
-    if (!OnTable(s.table, f, 0.0)) add(0, what + " is off the table top");
+    const int sl = k < s.zone.slot_lines.size() ? s.zone.slot_lines[k] : s.zone.line;
+    if (!OnTable(s.table, f, 0.0)) add(sl, what + " is off the table top");
     const double reach = std::hypot(p[0] - s.robot_xy[0], p[1] - s.robot_xy[1]);
-    if (reach > kArmReach || reach < kArmMinReach) add(0, what + " is out of the arm's reach");
+    if (reach > kArmReach || reach < kArmMinReach) add(sl, what + " is out of the arm's reach");
     for (const ObjectSpec* o : objects) {
       if (Gap(f, FootprintOf(*o, o->xy[0], o->xy[1])) < kMinGap) {
-        add(0, what + " overlaps object '" + o->name + "'");
+        add(sl, what + " overlaps object '" + o->name + "'");
       }
     }
     for (size_t m = 0; m < slot_prints.size(); ++m) {
       if (Gap(f, slot_prints[m]) < kMinGap) {
-        add(0, what + " overlaps relocation slot " + std::to_string(m + 1));
+        add(sl, what + " overlaps relocation slot " + std::to_string(m + 1));
       }
     }
     slot_prints.push_back(f);
@@ -387,6 +388,7 @@ SceneSpec LoadScene(const std::string& path) {
   // relocation zone: explicit slots, or a region filled with a grid of slots
   if (YAML::Node n = r.Child("relocation_zone", true); n.IsDefined()) {
     MapReader z(n, "relocation_zone", &problems);
+    s.zone.line = n.Mark().line + 1;
     if (z.Has("slots")) {
       YAML::Node slots = z.Child("slots", true);
       if (!slots.IsSequence()) {
@@ -399,6 +401,7 @@ SceneSpec LoadScene(const std::string& path) {
             z.ProblemAt(p, "relocation_zone.slots: expected [x, y] with finite numbers");
           } else {
             s.zone.slots.push_back({x, y});
+            s.zone.slot_lines.push_back(p.Mark().line + 1);
           }
         }
       }
@@ -410,7 +413,10 @@ SceneSpec LoadScene(const std::string& path) {
       g.Finish();
       if (g.ok() && pitch > 0.0 && hi[0] >= lo[0] && hi[1] >= lo[1]) {
         for (double x = lo[0]; x <= hi[0] + 1e-9; x += pitch) {
-          for (double y = lo[1]; y <= hi[1] + 1e-9; y += pitch) s.zone.slots.push_back({x, y});
+          for (double y = lo[1]; y <= hi[1] + 1e-9; y += pitch) {
+            s.zone.slots.push_back({x, y});
+            s.zone.slot_lines.push_back(s.zone.line);
+          }
         }
       } else if (g.ok()) {
         z.Problem("region", "expected min <= max and a positive pitch");

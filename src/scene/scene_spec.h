@@ -62,7 +62,9 @@ struct PhysicsSpec {
 
 // Where relocated obstacles are put down.
 struct RelocationZoneSpec {
-  std::vector<std::array<double, 2>> slots;  // free slots x, y, used in order
+  std::vector<std::array<double, 2>> slots;  // slots x, y (m), tried in this order
+  std::vector<int> slot_lines;               // 1-based line of each slot in the file (0: none)
+  int line = 0;                              // 1-based line of relocation_zone in the file
 };
 
 // A whole scene as loaded and checked.

@@ -137,6 +137,13 @@ TEST(SceneLoader, RefusesOverlapsOffTableAndOutOfReach) {
                          "arm's side-grasp reach"));
 }
 
+TEST(SceneLoader, RefusesAnEmptyZoneAndBadSlotsWithTheirLines) {
+  EXPECT_TRUE(HasProblem(LoadBad("slots: [[0.4, 0.55], [0.5, 0.45]]", "slots: []"), 19, "no slots"));
+  EXPECT_TRUE(HasProblem(LoadBad("slots: [[0.4, 0.55], [0.5, 0.45]]",
+                                 "slots:\n    - [0.4, 0.55]\n    - [0.1, 0.2]"),
+                         21, "relocation slot 2 is out of the arm's reach"));
+}
+
 TEST(SceneLoader, RefusesACollidingFinalPlace) {
   EXPECT_TRUE(HasProblem(LoadBad("place: [0.5, -0.45]", "place: [0.66, 0.02]"), 14,
                          "p_t,f collides with obstacle 'A'"));
