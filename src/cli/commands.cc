@@ -206,6 +206,24 @@ void PrintProgress(const taskplan::Progress& p, double seconds) {
                p.oracle_calls, p.epsilon, p.qbar, seconds);
 }
 
+// Exhaustive search with a progress line on stderr at most every second, and one at the end.
+taskplan::ScenarioAnalysis AnalyzeShowingProgress(taskplan::FeasibilityOracle* oracle, int64_t limit) {
+  const auto start = std::chrono::steady_clock::now();
+  auto elapsed = [&] { return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(); };
+  double printed = -1.0;
+  const taskplan::ScenarioAnalysis x =
+      taskplan::AnalyzeExhaustive(oracle, limit, [&](const taskplan::AnalysisProgress& p) {
+        const double t = elapsed();
+        if (t - printed < 1.0) return;  // at most a line a second
+        printed = t;
+        std::fprintf(stderr, "  analyze: oracle calls %5d  prefixes %6lld  feasible sequences %6lld  best level %d  %.1f s\n",
+                     p.oracle_calls, static_cast<long long>(p.prefixes), static_cast<long long>(p.feasible_count),
+                     p.best_level, t);
+      });
+  std::fprintf(stderr, "  analyze: done, %d oracle calls, %.1f s\n", x.oracle_calls, elapsed());
+  return x;
+}
+
 // Where every object stands after each step of a plan (for replays to compare against).
 ordered_json StepsOf(PhysicsOracle* oracle, const taskplan::Sequence& sequence) {
   ordered_json steps = ordered_json::array();
@@ -246,7 +264,9 @@ int Plan(const PlanArgs& a) {
   // search cannot judge optimality
   const bool is_scene = a.synthetic.empty();
   const taskplan::ScenarioAnalysis exact =
-      taskplan::AnalyzeExhaustive(oracle.get(), is_scene ? 200 : 10000000);
+      !is_scene   ? taskplan::AnalyzeExhaustive(oracle.get())
+      : a.quiet   ? taskplan::AnalyzeExhaustive(oracle.get(), 200)
+                  : AnalyzeShowingProgress(oracle.get(), 200);
   if (!a.cache.empty()) oracle->SaveCache(a.cache);
   ordered_json j;
   j["source"] = a.synthetic.empty() ? a.scene : a.synthetic;
@@ -297,19 +317,7 @@ int Plan(const PlanArgs& a) {
 int Analyze(const PlanArgs& a) {
   std::unique_ptr<taskplan::FeasibilityOracle> oracle = MakeOracle(a);
   if (!a.cache.empty()) oracle->LoadCache(a.cache);
-  const auto start = std::chrono::steady_clock::now();
-  double printed = -1.0;
-  const taskplan::ScenarioAnalysis x =
-      taskplan::AnalyzeExhaustive(oracle.get(), 10000000, [&](const taskplan::AnalysisProgress& p) {
-        const double t = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-        if (t - printed < 1.0) return;  // at most a line a second
-        printed = t;
-        std::fprintf(stderr, "  analyze: oracle calls %5d  prefixes %6lld  feasible sequences %6lld  best level %d  %.1f s\n",
-                     p.oracle_calls, static_cast<long long>(p.prefixes), static_cast<long long>(p.feasible_count),
-                     p.best_level, t);
-      });
-  std::fprintf(stderr, "  analyze: done, %d oracle calls, %.1f s\n", x.oracle_calls,
-               std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
+  const taskplan::ScenarioAnalysis x = AnalyzeShowingProgress(oracle.get(), 10000000);
   ordered_json j;
   if (!a.cache.empty()) oracle->SaveCache(a.cache);
   j["source"] = a.synthetic.empty() ? a.scene : a.synthetic;
@@ -365,8 +373,9 @@ int Bench(const PlanArgs& a, int runs, const std::vector<std::string>& policy_na
   std::vector<taskplan::Policy> policies;
   for (const std::string& p : policy_names) policies.push_back(taskplan::ParsePolicy(p));
   std::unique_ptr<taskplan::FeasibilityOracle> proto = MakeOracle(a);
-  const taskplan::ScenarioAnalysis exact = taskplan::AnalyzeExhaustive(proto.get());
   auto* synthetic = dynamic_cast<taskplan::SyntheticOracle*>(proto.get());
+  const taskplan::ScenarioAnalysis exact =
+      synthetic != nullptr ? taskplan::AnalyzeExhaustive(proto.get()) : AnalyzeShowingProgress(proto.get(), 10000000);
   if (synthetic == nullptr) threads = 1;  // one physics world, answers shared by every training
   std::fprintf(stderr, "bench: %d runs per policy, seeds 1..%d, optimum level %d\n", runs, runs,
                exact.optimal_level);
