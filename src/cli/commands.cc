@@ -88,6 +88,20 @@ int SceneMjcf(const std::string& path, const std::string& out) {
   return static_cast<int>(ExitCode::kOk);
 }
 
+// The names joined by a separator ("O3 -> O5", "O1 + O2").
+std::string Joined(const std::vector<std::string>& names, const char* separator) {
+  std::string out;
+  for (const std::string& n : names) out += (out.empty() ? "" : separator) + n;
+  return out;
+}
+
+// Writes a PNG atomically (a temporary file renamed into place).
+void WritePngInPlace(const render::Image& image, const std::string& path) {
+  const std::string tmp = path + ".tmp.png";
+  render::WritePng(image, tmp);
+  fs::rename(tmp, path);
+}
+
 // Writes a text file atomically (a temporary file renamed into place); InputError otherwise.
 void WriteText(const std::string& path, const std::string& text) {
   const fs::path p(path);
@@ -117,10 +131,7 @@ int SceneRender(const std::string& path, const std::string& out, const std::stri
   sim::World world(s);
   if (settle > 0.0) world.Step(static_cast<int>(settle / world.model()->opt.timestep));
   render::OffscreenRenderer renderer(world, width, height);
-  const render::Image image = renderer.Render(world, camera);
-  const std::string tmp = out + ".tmp.png";
-  render::WritePng(image, tmp);
-  fs::rename(tmp, out);
+  WritePngInPlace(renderer.Render(world, camera), out);
   std::fprintf(stderr, "wrote %s (%dx%d, camera %s)\n", out.c_str(), width, height,
                camera.empty() ? "default" : camera.c_str());
   return static_cast<int>(ExitCode::kOk);
@@ -206,8 +217,13 @@ void PrintProgress(const taskplan::Progress& p, double seconds) {
                p.oracle_calls, p.epsilon, p.qbar, seconds);
 }
 
-// Exhaustive search with a progress line on stderr at most every second, and one at the end.
-taskplan::ScenarioAnalysis AnalyzeShowingProgress(taskplan::FeasibilityOracle* oracle, int64_t limit) {
+// The exhaustive search's default bound on feasible sequences (in effect none).
+constexpr int64_t kUnbounded = 10000000;
+
+// Exhaustive search; with `show`, a progress line on stderr at most every second and one at the
+// end.
+taskplan::ScenarioAnalysis Exhaustive(taskplan::FeasibilityOracle* oracle, int64_t limit, bool show) {
+  if (!show) return taskplan::AnalyzeExhaustive(oracle, limit);
   const auto start = std::chrono::steady_clock::now();
   auto elapsed = [&] { return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(); };
   double printed = -1.0;
@@ -263,10 +279,7 @@ int Plan(const PlanArgs& a) {
   // on a physics scene the search is bounded (each answer costs a relocation): a truncated
   // search cannot judge optimality
   const bool is_scene = a.synthetic.empty();
-  const taskplan::ScenarioAnalysis exact =
-      !is_scene   ? taskplan::AnalyzeExhaustive(oracle.get())
-      : a.quiet   ? taskplan::AnalyzeExhaustive(oracle.get(), 200)
-                  : AnalyzeShowingProgress(oracle.get(), 200);
+  const taskplan::ScenarioAnalysis exact = Exhaustive(oracle.get(), is_scene ? 200 : kUnbounded, is_scene && !a.quiet);
   if (!a.cache.empty()) oracle->SaveCache(a.cache);
   ordered_json j;
   j["source"] = a.synthetic.empty() ? a.scene : a.synthetic;
@@ -300,8 +313,7 @@ int Plan(const PlanArgs& a) {
   if (a.json) {
     std::cout << j.dump(2) << "\n";
   } else {
-    std::string seq;
-    for (const std::string& s : r.sequence) seq += (seq.empty() ? "" : " -> ") + s;
+    const std::string seq = Joined(r.sequence, " -> ");
     const char* verdict = !r.found                ? "  (target not reached)"
                           : j["optimal"].is_null() ? "  (optimality unknown)"
                           : j["optimal"].get<bool>() ? "  (optimal)"
@@ -317,7 +329,7 @@ int Plan(const PlanArgs& a) {
 int Analyze(const PlanArgs& a) {
   std::unique_ptr<taskplan::FeasibilityOracle> oracle = MakeOracle(a);
   if (!a.cache.empty()) oracle->LoadCache(a.cache);
-  const taskplan::ScenarioAnalysis x = AnalyzeShowingProgress(oracle.get(), 10000000);
+  const taskplan::ScenarioAnalysis x = Exhaustive(oracle.get(), kUnbounded, true);
   ordered_json j;
   if (!a.cache.empty()) oracle->SaveCache(a.cache);
   j["source"] = a.synthetic.empty() ? a.scene : a.synthetic;
@@ -348,8 +360,7 @@ int Analyze(const PlanArgs& a) {
   if (a.json) {
     std::cout << j.dump(2) << "\n";
   } else {
-    std::string seq;
-    for (const std::string& s : x.optimal) seq += (seq.empty() ? "" : " -> ") + s;
+    const std::string seq = Joined(x.optimal, " -> ");
     std::printf("optimum: %s (level %d, %lld such)\n", seq.c_str(), x.optimal_level,
                 static_cast<long long>(x.optimal_count));
     std::printf("feasible sequences xi = %lld of xi_t = %.6g; xi*/xi_t = %.3g%%, xi/xi_t = %.3g%%\n",
@@ -374,8 +385,7 @@ int Bench(const PlanArgs& a, int runs, const std::vector<std::string>& policy_na
   for (const std::string& p : policy_names) policies.push_back(taskplan::ParsePolicy(p));
   std::unique_ptr<taskplan::FeasibilityOracle> proto = MakeOracle(a);
   auto* synthetic = dynamic_cast<taskplan::SyntheticOracle*>(proto.get());
-  const taskplan::ScenarioAnalysis exact =
-      synthetic != nullptr ? taskplan::AnalyzeExhaustive(proto.get()) : AnalyzeShowingProgress(proto.get(), 10000000);
+  const taskplan::ScenarioAnalysis exact = Exhaustive(proto.get(), kUnbounded, synthetic == nullptr);
   if (synthetic == nullptr) threads = 1;  // one physics world, answers shared by every training
   std::fprintf(stderr, "bench: %d runs per policy, seeds 1..%d, optimum level %d\n", runs, runs,
                exact.optimal_level);
@@ -399,9 +409,7 @@ int Bench(const PlanArgs& a, int runs, const std::vector<std::string>& policy_na
       converge.bars.push_back({taskplan::PolicyName(ps.policy), ps.episodes.mean, ps.episodes.std});
       calls.bars.push_back({taskplan::PolicyName(ps.policy), ps.oracle_calls.mean, ps.oracle_calls.std});
     }
-    const std::string tmp = plot + ".tmp.png";
-    render::WritePng(BarChart({first, converge, calls}), tmp);
-    fs::rename(tmp, plot);
+    WritePngInPlace(BarChart({first, converge, calls}), plot);
     std::fprintf(stderr, "bench: wrote %s\n", plot.c_str());
   }
   std::fprintf(stderr, "bench: %zu trainings in %.3f s\n", result.size(), seconds);
@@ -565,19 +573,14 @@ int MainJob(const std::string& path) {
   const taskplan::TrainingResult r = tree.Train([&](const taskplan::Progress& p) {
     PrintProgress(p, std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
   });
-  std::string seq;
-  for (const std::string& x : r.sequence) seq += (seq.empty() ? "" : " -> ") + x;
+  const std::string seq = Joined(r.sequence, " -> ");
   std::printf("sequence: %s%s\nepisodes %d, oracle calls %d, %s\n", seq.empty() ? "(none)" : seq.c_str(),
               r.found ? "" : "  (target not reached)", r.episodes, r.oracle_calls,
               r.converged ? "steady state" : "stopped at Ep_max");
   if (!r.found) {
     const taskplan::Answer t = oracle.Ask({}, s.target.name);
     std::printf("the target from the start: %s", t.reason.c_str());
-    for (const auto& set : t.blockers) {
-      std::string names;
-      for (const std::string& n : set) names += (names.empty() ? "" : " + ") + n;
-      std::printf("; blocked until %s", names.c_str());
-    }
+    for (const auto& set : t.blockers) std::printf("; blocked until %s", Joined(set, " + ").c_str());
     std::printf("\n");
     return static_cast<int>(ExitCode::kNoSolution);
   }
@@ -639,11 +642,7 @@ int Relocate(const std::string& path, const std::string& object, const std::stri
     std::printf("%s: %s%s%s (%s)\n", object.c_str(), a.feasible ? "feasible" : "infeasible",
                 a.reason.empty() ? "" : ", ", a.reason.c_str(), r.detail.c_str());
     if (a.feasible) std::printf("  put at (%.3f, %.3f)\n", r.destination[0], r.destination[1]);
-    for (const auto& set : a.blockers) {
-      std::string names;
-      for (const std::string& n : set) names += (names.empty() ? "" : " + ") + n;
-      std::printf("  blocked until relocated: %s\n", names.c_str());
-    }
+    for (const auto& set : a.blockers) std::printf("  blocked until relocated: %s\n", Joined(set, " + ").c_str());
   }
   return static_cast<int>(ExitCode::kOk);
 }

@@ -219,6 +219,11 @@ Relocation Relocator::Relocate(sim::World& world, const std::string& object,
     if (o.kind == sim::ObstacleShape::Kind::kPlane) table_only.push_back(o);
   }
   const CartesianPlanner movables_ignored(table_only, po);
+  // one planner per other movable object, to name each that an approach corridor touches
+  std::vector<CartesianPlanner> each_object;
+  for (const sim::ObstacleShape& o : all) {
+    if (o.name != object && o.kind != sim::ObstacleShape::Kind::kPlane) each_object.emplace_back(std::vector{o}, po);
+  }
 
   const std::vector<GraspCandidate> candidates = SideGrasps(scene_, *spec, here, options_.grasp);
   const HandVolume hand = options_.hand;
@@ -246,15 +251,15 @@ Relocation Relocator::Relocate(sim::World& world, const std::string& object,
   const std::array<std::array<double, 2>, 2> timings = {
       std::array<double, 2>{options_.linear_speed, options_.angular_speed},
       std::array<double, 2>{options_.careful_linear_speed, options_.careful_angular_speed}};
-  auto check_timed = [&](control::Stpik& checker, const sim::ArmVector& q0, const Eigen::Vector3d& p0,
-                        const Eigen::Matrix3d& R0, const std::vector<ToolState>& states) {
-    TimedPath out;
+  auto check_timed = [&](const sim::ArmVector& q0, const Eigen::Vector3d& p0, const Eigen::Matrix3d& R0,
+                         const std::vector<ToolState>& states) {
+    TimedPath timed;
     for (const auto& [v, w] : timings) {
-      out.path = PathThrough(p0, R0, states, v, w);
-      out.check = control::Check(checker, q0, out.path);
-      if (out.check.ok()) break;
+      timed.path = PathThrough(p0, R0, states, v, w);
+      timed.check = control::Check(stpik, q0, timed.path);
+      if (timed.check.ok()) break;
     }
-    return out;
+    return timed;
   };
 
   std::vector<std::vector<std::string>> blockers;
@@ -274,10 +279,8 @@ Relocation Relocator::Relocate(sim::World& world, const std::string& object,
     for (int i = 0; i <= n; ++i) {
       const double u = static_cast<double>(i) / n;
       const ToolState s{pre.p + u * (grasp.p - pre.p), g.yaw};
-      for (const sim::ObstacleShape& o : all) {
-        if (o.name == object || o.kind == sim::ObstacleShape::Kind::kPlane) continue;
-        const CartesianPlanner single({o}, po);
-        if (single.Collides(s, hand)) in_way.insert(o.name);
+      for (const CartesianPlanner& single : each_object) {
+        if (const std::optional<std::string> hit = single.Collides(s, hand)) in_way.insert(*hit);
       }
     }
     out.timing["grasps"] += Seconds(t0);
@@ -321,11 +324,11 @@ Relocation Relocator::Relocate(sim::World& world, const std::string& object,
     };
     t0 = Clock::now();
     stpik.SetObstacles(all, {object});
-    const TimedPath path_a = check_timed(stpik, kin.home(), p_home, R_home, phase_a);
+    const TimedPath path_a = check_timed(kin.home(), p_home, R_home, phase_a);
     const bool approach_ok = path_a.check.ok();
     TimedPath path_lift;
     if (approach_ok) {
-      path_lift = check_timed(stpik, path_a.check.q.back(), grasp.p, SideGraspRotation(g.yaw), {lift});
+      path_lift = check_timed(path_a.check.q.back(), grasp.p, SideGraspRotation(g.yaw), {lift});
     }
     const control::TrackResult& check = approach_ok ? path_lift.check : path_a.check;
     out.timing["stpik_check"] += Seconds(t0);
@@ -359,13 +362,13 @@ Relocation Relocator::Relocate(sim::World& world, const std::string& object,
       phase_b.push_back(place);
       const std::vector<ToolState> phase_c = {retreat, above_retreat};
       t0 = Clock::now();
-      const TimedPath path_b = check_timed(stpik, q_lifted, lift.p, SideGraspRotation(g.yaw), phase_b);
+      const TimedPath path_b = check_timed(q_lifted, lift.p, SideGraspRotation(g.yaw), phase_b);
       const bool carry_ok = path_b.check.ok();
       // the retreat starts with the open fingers around the set-down object: it stays out of
       // the clearance tasks (as in the physics run, where any contact with it still fails)
       TimedPath path_c;
       if (carry_ok) {
-        path_c = check_timed(stpik, path_b.check.q.back(), place.p, SideGraspRotation(place_yaw), phase_c);
+        path_c = check_timed(path_b.check.q.back(), place.p, SideGraspRotation(place_yaw), phase_c);
       }
       const bool retreat_ok = carry_ok && path_c.check.ok();
       // then home in joint space, at the homing speed, clear of the object where it now stands

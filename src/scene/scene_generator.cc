@@ -86,8 +86,7 @@ SceneSpec GenerateScene(int n, uint64_t seed) {
     o.rgba = {rng.Uniform(0.6, 0.9), rng.Uniform(0.1, 0.3), rng.Uniform(0.1, 0.3), 1.0};
     s.obstacles.push_back(o);
     try {
-      SceneSpec probe = s;
-      CheckLayout(probe);
+      CheckLayout(s);
       ++placed;
     } catch (const InputError&) {
       s.obstacles.pop_back();
