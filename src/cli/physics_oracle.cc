@@ -35,10 +35,17 @@ PhysicsOracle::PhysicsOracle(const scene::SceneSpec& scene, motion::RelocationOp
   // everything the answers depend on: the scene file, the arm model and the options
   uint64_t h = Fnv(FileBytes(scene.source_file));
   h = Fnv(FileBytes(scene::ArmModelPath()), h);
-  char opts[256];
-  std::snprintf(opts, sizeof opts, "%d %g %g %g %d", options.physics, options.linear_speed,
-                options.angular_speed, options.safe_height, options.grasp.headings);
-  h = Fnv(opts, h);
+  // (kAnswersRevision changes with the relocation logic itself)
+  char opts[512];
+  std::snprintf(opts, sizeof opts, "%d %d %g %g %g %g %g %g %g %g %d %g %g %g %d",
+                motion::kAnswersRevision, options.physics, options.linear_speed, options.angular_speed,
+                options.careful_linear_speed, options.careful_angular_speed, options.check_rate,
+                options.homing_speed, options.safe_height, options.close_time, options.grasp.headings,
+                options.grasp.max_off_bearing, options.grasp.standoff, options.grasp.lift,
+                options.physics_attempts);
+  std::string unperceived;
+  for (const std::string& n : options.unperceived) unperceived += n + ",";
+  h = Fnv(opts + unperceived, h);
   char hex[32];
   std::snprintf(hex, sizeof hex, "scene:%016llx", static_cast<unsigned long long>(h));
   hash_ = hex;

@@ -17,6 +17,10 @@
 
 namespace qtree::motion {
 
+// Changes whenever the relocation logic changes its answers (persistent oracle caches made
+// before are then rebuilt).
+constexpr int kAnswersRevision = 2;
+
 // Options of a relocation; defaults suit the bundled scenes.
 struct RelocationOptions {
   GraspOptions grasp;
