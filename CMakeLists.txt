@@ -73,11 +73,17 @@ add_library(qtree_taskplan STATIC
   src/taskplan/synthetic_oracle.cc
   src/taskplan/qtree.cc
   src/taskplan/exact_solver.cc
+  src/taskplan/blocker_knowledge.cc
+  src/taskplan/blocker_search.cc
+  src/taskplan/set_count.cc
+  src/taskplan/synthetic_generator.cc
   src/taskplan/bench.cc)
 target_link_libraries(qtree_taskplan PUBLIC qtree_common nlohmann_json::nlohmann_json Threads::Threads)
 
 add_library(qtree_cli STATIC
   src/cli/commands.cc
+  src/cli/cli_util.cc
+  src/cli/plan_commands.cc
   src/cli/physics_oracle.cc
   src/cli/plot.cc)
 target_link_libraries(qtree_cli PUBLIC qtree_motion qtree_render qtree_taskplan CLI11::CLI11 nlohmann_json::nlohmann_json)

@@ -19,14 +19,12 @@
 #include "scene/scene_generator.h"
 #include "scene/scene_loader.h"
 #include "render/renderer.h"
+#include "cli/cli_util.h"
 #include "cli/physics_oracle.h"
-#include "cli/plot.h"
+#include "cli/plan_commands.h"
 #include "sim/settle.h"
 #include "sim/world.h"
-#include "taskplan/bench.h"
-#include "taskplan/exact_solver.h"
-#include "taskplan/qtree.h"
-#include "taskplan/synthetic_oracle.h"
+#include "taskplan/blocker_search.h"
 
 namespace qtree::cli {
 
@@ -88,37 +86,6 @@ int SceneMjcf(const std::string& path, const std::string& out) {
   return static_cast<int>(ExitCode::kOk);
 }
 
-// The names joined by a separator ("O3 -> O5", "O1 + O2").
-std::string Joined(const std::vector<std::string>& names, const char* separator) {
-  std::string out;
-  for (const std::string& n : names) out += (out.empty() ? "" : separator) + n;
-  return out;
-}
-
-// Writes a PNG atomically (a temporary file renamed into place).
-void WritePngInPlace(const render::Image& image, const std::string& path) {
-  const std::string tmp = path + ".tmp.png";
-  render::WritePng(image, tmp);
-  fs::rename(tmp, path);
-}
-
-// Writes a text file atomically (a temporary file renamed into place); InputError otherwise.
-void WriteText(const std::string& path, const std::string& text) {
-  const fs::path p(path);
-  if (p.has_parent_path() && !fs::is_directory(p.parent_path())) {
-    throw InputError({InputProblem{path, 0, 0, "output folder does not exist"}});
-  }
-  const std::string tmp = path + ".tmp";
-  std::ofstream f(tmp);
-  f << text;
-  f.close();
-  if (!f) {
-    fs::remove(tmp);
-    throw InputError({InputProblem{path, 0, 0, "cannot write file"}});
-  }
-  fs::rename(tmp, path);
-}
-
 int SceneRender(const std::string& path, const std::string& out, const std::string& camera,
                 int width, int height, double settle) {
   scene::SceneSpec s = scene::LoadScene(path);
@@ -149,271 +116,6 @@ int SceneGenerate(int obstacles, uint64_t seed, const std::string& out) {
     std::fprintf(stderr, "wrote %s (%d obstacles, seed %llu)\n", out.c_str(), obstacles,
                  static_cast<unsigned long long>(seed));
   }
-  return static_cast<int>(ExitCode::kOk);
-}
-
-// Options shared by plan and bench.
-struct PlanArgs {
-  std::string scene;
-  std::string synthetic;
-  std::string policy = "heg";
-  uint64_t seed = 1;
-  int max_episodes = 5000;
-  double beta = 1e-3;
-  int steady_episodes = 100;
-  bool json = false;
-  std::string out;
-  std::string cache;
-  bool quiet = false;
-  bool no_physics = false;
-};
-
-// Forwards to another oracle (shared by the trainings of a bench on one physics scene).
-class ForwardingOracle : public taskplan::FeasibilityOracle {
- public:
-  explicit ForwardingOracle(taskplan::FeasibilityOracle* inner) : inner_(inner) {}
-  std::vector<std::string> Obstacles() const override { return inner_->Obstacles(); }
-  std::string Target() const override { return inner_->Target(); }
-  std::string ContentHash() const override { return inner_->ContentHash(); }
-
- protected:
-  taskplan::Answer DoAsk(const taskplan::Sequence& s, const std::string& o) override {
-    return inner_->Ask(s, o);
-  }
-
- private:
-  taskplan::FeasibilityOracle* inner_;
-};
-
-motion::RelocationOptions RelocationOptionsOf(bool no_physics) {
-  motion::RelocationOptions o;
-  o.physics = !no_physics;
-  return o;
-}
-
-// The oracle of a plan: synthetic, or the motion layer on a scene.
-std::unique_ptr<taskplan::FeasibilityOracle> MakeOracle(const PlanArgs& a) {
-  if (!a.synthetic.empty()) {
-    return std::make_unique<taskplan::SyntheticOracle>(taskplan::SyntheticOracle::FromFile(a.synthetic));
-  }
-  if (a.scene.empty()) throw InputError("give a SCENE or --synthetic FILE");
-  return std::make_unique<PhysicsOracle>(scene::LoadScene(a.scene), RelocationOptionsOf(a.no_physics));
-}
-
-taskplan::QTreeOptions OptionsOf(const PlanArgs& a) {
-  taskplan::QTreeOptions o;
-  o.policy = taskplan::ParsePolicy(a.policy);
-  o.seed = a.seed;
-  o.max_episodes = a.max_episodes;
-  o.beta = a.beta;
-  o.steady_episodes = a.steady_episodes;
-  o.Validate();
-  return o;
-}
-
-// One progress line of a training on stderr.
-void PrintProgress(const taskplan::Progress& p, double seconds) {
-  std::fprintf(stderr, "  episode %5d  oracle calls %5d  eps %.4f  Qbar %10.3f  %.2f s\n", p.episode,
-               p.oracle_calls, p.epsilon, p.qbar, seconds);
-}
-
-// The exhaustive search's default bound on feasible sequences (in effect none).
-constexpr int64_t kUnbounded = 10000000;
-
-// Exhaustive search; with `show`, a progress line on stderr at most every second and one at the
-// end.
-taskplan::ScenarioAnalysis Exhaustive(taskplan::FeasibilityOracle* oracle, int64_t limit, bool show) {
-  if (!show) return taskplan::AnalyzeExhaustive(oracle, limit);
-  const auto start = std::chrono::steady_clock::now();
-  auto elapsed = [&] { return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(); };
-  double printed = -1.0;
-  const taskplan::ScenarioAnalysis x =
-      taskplan::AnalyzeExhaustive(oracle, limit, [&](const taskplan::AnalysisProgress& p) {
-        const double t = elapsed();
-        if (t - printed < 1.0) return;  // at most a line a second
-        printed = t;
-        std::fprintf(stderr, "  analyze: oracle calls %5d  prefixes %6lld  feasible sequences %6lld  best level %d  %.1f s\n",
-                     p.oracle_calls, static_cast<long long>(p.prefixes), static_cast<long long>(p.feasible_count),
-                     p.best_level, t);
-      });
-  std::fprintf(stderr, "  analyze: done, %d oracle calls, %.1f s\n", x.oracle_calls, elapsed());
-  return x;
-}
-
-// Where every object stands after each step of a plan (for replays to compare against).
-ordered_json StepsOf(PhysicsOracle* oracle, const taskplan::Sequence& sequence) {
-  ordered_json steps = ordered_json::array();
-  for (size_t k = 1; k <= sequence.size(); ++k) {
-    std::string why;
-    if (!oracle->ShowStateAfter(taskplan::Sequence(sequence.begin(), sequence.begin() + k), &why)) {
-      throw std::runtime_error("the planned sequence does not replay: " + why);
-    }
-    ordered_json positions;
-    for (const auto& [name, p] : motion::ObjectPositions(oracle->world(), oracle->scene())) {
-      positions[name] = {std::round(p[0] * 1e6) / 1e6, std::round(p[1] * 1e6) / 1e6,
-                         std::round(p[2] * 1e6) / 1e6};
-    }
-    steps.push_back({{"object", sequence[k - 1]}, {"positions", positions}});
-  }
-  return steps;
-}
-
-int Plan(const PlanArgs& a) {
-  const taskplan::QTreeOptions options = OptionsOf(a);
-  std::unique_ptr<taskplan::FeasibilityOracle> oracle = MakeOracle(a);
-  if (!a.cache.empty()) oracle->LoadCache(a.cache);
-  std::fprintf(stderr, "plan: policy %s, seed %llu, Ep_max %d, beta %g\n", a.policy.c_str(),
-               static_cast<unsigned long long>(a.seed), options.max_episodes, options.beta);
-  const auto start = std::chrono::steady_clock::now();
-  auto elapsed = [&] {
-    return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  };
-  taskplan::QTree tree(oracle.get(), options);
-  const taskplan::TrainingResult r = tree.Train([&](const taskplan::Progress& p) {
-    if (!a.quiet) PrintProgress(p, elapsed());
-  });
-  const double train_seconds = elapsed();
-  // the optimum by exhaustive search, for 1st* and the optimality flag; on the same oracle,
-  // after training, so that the training's call count stays its own and physics answers are
-  // reused
-  // on a physics scene the search is bounded (each answer costs a relocation): a truncated
-  // search cannot judge optimality
-  const bool is_scene = a.synthetic.empty();
-  const taskplan::ScenarioAnalysis exact = Exhaustive(oracle.get(), is_scene ? 200 : kUnbounded, is_scene && !a.quiet);
-  if (!a.cache.empty()) oracle->SaveCache(a.cache);
-  ordered_json j;
-  j["source"] = a.synthetic.empty() ? a.scene : a.synthetic;
-  j["policy"] = a.policy;
-  j["seed"] = a.seed;
-  j["sequence"] = r.sequence;
-  j["found"] = r.found;
-  if (exact.truncated) {
-    j["optimal"] = nullptr;  // unknown: the exhaustive search stopped at its bound
-  } else {
-    j["optimal"] = r.found && r.sequence.size() == exact.optimal.size();
-  }
-  j["episodes"] = r.episodes;
-  j["oracle_calls"] = r.oracle_calls;
-  j["first_optimal_episode"] = r.FirstOptimalEpisode(exact.optimal_level);
-  j["converged"] = r.converged;
-  j["tree_nodes"] = r.tree_nodes;
-  j["final_epsilon"] = r.final_epsilon;
-  j["qbar_final"] = r.qbar.empty() ? 0.0 : r.qbar.back();
-  j["exhaustive"] = {{"optimal", exact.optimal},
-                     {"optimal_level", exact.optimal_level},
-                     {"feasible_sequences", exact.feasible_count},
-                     {"truncated", exact.truncated},
-                     {"xi_t", exact.total_sequences}};
-  if (auto* physics = dynamic_cast<PhysicsOracle*>(oracle.get()); physics != nullptr && r.found) {
-    j["scene"] = a.scene;
-    j["steps"] = StepsOf(physics, r.sequence);
-  }
-  j["timing"] = {{"train_seconds", train_seconds}};
-  if (!a.out.empty()) WriteText(a.out, j.dump(2) + "\n");
-  if (a.json) {
-    std::cout << j.dump(2) << "\n";
-  } else {
-    const std::string seq = Joined(r.sequence, " -> ");
-    const char* verdict = !r.found                ? "  (target not reached)"
-                          : j["optimal"].is_null() ? "  (optimality unknown)"
-                          : j["optimal"].get<bool>() ? "  (optimal)"
-                                                     : "  (not optimal)";
-    std::printf("sequence: %s%s\n", seq.empty() ? "(none)" : seq.c_str(), verdict);
-    std::printf("episodes %d, oracle calls %d, 1st* %d, %s, tree nodes %d, %.3f s\n", r.episodes,
-                r.oracle_calls, j["first_optimal_episode"].get<int>(),
-                r.converged ? "steady state" : "stopped at Ep_max", r.tree_nodes, train_seconds);
-  }
-  return static_cast<int>(r.found ? ExitCode::kOk : ExitCode::kNoSolution);
-}
-
-int Analyze(const PlanArgs& a) {
-  std::unique_ptr<taskplan::FeasibilityOracle> oracle = MakeOracle(a);
-  if (!a.cache.empty()) oracle->LoadCache(a.cache);
-  const taskplan::ScenarioAnalysis x = Exhaustive(oracle.get(), kUnbounded, true);
-  ordered_json j;
-  if (!a.cache.empty()) oracle->SaveCache(a.cache);
-  j["source"] = a.synthetic.empty() ? a.scene : a.synthetic;
-  j["obstacles"] = oracle->Obstacles().size();
-  j["solvable"] = x.solvable;
-  j["optimal"] = x.optimal;
-  j["optimal_level"] = x.optimal_level;
-  j["optimal_sequences"] = x.optimal_count;
-  j["feasible_sequences"] = x.feasible_count;
-  j["xi_t"] = x.total_sequences;
-  j["xi_opt_over_xi_t"] = x.OptimalRatio();
-  j["xi_over_xi_t"] = x.FeasibleRatio();
-  j["oracle_calls"] = x.oracle_calls;
-  j["truncated"] = x.truncated;
-  if (const auto* physics = dynamic_cast<const PhysicsOracle*>(oracle.get())) {
-    // wall time per motion-layer call by how it ended (stderr: timings are not part of the
-    // deterministic answer)
-    std::map<std::string, std::vector<double>> by_outcome;
-    for (const PhysicsOracle::CallRecord& c : physics->calls()) by_outcome[c.outcome].push_back(c.seconds);
-    for (auto& [outcome, t] : by_outcome) {
-      std::sort(t.begin(), t.end());
-      const size_t m = t.size() / 2;
-      const double median = t.size() % 2 == 1 ? t[m] : 0.5 * (t[m - 1] + t[m]);
-      std::fprintf(stderr, "  calls %-20s %4zu  median %7.3f s  max %7.3f s\n", outcome.c_str(), t.size(),
-                   median, t.back());
-    }
-  }
-  if (a.json) {
-    std::cout << j.dump(2) << "\n";
-  } else {
-    const std::string seq = Joined(x.optimal, " -> ");
-    std::printf("optimum: %s (level %d, %lld such)\n", seq.c_str(), x.optimal_level,
-                static_cast<long long>(x.optimal_count));
-    std::printf("feasible sequences xi = %lld of xi_t = %.6g; xi*/xi_t = %.3g%%, xi/xi_t = %.3g%%\n",
-                static_cast<long long>(x.feasible_count), x.total_sequences,
-                100.0 * x.OptimalRatio(), 100.0 * x.FeasibleRatio());
-  }
-  return static_cast<int>(x.solvable ? ExitCode::kOk : ExitCode::kNoSolution);
-}
-
-int Bench(const PlanArgs& a, int runs, const std::vector<std::string>& policy_names,
-          const std::string& csv, const std::string& plot, int threads_wanted) {
-  int threads = threads_wanted;
-  if (runs < 1) throw InputError("--runs: expected at least 1");
-  if (!plot.empty()) {
-    const fs::path p(plot);
-    if (p.has_parent_path() && !fs::is_directory(p.parent_path())) {
-      throw InputError({InputProblem{plot, 0, 0, "output folder does not exist"}});
-    }
-  }
-  const taskplan::QTreeOptions options = OptionsOf(a);
-  std::vector<taskplan::Policy> policies;
-  for (const std::string& p : policy_names) policies.push_back(taskplan::ParsePolicy(p));
-  std::unique_ptr<taskplan::FeasibilityOracle> proto = MakeOracle(a);
-  auto* synthetic = dynamic_cast<taskplan::SyntheticOracle*>(proto.get());
-  const taskplan::ScenarioAnalysis exact = Exhaustive(proto.get(), kUnbounded, synthetic == nullptr);
-  if (synthetic == nullptr) threads = 1;  // one physics world, answers shared by every training
-  std::fprintf(stderr, "bench: %d runs per policy, seeds 1..%d, optimum level %d\n", runs, runs,
-               exact.optimal_level);
-  const auto start = std::chrono::steady_clock::now();
-  const std::vector<taskplan::BenchRun> result = taskplan::RunBench(
-      [&]() -> std::unique_ptr<taskplan::FeasibilityOracle> {
-        if (synthetic != nullptr) return std::make_unique<taskplan::SyntheticOracle>(*synthetic);
-        return std::make_unique<ForwardingOracle>(proto.get());
-      },
-      policies, runs,
-      options, exact.optimal, threads);
-  const double seconds =
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  const std::vector<taskplan::PolicySummary> summary = taskplan::Summarize(result);
-  std::cout << taskplan::FormatTable(summary);
-  if (!plot.empty()) {
-    // Fig. 4 (first time the optimum is reached) and Fig. 5 (episodes to steady state)
-    Panel first{"1st* episode", {}}, converge{"episodes", {}}, calls{"mp calls", {}};
-    for (const taskplan::PolicySummary& ps : summary) {
-      first.bars.push_back({taskplan::PolicyName(ps.policy), ps.first_optimal.mean, ps.first_optimal.std});
-      converge.bars.push_back({taskplan::PolicyName(ps.policy), ps.episodes.mean, ps.episodes.std});
-      calls.bars.push_back({taskplan::PolicyName(ps.policy), ps.oracle_calls.mean, ps.oracle_calls.std});
-    }
-    WritePngInPlace(BarChart({first, converge, calls}), plot);
-    std::fprintf(stderr, "bench: wrote %s\n", plot.c_str());
-  }
-  std::fprintf(stderr, "bench: %zu trainings in %.3f s\n", result.size(), seconds);
-  if (!csv.empty()) WriteText(csv, taskplan::FormatCsv(result));
   return static_cast<int>(ExitCode::kOk);
 }
 
@@ -557,26 +259,25 @@ int RenderPlan(const RenderArgs& args) {
   return static_cast<int>(ExitCode::kOk);
 }
 
-// The main job: check the scene, plan with H-eps-greedy on the physics oracle, and render the
-// keyframes of the plan (before, after each relocation) to renders/<scene>/keyframes.png.
+// The main job: check the scene, plan with the blocker-guided planner on the physics oracle
+// (the best planner here: it proves the optimum in a few motion-layer calls), and render the
+// plan (frames, keyframes, plan.json) to renders/<scene>/.
 int MainJob(const std::string& path) {
   const int checked = SceneCheck(path, false);
   if (checked != 0) return checked;
-  PlanArgs a;
-  a.scene = path;
-  std::printf("\nplanning with H-eps-greedy on the physics oracle (seed 1)\n");
+  std::printf("\nplanning with the blocker-guided search on the physics oracle\n");
   const scene::SceneSpec s = scene::LoadScene(path);
-  PhysicsOracle oracle(s, RelocationOptionsOf(false));
-  taskplan::QTreeOptions options = OptionsOf(a);
-  const auto start = std::chrono::steady_clock::now();
-  taskplan::QTree tree(&oracle, options);
-  const taskplan::TrainingResult r = tree.Train([&](const taskplan::Progress& p) {
-    PrintProgress(p, std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
-  });
+  PhysicsOracle oracle(s, RelocationOptionsOf(false), 2);
+  const Stopwatch clock;
+  const taskplan::SearchResult r = Certified(&oracle, false, true);
   const std::string seq = Joined(r.sequence, " -> ");
-  std::printf("sequence: %s%s\nepisodes %d, oracle calls %d, %s\n", seq.empty() ? "(none)" : seq.c_str(),
-              r.found ? "" : "  (target not reached)", r.episodes, r.oracle_calls,
-              r.converged ? "steady state" : "stopped at Ep_max");
+  std::printf("sequence: %s\noracle calls %d in %d rounds, %.1f s; optimum %s\n", seq.empty() ? "(none)" : seq.c_str(),
+              r.oracle_calls, r.rounds, clock.Seconds(),
+              !r.found ? "not found"
+              : r.certificate.proven ? ("proven (" + r.certificate.method + (r.certificate.assumptions.empty() ? "" : ", assuming ") +
+                                        Joined(r.certificate.assumptions, " and ") + ")").c_str()
+                                     : "not proven");
+  for (const std::string& v : r.certificate.violations) std::printf("  assumption broken: %s\n", v.c_str());
   if (!r.found) {
     const taskplan::Answer t = oracle.Ask({}, s.target.name);
     std::printf("the target from the start: %s", t.reason.c_str());
@@ -589,6 +290,7 @@ int MainJob(const std::string& path) {
   fs::create_directories(dir);
   ordered_json plan_json;
   plan_json["sequence"] = r.sequence;
+  plan_json["certificate"] = CertificateJson(r.certificate);
   plan_json["steps"] = StepsOf(&oracle, r.sequence);
   const std::string plan_path = (dir / "plan_trained.json").string();
   WriteText(plan_path, plan_json.dump(2) + "\n");
@@ -621,7 +323,7 @@ int Relocate(const std::string& path, const std::string& object, const std::stri
     if (s.Find(name) == nullptr) throw InputError("--after: no object named '" + name + "' in " + path);
   }
   if (s.Find(object) == nullptr) throw InputError("--object: no object named '" + object + "' in " + path);
-  PhysicsOracle oracle(s, RelocationOptionsOf(no_physics));
+  PhysicsOracle oracle(s, RelocationOptionsOf(no_physics), 1);
   const taskplan::Answer a = oracle.Ask(prefix, object);
   const motion::Relocation& r = oracle.last();
   if (a.reason == "prefix_infeasible") throw InputError("--after: " + r.detail);
@@ -699,10 +401,16 @@ int Run(int argc, char** argv) {
     cmd->add_option("--cache", plan_args.cache, "persistent oracle cache file");
     cmd->add_option("--steady-episodes", plan_args.steady_episodes,
                     "consecutive steady episodes that stop training (default 100)");
+    cmd->add_flag("--lookahead", plan_args.lookahead,
+                  "search: ask the plan's unasked objects in the same batch (more calls, fewer rounds)");
+    cmd->add_option("--oracle-threads", plan_args.threads,
+                    "scene oracle: physics worlds answering a batch of questions at once (default 1)");
   };
   CLI::App* plan = app.add_subcommand("plan", "train a Q-Tree and print the optimal sequence");
   add_plan_options(plan);
-  plan->add_option("--policy", plan_args.policy, "rnd, lrnd, hlrnd or heg (default heg)");
+  plan->add_option("--policy", plan_args.policy,
+                   "rnd, lrnd, hlrnd, heg (the paper's), bheg (blocker-informed heg) or search "
+                   "(the blocker-guided planner); default heg");
   plan->add_option("--seed", plan_args.seed, "random seed (default 1)");
   plan->add_flag("--json", plan_args.json, "print the result as JSON");
   plan->add_option("--out", plan_args.out, "also write the result JSON to this file");
@@ -720,6 +428,7 @@ int Run(int argc, char** argv) {
   int runs = 50, threads = 0;
   std::vector<std::string> policies = {"lrnd", "hlrnd", "heg"};
   std::string csv, plot;
+  bool count = false;
   CLI::App* bench = app.add_subcommand("bench", "repeat trainings per policy (Tables 1-3)");
   add_plan_options(bench);
   bench->add_option("--runs", runs, "trainings per policy, seeds 1..runs (default 50)");
@@ -727,7 +436,19 @@ int Run(int argc, char** argv) {
   bench->add_option("--csv", csv, "write every run as CSV");
   bench->add_option("--plot", plot, "write Fig. 4 and 5 (1st*, episodes, MP calls) as PNG");
   bench->add_option("--threads", threads, "worker threads (default: all cores)");
-  bench->callback([&] { code = Bench(plan_args, runs, policies, csv, plot, threads); });
+  bench->add_flag("--count", count, "also count the feasible sequences (xi, as analyze does)");
+  bench->callback([&] { code = Bench(plan_args, runs, policies, csv, plot, threads, count); });
+
+  // synthetic problems
+  CLI::App* synth = app.add_subcommand("synth", "synthetic oracle problems");
+  synth->require_subcommand(1);
+  int synth_objects = 20, synth_level = 5;
+  CLI::App* synth_gen = synth->add_subcommand("generate", "write a random problem with a unique optimum");
+  synth_gen->add_option("--objects", synth_objects, "number of obstacles (1..1000)")->required();
+  synth_gen->add_option("--level", synth_level, "level of the unique optimum (2..objects+1)")->required();
+  synth_gen->add_option("--seed", seed, "random seed")->required();
+  synth_gen->add_option("-o,--out", out_path, "output YAML file (default stdout)");
+  synth_gen->callback([&] { code = SynthGenerate(synth_objects, synth_level, seed, out_path); });
 
   // one motion-layer call, and rendering a plan
   std::string object_name, after;

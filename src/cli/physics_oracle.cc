@@ -1,17 +1,20 @@
 // The physics-backed feasibility oracle.
 #include "cli/physics_oracle.h"
 
+#include <atomic>
 #include <cstdio>
 #include <fstream>
 #include <sstream>
+#include <thread>
 
 namespace qtree::cli {
 
 namespace {
 
+// An unambiguous key of a prefix: every name length-prefixed.
 std::string PrefixKey(const taskplan::Sequence& s) {
   std::string k;
-  for (const std::string& x : s) k += x + ",";
+  for (const std::string& x : s) k += std::to_string(x.size()) + ":" + x;
   return k;
 }
 
@@ -29,9 +32,10 @@ std::string FileBytes(const std::string& path) {
 
 }  // namespace
 
-PhysicsOracle::PhysicsOracle(const scene::SceneSpec& scene, motion::RelocationOptions options)
-    : scene_(scene), relocator_(scene, options), world_(std::make_unique<sim::World>(scene)) {
-  after_[""] = world_->Save();
+PhysicsOracle::PhysicsOracle(const scene::SceneSpec& scene, motion::RelocationOptions options, int threads)
+    : scene_(scene), options_(options), threads_(std::max(1, threads)) {
+  workers_.push_back(MakeWorker());
+  after_[""] = workers_.front().world->Save();
   // everything the answers depend on: the scene file, the arm model and the options
   uint64_t h = Fnv(FileBytes(scene.source_file));
   h = Fnv(FileBytes(scene::ArmModelPath()), h);
@@ -57,51 +61,121 @@ std::vector<std::string> PhysicsOracle::Obstacles() const {
   return names;
 }
 
-bool PhysicsOracle::Reach(const taskplan::Sequence& prefix, std::string* why) {
+PhysicsOracle::Worker PhysicsOracle::MakeWorker() const {
+  return Worker{std::make_unique<sim::World>(scene_), std::make_unique<motion::Relocator>(scene_, options_)};
+}
+
+bool PhysicsOracle::Cached(const std::string& key, sim::Snapshot* snapshot) const {
+  std::lock_guard<std::mutex> lock(snapshots_mutex_);
+  auto it = after_.find(key);
+  if (it == after_.end()) return false;
+  if (snapshot != nullptr) *snapshot = it->second;
+  return true;
+}
+
+void PhysicsOracle::Store(const std::string& key, sim::Snapshot snapshot) {
+  std::lock_guard<std::mutex> lock(snapshots_mutex_);
+  after_.emplace(key, std::move(snapshot));
+}
+
+bool PhysicsOracle::Reach(Worker& worker, const taskplan::Sequence& prefix, std::string* why) {
   // the longest cached prefix, then relocate the rest in order
   size_t known = prefix.size();
-  while (after_.count(PrefixKey(taskplan::Sequence(prefix.begin(), prefix.begin() + known))) == 0) --known;
-  world_->Restore(after_.at(PrefixKey(taskplan::Sequence(prefix.begin(), prefix.begin() + known))));
+  sim::Snapshot start;
+  while (!Cached(PrefixKey(taskplan::Sequence(prefix.begin(), prefix.begin() + known)), &start)) --known;
+  sim::World& world = *worker.world;
+  world.Restore(start);
   for (size_t i = known; i < prefix.size(); ++i) {
-    const motion::Relocation r = relocator_.Relocate(*world_, prefix[i], motion::FreeDestinations(*world_, scene_, prefix[i]));
+    const motion::Relocation r =
+        worker.relocator->Relocate(world, prefix[i], motion::FreeDestinations(world, scene_, prefix[i]));
     if (!r.feasible) {
       *why = prefix[i] + " cannot be relocated after the ones before it (" + r.reason + ")";
       return false;
     }
-    after_[PrefixKey(taskplan::Sequence(prefix.begin(), prefix.begin() + i + 1))] = world_->Save();
+    Store(PrefixKey(taskplan::Sequence(prefix.begin(), prefix.begin() + i + 1)), world.Save());
   }
   return true;
 }
 
-taskplan::Answer PhysicsOracle::DoAsk(const taskplan::Sequence& relocated, const std::string& object) {
-  taskplan::Answer a;
+PhysicsOracle::Outcome PhysicsOracle::Compute(Worker& worker, const taskplan::Sequence& relocated,
+                                              const std::string& object) {
+  Outcome out;
   std::string why;
-  if (!Reach(relocated, &why)) {
-    a.reason = "prefix_infeasible";
-    last_ = motion::Relocation{};
-    last_.reason = a.reason;
-    last_.detail = why;
-    return a;
+  if (!Reach(worker, relocated, &why)) {
+    out.answer.reason = "prefix_infeasible";
+    out.relocation.reason = out.answer.reason;
+    out.relocation.detail = why;
+    return out;
   }
-  last_ = relocator_.Relocate(*world_, object, motion::FreeDestinations(*world_, scene_, object),
-                              std::set<std::string>(relocated.begin(), relocated.end()));
-  CallRecord record;
-  record.seconds = last_.timing.count("total") != 0 ? last_.timing.at("total") : 0.0;
-  auto spent = [&](const char* phase) { return last_.timing.count(phase) != 0 && last_.timing.at(phase) > 0.0; };
-  record.outcome = last_.feasible        ? "feasible"
-                   : spent("physics")    ? "refused_in_physics"
-                   : spent("stpik_check") ? "refused_in_check"
-                                          : "refused_in_planning";
-  calls_.push_back(record);
-  a.feasible = last_.feasible;
-  a.reason = last_.reason;
-  a.blockers = last_.blockers;
-  if (last_.feasible) {
+  sim::World& world = *worker.world;
+  out.relocation = worker.relocator->Relocate(world, object, motion::FreeDestinations(world, scene_, object),
+                                              std::set<std::string>(relocated.begin(), relocated.end()));
+  const motion::Relocation& r = out.relocation;
+  out.recorded = true;
+  out.record.seconds = r.timing.count("total") != 0 ? r.timing.at("total") : 0.0;
+  auto spent = [&](const char* phase) { return r.timing.count(phase) != 0 && r.timing.at(phase) > 0.0; };
+  out.record.outcome = r.feasible            ? "feasible"
+                       : spent("physics")     ? "refused_in_physics"
+                       : spent("stpik_check") ? "refused_in_check"
+                                              : "refused_in_planning";
+  out.answer.feasible = r.feasible;
+  out.answer.reason = r.reason;
+  out.answer.blockers = r.blockers;
+  if (r.feasible) {
     taskplan::Sequence next = relocated;
     next.push_back(object);
-    after_[PrefixKey(next)] = world_->Save();
+    Store(PrefixKey(next), world.Save());
   }
-  return a;
+  return out;
+}
+
+void PhysicsOracle::Keep(const Outcome& outcome) {
+  last_ = outcome.relocation;
+  if (outcome.recorded) calls_.push_back(outcome.record);
+}
+
+taskplan::Answer PhysicsOracle::DoAsk(const taskplan::Sequence& relocated, const std::string& object) {
+  Outcome out = Compute(workers_.front(), relocated, object);
+  Keep(out);
+  return out.answer;
+}
+
+std::vector<taskplan::Answer> PhysicsOracle::DoAskMany(const std::vector<taskplan::Question>& questions) {
+  const size_t n = questions.size();
+  const size_t threads = std::min<size_t>(threads_, n);
+  std::vector<Outcome> outcomes(n);
+  if (threads <= 1) {
+    for (size_t i = 0; i < n; ++i) outcomes[i] = Compute(workers_.front(), questions[i].relocated, questions[i].object);
+  } else {
+    while (workers_.size() < threads) workers_.push_back(MakeWorker());
+    // every question writes only its own slot; the worlds start from the same snapshots, so
+    // the answers do not depend on which thread computed them
+    std::atomic<size_t> next{0};
+    std::vector<std::exception_ptr> failed(threads);
+    std::vector<std::thread> pool;
+    for (size_t t = 0; t < threads; ++t) {
+      pool.emplace_back([&, t] {
+        try {
+          for (size_t i; (i = next.fetch_add(1)) < n;) {
+            outcomes[i] = Compute(workers_[t], questions[i].relocated, questions[i].object);
+          }
+        } catch (...) {
+          failed[t] = std::current_exception();
+          next = n;  // the others stop at their next question
+        }
+      });
+    }
+    for (std::thread& t : pool) t.join();
+    for (const std::exception_ptr& e : failed) {
+      if (e) std::rethrow_exception(e);
+    }
+  }
+  std::vector<taskplan::Answer> answers;
+  for (const Outcome& o : outcomes) {
+    Keep(o);
+    answers.push_back(o.answer);
+  }
+  return answers;
 }
 
 }  // namespace qtree::cli

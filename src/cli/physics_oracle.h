@@ -4,6 +4,7 @@
 
 #include <map>
 #include <memory>
+#include <mutex>
 #include <string>
 #include <vector>
 
@@ -17,9 +18,11 @@ namespace qtree::cli {
 // Answers "relocate X after these" by replaying the prefix in MuJoCo (from cached snapshots)
 // and relocating X: an obstacle goes to the first free relocation slot that works, the target
 // to p_t,f.
+// A batch of questions (AskMany) is answered on a pool of `threads` worlds, one per thread;
+// the answers, the call records and the snapshots are the same for any thread count.
 class PhysicsOracle : public taskplan::FeasibilityOracle {
  public:
-  PhysicsOracle(const scene::SceneSpec& scene, motion::RelocationOptions options);
+  PhysicsOracle(const scene::SceneSpec& scene, motion::RelocationOptions options, int threads = 1);
 
   std::vector<std::string> Obstacles() const override;
   std::string Target() const override { return scene_.target.name; }
@@ -27,8 +30,10 @@ class PhysicsOracle : public taskplan::FeasibilityOracle {
 
   // Puts the oracle's world in the state after `prefix` (relocating what is not cached yet);
   // false, with the reason in *why, when some step of it is infeasible.
-  bool ShowStateAfter(const taskplan::Sequence& prefix, std::string* why) { return Reach(prefix, why); }
-  const sim::World& world() const { return *world_; }
+  bool ShowStateAfter(const taskplan::Sequence& prefix, std::string* why) {
+    return Reach(workers_.front(), prefix, why);
+  }
+  const sim::World& world() const { return *workers_.front().world; }
   const scene::SceneSpec& scene() const { return scene_; }
 
   // The full answer of the last computed call (timings, trajectory).
@@ -44,14 +49,35 @@ class PhysicsOracle : public taskplan::FeasibilityOracle {
 
  protected:
   taskplan::Answer DoAsk(const taskplan::Sequence& relocated, const std::string& object) override;
+  std::vector<taskplan::Answer> DoAskMany(const std::vector<taskplan::Question>& questions) override;
 
  private:
-  // Brings the world to the state after `prefix`; false when some step of it is infeasible.
-  bool Reach(const taskplan::Sequence& prefix, std::string* why);
+  // A world and the relocator working in it (its kinematics cache is per world).
+  struct Worker {
+    std::unique_ptr<sim::World> world;
+    std::unique_ptr<motion::Relocator> relocator;
+  };
+  // One computed call: the answer, the motion layer's whole result, the record.
+  struct Outcome {
+    taskplan::Answer answer;
+    motion::Relocation relocation;
+    CallRecord record;
+    bool recorded = false;
+  };
+  Worker MakeWorker() const;
+  // Brings the worker's world to the state after `prefix`; false when some step of it is
+  // infeasible.
+  bool Reach(Worker& worker, const taskplan::Sequence& prefix, std::string* why);
+  Outcome Compute(Worker& worker, const taskplan::Sequence& relocated, const std::string& object);
+  void Keep(const Outcome& outcome);
+  bool Cached(const std::string& key, sim::Snapshot* snapshot) const;
+  void Store(const std::string& key, sim::Snapshot snapshot);
 
   scene::SceneSpec scene_;
-  motion::Relocator relocator_;
-  std::unique_ptr<sim::World> world_;
+  motion::RelocationOptions options_;
+  int threads_ = 1;
+  std::vector<Worker> workers_;  // the first is the one world() shows; the rest made on demand
+  mutable std::mutex snapshots_mutex_;
   std::map<std::string, sim::Snapshot> after_;  // state after each feasible prefix
   std::string hash_;
   motion::Relocation last_;

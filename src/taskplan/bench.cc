@@ -8,6 +8,8 @@
 #include <sstream>
 #include <thread>
 
+#include "taskplan/blocker_search.h"
+
 namespace qtree::taskplan {
 
 namespace {
@@ -27,7 +29,7 @@ Stat StatOf(const std::vector<double>& xs) {
 
 std::vector<BenchRun> RunBench(const std::function<std::unique_ptr<FeasibilityOracle>()>& make_oracle,
                                const std::vector<Policy>& policies, int runs,
-                               const QTreeOptions& base, const Sequence& optimum, int threads) {
+                               const QTreeOptions& base, int optimal_level, int threads) {
   std::vector<BenchRun> out(policies.size() * runs);
   for (size_t p = 0; p < policies.size(); ++p) {
     for (int r = 0; r < runs; ++r) {
@@ -45,11 +47,21 @@ std::vector<BenchRun> RunBench(const std::function<std::unique_ptr<FeasibilityOr
       options.seed = run.seed;
       std::unique_ptr<FeasibilityOracle> oracle = make_oracle();
       const auto start = std::chrono::steady_clock::now();
-      QTree tree(oracle.get(), options);
-      run.result = tree.Train();
+      if (run.policy == Policy::kSearch) {
+        const SearchResult s = BlockerSearch(oracle.get(), SearchOptions{});
+        run.result.sequence = s.sequence;
+        run.result.found = s.found;
+        run.result.oracle_calls = s.oracle_calls;
+        run.result.episodes = s.rounds;
+        run.result.converged = true;
+        run.proven = s.certificate.proven;
+      } else {
+        QTree tree(oracle.get(), options);
+        run.result = tree.Train();
+        run.first_optimal_episode = run.result.FirstOptimalEpisode(optimal_level);
+      }
       run.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-      run.optimal = run.result.found && run.result.sequence == optimum;
-      run.first_optimal_episode = run.result.FirstOptimalEpisode(static_cast<int>(optimum.size()));
+      run.optimal = run.result.found && static_cast<int>(run.result.sequence.size()) == optimal_level;
     }
   };
   if (threads <= 0) threads = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
@@ -61,7 +73,7 @@ std::vector<BenchRun> RunBench(const std::function<std::unique_ptr<FeasibilityOr
 
 std::vector<PolicySummary> Summarize(const std::vector<BenchRun>& runs) {
   std::vector<PolicySummary> out;
-  for (Policy p : {Policy::kRnd, Policy::kLrnd, Policy::kHlrnd, Policy::kHeg}) {
+  for (Policy p : {Policy::kRnd, Policy::kLrnd, Policy::kHlrnd, Policy::kHeg, Policy::kBheg, Policy::kSearch}) {
     std::vector<double> episodes, calls, first;
     int optimal = 0, converged = 0, n = 0;
     double seconds = 0.0;

@@ -15,7 +15,8 @@ struct BenchRun {
   Policy policy = Policy::kHeg;
   uint64_t seed = 0;
   TrainingResult result;
-  bool optimal = false;            // the extracted sequence is the optimum
+  bool optimal = false;            // the extracted sequence has the optimum's length
+  bool proven = false;             // search: the planner proved its sequence optimal
   int first_optimal_episode = -1;  // 1st*
   double seconds = 0.0;            // wall time of the training
 };
@@ -36,11 +37,13 @@ struct PolicySummary {
   double trainings_per_second = 0.0;
 };
 
-// Runs `runs` trainings per policy with seeds 1..runs on `threads` threads (0 = all cores).
-// `make_oracle` gives each training a fresh oracle; results do not depend on `threads`.
+// Runs `runs` trainings per policy with seeds 1..runs on `threads` threads (0 = all cores);
+// Policy::kSearch runs the blocker-guided planner instead of a training. `make_oracle` gives
+// each run a fresh oracle; results do not depend on `threads`. A run is optimal when its
+// sequence reaches the target in `optimal_level` relocations.
 std::vector<BenchRun> RunBench(const std::function<std::unique_ptr<FeasibilityOracle>()>& make_oracle,
                                const std::vector<Policy>& policies, int runs,
-                               const QTreeOptions& base, const Sequence& optimum, int threads);
+                               const QTreeOptions& base, int optimal_level, int threads);
 
 std::vector<PolicySummary> Summarize(const std::vector<BenchRun>& runs);
 

@@ -5,6 +5,7 @@
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
+#include <stdexcept>
 
 namespace qtree::taskplan {
 
@@ -15,23 +16,54 @@ constexpr const char* kCacheFormat = "qtree-oracle-cache";
 
 std::string FeasibilityOracle::Key(const Sequence& relocated, const std::string& object) {
   std::string key;
-  for (const std::string& s : relocated) key += s + ",";
-  return key + "|" + object;
+  for (const std::string& s : relocated) key += std::to_string(s.size()) + ":" + s;
+  return key + "|" + std::to_string(object.size()) + ":" + object;
+}
+
+bool FeasibilityOracle::FeasibleForSet(const ObjectSet&, int) const {
+  throw std::logic_error("FeasibleForSet on an oracle whose answers depend on the order");
 }
 
 Answer FeasibilityOracle::Ask(const Sequence& relocated, const std::string& object) {
-  const std::string key = Key(relocated, object);
+  return AskMany({Question{relocated, object}}).front();
+}
+
+std::vector<Answer> FeasibilityOracle::AskMany(const std::vector<Question>& questions) {
+  std::vector<Answer> out(questions.size());
+  std::vector<Question> todo;         // distinct, not cached, in first-asked order
+  std::map<std::string, size_t> slot;  // key -> index in todo
+  std::vector<std::pair<size_t, size_t>> pending;  // (answer index, todo index)
   {
     std::lock_guard<std::mutex> lock(mutex_);
-    asked_[key] = true;
-    auto it = cache_.find(key);
-    if (it != cache_.end()) return it->second;
+    for (size_t i = 0; i < questions.size(); ++i) {
+      const std::string key = Key(questions[i].relocated, questions[i].object);
+      asked_[key] = true;
+      auto it = cache_.find(key);
+      if (it != cache_.end()) {
+        out[i] = it->second.answer;
+        continue;
+      }
+      auto [at, fresh] = slot.emplace(key, todo.size());
+      if (fresh) todo.push_back(questions[i]);
+      pending.emplace_back(i, at->second);
+    }
   }
-  Answer answer = DoAsk(relocated, object);
+  if (todo.empty()) return out;
+  const std::vector<Answer> computed = DoAskMany(todo);
   std::lock_guard<std::mutex> lock(mutex_);
-  ++computed_calls_;
-  cache_.emplace(key, answer);
-  return answer;
+  for (size_t t = 0; t < todo.size(); ++t) {
+    auto [it, fresh] = cache_.emplace(Key(todo[t].relocated, todo[t].object), Entry{todo[t], computed[t]});
+    if (fresh) ++computed_calls_;
+  }
+  for (const auto& [i, t] : pending) out[i] = computed[t];
+  return out;
+}
+
+std::vector<Answer> FeasibilityOracle::DoAskMany(const std::vector<Question>& questions) {
+  std::vector<Answer> out;
+  out.reserve(questions.size());
+  for (const Question& q : questions) out.push_back(DoAsk(q.relocated, q.object));
+  return out;
 }
 
 int FeasibilityOracle::computed_calls() const {
@@ -53,7 +85,7 @@ void FeasibilityOracle::ResetCounts() {
 int FeasibilityOracle::LoadCache(const std::string& path) {
   std::ifstream in(path);
   if (!in) return 0;
-  std::map<std::string, Answer> loaded;
+  std::map<std::string, Entry> loaded;
   try {
     const json j = json::parse(in);
     if (j.at("format") != kCacheFormat || j.at("version") != kCacheVersion) {
@@ -67,11 +99,13 @@ int FeasibilityOracle::LoadCache(const std::string& path) {
       return 0;
     }
     for (const json& e : j.at("answers")) {
-      Answer a;
-      a.feasible = e.at("feasible").get<bool>();
-      a.reason = e.at("reason").get<std::string>();
-      a.blockers = e.at("blockers").get<std::vector<std::vector<std::string>>>();
-      loaded[Key(e.at("sequence").get<Sequence>(), e.at("object").get<std::string>())] = a;
+      Entry entry;
+      entry.question.relocated = e.at("sequence").get<Sequence>();
+      entry.question.object = e.at("object").get<std::string>();
+      entry.answer.feasible = e.at("feasible").get<bool>();
+      entry.answer.reason = e.at("reason").get<std::string>();
+      entry.answer.blockers = e.at("blockers").get<std::vector<std::vector<std::string>>>();
+      loaded[Key(entry.question.relocated, entry.question.object)] = entry;
     }
   } catch (const std::exception& e) {
     std::fprintf(stderr, "warning: %s: oracle cache is corrupt (%s); rebuilding it\n",
@@ -79,7 +113,7 @@ int FeasibilityOracle::LoadCache(const std::string& path) {
     return 0;
   }
   std::lock_guard<std::mutex> lock(mutex_);
-  for (auto& [k, a] : loaded) cache_[k] = a;
+  for (auto& [k, entry] : loaded) cache_[k] = entry;
   return static_cast<int>(loaded.size());
 }
 
@@ -91,23 +125,12 @@ void FeasibilityOracle::SaveCache(const std::string& path) const {
   j["answers"] = json::array();
   {
     std::lock_guard<std::mutex> lock(mutex_);
-    for (const auto& [key, a] : cache_) {
-      const size_t bar = key.rfind('|');
-      Sequence seq;
-      std::string part;
-      for (size_t i = 0; i < bar; ++i) {
-        if (key[i] == ',') {
-          seq.push_back(part);
-          part.clear();
-        } else {
-          part += key[i];
-        }
-      }
-      j["answers"].push_back({{"sequence", seq},
-                              {"object", key.substr(bar + 1)},
-                              {"feasible", a.feasible},
-                              {"reason", a.reason},
-                              {"blockers", a.blockers}});
+    for (const auto& [key, e] : cache_) {
+      j["answers"].push_back({{"sequence", e.question.relocated},
+                              {"object", e.question.object},
+                              {"feasible", e.answer.feasible},
+                              {"reason", e.answer.reason},
+                              {"blockers", e.answer.blockers}});
     }
   }
   const std::string tmp = path + ".tmp";

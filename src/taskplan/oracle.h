@@ -6,6 +6,8 @@
 #include <string>
 #include <vector>
 
+#include "taskplan/object_set.h"
+
 namespace qtree::taskplan {
 
 // Objects relocated so far, in order.
@@ -24,20 +26,43 @@ struct Answer {
   }
 };
 
-// Base of every oracle. Ask() is the public, non-virtual call: it answers from the cache and
-// counts; implementations override DoAsk(). Thread-safe.
+// One question: relocate `object` after `relocated` (in that order).
+struct Question {
+  Sequence relocated;
+  std::string object;
+};
+
+// Base of every oracle. Ask() and AskMany() are the public, non-virtual calls: they answer
+// from the cache and count; implementations override DoAsk() (and DoAskMany() to answer
+// several questions at once). Thread-safe.
 class FeasibilityOracle {
  public:
   virtual ~FeasibilityOracle() = default;
 
   // Whether `object` can be relocated after `relocated` (in that order).
   Answer Ask(const Sequence& relocated, const std::string& object);
+  // The answers to independent questions, in their order; the questions not cached are
+  // computed together (DoAskMany), so an implementation may answer them in parallel. Answers
+  // and counts are the same as asking them one by one.
+  std::vector<Answer> AskMany(const std::vector<Question>& questions);
 
   // The obstacles (in a fixed order) and the target.
   virtual std::vector<std::string> Obstacles() const = 0;
   virtual std::string Target() const = 0;
   // A hash of everything the answers depend on (scene content, options); keys the disk cache.
   virtual std::string ContentHash() const = 0;
+
+  // Whether the answers depend only on which objects were relocated, not on their order. Such
+  // an oracle also answers FeasibleForSet, uncounted and uncached, for counting by sets.
+  virtual bool SetDependent() const { return false; }
+  // Feasibility of object `object` (an index: obstacles in order, then the target) after the
+  // objects of `relocated` (indices as well). Only for SetDependent() oracles; throws
+  // std::logic_error otherwise.
+  virtual bool FeasibleForSet(const ObjectSet& relocated, int object) const;
+  // Whether the oracle satisfies, by construction, monotonicity (relocating one more object
+  // never makes a feasible move infeasible) and sound blockers (a refused move stays refused
+  // until one whole alternative of its blockers was relocated).
+  virtual bool AssumptionsByConstruction() const { return false; }
 
   // Calls that reached DoAsk (the motion layer really ran).
   int computed_calls() const;
@@ -52,16 +77,24 @@ class FeasibilityOracle {
   // Writes every answer known to the cache file (atomically).
   void SaveCache(const std::string& path) const;
 
-  static constexpr int kCacheVersion = 1;
+  static constexpr int kCacheVersion = 2;
 
  protected:
   virtual Answer DoAsk(const Sequence& relocated, const std::string& object) = 0;
+  // Default: DoAsk on each question in order.
+  virtual std::vector<Answer> DoAskMany(const std::vector<Question>& questions);
 
  private:
+  // A cached answer with its question.
+  struct Entry {
+    Question question;
+    Answer answer;
+  };
+  // An unambiguous key: every name length-prefixed.
   static std::string Key(const Sequence& relocated, const std::string& object);
 
   mutable std::mutex mutex_;
-  std::map<std::string, Answer> cache_;
+  std::map<std::string, Entry> cache_;
   std::map<std::string, bool> asked_;
   int computed_calls_ = 0;
 };

@@ -15,19 +15,22 @@ const char* PolicyName(Policy policy) {
     case Policy::kLrnd: return "lrnd";
     case Policy::kHlrnd: return "hlrnd";
     case Policy::kHeg: return "heg";
+    case Policy::kBheg: return "bheg";
+    case Policy::kSearch: return "search";
   }
   return "?";
 }
 
 Policy ParsePolicy(const std::string& name) {
-  for (Policy p : {Policy::kRnd, Policy::kLrnd, Policy::kHlrnd, Policy::kHeg}) {
+  for (Policy p : {Policy::kRnd, Policy::kLrnd, Policy::kHlrnd, Policy::kHeg, Policy::kBheg, Policy::kSearch}) {
     if (name == PolicyName(p)) return p;
   }
-  throw InputError("--policy: expected rnd, lrnd, hlrnd or heg, got '" + name + "'");
+  throw InputError("--policy: expected rnd, lrnd, hlrnd, heg, bheg or search, got '" + name + "'");
 }
 
 void QTreeOptions::Validate() const {
   auto bad = [](const std::string& what) { throw InputError("Q-Tree option " + what); };
+  if (policy == Policy::kSearch) bad("policy: search is the blocker-guided planner, not a Q-Tree policy");
   if (!(alpha > 0.0 && alpha <= 1.0)) bad("alpha: expected a value in (0, 1]");
   if (!(gamma > 0.0 && gamma < 1.0)) bad("gamma: expected a value in (0, 1)");
   if (!(reward_refused < reward_relocated && reward_relocated < reward_target)) {
@@ -53,6 +56,7 @@ QTree::QTree(FeasibilityOracle* oracle, QTreeOptions options)
   actions_ = oracle_->Obstacles();
   actions_.push_back(oracle_->Target());
   nodes_.push_back(Node{});
+  refusals_.resize(actions_.size());
 }
 
 double QTree::Epsilon(const QTreeOptions& o, int episode) {
@@ -131,6 +135,20 @@ Edge* QTree::Expand(int node, int action, TrainingResult* result) {
   double reward = options_.reward_refused;
   if (answer.feasible) reward = is_target ? options_.reward_target : options_.reward_relocated;
   AddEdgeForTest(node, action, reward, reward, !answer.feasible || is_target);
+  if (!answer.feasible && options_.policy == Policy::kBheg) {
+    std::vector<ObjectSet> alternatives;
+    for (const std::vector<std::string>& names : answer.blockers) {
+      ObjectSet set(static_cast<int>(actions_.size()));
+      bool known = true;
+      for (const std::string& name : names) {
+        auto it = std::find(actions_.begin(), actions_.end(), name);
+        known = known && it != actions_.end();
+        if (known) set.Insert(static_cast<int>(it - actions_.begin()));
+      }
+      if (known) alternatives.push_back(set);
+    }
+    refusals_[action].push_back(alternatives);
+  }
   if (answer.feasible && is_target && result != nullptr) {
     result->target_discoveries.emplace_back(result->episodes, nodes_[node].depth + 1);
   }
@@ -152,23 +170,81 @@ int QTree::Choose(int node) {
     case Policy::kHeg: {
       if (target_untried) return target;
       if (episode_explores_) return random_pick();
-      // exploit: the highest Q among the available actions (untried ones count as 0)
-      double best = -std::numeric_limits<double>::infinity();
-      std::vector<int> ties;
-      for (int a : available) {
-        const Edge* e = FindEdge(node, a);
-        const double q = e != nullptr ? e->q : 0.0;
-        if (q > best + 1e-12) {
-          best = q;
-          ties.assign(1, a);
-        } else if (std::abs(q - best) <= 1e-12) {
-          ties.push_back(a);
-        }
-      }
-      return ties[rng_.UniformIndex(ties.size())];
+      return Greedy(node, available, {});
     }
+    case Policy::kBheg: {
+      if (target_untried) return target;
+      const std::vector<int> demanded = Demanded(node, available);
+      if (!episode_explores_) return Greedy(node, available, demanded);
+      if (demanded.empty()) return random_pick();
+      return demanded[rng_.UniformIndex(demanded.size())];
+    }
+    case Policy::kSearch:
+      break;
   }
   return random_pick();
+}
+
+int QTree::Greedy(int node, const std::vector<int>& available, const std::vector<int>& preferred) {
+  // exploit: the highest Q among the available actions (untried ones count as 0)
+  double best = -std::numeric_limits<double>::infinity();
+  std::vector<int> ties;
+  for (int a : available) {
+    const Edge* e = FindEdge(node, a);
+    const double q = e != nullptr ? e->q : 0.0;
+    if (q > best + 1e-12) {
+      best = q;
+      ties.assign(1, a);
+    } else if (std::abs(q - best) <= 1e-12) {
+      ties.push_back(a);
+    }
+  }
+  std::vector<int> liked;
+  for (int a : ties) {
+    if (std::find(preferred.begin(), preferred.end(), a) != preferred.end()) liked.push_back(a);
+  }
+  const std::vector<int>& pool = liked.empty() ? ties : liked;
+  return pool[rng_.UniformIndex(pool.size())];
+}
+
+std::vector<int> QTree::Demanded(int node, const std::vector<int>& available) {
+  const int n = static_cast<int>(actions_.size());
+  ObjectSet done(n);
+  const std::vector<bool> taken = TakenOnPath(node);
+  for (int a = 0; a < n; ++a) {
+    if (taken[a]) done.Insert(a);
+  }
+  auto met = [&](const std::vector<ObjectSet>& alternatives) {
+    for (const ObjectSet& s : alternatives) {
+      if (s.SubsetOf(done)) return true;
+    }
+    return false;
+  };
+  // from the target back through the alternatives of every refusal not met yet
+  ObjectSet demanded(n);
+  std::vector<int> queue = {target_action()};
+  while (!queue.empty()) {
+    const int x = queue.back();
+    queue.pop_back();
+    for (const std::vector<ObjectSet>& alternatives : refusals_[x]) {
+      if (met(alternatives)) continue;
+      for (const ObjectSet& s : alternatives) {
+        for (int m : s.Minus(done).Members()) {
+          if (demanded.Contains(m)) continue;
+          demanded.Insert(m);
+          queue.push_back(m);
+        }
+      }
+    }
+  }
+  std::vector<int> ready, blocked;
+  for (int a : available) {
+    if (!demanded.Contains(a)) continue;
+    bool open = true;
+    for (const std::vector<ObjectSet>& alternatives : refusals_[a]) open = open && met(alternatives);
+    (open ? ready : blocked).push_back(a);
+  }
+  return ready.empty() ? blocked : ready;
 }
 
 bool QTree::Episode(int k, TrainingResult* result) {
@@ -176,7 +252,8 @@ bool QTree::Episode(int k, TrainingResult* result) {
   int node = 0;
   std::vector<Edge*> known;  // edges of this episode that existed before it
   // H-eps-greedy draws once per episode whether it explores or exploits
-  episode_explores_ = options_.policy == Policy::kHeg && rng_.Uniform01() < Epsilon(options_, k);
+  const bool greedy_policy = options_.policy == Policy::kHeg || options_.policy == Policy::kBheg;
+  episode_explores_ = greedy_policy && rng_.Uniform01() < Epsilon(options_, k);
   while (true) {
     if (Available(node).empty()) break;  // a dead end: every remaining object refused here
     const int action = Choose(node);
@@ -236,7 +313,8 @@ TrainingResult QTree::Train(const std::function<void(const Progress&)>& progress
   double previous = QBar();
   for (int k = 1; k <= options_.max_episodes; ++k) {
     result.episodes = k;
-    result.final_epsilon = options_.policy == Policy::kHeg ? Epsilon(options_, k) : 0.0;
+    const bool greedy_policy = options_.policy == Policy::kHeg || options_.policy == Policy::kBheg;
+    result.final_epsilon = greedy_policy ? Epsilon(options_, k) : 0.0;
     if (options_.policy == Policy::kRnd) {
       rnd_target = RandomWalk(&result);
       result.qbar.push_back(QBar());

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "common/rng.h"
+#include "taskplan/object_set.h"
 #include "taskplan/oracle.h"
 
 namespace qtree::taskplan {
@@ -17,10 +18,15 @@ enum class Policy {
   kLrnd,   // random action among the available ones; Q-learning
   kHlrnd,  // as kLrnd, but the target first wherever it was never tried
   kHeg,    // epsilon-greedy with the target-first heuristic, epsilon per Eq. 9
+  // Beyond the paper: kHeg whose exploration and ties prefer the objects that the blockers met
+  // so far say the target still waits for (and among them those not known to be blocked).
+  kBheg,
+  // Not a Q-Tree policy: the blocker-guided planner (taskplan/blocker_search.h), for benches.
+  kSearch,
 };
 
 const char* PolicyName(Policy policy);
-// Parses "rnd", "lrnd", "hlrnd", "heg"; throws InputError otherwise.
+// Parses "rnd", "lrnd", "hlrnd", "heg", "bheg", "search"; throws InputError otherwise.
 Policy ParsePolicy(const std::string& name);
 
 // When an episode applies Eq. 5 to the edges it walked.
@@ -133,6 +139,11 @@ class QTree {
   // Actions not yet relocated on the path and not refused at this node.
   std::vector<int> Available(int node) const;
   int Choose(int node);
+  // kBheg: the highest Q among `available`, ties to the preferred actions, then at random.
+  int Greedy(int node, const std::vector<int>& available, const std::vector<int>& preferred);
+  // kBheg: the actions the target waits for after the objects relocated on the path to `node`
+  // (by the blockers met so far), those not known to be blocked there first.
+  std::vector<int> Demanded(int node, const std::vector<int>& available);
 
   FeasibilityOracle* oracle_;  // not owned
   QTreeOptions options_;
@@ -140,6 +151,8 @@ class QTree {
   std::vector<Node> nodes_;
   Rng rng_;
   bool episode_explores_ = false;
+  // kBheg: per action, the blocker alternatives of every refusal met (action sets)
+  std::vector<std::vector<std::vector<ObjectSet>>> refusals_;
   int oracle_calls_ = 0;
 };
 

@@ -17,7 +17,32 @@ SyntheticOracle::SyntheticOracle(std::string target, std::vector<std::string> ob
     : target_(std::move(target)),
       obstacles_(std::move(obstacles)),
       access_(std::move(access)),
-      hash_(std::move(content_hash)) {}
+      hash_(std::move(content_hash)) {
+  std::map<std::string, int> index;
+  for (size_t i = 0; i < obstacles_.size(); ++i) index[obstacles_[i]] = static_cast<int>(i);
+  index[target_] = static_cast<int>(obstacles_.size());
+  const int n = static_cast<int>(obstacles_.size()) + 1;
+  masks_.resize(n);
+  for (const auto& [name, sets] : access_) {
+    auto at = index.find(name);
+    if (at == index.end()) continue;
+    for (const std::set<std::string>& set : sets) {
+      ObjectSet mask(n);
+      for (const std::string& m : set) {
+        if (index.count(m) != 0) mask.Insert(index.at(m));
+      }
+      masks_[at->second].push_back(mask);
+    }
+  }
+}
+
+bool SyntheticOracle::FeasibleForSet(const ObjectSet& relocated, int object) const {
+  if (relocated.Contains(object)) return false;
+  for (const ObjectSet& set : masks_[object]) {
+    if (set.SubsetOf(relocated)) return true;
+  }
+  return false;
+}
 
 SyntheticOracle SyntheticOracle::FromFile(const std::string& path) {
   const YAML::Node root = LoadYamlFile(path);

@@ -26,11 +26,15 @@ class SyntheticOracle : public FeasibilityOracle {
         target_(other.target_),
         obstacles_(other.obstacles_),
         access_(other.access_),
-        hash_(other.hash_) {}
+        hash_(other.hash_),
+        masks_(other.masks_) {}
 
   std::vector<std::string> Obstacles() const override { return obstacles_; }
   std::string Target() const override { return target_; }
   std::string ContentHash() const override { return hash_; }
+  bool SetDependent() const override { return true; }
+  bool FeasibleForSet(const ObjectSet& relocated, int object) const override;
+  bool AssumptionsByConstruction() const override { return true; }
 
  protected:
   Answer DoAsk(const Sequence& relocated, const std::string& object) override;
@@ -40,6 +44,8 @@ class SyntheticOracle : public FeasibilityOracle {
   std::vector<std::string> obstacles_;
   std::map<std::string, std::vector<std::set<std::string>>> access_;
   std::string hash_;
+  // per object index (obstacles, then the target): its access sets as object sets
+  std::vector<std::vector<ObjectSet>> masks_;
 };
 
 }  // namespace qtree::taskplan

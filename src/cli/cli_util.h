@@ -1,0 +1,35 @@
+// Helpers shared by the command families: output files, names, timers.
+#pragma once
+
+#include <chrono>
+#include <string>
+#include <vector>
+
+#include "render/renderer.h"
+
+namespace qtree::cli {
+
+// The names joined by a separator ("O3 -> O5", "O1 + O2").
+std::string Joined(const std::vector<std::string>& names, const char* separator);
+
+// Writes a text file atomically (a temporary file renamed into place); InputError otherwise.
+void WriteText(const std::string& path, const std::string& text);
+
+// Writes a PNG atomically (a temporary file renamed into place).
+void WritePngInPlace(const render::Image& image, const std::string& path);
+
+// Refuses (InputError) an output path whose folder does not exist, before any work.
+void CheckOutputFolder(const std::string& path);
+
+// Seconds since construction.
+class Stopwatch {
+ public:
+  double Seconds() const {
+    return std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
+  }
+
+ private:
+  std::chrono::steady_clock::time_point start_ = std::chrono::steady_clock::now();
+};
+
+}  // namespace qtree::cli

@@ -1,0 +1,426 @@
+// The planning commands.
+#include "cli/plan_commands.h"
+
+#include <cmath>
+#include <cstdio>
+#include <iostream>
+#include <map>
+#include <memory>
+
+#include "cli/cli_util.h"
+#include "cli/plot.h"
+#include "common/error.h"
+#include "scene/scene_loader.h"
+#include "taskplan/bench.h"
+#include "taskplan/exact_solver.h"
+#include "taskplan/qtree.h"
+#include "taskplan/set_count.h"
+#include "taskplan/synthetic_generator.h"
+#include "taskplan/synthetic_oracle.h"
+
+namespace qtree::cli {
+
+namespace {
+
+using nlohmann::ordered_json;
+
+// Forwards to another oracle (shared by the trainings of a bench on one physics scene).
+class ForwardingOracle : public taskplan::FeasibilityOracle {
+ public:
+  explicit ForwardingOracle(taskplan::FeasibilityOracle* inner) : inner_(inner) {}
+  std::vector<std::string> Obstacles() const override { return inner_->Obstacles(); }
+  std::string Target() const override { return inner_->Target(); }
+  std::string ContentHash() const override { return inner_->ContentHash(); }
+
+ protected:
+  taskplan::Answer DoAsk(const taskplan::Sequence& s, const std::string& o) override {
+    return inner_->Ask(s, o);
+  }
+  std::vector<taskplan::Answer> DoAskMany(const std::vector<taskplan::Question>& q) override {
+    return inner_->AskMany(q);
+  }
+
+ private:
+  taskplan::FeasibilityOracle* inner_;
+};
+
+// The oracle of a plan: synthetic, or the motion layer on a scene.
+std::unique_ptr<taskplan::FeasibilityOracle> MakeOracle(const PlanArgs& a) {
+  if (a.threads < 1 || a.threads > 64) throw InputError("--threads: expected 1 to 64");
+  if (!a.synthetic.empty()) {
+    return std::make_unique<taskplan::SyntheticOracle>(taskplan::SyntheticOracle::FromFile(a.synthetic));
+  }
+  if (a.scene.empty()) throw InputError("give a SCENE or --synthetic FILE");
+  return std::make_unique<PhysicsOracle>(scene::LoadScene(a.scene), RelocationOptionsOf(a.no_physics), a.threads);
+}
+
+taskplan::QTreeOptions OptionsOf(const PlanArgs& a) {
+  taskplan::QTreeOptions o;
+  o.policy = taskplan::ParsePolicy(a.policy);
+  o.seed = a.seed;
+  o.max_episodes = a.max_episodes;
+  o.beta = a.beta;
+  o.steady_episodes = a.steady_episodes;
+  if (o.policy != taskplan::Policy::kSearch) o.Validate();
+  return o;
+}
+
+// One progress line of a training on stderr.
+void PrintProgress(const taskplan::Progress& p, double seconds) {
+  std::fprintf(stderr, "  episode %5d  oracle calls %5d  eps %.4f  Qbar %10.3f  %.2f s\n", p.episode,
+               p.oracle_calls, p.epsilon, p.qbar, seconds);
+}
+
+// The exhaustive search's default bound on feasible sequences.
+constexpr int64_t kUnbounded = 10000000;
+
+// Exhaustive search (an oracle whose answers depend on the order); with `show`, a progress line
+// on stderr at most every second and one at the end.
+taskplan::ScenarioAnalysis Exhaustive(taskplan::FeasibilityOracle* oracle, int64_t limit, bool show) {
+  if (!show) return taskplan::AnalyzeExhaustive(oracle, limit);
+  const Stopwatch clock;
+  double printed = -1.0;
+  const taskplan::ScenarioAnalysis x =
+      taskplan::AnalyzeExhaustive(oracle, limit, [&](const taskplan::AnalysisProgress& p) {
+        const double t = clock.Seconds();
+        if (t - printed < 1.0) return;  // at most a line a second
+        printed = t;
+        std::fprintf(stderr, "  analyze: oracle calls %5d  prefixes %6lld  feasible sequences %6lld  best level %d  %.1f s\n",
+                     p.oracle_calls, static_cast<long long>(p.prefixes), static_cast<long long>(p.feasible_count),
+                     p.best_level, t);
+      });
+  std::fprintf(stderr, "  analyze: done, %d oracle calls, %.1f s\n", x.oracle_calls, clock.Seconds());
+  return x;
+}
+
+// A count as JSON: an integer while exact in 64 bits, else a float.
+ordered_json CountJson(long double x) {
+  if (x < 9.2e18L) return static_cast<int64_t>(x);
+  return static_cast<double>(x);
+}
+
+// Whether a sequence of this length is optimal by the certificate: true, false, or null when
+// the certificate does not say.
+ordered_json OptimalFlag(bool found, size_t length, const taskplan::SearchResult& best) {
+  if (!found) return false;
+  if (!best.certificate.proven || !best.found) return nullptr;
+  if (length < best.sequence.size()) return nullptr;  // a shorter sequence: the proof was wrong
+  return length == best.sequence.size();
+}
+
+// The plan of the blocker-guided planner as JSON and text.
+int PlanBySearch(const PlanArgs& a, taskplan::FeasibilityOracle* oracle) {
+  const Stopwatch clock;
+  const taskplan::SearchResult r = Certified(oracle, a.lookahead, !a.quiet);
+  const double seconds = clock.Seconds();
+  if (!a.cache.empty()) oracle->SaveCache(a.cache);
+  ordered_json j;
+  j["source"] = a.synthetic.empty() ? a.scene : a.synthetic;
+  j["policy"] = "search";
+  j["sequence"] = r.sequence;
+  j["found"] = r.found;
+  j["optimal"] = r.found && r.certificate.proven ? ordered_json(true) : ordered_json(nullptr);
+  j["no_solution"] = r.no_solution;
+  j["certificate"] = CertificateJson(r.certificate);
+  j["oracle_calls"] = r.oracle_calls;
+  j["rounds"] = r.rounds;
+  if (auto* physics = dynamic_cast<PhysicsOracle*>(oracle); physics != nullptr && r.found) {
+    j["scene"] = a.scene;
+    j["steps"] = StepsOf(physics, r.sequence);
+  }
+  j["timing"] = {{"search_seconds", seconds}};
+  if (!a.out.empty()) WriteText(a.out, j.dump(2) + "\n");
+  if (a.json) {
+    std::cout << j.dump(2) << "\n";
+  } else {
+    const std::string seq = Joined(r.sequence, " -> ");
+    const char* verdict = !r.found ? (r.no_solution ? "  (no sequence reaches the target)" : "  (not found)")
+                          : r.certificate.proven ? "  (optimal, proven)"
+                                                 : "  (optimality not proven)";
+    std::printf("sequence: %s%s\n", seq.empty() ? "(none)" : seq.c_str(), verdict);
+    std::printf("oracle calls %d in %d rounds, proof: %s%s%s, %.3f s\n", r.oracle_calls, r.rounds,
+                r.certificate.proven ? r.certificate.method.c_str() : "none",
+                r.certificate.assumptions.empty() ? "" : " assuming ",
+                Joined(r.certificate.assumptions, " and ").c_str(), seconds);
+    for (const std::string& v : r.certificate.violations) std::printf("  assumption broken: %s\n", v.c_str());
+    if (!r.certificate.stopped.empty()) std::printf("  stopped: %s\n", r.certificate.stopped.c_str());
+  }
+  return static_cast<int>(r.found ? ExitCode::kOk : ExitCode::kNoSolution);
+}
+
+}  // namespace
+
+motion::RelocationOptions RelocationOptionsOf(bool no_physics) {
+  motion::RelocationOptions o;
+  o.physics = !no_physics;
+  return o;
+}
+
+taskplan::SearchResult Certified(taskplan::FeasibilityOracle* oracle, bool lookahead, bool show) {
+  taskplan::SearchOptions options;
+  options.lookahead = lookahead;
+  const Stopwatch clock;
+  taskplan::SearchResult r = taskplan::BlockerSearch(oracle, options, [&](const taskplan::SearchProgress& p) {
+    if (show) {
+      std::fprintf(stderr, "  search: round %4d  oracle calls %5d  %s %2d  %.2f s\n", p.round, p.oracle_calls,
+                   p.fallback ? "level (breadth-first)" : "lower bound", p.lower_bound, clock.Seconds());
+    }
+  });
+  if (show) {
+    std::fprintf(stderr, "  search: done, %d oracle calls, %d rounds, %.2f s\n", r.oracle_calls, r.rounds,
+                 clock.Seconds());
+  }
+  return r;
+}
+
+ordered_json CertificateJson(const taskplan::Certificate& c) {
+  ordered_json j;
+  j["proven"] = c.proven;
+  j["method"] = c.method;
+  j["assumptions"] = c.assumptions;
+  j["assumptions_by_construction"] = c.assumptions_by_construction;
+  j["lower_bound"] = c.lower_bound;
+  j["violations"] = c.violations;
+  j["stopped"] = c.stopped;
+  return j;
+}
+
+ordered_json StepsOf(PhysicsOracle* oracle, const taskplan::Sequence& sequence) {
+  ordered_json steps = ordered_json::array();
+  for (size_t k = 1; k <= sequence.size(); ++k) {
+    std::string why;
+    if (!oracle->ShowStateAfter(taskplan::Sequence(sequence.begin(), sequence.begin() + k), &why)) {
+      throw std::runtime_error("the planned sequence does not replay: " + why);
+    }
+    ordered_json positions;
+    for (const auto& [name, p] : motion::ObjectPositions(oracle->world(), oracle->scene())) {
+      positions[name] = {std::round(p[0] * 1e6) / 1e6, std::round(p[1] * 1e6) / 1e6,
+                         std::round(p[2] * 1e6) / 1e6};
+    }
+    steps.push_back({{"object", sequence[k - 1]}, {"positions", positions}});
+  }
+  return steps;
+}
+
+int Plan(const PlanArgs& a) {
+  const taskplan::QTreeOptions options = OptionsOf(a);
+  std::unique_ptr<taskplan::FeasibilityOracle> oracle = MakeOracle(a);
+  if (!a.cache.empty()) CheckOutputFolder(a.cache), oracle->LoadCache(a.cache);
+  if (!a.out.empty()) CheckOutputFolder(a.out);
+  if (options.policy == taskplan::Policy::kSearch) {
+    std::fprintf(stderr, "plan: blocker-guided search\n");
+    return PlanBySearch(a, oracle.get());
+  }
+  std::fprintf(stderr, "plan: policy %s, seed %llu, Ep_max %d, beta %g\n", a.policy.c_str(),
+               static_cast<unsigned long long>(a.seed), options.max_episodes, options.beta);
+  const Stopwatch clock;
+  taskplan::QTree tree(oracle.get(), options);
+  const taskplan::TrainingResult r = tree.Train([&](const taskplan::Progress& p) {
+    if (!a.quiet) PrintProgress(p, clock.Seconds());
+  });
+  const double train_seconds = clock.Seconds();
+  // the certified optimum, for 1st* and the optimality flag: on the same oracle after training,
+  // so that the training's call count stays its own and its answers are reused
+  const taskplan::SearchResult best = Certified(oracle.get(), a.lookahead, !a.quiet);
+  if (!a.cache.empty()) oracle->SaveCache(a.cache);
+  const bool proven = best.certificate.proven && best.found;
+  ordered_json j;
+  j["source"] = a.synthetic.empty() ? a.scene : a.synthetic;
+  j["policy"] = a.policy;
+  j["seed"] = a.seed;
+  j["sequence"] = r.sequence;
+  j["found"] = r.found;
+  j["optimal"] = OptimalFlag(r.found, r.sequence.size(), best);
+  j["episodes"] = r.episodes;
+  j["oracle_calls"] = r.oracle_calls;
+  j["first_optimal_episode"] = proven ? r.FirstOptimalEpisode(static_cast<int>(best.sequence.size())) : -1;
+  j["converged"] = r.converged;
+  j["tree_nodes"] = r.tree_nodes;
+  j["final_epsilon"] = r.final_epsilon;
+  j["qbar_final"] = r.qbar.empty() ? 0.0 : r.qbar.back();
+  j["optimum"] = {{"sequence", best.sequence},
+                  {"level", best.sequence.size()},
+                  {"certificate", CertificateJson(best.certificate)},
+                  {"search_oracle_calls", best.oracle_calls}};
+  if (auto* physics = dynamic_cast<PhysicsOracle*>(oracle.get()); physics != nullptr && r.found) {
+    j["scene"] = a.scene;
+    j["steps"] = StepsOf(physics, r.sequence);
+  }
+  j["timing"] = {{"train_seconds", train_seconds}};
+  if (!a.out.empty()) WriteText(a.out, j.dump(2) + "\n");
+  if (a.json) {
+    std::cout << j.dump(2) << "\n";
+  } else {
+    const std::string seq = Joined(r.sequence, " -> ");
+    const char* verdict = !r.found                 ? "  (target not reached)"
+                          : j["optimal"].is_null()  ? "  (optimality unknown)"
+                          : j["optimal"].get<bool>() ? "  (optimal)"
+                                                     : "  (not optimal)";
+    std::printf("sequence: %s%s\n", seq.empty() ? "(none)" : seq.c_str(), verdict);
+    std::printf("episodes %d, oracle calls %d, 1st* %d, %s, tree nodes %d, %.3f s\n", r.episodes,
+                r.oracle_calls, j["first_optimal_episode"].get<int>(),
+                r.converged ? "steady state" : "stopped at Ep_max", r.tree_nodes, train_seconds);
+  }
+  return static_cast<int>(r.found ? ExitCode::kOk : ExitCode::kNoSolution);
+}
+
+namespace {
+
+// Wall time per motion-layer call by how it ended, on stderr (timings are not part of the
+// deterministic answer).
+void PrintCallTimes(const PhysicsOracle& physics) {
+  std::map<std::string, std::vector<double>> by_outcome;
+  for (const PhysicsOracle::CallRecord& c : physics.calls()) by_outcome[c.outcome].push_back(c.seconds);
+  for (auto& [outcome, t] : by_outcome) {
+    std::sort(t.begin(), t.end());
+    const size_t m = t.size() / 2;
+    const double median = t.size() % 2 == 1 ? t[m] : 0.5 * (t[m - 1] + t[m]);
+    std::fprintf(stderr, "  calls %-20s %4zu  median %7.3f s  max %7.3f s\n", outcome.c_str(), t.size(),
+                 median, t.back());
+  }
+}
+
+// Analysis of a set-dependent oracle: counts by sets, the optimum by the certified search.
+ordered_json AnalyzeBySets(taskplan::FeasibilityOracle* oracle) {
+  const Stopwatch clock;
+  const taskplan::SetCount c = taskplan::CountBySets(*oracle);
+  std::fprintf(stderr, "  analyze: counted by sets (%lld sets in the largest layer), %.2f s%s%s\n",
+               static_cast<long long>(c.largest_layer), clock.Seconds(), c.complete ? "" : "; out of reach: ",
+               c.why_not.c_str());
+  const taskplan::SearchResult best = Certified(oracle, false, false);
+  const double total = taskplan::TotalSequences(static_cast<int>(oracle->Obstacles().size()));
+  ordered_json j;
+  j["method"] = "sets";
+  j["solvable"] = best.found;
+  j["optimal"] = best.sequence;
+  j["optimal_level"] = best.sequence.size();
+  j["optimal_sequences"] = c.complete ? CountJson(c.optimal) : ordered_json(nullptr);
+  j["feasible_sequences"] = c.complete ? CountJson(c.feasible) : ordered_json(nullptr);
+  j["xi_t"] = total;
+  j["xi_opt_over_xi_t"] = c.complete ? ordered_json(static_cast<double>(c.optimal / total)) : ordered_json(nullptr);
+  j["xi_over_xi_t"] = c.complete ? ordered_json(static_cast<double>(c.feasible / total)) : ordered_json(nullptr);
+  j["oracle_calls"] = c.complete ? CountJson(c.questions) : ordered_json(nullptr);
+  j["truncated"] = !c.complete;
+  if (!c.complete) j["count_out_of_reach"] = c.why_not;
+  j["certificate"] = CertificateJson(best.certificate);
+  return j;
+}
+
+// Analysis of an oracle whose answers depend on the order: bounded enumeration.
+ordered_json AnalyzeByEnumeration(taskplan::FeasibilityOracle* oracle) {
+  const taskplan::ScenarioAnalysis x = Exhaustive(oracle, kUnbounded, true);
+  ordered_json j;
+  j["method"] = "enumeration";
+  j["solvable"] = x.solvable;
+  j["optimal"] = x.optimal;
+  j["optimal_level"] = x.optimal_level;
+  j["optimal_sequences"] = x.optimal_count;
+  j["feasible_sequences"] = x.feasible_count;
+  j["xi_t"] = x.total_sequences;
+  j["xi_opt_over_xi_t"] = x.OptimalRatio();
+  j["xi_over_xi_t"] = x.FeasibleRatio();
+  j["oracle_calls"] = x.oracle_calls;
+  j["truncated"] = x.truncated;
+  return j;
+}
+
+}  // namespace
+
+int Analyze(const PlanArgs& a) {
+  std::unique_ptr<taskplan::FeasibilityOracle> oracle = MakeOracle(a);
+  if (!a.cache.empty()) CheckOutputFolder(a.cache), oracle->LoadCache(a.cache);
+  ordered_json j;
+  j["source"] = a.synthetic.empty() ? a.scene : a.synthetic;
+  j["obstacles"] = oracle->Obstacles().size();
+  j.update(oracle->SetDependent() ? AnalyzeBySets(oracle.get()) : AnalyzeByEnumeration(oracle.get()));
+  if (!a.cache.empty()) oracle->SaveCache(a.cache);
+  if (const auto* physics = dynamic_cast<const PhysicsOracle*>(oracle.get())) PrintCallTimes(*physics);
+  if (a.json) {
+    std::cout << j.dump(2) << "\n";
+  } else {
+    const std::string seq = Joined(j["optimal"].get<std::vector<std::string>>(), " -> ");
+    std::printf("optimum: %s (level %d, %s such)\n", seq.c_str(), j["optimal_level"].get<int>(),
+                j["optimal_sequences"].dump().c_str());
+    if (j["feasible_sequences"].is_null()) {
+      std::printf("feasible sequences: out of reach (%s) of xi_t = %.6g\n",
+                  j.value("count_out_of_reach", std::string()).c_str(), j["xi_t"].get<double>());
+    } else {
+      std::printf("feasible sequences xi = %s of xi_t = %.6g; xi*/xi_t = %.3g%%, xi/xi_t = %.3g%%\n",
+                  j["feasible_sequences"].dump().c_str(), j["xi_t"].get<double>(),
+                  100.0 * j["xi_opt_over_xi_t"].get<double>(), 100.0 * j["xi_over_xi_t"].get<double>());
+    }
+  }
+  return static_cast<int>(j["solvable"].get<bool>() ? ExitCode::kOk : ExitCode::kNoSolution);
+}
+
+int Bench(const PlanArgs& a, int runs, const std::vector<std::string>& policy_names,
+          const std::string& csv, const std::string& plot, int threads_wanted, bool count) {
+  int threads = threads_wanted;
+  if (runs < 1 || runs > 100000) throw InputError("--runs: expected 1 to 100000");
+  if (!plot.empty()) CheckOutputFolder(plot);
+  if (!csv.empty()) CheckOutputFolder(csv);
+  const taskplan::QTreeOptions options = OptionsOf(a);
+  std::vector<taskplan::Policy> policies;
+  for (const std::string& p : policy_names) policies.push_back(taskplan::ParsePolicy(p));
+  std::unique_ptr<taskplan::FeasibilityOracle> proto = MakeOracle(a);
+  if (!a.cache.empty()) CheckOutputFolder(a.cache), proto->LoadCache(a.cache);
+  auto* synthetic = dynamic_cast<taskplan::SyntheticOracle*>(proto.get());
+  const taskplan::SearchResult best = Certified(proto.get(), a.lookahead, synthetic == nullptr);
+  if (!best.certificate.proven || !best.found) {
+    std::fprintf(stderr, "bench: the optimum is not proven; optimal shares count the shortest found\n");
+  }
+  if (count) {
+    const ordered_json c = synthetic != nullptr ? AnalyzeBySets(proto.get()) : AnalyzeByEnumeration(proto.get());
+    std::fprintf(stderr, "bench: feasible sequences xi = %s of xi_t = %.6g (%s)\n", c["feasible_sequences"].dump().c_str(),
+                 c["xi_t"].get<double>(), c["method"].get<std::string>().c_str());
+  }
+  if (synthetic == nullptr) threads = 1;  // one physics world, answers shared by every training
+  std::fprintf(stderr, "bench: %d runs per policy, seeds 1..%d, optimum level %zu\n", runs, runs,
+               best.sequence.size());
+  const Stopwatch clock;
+  const std::vector<taskplan::BenchRun> result = taskplan::RunBench(
+      [&]() -> std::unique_ptr<taskplan::FeasibilityOracle> {
+        if (synthetic != nullptr) return std::make_unique<taskplan::SyntheticOracle>(*synthetic);
+        return std::make_unique<ForwardingOracle>(proto.get());
+      },
+      policies, runs, options, static_cast<int>(best.sequence.size()), threads);
+  if (!a.cache.empty()) proto->SaveCache(a.cache);
+  const std::vector<taskplan::PolicySummary> summary = taskplan::Summarize(result);
+  std::cout << taskplan::FormatTable(summary);
+  if (!plot.empty()) {
+    // Fig. 4 (first time the optimum is reached) and Fig. 5 (episodes to steady state)
+    Panel first{"1st* episode", {}}, converge{"episodes", {}}, calls{"mp calls", {}};
+    for (const taskplan::PolicySummary& ps : summary) {
+      first.bars.push_back({taskplan::PolicyName(ps.policy), ps.first_optimal.mean, ps.first_optimal.std});
+      converge.bars.push_back({taskplan::PolicyName(ps.policy), ps.episodes.mean, ps.episodes.std});
+      calls.bars.push_back({taskplan::PolicyName(ps.policy), ps.oracle_calls.mean, ps.oracle_calls.std});
+    }
+    WritePngInPlace(BarChart({first, converge, calls}), plot);
+    std::fprintf(stderr, "bench: wrote %s\n", plot.c_str());
+  }
+  std::fprintf(stderr, "bench: %zu runs in %.3f s\n", result.size(), clock.Seconds());
+  if (!csv.empty()) WriteText(csv, taskplan::FormatCsv(result));
+  return static_cast<int>(ExitCode::kOk);
+}
+
+int SynthGenerate(int objects, int level, uint64_t seed, const std::string& out) {
+  if (!out.empty() && out != "-") CheckOutputFolder(out);
+  const Stopwatch clock;
+  const taskplan::SyntheticProblem p = taskplan::GenerateSynthetic(objects, level, seed);
+  std::string comment = "generated by: qtree synth generate --objects " + std::to_string(objects) +
+                        " --level " + std::to_string(level) + " --seed " + std::to_string(seed) + "\n" +
+                        "unique optimum: " + Joined(p.optimum, " -> ") + " (level " + std::to_string(level) +
+                        "), found in " + std::to_string(p.tries) + " draws";
+  const std::string text = taskplan::SyntheticToYaml(p, comment);
+  if (out.empty() || out == "-") {
+    std::cout << text;
+  } else {
+    WriteText(out, text);
+  }
+  std::fprintf(stderr, "synth generate: %d objects, unique optimum at level %d after %d draws, %.3f s%s%s\n",
+               objects, level, p.tries, clock.Seconds(), out.empty() || out == "-" ? "" : ", wrote ",
+               out.empty() || out == "-" ? "" : out.c_str());
+  return static_cast<int>(ExitCode::kOk);
+}
+
+}  // namespace qtree::cli

@@ -1,0 +1,290 @@
+// The blocker-guided planner.
+#include "taskplan/blocker_search.h"
+
+#include <map>
+#include <set>
+#include <unordered_map>
+
+#include "common/error.h"
+#include "taskplan/blocker_knowledge.h"
+
+namespace qtree::taskplan {
+
+void SearchOptions::Validate() const {
+  if (max_calls < 1) throw InputError("search option max_calls: expected at least 1");
+  if (max_states < 1) throw InputError("search option max_states: expected at least 1");
+}
+
+namespace {
+
+// A question by object indices.
+using Prefix = std::vector<int>;
+struct Asked {
+  bool feasible = false;
+  std::vector<ObjectSet> alternatives;
+};
+
+// One planning run: the questions asked, what they prove, and the two searches.
+class Planner {
+ public:
+  Planner(FeasibilityOracle* oracle, const SearchOptions& options,
+          const std::function<void(const SearchProgress&)>& progress)
+      : oracle_(oracle), options_(options), progress_(progress), knowledge_(Names(*oracle)) {
+    names_ = Names(*oracle);
+    for (size_t i = 0; i < names_.size(); ++i) index_[names_[i]] = static_cast<int>(i);
+    target_ = static_cast<int>(names_.size()) - 1;
+    result_.certificate.assumptions_by_construction = oracle->AssumptionsByConstruction();
+  }
+
+  SearchResult Run() {
+    if (!BlockerPhase()) {
+      // a pruned search is void if an answer met during it contradicted the blockers: again
+      // without pruning (the answers so far are reused)
+      while (!LevelPhase()) {
+      }
+    }
+    result_.oracle_calls = static_cast<int>(asked_.size());
+    return result_;
+  }
+
+ private:
+  static std::vector<std::string> Names(const FeasibilityOracle& o) {
+    std::vector<std::string> names = o.Obstacles();
+    names.push_back(o.Target());
+    return names;
+  }
+
+  ObjectSet SetOf(const Prefix& p) const {
+    ObjectSet s = knowledge_.EmptySet();
+    for (int x : p) s.Insert(x);
+    return s;
+  }
+
+  Sequence NamesOf(const Prefix& p) const {
+    Sequence out;
+    for (int x : p) out.push_back(names_[x]);
+    return out;
+  }
+
+  const Asked* Find(const Prefix& p, int object) const {
+    auto it = asked_.find({p, object});
+    return it == asked_.end() ? nullptr : &it->second;
+  }
+
+  // Asks the questions not asked yet (in one batch) and records what they prove; false when
+  // the call budget does not allow them.
+  bool AskAll(const std::vector<std::pair<Prefix, int>>& questions) {
+    std::vector<std::pair<Prefix, int>> fresh;
+    std::set<std::pair<Prefix, int>> distinct;
+    for (const auto& q : questions) {
+      if (Find(q.first, q.second) == nullptr && distinct.insert(q).second) fresh.push_back(q);
+    }
+    if (fresh.empty()) return true;
+    if (static_cast<int>(asked_.size() + fresh.size()) > options_.max_calls) {
+      result_.certificate.stopped = "call budget (" + std::to_string(options_.max_calls) + ")";
+      return false;
+    }
+    std::vector<Question> batch;
+    for (const auto& [p, x] : fresh) batch.push_back(Question{NamesOf(p), names_[x]});
+    const std::vector<Answer> answers = oracle_->AskMany(batch);
+    for (size_t i = 0; i < fresh.size(); ++i) Record(fresh[i].first, fresh[i].second, answers[i]);
+    ++result_.rounds;
+    return true;
+  }
+
+  void Record(const Prefix& p, int object, const Answer& a) {
+    Asked asked{a.feasible, {}};
+    for (const std::vector<std::string>& alternative : a.blockers) {
+      ObjectSet s = knowledge_.EmptySet();
+      bool known = true;
+      for (const std::string& name : alternative) {
+        auto it = index_.find(name);
+        if (it == index_.end()) {
+          known = false;  // names no object of the problem: it can never be met
+        } else {
+          s.Insert(it->second);
+        }
+      }
+      if (known) asked.alternatives.push_back(s);
+    }
+    const ObjectSet after = SetOf(p);
+    const std::string violation = a.feasible ? knowledge_.AddFeasible(after, object)
+                                             : knowledge_.AddRefusal(after, object, asked.alternatives);
+    if (!violation.empty()) result_.certificate.violations.push_back(violation);
+    asked_[{p, object}] = asked;
+  }
+
+  void Report(int lower_bound, bool fallback) {
+    if (progress_) {
+      progress_(SearchProgress{result_.rounds, static_cast<int>(asked_.size()), lower_bound, fallback});
+    }
+  }
+
+  // The shortest plan the answers allow, ordered to reuse verified steps; empty when none.
+  Prefix ShortestPlan(bool* exhausted) const {
+    const std::vector<ObjectSet> sets = knowledge_.ShortestSets(1, options_.max_states, exhausted);
+    if (sets.empty()) return {};
+    Prefix plan = knowledge_.Order(sets.front(), [&](const std::vector<int>& order, const ObjectSet& placed, int x) {
+      const Asked* a = Find(order, x);
+      if (a != nullptr && a->feasible) return 3;        // verified after exactly this prefix
+      return knowledge_.KnownFeasible(placed, x) ? 2 : 1;  // relocated after a subset
+    });
+    plan.push_back(target_);
+    return plan;
+  }
+
+  // Backward reasoning under the assumptions; true when it ended (found, proven none, or a
+  // budget), false when an answer broke an assumption.
+  bool BlockerPhase() {
+    while (true) {
+      if (!result_.certificate.violations.empty()) return false;
+      bool exhausted = false;
+      const Prefix plan = ShortestPlan(&exhausted);
+      if (exhausted) {
+        result_.certificate.stopped = "search states (" + std::to_string(options_.max_states) + ")";
+        return true;
+      }
+      if (plan.empty()) {  // no sequence is allowed: proven unsolvable under the assumptions
+        result_.no_solution = true;
+        Certify("blocker_bound", {"monotone", "sound_blockers"}, 0);
+        return true;
+      }
+      const int level = static_cast<int>(plan.size());
+      result_.certificate.lower_bound = level;
+      Report(level, false);
+      // the longest prefix of the plan whose steps were answered feasible exactly there
+      size_t verified = 0;
+      while (verified < plan.size()) {
+        const Asked* a = Find(Prefix(plan.begin(), plan.begin() + verified), plan[verified]);
+        if (a == nullptr || !a->feasible) break;
+        ++verified;
+      }
+      if (verified == plan.size()) {
+        Found(plan);
+        Certify("blocker_bound", {"monotone", "sound_blockers"}, level);
+        return true;
+      }
+      const Prefix at(plan.begin(), plan.begin() + verified);
+      std::vector<std::pair<Prefix, int>> questions = {{at, plan[verified]}};
+      if (options_.lookahead) {
+        for (size_t j = verified + 1; j + 1 < plan.size(); ++j) {
+          if (!knowledge_.Constrained(plan[j]) && !knowledge_.KnownFeasible(SetOf(at), plan[j])) {
+            questions.push_back({at, plan[j]});
+          }
+        }
+      }
+      if (!AskAll(questions)) return true;
+    }
+  }
+
+  // Whether soundness alone proves `object` still refused after `p`: some prefix of `p` refused
+  // it, and no alternative of that refusal was relocated since.
+  bool StillRefused(const Prefix& p, int object) const {
+    ObjectSet since = knowledge_.EmptySet();
+    for (size_t k = p.size() + 1; k-- > 0;) {
+      if (k < p.size()) since.Insert(p[k]);
+      const Asked* a = Find(Prefix(p.begin(), p.begin() + k), object);
+      if (a == nullptr || a->feasible) continue;
+      bool met = false;
+      for (const ObjectSet& alt : a->alternatives) met = met || alt.SubsetOf(since);
+      if (!met) return true;
+    }
+    return false;
+  }
+
+  bool SoundnessBroken() const {
+    for (const std::string& v : result_.certificate.violations) {
+      if (v.find("sound blockers") != std::string::npos) return true;
+    }
+    return false;
+  }
+
+  // Breadth-first over feasible prefixes by level, needing no monotonicity (and pruning by the
+  // blockers only while no answer contradicted their soundness). False when it pruned and an
+  // answer then contradicted soundness (the result is void: run it again).
+  bool LevelPhase() {
+    const bool pruning = !SoundnessBroken();
+    result_.found = false;
+    result_.no_solution = false;
+    result_.sequence.clear();
+    result_.certificate.proven = false;
+    Search(pruning);
+    if (pruning && SoundnessBroken()) return false;
+    return true;
+  }
+
+  void Search(bool pruning) {
+    std::vector<Prefix> frontier = {{}};
+    for (int level = 1; !frontier.empty(); ++level) {
+      result_.certificate.lower_bound = level;
+      Report(level, true);
+      std::vector<std::pair<Prefix, int>> questions;
+      for (const Prefix& p : frontier) {
+        if (!(pruning && StillRefused(p, target_))) questions.push_back({p, target_});
+      }
+      if (!AskAll(questions)) return;
+      for (const Prefix& p : frontier) {
+        const Asked* a = Find(p, target_);
+        if (a != nullptr && a->feasible) {
+          Prefix plan = p;
+          plan.push_back(target_);
+          Found(plan);
+          Certify("level_bfs", pruning ? std::vector<std::string>{"sound_blockers"} : std::vector<std::string>{},
+                  level);
+          return;
+        }
+      }
+      questions.clear();
+      for (const Prefix& p : frontier) {
+        const ObjectSet in = SetOf(p);
+        for (int x = 0; x < target_; ++x) {
+          if (!in.Contains(x) && !(pruning && StillRefused(p, x))) questions.push_back({p, x});
+        }
+      }
+      if (!AskAll(questions)) return;
+      std::vector<Prefix> next;
+      for (const auto& [p, x] : questions) {
+        const Asked* a = Find(p, x);
+        if (a != nullptr && a->feasible) {
+          next.push_back(p);
+          next.back().push_back(x);
+        }
+      }
+      frontier = std::move(next);
+    }
+    result_.no_solution = true;
+    Certify("level_bfs", pruning ? std::vector<std::string>{"sound_blockers"} : std::vector<std::string>{}, 0);
+  }
+
+  void Found(const Prefix& plan) {
+    result_.found = true;
+    result_.sequence = NamesOf(plan);
+  }
+
+  void Certify(const std::string& method, std::vector<std::string> assumptions, int level) {
+    result_.certificate.proven = true;
+    result_.certificate.method = method;
+    result_.certificate.assumptions = std::move(assumptions);
+    result_.certificate.lower_bound = level;
+  }
+
+  FeasibilityOracle* oracle_;
+  SearchOptions options_;
+  std::function<void(const SearchProgress&)> progress_;
+  BlockerKnowledge knowledge_;
+  std::vector<std::string> names_;
+  std::unordered_map<std::string, int> index_;
+  int target_ = 0;
+  std::map<std::pair<Prefix, int>, Asked> asked_;
+  SearchResult result_;
+};
+
+}  // namespace
+
+SearchResult BlockerSearch(FeasibilityOracle* oracle, const SearchOptions& options,
+                           const std::function<void(const SearchProgress&)>& progress) {
+  options.Validate();
+  return Planner(oracle, options, progress).Run();
+}
+
+}  // namespace qtree::taskplan

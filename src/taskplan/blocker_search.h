@@ -1,0 +1,62 @@
+// The blocker-guided planner: reasons backward from the target over the blockers that
+// refusals return, verifies the shortest sequence they allow with the oracle, and certifies
+// its optimum; falls back to a breadth-first search by level when an answer breaks the
+// assumptions that certificate rests on.
+#pragma once
+
+#include <cstdint>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "taskplan/oracle.h"
+
+namespace qtree::taskplan {
+
+// Options of the blocker-guided planner.
+struct SearchOptions {
+  int max_calls = 100000;         // distinct questions the planner may ask
+  int64_t max_states = 2000000;   // states of one offline search over what is known
+  // Also ask, in the same batch as the next verification, the plan's objects that were never
+  // asked (at the verified prefix): more questions at once, fewer rounds.
+  bool lookahead = false;
+
+  // Throws InputError naming the first bad field.
+  void Validate() const;
+};
+
+// Why the planner's answer is (or is not) the optimum.
+struct Certificate {
+  bool proven = false;   // no feasible sequence is shorter (under `assumptions`)
+  std::string method;    // "blocker_bound", "level_bfs"; "" when not proven
+  // What the proof assumes of the oracle: "monotone", "sound_blockers"; empty: nothing.
+  std::vector<std::string> assumptions;
+  bool assumptions_by_construction = false;  // the oracle guarantees them (synthetic)
+  int lower_bound = 0;   // proven lower bound on the optimum's level (0: none)
+  std::vector<std::string> violations;  // answers that contradicted an assumption
+  std::string stopped;   // the budget that ended the search early, or ""
+};
+
+// One progress report, after each round of questions.
+struct SearchProgress {
+  int round = 0;
+  int oracle_calls = 0;
+  int lower_bound = 0;    // level of the shortest sequence still allowed
+  bool fallback = false;  // in the breadth-first fallback
+};
+
+// What the planner found.
+struct SearchResult {
+  Sequence sequence;         // target last; every step answered feasible after its prefix
+  bool found = false;
+  bool no_solution = false;  // proven (see the certificate): no sequence reaches the target
+  Certificate certificate;
+  int oracle_calls = 0;      // distinct questions asked (the paper's MP_call)
+  int rounds = 0;            // batches of questions
+};
+
+// Plans on `oracle` (not owned); deterministic: the same answers give the same questions.
+SearchResult BlockerSearch(FeasibilityOracle* oracle, const SearchOptions& options,
+                           const std::function<void(const SearchProgress&)>& progress = {});
+
+}  // namespace qtree::taskplan
