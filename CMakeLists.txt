@@ -104,7 +104,9 @@ qtree_test(mjcf_tests tests/mjcf/j2s7s300_test.cc)
 qtree_test(scene_tests tests/scene/scene_loader_test.cc tests/scene/scene_generator_test.cc)
 qtree_test(sim_tests tests/sim/world_test.cc)
 qtree_test(taskplan_tests tests/taskplan/synthetic_oracle_test.cc tests/taskplan/qtree_test.cc
-  tests/taskplan/oracle_test.cc tests/taskplan/exact_solver_test.cc)
+  tests/taskplan/oracle_test.cc tests/taskplan/exact_solver_test.cc
+  tests/taskplan/blocker_search_test.cc tests/taskplan/set_count_test.cc
+  tests/taskplan/synthetic_generator_test.cc)
 qtree_test(control_tests tests/control/geometry_test.cc tests/control/stpik_test.cc)
 qtree_test(motion_tests tests/motion/relocator_test.cc tests/motion/cartesian_planner_test.cc)
 qtree_test(render_tests tests/render/renderer_test.cc)

@@ -124,6 +124,7 @@ int PlanBySearch(const PlanArgs& a, taskplan::FeasibilityOracle* oracle) {
   j["certificate"] = CertificateJson(r.certificate);
   j["oracle_calls"] = r.oracle_calls;
   j["rounds"] = r.rounds;
+  j["named_objects"] = r.named_objects;
   if (auto* physics = dynamic_cast<PhysicsOracle*>(oracle); physics != nullptr && r.found) {
     j["scene"] = a.scene;
     j["steps"] = StepsOf(physics, r.sequence);

@@ -77,8 +77,8 @@ std::string BlockerKnowledge::AddRefusal(const ObjectSet& after, int object,
   return "";
 }
 
-ObjectSet BlockerKnowledge::Orderable(const ObjectSet& set) const {
-  ObjectSet placed = EmptySet();
+ObjectSet BlockerKnowledge::Orderable(const ObjectSet& set, const ObjectSet& given) const {
+  ObjectSet placed = given;
   const std::vector<int> members = set.Members();
   for (bool grew = true; grew;) {
     grew = false;
@@ -102,8 +102,8 @@ int BlockerKnowledge::Unknowns(const ObjectSet& set) const {
   return n;
 }
 
-std::vector<ObjectSet> BlockerKnowledge::ShortestSets(int max_sets, int64_t max_states,
-                                                      bool* exhausted) const {
+std::vector<ObjectSet> BlockerKnowledge::ShortestSets(const ObjectSet& given, int max_sets,
+                                                      int64_t max_states, bool* exhausted) const {
   *exhausted = false;
   // uniform cost over sets grown backward from the target: a set whose members cannot all be
   // ordered grows by an alternative of an unmet requirement of a member left over
@@ -114,7 +114,7 @@ std::vector<ObjectSet> BlockerKnowledge::ShortestSets(int max_sets, int64_t max_
   auto push = [&](const ObjectSet& s) {
     if (seen.insert(s).second) open.emplace(s.Count(), Unknowns(s), counter++, s);
   };
-  ObjectSet start = EmptySet();
+  ObjectSet start = given;
   start.Insert(target());
   push(start);
   std::vector<ObjectSet> found;
@@ -128,11 +128,11 @@ std::vector<ObjectSet> BlockerKnowledge::ShortestSets(int max_sets, int64_t max_
       return {};
     }
     bool dead = false;
-    for (int x : set.Members()) {
+    for (int x : set.Minus(given).Members()) {
       for (const Requirement& r : facts_[x].requirements) dead = dead || r.alternatives.empty();
     }
     if (dead) continue;
-    const ObjectSet placed = Orderable(set);
+    const ObjectSet placed = Orderable(set, given);
     if (placed == set) {
       found.push_back(set);
       if (static_cast<int>(found.size()) >= max_sets) break;

@@ -40,21 +40,23 @@ class BlockerKnowledge {
   // Whether some answer refused `object` (so it carries requirements).
   bool Constrained(int object) const { return !facts_[object].requirements.empty(); }
 
-  // The members of `set` that can be ordered using `set` alone: repeatedly add a member whose
-  // requirements the added ones meet.
-  ObjectSet Orderable(const ObjectSet& set) const;
+  // The members of `set` that can be ordered using `set` alone, after the objects of `given`
+  // (relocated already): repeatedly add a member whose requirements the added ones meet.
+  ObjectSet Orderable(const ObjectSet& set, const ObjectSet& given) const;
 
-  // Every smallest set that holds the target and can be ordered (the target last), best first
-  // (fewest members not known feasible, then the order of discovery); at most `max_sets`.
-  // Empty when none exists. `*exhausted` is set when `max_states` search states did not
-  // suffice (the result is then empty and proves nothing).
-  std::vector<ObjectSet> ShortestSets(int max_sets, int64_t max_states, bool* exhausted) const;
+  // Every smallest set that holds `given` (relocated already) and the target and can be
+  // ordered after `given` (the target last), best first (fewest members not known feasible,
+  // then the order of discovery); at most `max_sets`. Empty when none exists. `*exhausted` is
+  // set when `max_states` search states did not suffice (the result is then empty and proves
+  // nothing).
+  std::vector<ObjectSet> ShortestSets(const ObjectSet& given, int max_sets, int64_t max_states,
+                                      bool* exhausted) const;
 
-  // The members of `set` (without the target) in an order that meets every requirement,
-  // preferring at each step the highest `prefer(order so far, its set, object)`, then the
-  // lower index.
+  // The members of `set` not in `given` (and not the target) in an order that meets every
+  // requirement after `given`, preferring at each step the highest `prefer(order so far, the
+  // set relocated so far, object)`, then the lower index.
   template <typename Prefer>
-  std::vector<int> Order(const ObjectSet& set, Prefer prefer) const;
+  std::vector<int> Order(const ObjectSet& set, const ObjectSet& given, Prefer prefer) const;
 
  private:
   struct Requirement {
@@ -76,10 +78,10 @@ class BlockerKnowledge {
 };
 
 template <typename Prefer>
-std::vector<int> BlockerKnowledge::Order(const ObjectSet& set, Prefer prefer) const {
+std::vector<int> BlockerKnowledge::Order(const ObjectSet& set, const ObjectSet& given, Prefer prefer) const {
   std::vector<int> order;
-  ObjectSet placed = EmptySet();
-  ObjectSet rest = set;
+  ObjectSet placed = given;
+  ObjectSet rest = set.Minus(given);
   rest.Erase(target());
   while (!rest.Empty()) {
     int best = -1;

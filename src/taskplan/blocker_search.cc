@@ -34,6 +34,7 @@ class Planner {
     for (size_t i = 0; i < names_.size(); ++i) index_[names_[i]] = static_cast<int>(i);
     target_ = static_cast<int>(names_.size()) - 1;
     result_.certificate.assumptions_by_construction = oracle->AssumptionsByConstruction();
+    named_ = knowledge_.EmptySet();
   }
 
   SearchResult Run() {
@@ -44,6 +45,7 @@ class Planner {
       }
     }
     result_.oracle_calls = static_cast<int>(asked_.size());
+    result_.named_objects = named_.Count();
     return result_;
   }
 
@@ -106,12 +108,19 @@ class Planner {
         }
       }
       if (known) asked.alternatives.push_back(s);
+      named_ |= s;
     }
     const ObjectSet after = SetOf(p);
     const std::string violation = a.feasible ? knowledge_.AddFeasible(after, object)
                                              : knowledge_.AddRefusal(after, object, asked.alternatives);
     if (!violation.empty()) result_.certificate.violations.push_back(violation);
     asked_[{p, object}] = asked;
+    // an oracle that does not guarantee monotonicity: a refusal after some relocations is read
+    // for every smaller set too, so test that reading where it is new: ask from the start
+    if (!a.feasible && !p.empty() && !result_.certificate.assumptions_by_construction &&
+        Find({}, object) == nullptr) {
+      probes_.push_back({{}, object});
+    }
   }
 
   void Report(int lower_bound, bool fallback) {
@@ -122,11 +131,14 @@ class Planner {
 
   // The shortest plan the answers allow, ordered to reuse verified steps; empty when none.
   Prefix ShortestPlan(bool* exhausted) const {
-    const std::vector<ObjectSet> sets = knowledge_.ShortestSets(1, options_.max_states, exhausted);
+    const ObjectSet none = knowledge_.EmptySet();
+    const std::vector<ObjectSet> sets = knowledge_.ShortestSets(none, 1, options_.max_states, exhausted);
     if (sets.empty()) return {};
-    Prefix plan = knowledge_.Order(sets.front(), [&](const std::vector<int>& order, const ObjectSet& placed, int x) {
+    Prefix plan = knowledge_.Order(sets.front(), none, [&](const std::vector<int>& order, const ObjectSet& placed, int x) {
       const Asked* a = Find(order, x);
-      if (a != nullptr && a->feasible) return 3;        // verified after exactly this prefix
+      if (a != nullptr && a->feasible) return 4;  // verified after exactly this prefix
+      // never asked: the riskiest step goes first, where a refusal wastes no verification
+      if (!knowledge_.Constrained(x) && !knowledge_.KnownFeasible(placed, x)) return 3;
       return knowledge_.KnownFeasible(placed, x) ? 2 : 1;  // relocated after a subset
     });
     plan.push_back(target_);
@@ -138,6 +150,12 @@ class Planner {
   bool BlockerPhase() {
     while (true) {
       if (!result_.certificate.violations.empty()) return false;
+      if (!probes_.empty()) {
+        const std::vector<std::pair<Prefix, int>> probes = std::move(probes_);
+        probes_.clear();
+        if (!AskAll(probes)) return true;
+        continue;
+      }
       bool exhausted = false;
       const Prefix plan = ShortestPlan(&exhausted);
       if (exhausted) {
@@ -276,6 +294,8 @@ class Planner {
   std::unordered_map<std::string, int> index_;
   int target_ = 0;
   std::map<std::pair<Prefix, int>, Asked> asked_;
+  ObjectSet named_;  // objects named by some blocker alternative
+  std::vector<std::pair<Prefix, int>> probes_;  // monotonicity tests still to ask
   SearchResult result_;
 };
 

@@ -53,6 +53,7 @@ struct SearchResult {
   Certificate certificate;
   int oracle_calls = 0;      // distinct questions asked (the paper's MP_call)
   int rounds = 0;            // batches of questions
+  int named_objects = 0;     // distinct objects that the blockers of the answers named
 };
 
 // Plans on `oracle` (not owned); deterministic: the same answers give the same questions.

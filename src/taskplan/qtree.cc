@@ -57,6 +57,7 @@ QTree::QTree(FeasibilityOracle* oracle, QTreeOptions options)
   actions_.push_back(oracle_->Target());
   nodes_.push_back(Node{});
   refusals_.resize(actions_.size());
+  if (options_.policy == Policy::kBheg) knowledge_ = std::make_unique<BlockerKnowledge>(actions_);
 }
 
 double QTree::Epsilon(const QTreeOptions& o, int episode) {
@@ -135,7 +136,12 @@ Edge* QTree::Expand(int node, int action, TrainingResult* result) {
   double reward = options_.reward_refused;
   if (answer.feasible) reward = is_target ? options_.reward_target : options_.reward_relocated;
   AddEdgeForTest(node, action, reward, reward, !answer.feasible || is_target);
-  if (!answer.feasible && options_.policy == Policy::kBheg) {
+  if (knowledge_ != nullptr) {
+    ObjectSet after(static_cast<int>(actions_.size()));
+    const std::vector<bool> taken = TakenOnPath(node);
+    for (size_t a = 0; a < taken.size(); ++a) {
+      if (taken[a]) after.Insert(static_cast<int>(a));
+    }
     std::vector<ObjectSet> alternatives;
     for (const std::vector<std::string>& names : answer.blockers) {
       ObjectSet set(static_cast<int>(actions_.size()));
@@ -147,7 +153,13 @@ Edge* QTree::Expand(int node, int action, TrainingResult* result) {
       }
       if (known) alternatives.push_back(set);
     }
-    refusals_[action].push_back(alternatives);
+    if (answer.feasible) {
+      knowledge_->AddFeasible(after, action);
+    } else {
+      knowledge_->AddRefusal(after, action, alternatives);
+      refusals_[action].push_back(alternatives);
+    }
+    ++knowledge_revision_;
   }
   if (answer.feasible && is_target && result != nullptr) {
     result->target_discoveries.emplace_back(result->episodes, nodes_[node].depth + 1);
@@ -174,8 +186,14 @@ int QTree::Choose(int node) {
     }
     case Policy::kBheg: {
       if (target_untried) return target;
+      if (!episode_explores_) {
+        const std::pair<int, double> h = Heuristic(node);
+        if (std::find(available.begin(), available.end(), h.first) == available.end()) {
+          return Greedy(node, available, Demanded(node, available));
+        }
+        return Greedy(node, available, {h.first}, h);
+      }
       const std::vector<int> demanded = Demanded(node, available);
-      if (!episode_explores_) return Greedy(node, available, demanded);
       if (demanded.empty()) return random_pick();
       return demanded[rng_.UniformIndex(demanded.size())];
     }
@@ -185,13 +203,44 @@ int QTree::Choose(int node) {
   return random_pick();
 }
 
-int QTree::Greedy(int node, const std::vector<int>& available, const std::vector<int>& preferred) {
+std::pair<int, double> QTree::Heuristic(int node) {
+  if (heuristic_.size() < nodes_.size()) heuristic_.resize(nodes_.size(), {-1, -1, 0.0});
+  auto& [revision, action, value] = heuristic_[node];
+  if (revision == knowledge_revision_) return {action, value};
+  revision = knowledge_revision_;
+  action = -1;
+  value = 0.0;
+  const int n = static_cast<int>(actions_.size());
+  ObjectSet given(n);
+  const std::vector<bool> taken = TakenOnPath(node);
+  for (int a = 0; a < n; ++a) {
+    if (taken[a]) given.Insert(a);
+  }
+  bool exhausted = false;
+  const std::vector<ObjectSet> sets = knowledge_->ShortestSets(given, 1, 20000, &exhausted);
+  if (sets.empty()) return {action, value};
+  const std::vector<int> order = knowledge_->Order(sets.front(), given, [&](const std::vector<int>& prefix, const ObjectSet& placed, int x) {
+    if (!prefix.empty()) return 0;
+    const Edge* e = FindEdge(node, x);
+    if (e != nullptr && e->reward == options_.reward_refused) return -1;  // refused right here
+    return knowledge_->KnownFeasible(placed, x) ? 2 : 1;
+  });
+  action = order.empty() ? target_action() : order.front();
+  // the target's reward discounted once per relocation before it
+  value = options_.reward_target * std::pow(options_.gamma, static_cast<double>(order.size()) - 1.0);
+  if (order.empty()) value = options_.reward_target;
+  return {action, value};
+}
+
+int QTree::Greedy(int node, const std::vector<int>& available, const std::vector<int>& preferred,
+                  std::pair<int, double> bonus) {
   // exploit: the highest Q among the available actions (untried ones count as 0)
   double best = -std::numeric_limits<double>::infinity();
   std::vector<int> ties;
   for (int a : available) {
     const Edge* e = FindEdge(node, a);
-    const double q = e != nullptr ? e->q : 0.0;
+    double q = e != nullptr ? e->q : 0.0;
+    if (a == bonus.first) q = std::max(q, bonus.second);
     if (q > best + 1e-12) {
       best = q;
       ties.assign(1, a);

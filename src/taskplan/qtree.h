@@ -3,10 +3,13 @@
 
 #include <cstdint>
 #include <functional>
+#include <memory>
 #include <string>
+#include <tuple>
 #include <vector>
 
 #include "common/rng.h"
+#include "taskplan/blocker_knowledge.h"
 #include "taskplan/object_set.h"
 #include "taskplan/oracle.h"
 
@@ -139,8 +142,15 @@ class QTree {
   // Actions not yet relocated on the path and not refused at this node.
   std::vector<int> Available(int node) const;
   int Choose(int node);
-  // kBheg: the highest Q among `available`, ties to the preferred actions, then at random.
-  int Greedy(int node, const std::vector<int>& available, const std::vector<int>& preferred);
+  // The highest value among `available` (an edge's Q; an untried action 0; `bonus` raises
+  // the value of its action to at least its value), ties to the preferred actions, then at
+  // random.
+  int Greedy(int node, const std::vector<int>& available, const std::vector<int>& preferred,
+             std::pair<int, double> bonus = {-1, 0.0});
+  // kBheg: the first step of the shortest sequence the blockers met so far still allow after
+  // the path to `node`, and the Q that sequence would earn (optimistic: an upper bound while
+  // the blockers are sound); {-1, 0} when none.
+  std::pair<int, double> Heuristic(int node);
   // kBheg: the actions the target waits for after the objects relocated on the path to `node`
   // (by the blockers met so far), those not known to be blocked there first.
   std::vector<int> Demanded(int node, const std::vector<int>& available);
@@ -151,8 +161,12 @@ class QTree {
   std::vector<Node> nodes_;
   Rng rng_;
   bool episode_explores_ = false;
-  // kBheg: per action, the blocker alternatives of every refusal met (action sets)
+  // kBheg: per action, the blocker alternatives of every refusal met (action sets); what the
+  // answers prove (blocker_knowledge.h), its revision, and the heuristic per node and revision
   std::vector<std::vector<std::vector<ObjectSet>>> refusals_;
+  std::unique_ptr<BlockerKnowledge> knowledge_;
+  int knowledge_revision_ = 0;
+  std::vector<std::tuple<int, int, double>> heuristic_;  // per node: revision, action, value
   int oracle_calls_ = 0;
 };
 

@@ -108,7 +108,7 @@ Sequence UniqueOptimum(const SyntheticProblem& p, int level) {
     if (!free) k.AddRefusal(k.EmptySet(), static_cast<int>(i), alternatives);
   }
   bool exhausted = false;
-  const std::vector<ObjectSet> sets = k.ShortestSets(2, 200000, &exhausted);
+  const std::vector<ObjectSet> sets = k.ShortestSets(k.EmptySet(), 2, 200000, &exhausted);
   if (exhausted || sets.size() != 1 || sets.front().Count() != level) return {};
   // one order only: at every step exactly one member may come next
   ObjectSet placed = k.EmptySet();

@@ -144,7 +144,7 @@ TEST_P(PaperShaped, LearningPoliciesFindTheOptimum) {
   const ScenarioAnalysis exact = AnalyzeExhaustive(&proto);
   const std::vector<BenchRun> runs = RunBench(
       [&] { return std::make_unique<SyntheticOracle>(proto); },
-      {Policy::kLrnd, Policy::kHlrnd, Policy::kHeg}, 50, QTreeOptions{}, exact.optimal, 2);
+      {Policy::kLrnd, Policy::kHlrnd, Policy::kHeg}, 50, QTreeOptions{}, exact.optimal_level, 2);
   for (const PolicySummary& s : Summarize(runs)) {
     EXPECT_GE(s.optimal_share * 50, 49.0) << PolicyName(s.policy) << " on N = " << n;
     ::testing::Test::RecordProperty(std::string(PolicyName(s.policy)) + "_optimal_share",
@@ -159,7 +159,7 @@ TEST(QTree, RandomPolicyFindsTheOptimumLessOften) {
   const ScenarioAnalysis exact = AnalyzeExhaustive(&proto);
   const std::vector<BenchRun> runs =
       RunBench([&] { return std::make_unique<SyntheticOracle>(proto); },
-               {Policy::kRnd, Policy::kHeg}, 50, QTreeOptions{}, exact.optimal, 2);
+               {Policy::kRnd, Policy::kHeg}, 50, QTreeOptions{}, exact.optimal_level, 2);
   const std::vector<PolicySummary> s = Summarize(runs);
   ASSERT_EQ(s.size(), 2u);
   EXPECT_EQ(s[0].policy, Policy::kRnd);
@@ -179,8 +179,8 @@ TEST(QTree, ResultsDoNotDependOnThreadCount) {
   SyntheticOracle proto = Paper(10);
   const ScenarioAnalysis exact = AnalyzeExhaustive(&proto);
   auto make = [&] { return std::make_unique<SyntheticOracle>(proto); };
-  const auto one = RunBench(make, {Policy::kHeg}, 8, QTreeOptions{}, exact.optimal, 1);
-  const auto two = RunBench(make, {Policy::kHeg}, 8, QTreeOptions{}, exact.optimal, 2);
+  const auto one = RunBench(make, {Policy::kHeg}, 8, QTreeOptions{}, exact.optimal_level, 1);
+  const auto two = RunBench(make, {Policy::kHeg}, 8, QTreeOptions{}, exact.optimal_level, 2);
   EXPECT_EQ(FormatCsv(one), FormatCsv(two));
 }
 
