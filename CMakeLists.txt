@@ -110,7 +110,7 @@ qtree_test(taskplan_tests tests/taskplan/synthetic_oracle_test.cc tests/taskplan
 qtree_test(control_tests tests/control/geometry_test.cc tests/control/stpik_test.cc)
 qtree_test(motion_tests tests/motion/relocator_test.cc tests/motion/cartesian_planner_test.cc)
 qtree_test(render_tests tests/render/renderer_test.cc)
-qtree_test(cli_tests tests/cli/commands_test.cc)
+qtree_test(cli_tests tests/cli/commands_test.cc tests/cli/physics_oracle_test.cc)
 
 # benchmarks (run on demand, never part of ctest)
 add_executable(qtree_bench_world tests/bench/world_bench.cc)

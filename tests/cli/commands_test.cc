@@ -233,3 +233,76 @@ TEST(Cli, RenderRefusesBadPlansWithNothingWritten) {
 
 }  // namespace
 }  // namespace qtree::cli
+
+namespace qtree::cli {
+namespace {
+
+TEST(Cli, SearchProvesTheOptimumAndIsByteIdentical) {
+  const std::string args =
+      "plan --synthetic " + DataPath("scenes/synthetic/paper_n10.yaml") + " --policy search --json";
+  const auto a = RunQtree(args, "search_a");
+  const auto b = RunQtree(args, "search_b");
+  ASSERT_EQ(a.exit_code, 0) << a.err;
+  EXPECT_EQ(WithoutTiming(a.out), WithoutTiming(b.out));
+  const auto j = nlohmann::json::parse(a.out);
+  EXPECT_EQ(j["sequence"].get<std::vector<std::string>>(),
+            (std::vector<std::string>{"O1", "O2", "O3", "O4", "T"}));
+  EXPECT_TRUE(j["optimal"].get<bool>());
+  EXPECT_TRUE(j["certificate"]["proven"].get<bool>());
+  EXPECT_EQ(j["certificate"]["method"], "blocker_bound");
+  EXPECT_EQ(j["oracle_calls"].get<int>(), 9);
+  EXPECT_NE(a.err.find("search: done"), std::string::npos);  // progress on stderr
+}
+
+TEST(Cli, SearchWithoutAFeasibleSequenceExitsOne) {
+  const std::string dir = TempDir("cli_search_nosol");
+  const std::string path = qtree::testing::WriteFile(
+      dir + "/s.yaml", "target: T\nobjects: [A]\naccess:\n  A: [[]]\n  T: []\n");
+  const auto r = RunQtree("plan --synthetic " + path + " --policy search --json --quiet", "search_nosol");
+  EXPECT_EQ(r.exit_code, 1) << r.err;
+  const auto j = nlohmann::json::parse(r.out);
+  EXPECT_TRUE(j["no_solution"].get<bool>());
+  EXPECT_FALSE(j["found"].get<bool>());
+}
+
+// The motion layer as the oracle (planning and STPIK check): the search finds each scenario's
+// optimum, as the exhaustive analysis does, in far fewer calls (18, 136, 81 there).
+TEST(Cli, SearchOnTheBundledScenariosProvesTheirChains) {
+  const std::vector<std::pair<const char*, std::vector<std::string>>> all = {
+      {"scenario1", {"O3", "O5", "O4", "target"}},
+      {"scenario2", {"O6", "O3", "O5", "O4", "target"}},
+      {"scenario3", {"O7", "O6", "O3", "O5", "O4", "target"}}};
+  for (const auto& [scene, chain] : all) {
+    const auto r = RunQtree("plan " + DataPath(std::string("scenes/") + scene + ".yaml") +
+                                " --policy search --no-physics --json --quiet",
+                            std::string("search_") + scene);
+    ASSERT_EQ(r.exit_code, 0) << scene << ": " << r.err;
+    const auto j = nlohmann::json::parse(r.out);
+    EXPECT_EQ(j["sequence"].get<std::vector<std::string>>(), chain) << scene;
+    EXPECT_TRUE(j["certificate"]["proven"].get<bool>()) << scene;
+    EXPECT_FALSE(j["certificate"]["assumptions_by_construction"].get<bool>()) << scene;
+    EXPECT_TRUE(j["certificate"]["violations"].empty()) << scene;
+    EXPECT_LE(j["oracle_calls"].get<int>(), 30) << scene;
+    EXPECT_EQ(j["steps"].size(), chain.size()) << scene;  // where every object stood after each
+  }
+}
+
+TEST(Cli, SynthGenerateWritesAUniqueOptimumAtTheLevelAsked) {
+  const std::string dir = TempDir("cli_synth");
+  const auto g = RunQtree("synth generate --objects 14 --level 5 --seed 3 -o " + dir + "/p.yaml", "synth");
+  ASSERT_EQ(g.exit_code, 0) << g.err;
+  EXPECT_NE(g.err.find("draws"), std::string::npos) << g.err;
+  const auto again = RunQtree("synth generate --objects 14 --level 5 --seed 3", "synth_again");
+  EXPECT_EQ(again.out, Slurp(dir + "/p.yaml"));
+  const auto a = RunQtree("analyze --synthetic " + dir + "/p.yaml --json", "synth_analyze");
+  ASSERT_EQ(a.exit_code, 0) << a.err;
+  const auto j = nlohmann::json::parse(a.out);
+  EXPECT_EQ(j["method"], "sets");
+  EXPECT_EQ(j["optimal_level"].get<int>(), 5);
+  EXPECT_EQ(j["optimal_sequences"].get<int>(), 1);
+  EXPECT_GT(j["feasible_sequences"].get<double>(), 1.0);
+  EXPECT_EQ(RunQtree("synth generate --objects 3 --level 9 --seed 1", "synth_bad").exit_code, 2);
+}
+
+}  // namespace
+}  // namespace qtree::cli

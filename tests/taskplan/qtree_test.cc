@@ -4,9 +4,14 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <map>
+#include <set>
+#include <tuple>
 
+#include "common/error.h"
 #include "taskplan/bench.h"
 #include "taskplan/exact_solver.h"
+#include "taskplan/synthetic_generator.h"
 #include "taskplan/synthetic_oracle.h"
 #include "test_util.h"
 
@@ -182,6 +187,39 @@ TEST(QTree, ResultsDoNotDependOnThreadCount) {
   const auto one = RunBench(make, {Policy::kHeg}, 8, QTreeOptions{}, exact.optimal_level, 1);
   const auto two = RunBench(make, {Policy::kHeg}, 8, QTreeOptions{}, exact.optimal_level, 2);
   EXPECT_EQ(FormatCsv(one), FormatCsv(two));
+}
+
+// Beyond the paper: on generated problems with many routes, where H-eps-greedy mostly settles
+// on a longer sequence, the blocker-informed policy finds the optimum in at least 95 % of the
+// seeds and asks the oracle less.
+TEST(QTree, BlockerInformedPolicyFindsGeneratedOptima) {
+  for (const auto& [objects, level, seed] : std::vector<std::tuple<int, int, uint64_t>>{{15, 6, 1}, {20, 6, 2}}) {
+    const SyntheticProblem p = GenerateSynthetic(objects, level, seed);
+    std::map<std::string, std::vector<std::set<std::string>>> access;
+    for (const auto& [name, sets] : p.access) {
+      for (const auto& s : sets) access[name].push_back(std::set<std::string>(s.begin(), s.end()));
+    }
+    const SyntheticOracle proto(p.target, p.objects, access);
+    const std::vector<BenchRun> runs =
+        RunBench([&] { return std::make_unique<SyntheticOracle>(proto); }, {Policy::kHeg, Policy::kBheg}, 20,
+                 QTreeOptions{}, level, 2);
+    const std::vector<PolicySummary> s = Summarize(runs);
+    ASSERT_EQ(s.size(), 2u);
+    EXPECT_EQ(s[1].policy, Policy::kBheg);
+    EXPECT_GE(s[1].optimal_share, 0.95) << objects;
+    EXPECT_LT(s[1].oracle_calls.mean, s[0].oracle_calls.mean) << objects;
+    EXPECT_GT(s[1].optimal_share, s[0].optimal_share) << objects;
+    ::testing::Test::RecordProperty("heg_optimal_share_" + std::to_string(objects), std::to_string(s[0].optimal_share));
+  }
+}
+
+TEST(QTree, SearchIsNotAQTreePolicy) {
+  SyntheticOracle oracle = Tiny();
+  QTreeOptions o;
+  o.policy = Policy::kSearch;
+  EXPECT_THROW(QTree(&oracle, o), InputError);
+  EXPECT_EQ(ParsePolicy("bheg"), Policy::kBheg);
+  EXPECT_EQ(ParsePolicy("search"), Policy::kSearch);
 }
 
 }  // namespace
