@@ -41,12 +41,12 @@ PhysicsOracle::PhysicsOracle(const scene::SceneSpec& scene, motion::RelocationOp
   h = Fnv(FileBytes(scene::ArmModelPath()), h);
   // (kAnswersRevision changes with the relocation logic itself)
   char opts[512];
-  std::snprintf(opts, sizeof opts, "%d %d %g %g %g %g %g %g %g %g %d %g %g %g %d",
+  std::snprintf(opts, sizeof opts, "%d %d %g %g %g %g %g %g %g %g %d %g %g %g %d %g",
                 motion::kAnswersRevision, options.physics, options.linear_speed, options.angular_speed,
                 options.careful_linear_speed, options.careful_angular_speed, options.check_rate,
                 options.homing_speed, options.safe_height, options.close_time, options.grasp.headings,
                 options.grasp.max_off_bearing, options.grasp.standoff, options.grasp.lift,
-                options.physics_attempts);
+                options.physics_attempts, options.freeze_margin);
   std::string unperceived;
   for (const std::string& n : options.unperceived) unperceived += n + ",";
   h = Fnv(opts + unperceived, h);

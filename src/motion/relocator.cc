@@ -8,6 +8,7 @@
 #include <cmath>
 #include <optional>
 
+#include "control/geometry.h"
 #include "control/tracker.h"
 #include "sim/arm_kinematics.h"
 #include "sim/settle.h"
@@ -97,6 +98,47 @@ std::set<std::string> FingersOn(const sim::World& world, const std::string& obje
     if (c.body2 == object && c.body1.rfind("finger", 0) == 0) fingers.insert(c.body1);
   }
   return fingers;
+}
+
+// The objects other than `object` that no arm capsule (fingers included) and no carried
+// object (a vertical capsule around the tool: `below` and `above` it, `radius` wide) comes
+// within `margin` of, at any configuration of the checked joint paths sampled every `stride`
+// steps. Physics holds them still (World::Freeze): they cannot take part in the move.
+std::vector<std::string> OutOfReach(const sim::World& world, sim::ArmKinematics& kin, const std::string& object,
+                                    double radius, double below, double above,
+                                    const std::vector<const control::TrackResult*>& paths, double margin,
+                                    int stride = 5) {
+  std::vector<sim::ObstacleShape> shapes;
+  for (const sim::ObstacleShape& o : sim::ArmKinematics::Obstacles(world)) {
+    if (o.kind != sim::ObstacleShape::Kind::kPlane && o.name != object) shapes.push_back(o);
+  }
+  std::vector<bool> near(shapes.size(), false);
+  const sim::ArmVector q_saved = kin.q();
+  auto visit = [&](const sim::ArmVector& q) {
+    kin.SetQ(q);
+    const Eigen::Vector3d tool = kin.ToolPosition();
+    const Eigen::Vector3d carried_a = tool - below * Eigen::Vector3d::UnitZ();
+    const Eigen::Vector3d carried_b = tool + above * Eigen::Vector3d::UnitZ();
+    for (size_t k = 0; k < shapes.size(); ++k) {
+      if (near[k]) continue;
+      near[k] = control::CapsuleObstacle(carried_a, carried_b, radius, shapes[k]).distance < margin;
+      for (size_t c = 0; c < kin.capsules().size() && !near[k]; ++c) {
+        Eigen::Vector3d a, b;
+        kin.CapsuleWorld(kin.capsules()[c], &a, &b);
+        near[k] = control::CapsuleObstacle(a, b, kin.capsules()[c].radius, shapes[k]).distance < margin;
+      }
+    }
+  };
+  for (const control::TrackResult* path : paths) {
+    for (size_t i = 0; i < path->q.size(); i += stride) visit(path->q[i]);
+    if (!path->q.empty()) visit(path->q.back());
+  }
+  kin.SetQ(q_saved);
+  std::vector<std::string> far;
+  for (size_t k = 0; k < shapes.size(); ++k) {
+    if (!near[k]) far.push_back(shapes[k].name);
+  }
+  return far;
 }
 
 }  // namespace
@@ -417,6 +459,17 @@ Relocation Relocator::Relocate(sim::World& world, const std::string& object,
       const std::map<std::string, std::array<double, 3>> start_pos = ObjectPositions(world, scene_);
       std::string failure, failure_detail;
       double top = xyz[2];
+      // objects the move cannot come near are held still: fewer contacts to solve
+      struct Thaw {
+        sim::World& world;
+        ~Thaw() { world.Unfreeze(); }
+      } thaw{world};
+      if (options_.freeze_margin > 0.0) {
+        world.Freeze(OutOfReach(world, kin, object, spec->FootprintRadius(), g.grasp_height,
+                                spec->height - g.grasp_height,
+                                {&path_a.check, &path_lift.check, &path_b.check, &path_c.check, &homing},
+                                options_.freeze_margin));
+      }
       try {
         world.SetFingerTargets(0.0);
         loop.SetObstacles(all, {object});
@@ -514,6 +567,7 @@ Relocation Relocator::Relocate(sim::World& world, const std::string& object,
           failure_detail = detail + (failure_detail.empty() ? "" : " (" + failure_detail + ")");
         }
       }
+      world.Unfreeze();
       out.timing["physics"] += Seconds(t0);
       if (failure.empty()) {
         out.feasible = true;

@@ -19,7 +19,7 @@ namespace qtree::motion {
 
 // Changes whenever the relocation logic changes its answers (persistent oracle caches made
 // before are then rebuilt).
-constexpr int kAnswersRevision = 2;
+constexpr int kAnswersRevision = 3;
 
 // Options of a relocation; defaults suit the bundled scenes.
 struct RelocationOptions {
@@ -47,6 +47,10 @@ struct RelocationOptions {
   double place_tolerance = 0.02;    // the object must end this close to its place (m)
   double max_tilt_deg = 10.0;       // and stand upright within this
   int physics_attempts = 2;         // approaches tried in physics before giving up
+  // Objects farther than this from every part of the arm, the fingers and the carried object
+  // along the checked paths are held still in physics, their contacts with the table and
+  // other objects off (a touch by the arm still shows); <= 0: every object simulated (m).
+  double freeze_margin = 0.08;
   bool physics = true;              // execute in MuJoCo (false: planning and STPIK check only)
   // Objects that planning and the STPIK check do not know about (as when perception misses
   // them); the physics still has them, and the contacts judge what the arm did to them.

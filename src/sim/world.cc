@@ -131,6 +131,10 @@ void World::Step(int steps) {
       for (int dof : arm_dofs_) d_->qfrc_applied[dof] = d_->qfrc_bias[dof];
     }
     mj_step2(m_, d_);
+    for (const Pin& pin : pins_) {
+      for (int k = 0; k < 7; ++k) d_->qpos[pin.qpos + k] = pin.q[k];
+      for (int k = 0; k < 6; ++k) d_->qvel[pin.dof + k] = 0.0;
+    }
     if (observer_) observer_(*this);
   }
   for (int w = 0; w < mjNWARNING; ++w) {
@@ -225,6 +229,49 @@ void World::SetFingerTargets(double q) {
   for (int a : finger_actuators_) {
     d_->ctrl[a] = std::clamp(q, m_->actuator_ctrlrange[2 * a], m_->actuator_ctrlrange[2 * a + 1]);
   }
+}
+
+void World::Freeze(const std::vector<std::string>& bodies) {
+  Unfreeze();
+  std::vector<bool> frozen_body(m_->nbody, false);
+  for (const std::string& name : bodies) {
+    const int b = BodyId(name);
+    if (b < 0 || m_->body_jntnum[b] < 1 || m_->jnt_type[m_->body_jntadr[b]] != mjJNT_FREE) {
+      throw SimError("no free body named '" + name + "' to freeze");
+    }
+    frozen_body[b] = true;
+    const int j = m_->body_jntadr[b];
+    Pin pin;
+    pin.qpos = m_->jnt_qposadr[j];
+    pin.dof = m_->jnt_dofadr[j];
+    for (int k = 0; k < 7; ++k) pin.q[k] = d_->qpos[pin.qpos + k];
+    pins_.push_back(pin);
+  }
+  // bit 2 joins the frozen objects and the arm only (the table and the other objects keep bit 1)
+  for (int g = 0; g < m_->ngeom; ++g) {
+    if (m_->geom_contype[g] == 0 && m_->geom_conaffinity[g] == 0) continue;
+    const int body = m_->geom_bodyid[g];
+    const int root = m_->body_rootid[body];
+    const bool object = root != 0 && m_->body_jntnum[root] > 0 && m_->jnt_type[m_->body_jntadr[root]] == mjJNT_FREE;
+    if (root == 0 || (object && !frozen_body[root])) continue;
+    changed_geoms_.push_back({g, m_->geom_contype[g], m_->geom_conaffinity[g]});
+    if (object) {
+      m_->geom_contype[g] = 2;
+      m_->geom_conaffinity[g] = 2;
+    } else {  // the arm
+      m_->geom_contype[g] |= 2;
+      m_->geom_conaffinity[g] |= 2;
+    }
+  }
+}
+
+void World::Unfreeze() {
+  for (const auto& [g, contype, conaffinity] : changed_geoms_) {
+    m_->geom_contype[g] = contype;
+    m_->geom_conaffinity[g] = conaffinity;
+  }
+  changed_geoms_.clear();
+  pins_.clear();
 }
 
 void World::PlaceBody(const std::string& body, const std::array<double, 3>& position) {
