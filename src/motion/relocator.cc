@@ -103,7 +103,7 @@ std::set<std::string> FingersOn(const sim::World& world, const std::string& obje
 // The objects other than `object` that no arm capsule (fingers included) and no carried
 // object (a vertical capsule around the tool: `below` and `above` it, `radius` wide) comes
 // within `margin` of, at any configuration of the checked joint paths sampled every `stride`
-// steps. Physics holds them still (World::Freeze): they cannot take part in the move.
+// steps. Physics fixes them in place (WithFixed): they cannot take part in the move.
 std::vector<std::string> OutOfReach(const sim::World& world, sim::ArmKinematics& kin, const std::string& object,
                                     double radius, double below, double above,
                                     const std::vector<const control::TrackResult*>& paths, double margin,
@@ -139,6 +139,23 @@ std::vector<std::string> OutOfReach(const sim::World& world, sim::ArmKinematics&
     if (!near[k]) far.push_back(shapes[k].name);
   }
   return far;
+}
+
+// The scene with the named objects fixed where they stand in `world` (no free joint).
+scene::SceneSpec WithFixed(const scene::SceneSpec& scene, const sim::World& world,
+                           const std::vector<std::string>& names) {
+  scene::SceneSpec out = scene;
+  std::vector<scene::ObjectSpec*> objects = {&out.target};
+  for (scene::ObjectSpec& o : out.obstacles) objects.push_back(&o);
+  for (scene::ObjectSpec* o : objects) {
+    if (std::find(names.begin(), names.end(), o->name) == names.end()) continue;
+    const int b = world.BodyId(o->name);
+    const std::array<double, 3> p = world.BodyPosition(b);
+    const std::array<double, 4> q = world.BodyQuat(b);
+    o->fixed = true;
+    o->fixed_pose = {p[0], p[1], p[2], q[0], q[1], q[2], q[3]};
+  }
+  return out;
 }
 
 }  // namespace
@@ -454,26 +471,40 @@ Relocation Relocator::Relocate(sim::World& world, const std::string& object,
       loop_options.path_orientation_tolerance = std::max(loop_options.path_orientation_tolerance, 10.0);
       loop_options.position_tolerance = std::max(loop_options.position_tolerance, 0.004);
       loop_options.orientation_tolerance = std::max(loop_options.orientation_tolerance, 2.0);
-      control::Stpik loop(&kin, loop_options);
       if (!before) before = world.Save();
-      const std::map<std::string, std::array<double, 3>> start_pos = ObjectPositions(world, scene_);
+      // the physics world: the scene with the objects that no part of the move comes near
+      // fixed where they stand (fewer degrees of freedom and contacts to solve); the state goes
+      // back to `world` when the move succeeds
+      std::vector<std::string> far;
+      if (options_.freeze_margin > 0.0) {
+        far = OutOfReach(world, kin, object, spec->FootprintRadius(), g.grasp_height, spec->height - g.grasp_height,
+                         {&path_a.check, &path_lift.check, &path_b.check, &path_c.check, &homing},
+                         options_.freeze_margin);
+      }
+      std::unique_ptr<sim::World> reduced;
+      if (!far.empty()) reduced = std::make_unique<sim::World>(WithFixed(scene_, world, far));
+      sim::World& phys = reduced ? *reduced : world;
+      if (reduced) {
+        phys.CopyStateFrom(world);
+        if (world.step_observer()) {
+          phys.set_step_observer([&world](const sim::World& p) {
+            world.CopyStateFrom(p);
+            world.step_observer()(world);
+          });
+        }
+      }
+      std::unique_ptr<sim::ArmKinematics> reduced_kin;
+      if (reduced) reduced_kin = std::make_unique<sim::ArmKinematics>(phys);
+      sim::ArmKinematics& kin_phys = reduced ? *reduced_kin : kin;
+      kin_phys.SyncPositions(phys);
+      control::Stpik loop(&kin_phys, loop_options);
+      const std::map<std::string, std::array<double, 3>> start_pos = ObjectPositions(phys, scene_);
       std::string failure, failure_detail;
       double top = xyz[2];
-      // objects the move cannot come near are held still: fewer contacts to solve
-      struct Thaw {
-        sim::World& world;
-        ~Thaw() { world.Unfreeze(); }
-      } thaw{world};
-      if (options_.freeze_margin > 0.0) {
-        world.Freeze(OutOfReach(world, kin, object, spec->FootprintRadius(), g.grasp_height,
-                                spec->height - g.grasp_height,
-                                {&path_a.check, &path_lift.check, &path_b.check, &path_c.check, &homing},
-                                options_.freeze_margin));
-      }
       try {
-        world.SetFingerTargets(0.0);
+        phys.SetFingerTargets(0.0);
         loop.SetObstacles(all, {object});
-        control::TrackResult run = control::Track(loop, world, path_a.path, {object}, false);
+        control::TrackResult run = control::Track(loop, phys, path_a.path, {object}, false);
         out.trajectory.insert(out.trajectory.end(), run.q.begin(), run.q.end());
         if (!run.ok()) {
           failure = ReasonOf(run.status);
@@ -481,49 +512,49 @@ Relocation Relocator::Relocate(sim::World& world, const std::string& object,
         }
         if (failure.empty()) {
           // close the fingers gently, then let the hand hold what they hold
-          const int steps = static_cast<int>(options_.close_time / world.model()->opt.timestep);
+          const int steps = static_cast<int>(options_.close_time / phys.model()->opt.timestep);
           for (int i = 0; i < steps; ++i) {
-            world.SetFingerTargets(options_.finger_close * (i + 1) / steps);
-            world.Step(1);
+            phys.SetFingerTargets(options_.finger_close * (i + 1) / steps);
+            phys.Step(1);
           }
-          world.Step(100);
-          const std::set<std::string> fingers = FingersOn(world, object);
+          phys.Step(100);
+          const std::set<std::string> fingers = FingersOn(phys, object);
           if (fingers.size() < 2) {
             failure = "grasp_failed";
             failure_detail = std::to_string(fingers.size()) + " finger(s) touch the object";
           } else {
-            world.SetWeld(object, true);
+            phys.SetWeld(object, true);
           }
         }
         if (failure.empty()) {
           loop.SetObstacles(all, {object});
-          control::TrackResult run_lift = control::Track(loop, world, path_lift.path, {object}, false);
+          control::TrackResult run_lift = control::Track(loop, phys, path_lift.path, {object}, false);
           out.trajectory.insert(out.trajectory.end(), run_lift.q.begin(), run_lift.q.end());
-          top = std::max(top, world.BodyPosition(body)[2]);
+          top = std::max(top, phys.BodyPosition(phys.BodyId(object))[2]);
           control::TrackResult run_b = run_lift;
           if (run_lift.ok()) {
-            run_b = control::Track(loop, world, path_b.path, {object}, false);
+            run_b = control::Track(loop, phys, path_b.path, {object}, false);
             out.trajectory.insert(out.trajectory.end(), run_b.q.begin(), run_b.q.end());
           }
           if (!run_b.ok()) {
             failure = ReasonOf(run_b.status);
             failure_detail = "carry: " + run_b.reason;
-          } else if (FingersOn(world, object).size() < 2) {
+          } else if (FingersOn(phys, object).size() < 2) {
             failure = "grasp_slipped";
             failure_detail = "the fingers lost the object during the carry";
           }
         }
         if (failure.empty()) {
-          world.SetWeld(object, false);
-          const int steps = static_cast<int>(options_.close_time / world.model()->opt.timestep);
+          phys.SetWeld(object, false);
+          const int steps = static_cast<int>(options_.close_time / phys.model()->opt.timestep);
           for (int i = 0; i < steps; ++i) {
-            world.SetFingerTargets(options_.finger_close * (steps - i - 1) / steps);
-            world.Step(1);
+            phys.SetFingerTargets(options_.finger_close * (steps - i - 1) / steps);
+            phys.Step(1);
           }
           // the retreat starts with the open fingers around the object: it is left out of the
           // clearance tasks, and any contact with it still fails the move
-          loop.SetObstacles(Without(sim::ArmKinematics::Obstacles(world), options_.unperceived), {object});
-          control::TrackResult run_c = control::Track(loop, world, path_c.path, {}, false);
+          loop.SetObstacles(Without(sim::ArmKinematics::Obstacles(phys), options_.unperceived), {object});
+          control::TrackResult run_c = control::Track(loop, phys, path_c.path, {}, false);
           out.trajectory.insert(out.trajectory.end(), run_c.q.begin(), run_c.q.end());
           if (!run_c.ok()) {
             failure = ReasonOf(run_c.status);
@@ -531,18 +562,18 @@ Relocation Relocator::Relocate(sim::World& world, const std::string& object,
           }
           // back to the home configuration in joint space, the servos interpolating (as checked)
           if (failure.empty()) {
-            const std::vector<double> q0 = world.ArmQ();
+            const std::vector<double> q0 = phys.ArmQ();
             double span = 0.0;
-            for (int k = 0; k < sim::kArmDof; ++k) span = std::max(span, std::abs(kin.home()[k] - q0[k]));
+            for (int k = 0; k < sim::kArmDof; ++k) span = std::max(span, std::abs(kin_phys.home()[k] - q0[k]));
             const int steps =
-                std::max(1, static_cast<int>(span / options_.homing_speed / world.model()->opt.timestep));
+                std::max(1, static_cast<int>(span / options_.homing_speed / phys.model()->opt.timestep));
             std::vector<double> target(sim::kArmDof);
             for (int i = 1; i <= steps + 250 && failure.empty(); ++i) {
               const double u = std::min(1.0, static_cast<double>(i) / steps);
-              for (int k = 0; k < sim::kArmDof; ++k) target[k] = q0[k] + u * (kin.home()[k] - q0[k]);
-              world.SetArmTargets(target);
-              world.Step(1);
-              for (const sim::Contact& c : world.Contacts()) {
+              for (int k = 0; k < sim::kArmDof; ++k) target[k] = q0[k] + u * (kin_phys.home()[k] - q0[k]);
+              phys.SetArmTargets(target);
+              phys.Step(1);
+              for (const sim::Contact& c : phys.Contacts()) {
                 if (sim::IsArmBody(c.body1) != sim::IsArmBody(c.body2)) {
                   failure = "collision";
                   failure_detail = "homing: the arm touched " + (sim::IsArmBody(c.body1) ? c.body2 : c.body1);
@@ -550,7 +581,7 @@ Relocation Relocator::Relocate(sim::World& world, const std::string& object,
               }
             }
           }
-          world.Step(100);
+          phys.Step(100);
         }
       } catch (const sim::SimError& e) {
         failure = "unstable";
@@ -558,18 +589,18 @@ Relocation Relocator::Relocate(sim::World& world, const std::string& object,
       }
       // contacts decide: nobody else moved, no unplanned contact, lifted, placed upright
       if (failure.empty() || failure == "collision") {
-        world.Step(250);  // let whatever was touched come to rest
+        phys.Step(250);  // let whatever was touched come to rest
         std::string detail;
         const std::string verdict =
-            JudgeOutcome(world, object, start_pos, top, destination, options_, &detail);
+            JudgeOutcome(phys, object, start_pos, top, destination, options_, &detail);
         if (verdict == "disturbed_others" || (failure.empty() && !verdict.empty())) {
           failure = verdict;
           failure_detail = detail + (failure_detail.empty() ? "" : " (" + failure_detail + ")");
         }
       }
-      world.Unfreeze();
       out.timing["physics"] += Seconds(t0);
       if (failure.empty()) {
+        if (reduced) world.CopyStateFrom(phys);
         out.feasible = true;
         out.detail = "relocated";
         out.timing["total"] = Seconds(start_time);

@@ -185,14 +185,20 @@ ComposedModel ComposeMjcf(const SceneSpec& s) {
 
   std::string key_qpos;
   for (const ObjectSpec* o : s.Objects()) {
-    const auto c = s.RestingCenter(*o);
-    const auto q = YawQuat(o->yaw);
+    auto c = s.RestingCenter(*o);
+    auto q = YawQuat(o->yaw);
+    if (o->fixed) {
+      c = {o->fixed_pose[0], o->fixed_pose[1], o->fixed_pose[2]};
+      q = {o->fixed_pose[3], o->fixed_pose[4], o->fixed_pose[5], o->fixed_pose[6]};
+    }
     XMLElement* body = world->InsertNewChildElement("body");
     body->SetAttribute("name", o->name.c_str());
     body->SetAttribute("pos", Nums(c[0], c[1], c[2]).c_str());
     body->SetAttribute("quat", Nums(q[0], q[1], q[2], q[3]).c_str());
-    XMLElement* joint = body->InsertNewChildElement("freejoint");
-    joint->SetAttribute("name", (o->name + "_joint").c_str());
+    if (!o->fixed) {
+      XMLElement* joint = body->InsertNewChildElement("freejoint");
+      joint->SetAttribute("name", (o->name + "_joint").c_str());
+    }
     XMLElement* geom = body->InsertNewChildElement("geom");
     geom->SetAttribute("name", o->name.c_str());
     switch (o->shape) {
@@ -214,12 +220,13 @@ ComposedModel ComposeMjcf(const SceneSpec& s) {
     geom->SetAttribute("friction", Nums(o->friction, 0.005, 0.0001).c_str());
     geom->SetAttribute("condim", 4);
     geom->SetAttribute("rgba", Rgba(o->rgba).c_str());
-    key_qpos += " " + Nums(c[0], c[1], c[2], q[0], q[1], q[2], q[3]);
+    if (!o->fixed) key_qpos += " " + Nums(c[0], c[1], c[2], q[0], q[1], q[2], q[3]);
   }
 
   // one inactive weld per object: the hand holds what the fingers hold (see World::SetWeld)
   XMLElement* equality = Child(root, "equality");
   for (const ObjectSpec* o : s.Objects()) {
+    if (o->fixed) continue;
     XMLElement* weld = equality->InsertNewChildElement("weld");
     weld->SetAttribute("name", ("hold_" + o->name).c_str());
     weld->SetAttribute("body1", "j2s7s300_link_7");

@@ -31,6 +31,10 @@ struct ObjectSpec {
   std::array<double, 4> rgba = {0.8, 0.2, 0.2, 1.0};
   bool is_target = false;
   int line = 0;                         // 1-based line in the scene file, for messages
+  // Composed without a free joint, at `fixed_pose` (position x, y, z and quaternion w, x, y,
+  // z of its body): for a physics world that simulates only what a move can touch.
+  bool fixed = false;
+  std::array<double, 7> fixed_pose = {0, 0, 0, 1, 0, 0, 0};
 
   // Radius of the smallest vertical cylinder about the axis that holds the object (m).
   double FootprintRadius() const;

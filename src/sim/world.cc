@@ -131,10 +131,6 @@ void World::Step(int steps) {
       for (int dof : arm_dofs_) d_->qfrc_applied[dof] = d_->qfrc_bias[dof];
     }
     mj_step2(m_, d_);
-    for (const Pin& pin : pins_) {
-      for (int k = 0; k < 7; ++k) d_->qpos[pin.qpos + k] = pin.q[k];
-      for (int k = 0; k < 6; ++k) d_->qvel[pin.dof + k] = 0.0;
-    }
     if (observer_) observer_(*this);
   }
   for (int w = 0; w < mjNWARNING; ++w) {
@@ -231,47 +227,45 @@ void World::SetFingerTargets(double q) {
   }
 }
 
-void World::Freeze(const std::vector<std::string>& bodies) {
-  Unfreeze();
-  std::vector<bool> frozen_body(m_->nbody, false);
-  for (const std::string& name : bodies) {
-    const int b = BodyId(name);
-    if (b < 0 || m_->body_jntnum[b] < 1 || m_->jnt_type[m_->body_jntadr[b]] != mjJNT_FREE) {
-      throw SimError("no free body named '" + name + "' to freeze");
-    }
-    frozen_body[b] = true;
-    const int j = m_->body_jntadr[b];
-    Pin pin;
-    pin.qpos = m_->jnt_qposadr[j];
-    pin.dof = m_->jnt_dofadr[j];
-    for (int k = 0; k < 7; ++k) pin.q[k] = d_->qpos[pin.qpos + k];
-    pins_.push_back(pin);
-  }
-  // bit 2 joins the frozen objects and the arm only (the table and the other objects keep bit 1)
-  for (int g = 0; g < m_->ngeom; ++g) {
-    if (m_->geom_contype[g] == 0 && m_->geom_conaffinity[g] == 0) continue;
-    const int body = m_->geom_bodyid[g];
-    const int root = m_->body_rootid[body];
-    const bool object = root != 0 && m_->body_jntnum[root] > 0 && m_->jnt_type[m_->body_jntadr[root]] == mjJNT_FREE;
-    if (root == 0 || (object && !frozen_body[root])) continue;
-    changed_geoms_.push_back({g, m_->geom_contype[g], m_->geom_conaffinity[g]});
-    if (object) {
-      m_->geom_contype[g] = 2;
-      m_->geom_conaffinity[g] = 2;
-    } else {  // the arm
-      m_->geom_contype[g] |= 2;
-      m_->geom_conaffinity[g] |= 2;
+void World::CopyStateFrom(const World& from) {
+  const mjModel* fm = from.m_;
+  const mjData* fd = from.d_;
+  // the id in `from` of this model's element of that type and id (-1 when unnamed or absent)
+  auto match = [&](int type, int id) {
+    const char* name = mj_id2name(m_, type, id);
+    return name == nullptr ? -1 : mj_name2id(fm, type, name);
+  };
+  d_->time = fd->time;
+  for (int j = 0; j < m_->njnt; ++j) {
+    const int k = match(mjOBJ_JOINT, j);
+    if (k < 0 || fm->jnt_type[k] != m_->jnt_type[j]) continue;
+    const int type = m_->jnt_type[j];
+    const int nq = type == mjJNT_FREE ? 7 : type == mjJNT_BALL ? 4 : 1;
+    const int nv = type == mjJNT_FREE ? 6 : type == mjJNT_BALL ? 3 : 1;
+    for (int i = 0; i < nq; ++i) d_->qpos[m_->jnt_qposadr[j] + i] = fd->qpos[fm->jnt_qposadr[k] + i];
+    for (int i = 0; i < nv; ++i) {
+      const int to = m_->jnt_dofadr[j] + i, at = fm->jnt_dofadr[k] + i;
+      d_->qvel[to] = fd->qvel[at];
+      d_->qacc_warmstart[to] = fd->qacc_warmstart[at];
+      d_->qfrc_applied[to] = fd->qfrc_applied[at];
     }
   }
-}
-
-void World::Unfreeze() {
-  for (const auto& [g, contype, conaffinity] : changed_geoms_) {
-    m_->geom_contype[g] = contype;
-    m_->geom_conaffinity[g] = conaffinity;
+  for (int a = 0; a < m_->nu; ++a) {
+    const int k = match(mjOBJ_ACTUATOR, a);
+    if (k < 0) continue;
+    d_->ctrl[a] = fd->ctrl[k];
   }
-  changed_geoms_.clear();
-  pins_.clear();
+  // activations (MuJoCo 2.2: those of the last na actuators) when both models have the same
+  if (m_->na == fm->na && m_->nu == fm->nu) {
+    for (int i = 0; i < m_->na; ++i) d_->act[i] = fd->act[i];
+  }
+  for (int e = 0; e < m_->neq; ++e) {
+    const int k = match(mjOBJ_EQUALITY, e);
+    if (k < 0) continue;
+    m_->eq_active[e] = fm->eq_active[k];
+    for (int i = 0; i < mjNEQDATA; ++i) m_->eq_data[e * mjNEQDATA + i] = fm->eq_data[k * mjNEQDATA + i];
+  }
+  mj_forward(m_, d_);
 }
 
 void World::PlaceBody(const std::string& body, const std::array<double, 3>& position) {

@@ -102,13 +102,14 @@ class World {
   // then recomputes the kinematics. For planning without physics.
   void PlaceBody(const std::string& body, const std::array<double, 3>& position);
 
-  // Holds the named free bodies still for the following steps (their free joints set back
-  // where they are after every step) and switches off their contacts with the table and the
-  // other objects, not with the arm: a touch still shows as a contact. For objects that no part
-  // of a move comes near (the fewer contacts, the faster the step); Unfreeze() ends it.
-  void Freeze(const std::vector<std::string>& bodies);
-  void Unfreeze();
-  bool frozen() const { return !pins_.empty(); }
+  // Takes the state of every joint, actuator and weld this world shares with `from` (matched
+  // by name: positions, velocities, warm start, applied forces, controls), and the time; then
+  // recomputes the kinematics. For moving a state between models of one scene composed with
+  // different objects fixed (scene::ObjectSpec::fixed).
+  void CopyStateFrom(const World& from);
+
+  // The observer called after every step (empty when none).
+  const std::function<void(const World&)>& step_observer() const { return observer_; }
 
   // Activates (with the current relative pose) or releases the weld `hold_<object>` between the
   // hand and an object. Returns false when the model has no such weld.
@@ -136,14 +137,6 @@ class World {
   std::vector<int> arm_joint_dofs_;   // dof addresses of joint_1..7
   std::vector<int> arm_actuators_;    // act_joint_1..7
   std::vector<int> finger_actuators_;  // act_finger_1..3
-  // Freeze: the pinned free joints (qpos and dof addresses, qpos held), and every geom whose
-  // collision bits were changed with its original contype and conaffinity
-  struct Pin {
-    int qpos = 0, dof = 0;
-    std::array<mjtNum, 7> q{};
-  };
-  std::vector<Pin> pins_;
-  std::vector<std::array<int, 3>> changed_geoms_;
 };
 
 }  // namespace qtree::sim
