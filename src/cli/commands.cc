@@ -404,7 +404,7 @@ int Run(int argc, char** argv) {
     cmd->add_flag("--lookahead", plan_args.lookahead,
                   "search: ask the plan's unasked objects in the same batch (more calls, fewer rounds)");
     cmd->add_option("--oracle-threads", plan_args.threads,
-                    "scene oracle: physics worlds answering a batch of questions at once (default 1)");
+                    "scene oracle: physics worlds answering a batch of questions at once (default 2)");
   };
   CLI::App* plan = app.add_subcommand("plan", "train a Q-Tree and print the optimal sequence");
   add_plan_options(plan);

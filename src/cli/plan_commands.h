@@ -30,7 +30,7 @@ struct PlanArgs {
   bool quiet = false;
   bool no_physics = false;
   bool lookahead = false;  // search: ask the plan's unasked objects in the same batch
-  int threads = 1;         // physics oracle: worlds answering a batch at once
+  int threads = 2;         // physics oracle: worlds answering a batch at once (both cores)
 };
 
 // The relocation options of the physics oracle (physics on or off).

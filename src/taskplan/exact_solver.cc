@@ -26,13 +26,24 @@ ScenarioAnalysis AnalyzeExhaustive(FeasibilityOracle* oracle, int64_t limit,
   Sequence prefix;
   std::vector<bool> used(obstacles.size(), false);
   AnalysisProgress at;
-  auto ask = [&](const std::string& object) {
-    const bool feasible = oracle->Ask(prefix, object).feasible;
+  // the target and every remaining obstacle after the current prefix: independent questions,
+  // asked as one batch (an oracle may answer them in parallel)
+  auto ask_all = [&]() {
+    std::vector<Question> batch = {Question{prefix, target}};
+    for (size_t i = 0; i < obstacles.size(); ++i) {
+      if (!used[i]) batch.push_back(Question{prefix, obstacles[i]});
+    }
+    const std::vector<Answer> answers = oracle->AskMany(batch);
     if (progress && oracle->distinct_queries() - before != at.oracle_calls) {
       at.oracle_calls = oracle->distinct_queries() - before;
       at.feasible_count = a.feasible_count;
       at.best_level = a.optimal_level;
       progress(at);
+    }
+    std::vector<bool> feasible(obstacles.size() + 1, false);  // obstacles, then the target
+    feasible[obstacles.size()] = answers[0].feasible;
+    for (size_t i = 0, k = 1; i < obstacles.size(); ++i) {
+      if (!used[i]) feasible[i] = answers[k++].feasible;
     }
     return feasible;
   };
@@ -42,7 +53,8 @@ ScenarioAnalysis AnalyzeExhaustive(FeasibilityOracle* oracle, int64_t limit,
       a.truncated = true;
       return;
     }
-    if (ask(target)) {
+    const std::vector<bool> feasible = ask_all();
+    if (feasible[obstacles.size()]) {
       ++a.feasible_count;
       const int level = static_cast<int>(prefix.size()) + 1;
       ++by_level[level];
@@ -54,7 +66,7 @@ ScenarioAnalysis AnalyzeExhaustive(FeasibilityOracle* oracle, int64_t limit,
       }
     }
     for (size_t i = 0; i < obstacles.size(); ++i) {
-      if (used[i] || !ask(obstacles[i])) continue;
+      if (used[i] || !feasible[i]) continue;
       used[i] = true;
       prefix.push_back(obstacles[i]);
       visit();
