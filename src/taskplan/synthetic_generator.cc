@@ -2,6 +2,7 @@
 #include "taskplan/synthetic_generator.h"
 
 #include <algorithm>
+#include <set>
 #include <sstream>
 
 #include "common/error.h"
@@ -145,6 +146,14 @@ SyntheticProblem GenerateSynthetic(int objects, int level, uint64_t seed) {
   }
   throw InputError("synth generate: no problem with a unique optimum at level " + std::to_string(level) +
                    " in 10000 draws; try another seed or level");
+}
+
+SyntheticOracle OracleOf(const SyntheticProblem& p) {
+  std::map<std::string, std::vector<std::set<std::string>>> access;
+  for (const auto& [name, sets] : p.access) {
+    for (const auto& set : sets) access[name].push_back(std::set<std::string>(set.begin(), set.end()));
+  }
+  return SyntheticOracle(p.target, p.objects, access, "generated");
 }
 
 std::string SyntheticToYaml(const SyntheticProblem& p, const std::string& comment) {

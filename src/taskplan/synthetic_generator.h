@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "taskplan/oracle.h"
+#include "taskplan/synthetic_oracle.h"
 
 namespace qtree::taskplan {
 
@@ -24,6 +25,9 @@ struct SyntheticProblem {
 // included). Deterministic in `seed`. Throws InputError when objects is not 1..1000 or level
 // not 2..min(objects + 1, 60), or when no draw of 10000 qualifies.
 SyntheticProblem GenerateSynthetic(int objects, int level, uint64_t seed);
+
+// The problem as a synthetic oracle (content hash "generated").
+SyntheticOracle OracleOf(const SyntheticProblem& problem);
 
 // The problem as a synthetic oracle file, with `comment` lines at the top.
 std::string SyntheticToYaml(const SyntheticProblem& problem, const std::string& comment);

@@ -1,9 +1,13 @@
-// Benchmark: Q-Tree trainings per second on the paper-shaped synthetic scenarios, per policy.
+// Benchmark: Q-Tree trainings per second on the paper-shaped synthetic scenarios, per policy;
+// the blocker-guided search and the blocker-informed policy on the bundled generated problems;
+// counting feasible sequences by sets.
 #include <benchmark/benchmark.h>
 
 #include <string>
 
+#include "taskplan/blocker_search.h"
 #include "taskplan/qtree.h"
+#include "taskplan/set_count.h"
 #include "taskplan/synthetic_oracle.h"
 
 namespace {
@@ -51,6 +55,54 @@ void BM_Train5000(benchmark::State& state) {
   }
 }
 BENCHMARK(BM_Train5000)->Unit(benchmark::kMillisecond);
+
+qtree::taskplan::SyntheticOracle Bundled(const std::string& name) {
+  return qtree::taskplan::SyntheticOracle::FromFile(std::string(QTREE_DATA_DIR) + "/scenes/synthetic/" + name +
+                                                     ".yaml");
+}
+
+const char* const kProblems[] = {"paper_n15", "gen_n20_l6", "gen_n30_l8", "gen_n40_l10"};
+
+// One blocker-guided search from scratch.
+void BM_Search(benchmark::State& state) {
+  const auto proto = Bundled(kProblems[state.range(0)]);
+  int calls = 0;
+  for (auto _ : state) {
+    qtree::taskplan::SyntheticOracle oracle(proto);
+    const auto r = qtree::taskplan::BlockerSearch(&oracle, qtree::taskplan::SearchOptions{});
+    calls = r.oracle_calls;
+    benchmark::DoNotOptimize(r.sequence.data());
+  }
+  state.SetLabel(kProblems[state.range(0)]);
+  state.counters["oracle_calls"] = calls;
+}
+BENCHMARK(BM_Search)->DenseRange(0, 3)->Unit(benchmark::kMillisecond);
+
+// One training with the blocker-informed policy, and with H-eps-greedy, on the generated ones.
+void BM_TrainGenerated(benchmark::State& state) {
+  const auto proto = Bundled(kProblems[state.range(0)]);
+  const Policy policy = static_cast<Policy>(state.range(1));
+  uint64_t seed = 0;
+  double calls = 0;
+  for (auto _ : state) {
+    qtree::taskplan::SyntheticOracle oracle(proto);
+    qtree::taskplan::QTreeOptions o;
+    o.policy = policy;
+    o.seed = ++seed;
+    qtree::taskplan::QTree tree(&oracle, o);
+    calls += tree.Train().oracle_calls;
+  }
+  state.SetLabel(std::string(kProblems[state.range(0)]) + " " + qtree::taskplan::PolicyName(policy));
+  state.counters["oracle_calls"] = calls / state.iterations();
+}
+BENCHMARK(BM_TrainGenerated)->ArgsProduct({{1, 3}, {3, 4}})->Unit(benchmark::kMillisecond);
+
+// xi of gen_n20_l6 (6.4e12 feasible sequences) by sets.
+void BM_CountBySets(benchmark::State& state) {
+  const auto oracle = Bundled("gen_n20_l6");
+  for (auto _ : state) benchmark::DoNotOptimize(qtree::taskplan::CountBySets(oracle).feasible);
+}
+BENCHMARK(BM_CountBySets)->Unit(benchmark::kMillisecond);
 
 }  // namespace
 

@@ -144,11 +144,7 @@ TEST(BlockerSearch, AMonotonicityBreakFallsBackAndGivesNoFalseCertificate) {
 TEST(BlockerSearch, TheSameAnswersGiveTheSameQuestions) {
   const SyntheticProblem p = GenerateSynthetic(25, 7, 3);
   auto run = [&] {
-    std::map<std::string, std::vector<std::set<std::string>>> access;
-    for (const auto& [name, sets] : p.access) {
-      for (const auto& s : sets) access[name].push_back(std::set<std::string>(s.begin(), s.end()));
-    }
-    SyntheticOracle o(p.target, p.objects, access);
+    SyntheticOracle o = OracleOf(p);
     return BlockerSearch(&o, SearchOptions{});
   };
   const SearchResult a = run(), b = run();
@@ -163,11 +159,7 @@ TEST(BlockerSearch, ProvesGeneratedOptimaWithinTheCallBound) {
   for (const auto& [objects, level] : std::vector<std::pair<int, int>>{{15, 5}, {20, 7}, {30, 8}, {40, 10}}) {
     for (uint64_t seed = 1; seed <= 5; ++seed) {
       const SyntheticProblem p = GenerateSynthetic(objects, level, seed);
-      std::map<std::string, std::vector<std::set<std::string>>> access;
-      for (const auto& [name, sets] : p.access) {
-        for (const auto& s : sets) access[name].push_back(std::set<std::string>(s.begin(), s.end()));
-      }
-      SyntheticOracle o(p.target, p.objects, access);
+      SyntheticOracle o = OracleOf(p);
       for (bool lookahead : {false, true}) {
         SearchOptions options;
         options.lookahead = lookahead;

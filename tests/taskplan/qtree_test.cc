@@ -195,11 +195,7 @@ TEST(QTree, ResultsDoNotDependOnThreadCount) {
 TEST(QTree, BlockerInformedPolicyFindsGeneratedOptima) {
   for (const auto& [objects, level, seed] : std::vector<std::tuple<int, int, uint64_t>>{{15, 6, 1}, {20, 6, 2}}) {
     const SyntheticProblem p = GenerateSynthetic(objects, level, seed);
-    std::map<std::string, std::vector<std::set<std::string>>> access;
-    for (const auto& [name, sets] : p.access) {
-      for (const auto& s : sets) access[name].push_back(std::set<std::string>(s.begin(), s.end()));
-    }
-    const SyntheticOracle proto(p.target, p.objects, access);
+    const SyntheticOracle proto = OracleOf(p);
     const std::vector<BenchRun> runs =
         RunBench([&] { return std::make_unique<SyntheticOracle>(proto); }, {Policy::kHeg, Policy::kBheg}, 20,
                  QTreeOptions{}, level, 2);

@@ -11,14 +11,6 @@
 namespace qtree::taskplan {
 namespace {
 
-SyntheticOracle OracleOf(const SyntheticProblem& p) {
-  std::map<std::string, std::vector<std::set<std::string>>> access;
-  for (const auto& [name, sets] : p.access) {
-    for (const auto& s : sets) access[name].push_back(std::set<std::string>(s.begin(), s.end()));
-  }
-  return SyntheticOracle(p.target, p.objects, access);
-}
-
 TEST(SetCount, AgreesWithTheExhaustiveSearch) {
   std::vector<SyntheticOracle> oracles;
   for (int n : {5, 10, 15}) {
