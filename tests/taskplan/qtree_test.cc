@@ -184,8 +184,9 @@ TEST(QTree, ResultsDoNotDependOnThreadCount) {
   SyntheticOracle proto = Paper(10);
   const ScenarioAnalysis exact = AnalyzeExhaustive(&proto);
   auto make = [&] { return std::make_unique<SyntheticOracle>(proto); };
-  const auto one = RunBench(make, {Policy::kHeg}, 8, QTreeOptions{}, exact.optimal_level, 1);
-  const auto two = RunBench(make, {Policy::kHeg}, 8, QTreeOptions{}, exact.optimal_level, 2);
+  const std::vector<Policy> policies = {Policy::kHeg, Policy::kBheg, Policy::kSearch};
+  const auto one = RunBench(make, policies, 8, QTreeOptions{}, exact.optimal_level, 1);
+  const auto two = RunBench(make, policies, 8, QTreeOptions{}, exact.optimal_level, 2);
   EXPECT_EQ(FormatCsv(one), FormatCsv(two));
 }
 
