@@ -41,7 +41,14 @@ class Planner {
     if (!BlockerPhase()) {
       // a pruned search is void if an answer met during it contradicted the blockers: again
       // without pruning (the answers so far are reused)
-      while (!LevelPhase()) {
+      while (!LevelPhase({})) {
+      }
+    } else if (result_.found && result_.certificate.proven && options_.check_bound &&
+               !result_.certificate.assumptions_by_construction) {
+      // an oracle that does not guarantee monotonicity: prove the bound again without it
+      Prefix best;
+      for (const std::string& name : result_.sequence) best.push_back(index_.at(name));
+      while (!LevelPhase(best)) {
       }
     }
     result_.oracle_calls = static_cast<int>(asked_.size());
@@ -220,22 +227,31 @@ class Planner {
   // Breadth-first over feasible prefixes by level, needing no monotonicity (and pruning by the
   // blockers only while no answer contradicted their soundness). False when it pruned and an
   // answer then contradicted soundness (the result is void: run it again).
-  bool LevelPhase() {
+  bool LevelPhase(const Prefix& best) {
     const bool pruning = !SoundnessBroken();
     result_.found = false;
     result_.no_solution = false;
     result_.sequence.clear();
     result_.certificate.proven = false;
-    Search(pruning);
+    Search(pruning, best);
     if (pruning && SoundnessBroken()) return false;
     return true;
   }
 
-  void Search(bool pruning) {
+  // `best`: a sequence already answered feasible step by step (or empty); reaching its level
+  // proves it.
+  void Search(bool pruning, const Prefix& best) {
+    const std::vector<std::string> assumed =
+        pruning ? std::vector<std::string>{"sound_blockers"} : std::vector<std::string>{};
     std::vector<Prefix> frontier = {{}};
     for (int level = 1; !frontier.empty(); ++level) {
       result_.certificate.lower_bound = level;
       Report(level, true);
+      if (level == static_cast<int>(best.size())) {
+        Found(best);
+        Certify("level_bfs", assumed, level);
+        return;
+      }
       std::vector<std::pair<Prefix, int>> questions;
       for (const Prefix& p : frontier) {
         if (!(pruning && StillRefused(p, target_))) questions.push_back({p, target_});
@@ -246,9 +262,12 @@ class Planner {
         if (a != nullptr && a->feasible) {
           Prefix plan = p;
           plan.push_back(target_);
+          if (!best.empty()) {
+            result_.certificate.violations.push_back("monotonicity: " + Text(plan) +
+                                                     " is shorter than the blockers allowed");
+          }
           Found(plan);
-          Certify("level_bfs", pruning ? std::vector<std::string>{"sound_blockers"} : std::vector<std::string>{},
-                  level);
+          Certify("level_bfs", assumed, level);
           return;
         }
       }
@@ -271,7 +290,13 @@ class Planner {
       frontier = std::move(next);
     }
     result_.no_solution = true;
-    Certify("level_bfs", pruning ? std::vector<std::string>{"sound_blockers"} : std::vector<std::string>{}, 0);
+    Certify("level_bfs", assumed, 0);
+  }
+
+  std::string Text(const Prefix& p) const {
+    std::string out;
+    for (int x : p) out += (out.empty() ? "" : " -> ") + names_[x];
+    return out;
   }
 
   void Found(const Prefix& plan) {

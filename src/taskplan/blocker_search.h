@@ -20,6 +20,10 @@ struct SearchOptions {
   // Also ask, in the same batch as the next verification, the plan's objects that were never
   // asked (at the verified prefix): more questions at once, fewer rounds.
   bool lookahead = false;
+  // On an oracle that does not guarantee the assumptions (the motion layer), prove the found
+  // sequence's level again by breadth-first search over real prefixes, which needs no
+  // monotonicity (only sound blockers, for pruning): more questions, a weaker assumption.
+  bool check_bound = true;
 
   // Throws InputError naming the first bad field.
   void Validate() const;

@@ -266,7 +266,9 @@ TEST(Cli, SearchWithoutAFeasibleSequenceExitsOne) {
 }
 
 // The motion layer as the oracle (planning and STPIK check): the search finds each scenario's
-// optimum, as the exhaustive analysis does, in far fewer calls (18, 136, 81 there).
+// optimum, as the exhaustive analysis does, in far fewer calls (18, 136, 81 there), and proves
+// it again breadth-first without assuming monotonicity, which scenario 2 breaks (O10 after O5):
+// the certificate says so.
 TEST(Cli, SearchOnTheBundledScenariosProvesTheirChains) {
   const std::vector<std::pair<const char*, std::vector<std::string>>> all = {
       {"scenario1", {"O3", "O5", "O4", "target"}},
@@ -280,8 +282,16 @@ TEST(Cli, SearchOnTheBundledScenariosProvesTheirChains) {
     const auto j = nlohmann::json::parse(r.out);
     EXPECT_EQ(j["sequence"].get<std::vector<std::string>>(), chain) << scene;
     EXPECT_TRUE(j["certificate"]["proven"].get<bool>()) << scene;
+    EXPECT_EQ(j["certificate"]["method"], "level_bfs") << scene;
+    EXPECT_EQ(j["certificate"]["assumptions"], nlohmann::json::array({"sound_blockers"})) << scene;
     EXPECT_FALSE(j["certificate"]["assumptions_by_construction"].get<bool>()) << scene;
-    EXPECT_TRUE(j["certificate"]["violations"].empty()) << scene;
+    const auto& violations = j["certificate"]["violations"];
+    if (std::string(scene) == "scenario2") {
+      ASSERT_EQ(violations.size(), 1u);
+      EXPECT_EQ(violations[0].get<std::string>().rfind("O10: monotonicity", 0), 0u) << violations;
+    } else {
+      EXPECT_TRUE(violations.empty()) << scene << ": " << violations;
+    }
     EXPECT_LE(j["oracle_calls"].get<int>(), 30) << scene;
     EXPECT_EQ(j["steps"].size(), chain.size()) << scene;  // where every object stood after each
   }

@@ -23,8 +23,11 @@ SyntheticOracle Paper(int n) {
 // counts the calls that reach it; a question off the script fails the test.
 class ScriptedOracle : public FeasibilityOracle {
  public:
-  ScriptedOracle(std::vector<std::string> obstacles, std::map<std::string, Answer> script)
-      : obstacles_(std::move(obstacles)), script_(std::move(script)) {}
+  // `guaranteed`: the script satisfies monotonicity and sound blockers by construction.
+  ScriptedOracle(std::vector<std::string> obstacles, std::map<std::string, Answer> script,
+                 bool guaranteed = false)
+      : obstacles_(std::move(obstacles)), script_(std::move(script)), guaranteed_(guaranteed) {}
+  bool AssumptionsByConstruction() const override { return guaranteed_; }
   std::vector<std::string> Obstacles() const override { return obstacles_; }
   std::string Target() const override { return "T"; }
   std::string ContentHash() const override { return "scripted"; }
@@ -53,6 +56,7 @@ class ScriptedOracle : public FeasibilityOracle {
  private:
   std::vector<std::string> obstacles_;
   std::map<std::string, Answer> script_;
+  bool guaranteed_ = false;
 };
 
 Answer Yes() { return Answer{true, "", {}}; }
@@ -77,16 +81,35 @@ TEST(BlockerSearch, ProvesThePaperShapedOptimaInAFewCalls) {
 }
 
 TEST(BlockerSearch, TinyProblemAsksEachQuestionOnce) {
-  ScriptedOracle o({"A", "B"}, {{"|T", No({{"A"}})}, {"|A", Yes()}, {"A|T", Yes()}});
+  ScriptedOracle o({"A", "B"}, {{"|T", No({{"A"}})}, {"|A", Yes()}, {"A|T", Yes()}}, true);
   const SearchResult r = BlockerSearch(&o, SearchOptions{});
   EXPECT_EQ(r.sequence, (Sequence{"A", "T"}));
   EXPECT_TRUE(r.certificate.proven);
+  EXPECT_EQ(r.certificate.method, "blocker_bound");
   EXPECT_EQ(o.calls, 3);  // B is named by no blocker: never asked
   EXPECT_EQ(r.oracle_calls, 3);
 }
 
+// Without the guarantee (as with the motion layer) the bound is proven again breadth-first:
+// every object after the empty prefix, then the level of the sequence found is reached.
+TEST(BlockerSearch, WithoutTheGuaranteeTheBoundIsProvenBreadthFirst) {
+  ScriptedOracle o({"A", "B"}, {{"|T", No({{"A"}})}, {"|A", Yes()}, {"A|T", Yes()}, {"|B", No({{"A"}})}});
+  const SearchResult r = BlockerSearch(&o, SearchOptions{});
+  EXPECT_EQ(r.sequence, (Sequence{"A", "T"}));
+  EXPECT_TRUE(r.certificate.proven);
+  EXPECT_EQ(r.certificate.method, "level_bfs");
+  EXPECT_EQ(r.certificate.assumptions, (std::vector<std::string>{"sound_blockers"}));
+  EXPECT_EQ(o.calls, 4);
+  // and without the check, the blockers' bound alone
+  ScriptedOracle again({"A", "B"}, {{"|T", No({{"A"}})}, {"|A", Yes()}, {"A|T", Yes()}});
+  SearchOptions options;
+  options.check_bound = false;
+  EXPECT_EQ(BlockerSearch(&again, options).certificate.method, "blocker_bound");
+  EXPECT_EQ(again.calls, 3);
+}
+
 TEST(BlockerSearch, NoSolutionIsProvenWithoutAskingTheRest) {
-  ScriptedOracle o({"A", "B"}, {{"|T", No({})}});
+  ScriptedOracle o({"A", "B"}, {{"|T", No({})}}, true);
   const SearchResult r = BlockerSearch(&o, SearchOptions{});
   EXPECT_FALSE(r.found);
   EXPECT_TRUE(r.no_solution);
@@ -98,7 +121,8 @@ TEST(BlockerSearch, PrefersTheShorterAlternative) {
   // T waits for A and B together, or for C alone; C waits for D
   ScriptedOracle o({"A", "B", "C", "D"},
                    {{"|T", No({{"A", "B"}, {"C"}})}, {"|C", No({{"D"}})}, {"|A", Yes()}, {"|B", Yes()},
-                    {"A|B", Yes()}, {"B|A", Yes()}, {"A B|T", Yes()}, {"B A|T", Yes()}, {"|D", Yes()}});
+                    {"A|B", Yes()}, {"B|A", Yes()}, {"A B|T", Yes()}, {"B A|T", Yes()}, {"|D", Yes()}},
+                   true);
   const SearchResult r = BlockerSearch(&o, SearchOptions{});
   ASSERT_TRUE(r.found);
   EXPECT_EQ(r.sequence.size(), 3u);
