@@ -80,13 +80,17 @@ add_library(qtree_taskplan STATIC
   src/taskplan/bench.cc)
 target_link_libraries(qtree_taskplan PUBLIC qtree_common nlohmann_json::nlohmann_json Threads::Threads)
 
+add_library(qtree_oracle STATIC
+  src/oracle/options_key.cc
+  src/oracle/physics_oracle.cc)
+target_link_libraries(qtree_oracle PUBLIC qtree_motion qtree_taskplan nlohmann_json::nlohmann_json)
+
 add_library(qtree_cli STATIC
   src/cli/commands.cc
   src/cli/cli_util.cc
   src/cli/plan_commands.cc
-  src/cli/physics_oracle.cc
   src/cli/plot.cc)
-target_link_libraries(qtree_cli PUBLIC qtree_motion qtree_render qtree_taskplan CLI11::CLI11 nlohmann_json::nlohmann_json)
+target_link_libraries(qtree_cli PUBLIC qtree_oracle qtree_render CLI11::CLI11 nlohmann_json::nlohmann_json)
 
 add_executable(qtree src/cli/main.cc)
 target_link_libraries(qtree PRIVATE qtree_cli)
@@ -110,7 +114,8 @@ qtree_test(taskplan_tests tests/taskplan/synthetic_oracle_test.cc tests/taskplan
 qtree_test(control_tests tests/control/geometry_test.cc tests/control/stpik_test.cc)
 qtree_test(motion_tests tests/motion/relocator_test.cc tests/motion/cartesian_planner_test.cc)
 qtree_test(render_tests tests/render/renderer_test.cc)
-qtree_test(cli_tests tests/cli/commands_test.cc tests/cli/physics_oracle_test.cc)
+qtree_test(oracle_tests tests/oracle/physics_oracle_test.cc)
+qtree_test(cli_tests tests/cli/commands_test.cc)
 
 # benchmarks (run on demand, never part of ctest)
 add_executable(qtree_bench_world tests/bench/world_bench.cc)

@@ -20,13 +20,15 @@
 #include "scene/scene_loader.h"
 #include "render/renderer.h"
 #include "cli/cli_util.h"
-#include "cli/physics_oracle.h"
+#include "oracle/physics_oracle.h"
 #include "cli/plan_commands.h"
 #include "sim/settle.h"
 #include "sim/world.h"
 #include "taskplan/blocker_search.h"
 
 namespace qtree::cli {
+
+using oracle::PhysicsOracle;
 
 namespace {
 
@@ -332,6 +334,7 @@ int Relocate(const std::string& path, const std::string& object, const std::stri
   j["after"] = prefix;
   j["feasible"] = a.feasible;
   j["reason"] = a.reason;
+  j["refused_at"] = motion::StageName(r.refused_at);
   j["detail"] = r.detail;
   j["blockers"] = a.blockers;
   if (a.feasible) j["destination"] = r.destination;

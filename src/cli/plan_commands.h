@@ -8,12 +8,14 @@
 #include <string>
 #include <vector>
 
-#include "cli/physics_oracle.h"
+#include "oracle/physics_oracle.h"
 #include "motion/relocator.h"
 #include "taskplan/blocker_search.h"
 #include "taskplan/oracle.h"
 
 namespace qtree::cli {
+
+using oracle::PhysicsOracle;
 
 // Options shared by plan, analyze and bench.
 struct PlanArgs {

@@ -234,6 +234,16 @@ std::vector<std::vector<std::string>> MinimalSets(std::vector<std::vector<std::s
   return out;
 }
 
+const char* StageName(Stage stage) {
+  switch (stage) {
+    case Stage::kNone: return "none";
+    case Stage::kPlanning: return "planning";
+    case Stage::kCheck: return "stpik_check";
+    case Stage::kPhysics: return "physics";
+  }
+  return "?";
+}
+
 Relocator::Relocator(const scene::SceneSpec& scene, RelocationOptions options)
     : scene_(scene), options_(std::move(options)) {
   options_.stpik.Validate();
@@ -246,6 +256,7 @@ Relocation Relocator::Relocate(sim::World& world, const std::string& object,
   Relocation out;
   if (destinations.empty()) {
     out.reason = "no_place";
+    out.refused_at = Stage::kPlanning;
     out.detail = "no free place to put the object";
     return out;
   }
@@ -253,6 +264,7 @@ Relocation Relocator::Relocate(sim::World& world, const std::string& object,
   const int body = world.BodyId(object);
   if (spec == nullptr || body < 0) {
     out.reason = "unknown_object";
+    out.refused_at = Stage::kPlanning;
     out.detail = "no object named '" + object + "'";
     return out;
   }
@@ -323,6 +335,7 @@ Relocation Relocator::Relocate(sim::World& world, const std::string& object,
 
   std::vector<std::vector<std::string>> blockers;
   std::string last_reason = "occluded", last_detail;
+  Stage last_stage = Stage::kPlanning;  // where the reported refusal happened
   int physics_tries = 0;
   out.timing["grasps"] = 0.0;
   for (const GraspCandidate& g : candidates) {
@@ -361,6 +374,7 @@ Relocation Relocator::Relocate(sim::World& world, const std::string& object,
     out.timing["planning"] += Seconds(t0);
     if (to_pre.status != PlanStatus::kOk || !down_ok) {
       last_reason = "no_path";
+      last_stage = Stage::kPlanning;
       last_detail = std::string("no collision-free tool path to the pre-grasp (") +
                     PlanStatusName(to_pre.status) + ")";
       continue;
@@ -373,6 +387,7 @@ Relocation Relocator::Relocate(sim::World& world, const std::string& object,
     // then the carry and retreat to each destination
     auto refused_by_check = [&](const std::string& phase, const control::TrackResult& check) {
       last_reason = ReasonOf(check.status);
+      last_stage = Stage::kCheck;
       char at[64];
       std::snprintf(at, sizeof at, " at %.1f s", check.time);
       last_detail = "STPIK check, " + phase + at + ": " + check.reason;
@@ -413,6 +428,8 @@ Relocation Relocator::Relocate(sim::World& world, const std::string& object,
       out.timing["planning"] += Seconds(t0);
       if (carry.status != PlanStatus::kOk || !set_down_ok) {
         last_reason = "no_path";
+        last_stage = Stage::kPlanning;
+      last_stage = Stage::kPlanning;
         last_detail = std::string("no collision-free carry (") + PlanStatusName(carry.status) + ")";
         if (!carry.blocking.empty()) blockers.push_back({carry.blocking});
         continue;
@@ -607,6 +624,7 @@ Relocation Relocator::Relocate(sim::World& world, const std::string& object,
         return out;
       }
       last_reason = failure;
+      last_stage = Stage::kPhysics;
       last_detail = failure_detail;
       out.trajectory.clear();
       world.SetWeld(object, false);
@@ -625,6 +643,7 @@ Relocation Relocator::Relocate(sim::World& world, const std::string& object,
                  blockers.end());
   out.blockers = MinimalSets(blockers);
   out.reason = last_reason;
+  out.refused_at = last_stage;
   out.detail = last_detail.empty() ? (blockers.empty() ? "no side grasp can reach the object"
                                                        : "every approach is blocked")
                                    : last_detail;

@@ -58,6 +58,16 @@ struct RelocationOptions {
 };
 
 // The answer for one relocation.
+// The stage of a relocation attempt that refused it.
+enum class Stage {
+  kNone,      // not refused
+  kPlanning,  // grasp candidates, corridors and blockers, OMPL tool paths
+  kCheck,     // the STPIK check of the whole arm
+  kPhysics,   // execution in MuJoCo, judged by the contacts
+};
+// "none", "planning", "stpik_check", "physics".
+const char* StageName(Stage stage);
+
 struct Relocation {
   bool feasible = false;
   std::string reason;  // "" when feasible: occluded, no_path, no_ik, joint_limit, collision,
@@ -69,6 +79,7 @@ struct Relocation {
   std::vector<sim::ArmVector> trajectory;          // executed joint positions per control step
   double approach_yaw = 0.0;                       // heading of the approach used
   std::array<double, 2> destination = {0.0, 0.0};  // where the object was put
+  Stage refused_at = Stage::kNone;                 // the stage whose refusal is reported
 };
 
 // Relocates objects of a scene in a world whose arm is at home.

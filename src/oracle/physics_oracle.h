@@ -2,6 +2,7 @@
 // with motion's relocator (kept here so that taskplan never sees MuJoCo or OMPL).
 #pragma once
 
+#include <atomic>
 #include <map>
 #include <memory>
 #include <mutex>
@@ -13,7 +14,7 @@
 #include "sim/world.h"
 #include "taskplan/oracle.h"
 
-namespace qtree::cli {
+namespace qtree::oracle {
 
 // Answers "relocate X after these" by replaying the prefix in MuJoCo (from cached snapshots)
 // and relocating X: an obstacle goes to the first free relocation slot that works, the target
@@ -46,6 +47,8 @@ class PhysicsOracle : public taskplan::FeasibilityOracle {
     double seconds = 0.0;
   };
   const std::vector<CallRecord>& calls() const { return calls_; }
+  // Relocations run to reach a prefix that no snapshot held (not counted as calls).
+  int prefix_relocations() const { return prefix_relocations_; }
 
  protected:
   taskplan::Answer DoAsk(const taskplan::Sequence& relocated, const std::string& object) override;
@@ -79,9 +82,10 @@ class PhysicsOracle : public taskplan::FeasibilityOracle {
   std::vector<Worker> workers_;  // the first is the one world() shows; the rest made on demand
   mutable std::mutex snapshots_mutex_;
   std::map<std::string, sim::Snapshot> after_;  // state after each feasible prefix
+  std::atomic<int> prefix_relocations_{0};
   std::string hash_;
   motion::Relocation last_;
   std::vector<CallRecord> calls_;
 };
 
-}  // namespace qtree::cli
+}  // namespace qtree::oracle

@@ -1,5 +1,7 @@
 // The physics-backed feasibility oracle.
-#include "cli/physics_oracle.h"
+#include "oracle/physics_oracle.h"
+
+#include "oracle/options_key.h"
 
 #include <atomic>
 #include <cstdio>
@@ -7,7 +9,7 @@
 #include <sstream>
 #include <thread>
 
-namespace qtree::cli {
+namespace qtree::oracle {
 
 namespace {
 
@@ -36,20 +38,10 @@ PhysicsOracle::PhysicsOracle(const scene::SceneSpec& scene, motion::RelocationOp
     : scene_(scene), options_(options), threads_(std::max(1, threads)) {
   workers_.push_back(MakeWorker());
   after_[""] = workers_.front().world->Save();
-  // everything the answers depend on: the scene file, the arm model and the options
+  // everything the answers depend on: the scene file, the arm model and every option
   uint64_t h = Fnv(FileBytes(scene.source_file));
   h = Fnv(FileBytes(scene::ArmModelPath()), h);
-  // (kAnswersRevision changes with the relocation logic itself)
-  char opts[512];
-  std::snprintf(opts, sizeof opts, "%d %d %g %g %g %g %g %g %g %g %d %g %g %g %d %g",
-                motion::kAnswersRevision, options.physics, options.linear_speed, options.angular_speed,
-                options.careful_linear_speed, options.careful_angular_speed, options.check_rate,
-                options.homing_speed, options.safe_height, options.close_time, options.grasp.headings,
-                options.grasp.max_off_bearing, options.grasp.standoff, options.grasp.lift,
-                options.physics_attempts, options.freeze_margin);
-  std::string unperceived;
-  for (const std::string& n : options.unperceived) unperceived += n + ",";
-  h = Fnv(opts + unperceived, h);
+  h = Fnv(SerializeOptions(options), h);
   char hex[32];
   std::snprintf(hex, sizeof hex, "scene:%016llx", static_cast<unsigned long long>(h));
   hash_ = hex;
@@ -86,6 +78,7 @@ bool PhysicsOracle::Reach(Worker& worker, const taskplan::Sequence& prefix, std:
   sim::World& world = *worker.world;
   world.Restore(start);
   for (size_t i = known; i < prefix.size(); ++i) {
+    ++prefix_relocations_;
     const motion::Relocation r =
         worker.relocator->Relocate(world, prefix[i], motion::FreeDestinations(world, scene_, prefix[i]));
     if (!r.feasible) {
@@ -113,11 +106,10 @@ PhysicsOracle::Outcome PhysicsOracle::Compute(Worker& worker, const taskplan::Se
   const motion::Relocation& r = out.relocation;
   out.recorded = true;
   out.record.seconds = r.timing.count("total") != 0 ? r.timing.at("total") : 0.0;
-  auto spent = [&](const char* phase) { return r.timing.count(phase) != 0 && r.timing.at(phase) > 0.0; };
-  out.record.outcome = r.feasible            ? "feasible"
-                       : spent("physics")     ? "refused_in_physics"
-                       : spent("stpik_check") ? "refused_in_check"
-                                              : "refused_in_planning";
+  out.record.outcome = r.feasible                              ? "feasible"
+                       : r.refused_at == motion::Stage::kPhysics ? "refused_in_physics"
+                       : r.refused_at == motion::Stage::kCheck   ? "refused_in_check"
+                                                                 : "refused_in_planning";
   out.answer.feasible = r.feasible;
   out.answer.reason = r.reason;
   out.answer.blockers = r.blockers;
@@ -178,4 +170,4 @@ std::vector<taskplan::Answer> PhysicsOracle::DoAskMany(const std::vector<taskpla
   return answers;
 }
 
-}  // namespace qtree::cli
+}  // namespace qtree::oracle

@@ -1,0 +1,178 @@
+// Tests for physics_oracle.
+#include "oracle/physics_oracle.h"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <filesystem>
+#include <functional>
+#include <set>
+
+#include "cli/plan_commands.h"
+#include "scene/scene_loader.h"
+#include "test_util.h"
+
+namespace qtree::oracle {
+namespace {
+
+using qtree::testing::DataPath;
+
+// A batch answered on two worlds gives the same answers, records and counts as on one, even
+// when a question needs a prefix that another question of the batch is computing.
+TEST(PhysicsOracle, ABatchOnTwoWorldsAnswersAsOnOne) {
+  const scene::SceneSpec s = scene::LoadScene(DataPath("scenes/free_test.yaml"));
+  const std::vector<taskplan::Question> batch = {
+      {{}, "B"}, {{}, "target"}, {{"B"}, "target"}, {{}, "B"}};
+  std::vector<std::vector<taskplan::Answer>> answers;
+  std::vector<std::vector<std::string>> outcomes;
+  for (int threads : {1, 2}) {
+    PhysicsOracle oracle(s, cli::RelocationOptionsOf(false), threads);
+    answers.push_back(oracle.AskMany(batch));
+    EXPECT_EQ(oracle.computed_calls(), 3) << threads;  // the repeated question is asked once
+    std::vector<std::string> o;
+    for (const auto& c : oracle.calls()) o.push_back(c.outcome);
+    outcomes.push_back(o);
+    // the states reached agree: the world after B shows B at its slot in both
+    std::string why;
+    ASSERT_TRUE(oracle.ShowStateAfter({"B"}, &why)) << why;
+  }
+  ASSERT_EQ(answers[0].size(), 4u);
+  EXPECT_EQ(answers[0], answers[1]);
+  EXPECT_EQ(outcomes[0], outcomes[1]);
+  EXPECT_TRUE(answers[0][0].feasible);   // B is free
+  EXPECT_FALSE(answers[0][1].feasible);  // the target waits for B
+  const auto& blockers = answers[0][1].blockers;
+  EXPECT_NE(std::find(blockers.begin(), blockers.end(), std::vector<std::string>{"B"}), blockers.end());
+  EXPECT_TRUE(answers[0][2].feasible);   // and is free after it
+  EXPECT_EQ(answers[0][3], answers[0][0]);
+}
+
+}  // namespace
+}  // namespace qtree::oracle
+
+namespace qtree::oracle {
+namespace {
+
+// What the blocker-guided search assumes of the motion layer, tested where the bundled scenes
+// reach (planning and STPIK check): monotonicity, one object at a time. At every feasible
+// prefix P, is an object feasible after P still feasible after P and any other object feasible
+// there? Scenario 2 is the one with a free object beside its chain (O10), and it is not: once
+// O5 is set down in its slot, the carry of O10 to the next free slot runs into it.
+TEST(PhysicsOracle, Scenario2BreaksMonotonicityWhereASetDownBlocksACarry) {
+  const scene::SceneSpec s = scene::LoadScene(DataPath("scenes/scenario2.yaml"));
+  PhysicsOracle oracle(s, cli::RelocationOptionsOf(true), 2);
+  std::vector<std::string> objects = oracle.Obstacles();
+  objects.push_back(oracle.Target());
+  std::vector<std::string> broken;
+  int checked = 0;
+  std::function<void(const taskplan::Sequence&)> visit = [&](const taskplan::Sequence& prefix) {
+    std::vector<taskplan::Question> batch;
+    for (const std::string& x : objects) {
+      if (std::find(prefix.begin(), prefix.end(), x) == prefix.end()) batch.push_back({prefix, x});
+    }
+    const std::vector<taskplan::Answer> here = oracle.AskMany(batch);
+    for (size_t y = 0; y < batch.size(); ++y) {
+      if (!here[y].feasible || batch[y].object == oracle.Target()) continue;
+      taskplan::Sequence next = prefix;
+      next.push_back(batch[y].object);
+      for (size_t x = 0; x < batch.size(); ++x) {
+        if (x == y || !here[x].feasible) continue;
+        ++checked;
+        if (!oracle.Ask(next, batch[x].object).feasible) {
+          std::string p;
+          for (const std::string& n : next) p += n + " ";
+          broken.push_back(batch[x].object + " after " + p);
+        }
+      }
+      visit(next);
+    }
+  };
+  visit({});
+  EXPECT_GT(checked, 5);
+  EXPECT_EQ(broken, (std::vector<std::string>{"O10 after O6 O3 O5 "}));
+}
+
+}  // namespace
+}  // namespace qtree::oracle
+
+namespace qtree::oracle {
+namespace {
+
+scene::SceneSpec Scene(const char* name) {
+  return scene::LoadScene(DataPath(std::string("scenes/") + name + ".yaml"));
+}
+
+// The cache key covers every option: changing any one, nested or not, gives another key, and
+// a cache written under one set of options is not read under another.
+TEST(PhysicsOracle, ACacheKeyChangesWithEveryOption) {
+  const scene::SceneSpec s = Scene("free_test");
+  const motion::RelocationOptions base = cli::RelocationOptionsOf(true);
+  std::vector<std::function<void(motion::RelocationOptions&)>> changes = {
+      [](auto& o) { o.grasp.headings = 8; },
+      [](auto& o) { o.hand.wrist_back = 0.31; },
+      [](auto& o) { o.planner.max_iterations = 3000; },
+      [](auto& o) { o.stpik.path_orientation_tolerance = 6.0; },
+      [](auto& o) { o.stpik.limit_speed = false; },
+      [](auto& o) { o.place_tolerance = 0.03; },
+      [](auto& o) { o.freeze_margin = 0.1; },
+      [](auto& o) { o.unperceived = {"B"}; },
+      [](auto& o) { o.physics = true; }};
+  const std::string key = PhysicsOracle(s, base).ContentHash();
+  EXPECT_EQ(PhysicsOracle(s, base, 2).ContentHash(), key);  // threads change no answer
+  std::set<std::string> keys = {key};
+  for (const auto& change : changes) {
+    motion::RelocationOptions o = base;
+    change(o);
+    keys.insert(PhysicsOracle(s, o).ContentHash());
+  }
+  EXPECT_EQ(keys.size(), changes.size() + 1);
+
+  const std::string path = qtree::testing::TempDir("oracle_cache") + "/cache.json";
+  {
+    PhysicsOracle first(s, base);
+    first.Ask({}, "B");
+    first.SaveCache(path);
+  }
+  EXPECT_FALSE(std::filesystem::exists(path + ".tmp"));  // written in place atomically
+  PhysicsOracle same(s, base);
+  EXPECT_EQ(same.LoadCache(path), 1);
+  same.Ask({}, "B");
+  EXPECT_EQ(same.computed_calls(), 0);
+  motion::RelocationOptions stricter = base;
+  stricter.stpik.obstacle_threshold = 0.035;
+  PhysicsOracle stale(s, stricter);
+  EXPECT_EQ(stale.LoadCache(path), 0);
+}
+
+// A prefix is relocated once: its state is kept for every later question after it.
+TEST(PhysicsOracle, PrefixStatesAreReused) {
+  const scene::SceneSpec s = Scene("scenario1");
+  PhysicsOracle o(s, cli::RelocationOptionsOf(true));
+  EXPECT_TRUE(o.Ask({}, "O3").feasible);
+  EXPECT_TRUE(o.Ask({"O3"}, "O5").feasible);
+  EXPECT_EQ(o.prefix_relocations(), 0);  // the state after O3 came from O3's own answer
+  PhysicsOracle cold(s, cli::RelocationOptionsOf(true));
+  cold.Ask({"O3", "O5"}, "O4");
+  EXPECT_EQ(cold.prefix_relocations(), 2);
+  cold.Ask({"O3", "O5"}, "target");
+  cold.Ask({"O3"}, "O4");
+  EXPECT_EQ(cold.prefix_relocations(), 2);
+  EXPECT_EQ(cold.computed_calls(), 3);
+}
+
+// Each computed call is recorded with the stage that refused it, from the typed result.
+TEST(PhysicsOracle, CallsAreRecordedByTheStageThatRefused) {
+  const scene::SceneSpec s = Scene("scenario3");
+  PhysicsOracle o(s, cli::RelocationOptionsOf(true));
+  o.Ask({}, "O8");      // every approach blocked: planning
+  o.Ask({}, "target");  // clear approaches held off in the check
+  o.Ask({}, "O7");      // feasible
+  ASSERT_EQ(o.calls().size(), 3u);
+  EXPECT_EQ(o.calls()[0].outcome, "refused_in_planning");
+  EXPECT_EQ(o.last().refused_at, motion::Stage::kNone);
+  EXPECT_EQ(o.calls()[2].outcome, "feasible");
+  EXPECT_EQ(o.calls()[1].outcome, "refused_in_check");
+}
+
+}  // namespace
+}  // namespace qtree::oracle
