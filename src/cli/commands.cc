@@ -147,9 +147,32 @@ int RenderPlan(const RenderArgs& args) {
   std::vector<InputProblem> problems;
   for (const auto& x : plan["sequence"]) {
     if (!x.is_string() || s.Find(x.get<std::string>()) == nullptr) {
-      problems.push_back({args.plan, 0, 0, "\"sequence\" names " + x.dump() + ", not an object of " + args.scene});
+      problems.push_back({args.plan, 0, 0, "\"sequence\" names " + x.dump(-1, ' ', false, ordered_json::error_handler_t::replace).substr(0, 80) +
+                                               ", not an object of " + args.scene});
+    } else if (std::find(sequence.begin(), sequence.end(), x.get<std::string>()) != sequence.end()) {
+      problems.push_back({args.plan, 0, 0, "\"sequence\" names " + x.get<std::string>() + " twice"});
     } else {
       sequence.push_back(x.get<std::string>());
+    }
+  }
+  // the recorded steps, when given: one per relocation, each with positions of 3 numbers
+  if (plan.contains("steps")) {
+    const ordered_json& steps = plan["steps"];
+    if (!steps.is_array() || steps.size() > plan["sequence"].size()) {
+      problems.push_back({args.plan, 0, 0, "\"steps\": expected a list with one entry per relocation"});
+    } else {
+      for (size_t k = 0; k < steps.size(); ++k) {
+        const std::string at = "\"steps\"[" + std::to_string(k) + "].positions";
+        if (!steps[k].is_object() || !steps[k].contains("positions") || !steps[k]["positions"].is_object()) {
+          problems.push_back({args.plan, 0, 0, at + ": expected a map from object name to [x, y, z]"});
+          continue;
+        }
+        for (const auto& [name, p] : steps[k]["positions"].items()) {
+          const bool ok = p.is_array() && p.size() == 3 &&
+                          std::all_of(p.begin(), p.end(), [](const ordered_json& v) { return v.is_number(); });
+          if (!ok) problems.push_back({args.plan, 0, 0, at + "." + name.substr(0, 64) + ": expected [x, y, z] in m"});
+        }
+      }
     }
   }
   if (!problems.empty()) throw InputError(problems);
@@ -447,7 +470,7 @@ int Run(int argc, char** argv) {
   synth->require_subcommand(1);
   int synth_objects = 20, synth_level = 5;
   CLI::App* synth_gen = synth->add_subcommand("generate", "write a random problem with a unique optimum");
-  synth_gen->add_option("--objects", synth_objects, "number of obstacles (1..1000)")->required();
+  synth_gen->add_option("--objects", synth_objects, "number of obstacles (1..500)")->required();
   synth_gen->add_option("--level", synth_level, "level of the unique optimum (2..objects+1)")->required();
   synth_gen->add_option("--seed", seed, "random seed")->required();
   synth_gen->add_option("-o,--out", out_path, "output YAML file (default stdout)");
@@ -493,6 +516,13 @@ int Run(int argc, char** argv) {
     return static_cast<int>(ExitCode::kBadInput);
   } catch (const sim::SimError& e) {
     std::cerr << "error: " << e.what() << "\n";
+    return static_cast<int>(ExitCode::kBadInput);
+  } catch (const std::filesystem::filesystem_error& e) {
+    // a path the user gave that the system refused (a loop, too long, no permission)
+    std::cerr << "error: " << e.what() << "\n";
+    return static_cast<int>(ExitCode::kBadInput);
+  } catch (const std::bad_alloc&) {
+    std::cerr << "error: out of memory: the input asks for more than this machine has\n";
     return static_cast<int>(ExitCode::kBadInput);
   } catch (const std::exception& e) {
     std::cerr << "internal error: " << e.what() << "\n";

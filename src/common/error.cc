@@ -33,11 +33,25 @@ InputError::InputError(const std::string& message)
     : InputError(std::vector<InputProblem>{InputProblem{"", 0, 0, message}}) {}
 
 void ProblemList::Add(int line0, int column0, const std::string& message) {
-  problems_.push_back(InputProblem{file_, line0 + 1, column0 + 1, message});
+  const InputProblem p{file_, line0 + 1, column0 + 1, message};
+  for (const InputProblem& q : problems_) {
+    if (q.line == p.line && q.column == p.column && q.message == p.message) return;  // said already
+  }
+  problems_.push_back(p);
 }
 
 void ProblemList::ThrowIfAny() const {
   if (!problems_.empty()) throw InputError(problems_);
+}
+
+bool IsValidName(const std::string& name) {
+  if (name.empty() || name.size() > kMaxNameLength) return false;
+  auto letter = [](char c) { return (c >= 'A' && c <= 'Z') || (c >= 'a' && c <= 'z'); };
+  if (!letter(name[0])) return false;
+  for (char c : name) {
+    if (!letter(c) && !(c >= '0' && c <= '9') && c != '_' && c != '-') return false;
+  }
+  return true;
 }
 
 }  // namespace qtree

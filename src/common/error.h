@@ -51,6 +51,17 @@ class ProblemList {
   std::vector<InputProblem> problems_;
 };
 
+// Longest name of an object, camera, scene or synthetic object.
+constexpr size_t kMaxNameLength = 64;
+
+// Whether `name` is 1 to kMaxNameLength letters, digits, '_' or '-', starting with a letter
+// (such names are safe in MJCF, JSON keys, cache keys and file names).
+bool IsValidName(const std::string& name);
+
+// The same rule in words, for messages.
+constexpr const char* kNameRule =
+    "a name of 1 to 64 letters, digits, '_' or '-', starting with a letter";
+
 // The exit codes of the qtree executable.
 enum class ExitCode : int {
   kOk = 0,            // success

@@ -1,6 +1,8 @@
 // Checked reading of YAML input.
 #include "common/yaml_reader.h"
 
+#include <map>
+
 #include <cmath>
 #include <fstream>
 #include <sstream>
@@ -25,6 +27,18 @@ MapReader::MapReader(const YAML::Node& node, std::string what, ProblemList* prob
   if (!node_.IsMap()) {
     ok_ = false;
     ProblemAt(node_, what_ + ": expected a map of keys");
+    return;
+  }
+  // YAML forbids a key twice in one map; yaml-cpp would take one of them silently
+  std::map<std::string, int> first_line;
+  for (const auto& entry : node_) {
+    const std::string key = entry.first.IsScalar() ? entry.first.Scalar() : std::string();
+    const int line = entry.first.Mark().line + 1;
+    auto [it, fresh] = first_line.emplace(key, line);
+    if (!fresh) {
+      ProblemAt(entry.first, what_ + "." + key.substr(0, 64) + ": given twice (first on line " +
+                                 std::to_string(it->second) + ")");
+    }
   }
 }
 

@@ -6,7 +6,6 @@
 #include <filesystem>
 #include <limits>
 #include <map>
-#include <regex>
 #include <set>
 
 #include "common/yaml_reader.h"
@@ -60,9 +59,8 @@ ObjectSpec ReadObject(const YAML::Node& node, const std::string& what, bool is_t
   MapReader r(node, what, problems);
   if (!r.ok()) return o;
   o.name = r.String("name", is_target ? "target" : "");
-  static const std::regex kNamePattern("[A-Za-z][A-Za-z0-9_-]*");
-  if (!o.name.empty() && !std::regex_match(o.name, kNamePattern)) {
-    r.Problem("name", "expected a name of letters, digits, '_' or '-', starting with a letter");
+  if (!o.name.empty() && !IsValidName(o.name)) {
+    r.Problem("name", std::string("expected ") + kNameRule);
   } else if (IsReservedName(o.name)) {
     r.Problem("name", "'" + o.name + "' is reserved for the model's own parts");
   }
@@ -320,7 +318,15 @@ SceneSpec LoadScene(const std::string& path) {
   MapReader r(root, "scene", &problems);
   if (!r.ok()) problems.ThrowIfAny();
 
-  s.name = r.String("name", fs::path(path).stem().string(), true);
+  // the name becomes a folder under renders/: the same rule as object names; the default, the
+  // file's stem, made to fit it
+  std::string stem = fs::path(path).stem().string().substr(0, kMaxNameLength);
+  for (char& c : stem) {
+    if (!IsValidName(std::string("a") + c)) c = '_';
+  }
+  if (stem.empty() || !IsValidName(stem)) stem = "scene_" + stem;
+  s.name = r.String("name", stem.substr(0, kMaxNameLength), true);
+  if (r.Has("name") && !IsValidName(s.name)) r.Problem("name", std::string("expected ") + kNameRule);
 
   // table
   if (YAML::Node n = r.Child("table", true); n.IsDefined()) {
@@ -437,6 +443,7 @@ SceneSpec LoadScene(const std::string& path) {
         MapReader c(n[i], "cameras[" + std::to_string(i) + "]", &problems);
         CameraSpec cam;
         cam.name = c.String("name");
+        if (c.Has("name") && !IsValidName(cam.name)) c.Problem("name", std::string("expected ") + kNameRule);
         std::vector<double> p = c.Numbers("position", 3), l = c.Numbers("lookat", 3);
         cam.position = {p[0], p[1], p[2]};
         cam.lookat = {l[0], l[1], l[2]};

@@ -6,6 +6,7 @@
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <stdexcept>
+#include <unistd.h>
 
 namespace qtree::taskplan {
 
@@ -133,7 +134,8 @@ void FeasibilityOracle::SaveCache(const std::string& path) const {
                               {"blockers", e.answer.blockers}});
     }
   }
-  const std::string tmp = path + ".tmp";
+  // a temporary file of this process's own, renamed over the cache: readers never see half
+  const std::string tmp = path + ".tmp." + std::to_string(::getpid());
   std::ofstream out(tmp);
   out << j.dump() << "\n";
   out.close();

@@ -131,7 +131,9 @@ Sequence UniqueOptimum(const SyntheticProblem& p, int level) {
 }  // namespace
 
 SyntheticProblem GenerateSynthetic(int objects, int level, uint64_t seed) {
-  if (objects < 1 || objects > 1000) throw InputError("--objects: expected 1 to 1000");
+  if (objects < 1 || objects > static_cast<int>(kMaxSyntheticObjects)) {
+    throw InputError("--objects: expected 1 to " + std::to_string(kMaxSyntheticObjects));
+  }
   if (level < 2 || level > std::min(objects + 1, 60)) {
     throw InputError("--level: expected 2 to " + std::to_string(std::min(objects + 1, 60)) +
                      " for " + std::to_string(objects) + " objects");

@@ -22,7 +22,7 @@ struct SyntheticProblem {
 };
 
 // A problem of `objects` obstacles whose unique optimum has `level` relocations (the target's
-// included). Deterministic in `seed`. Throws InputError when objects is not 1..1000 or level
+// included). Deterministic in `seed`. Throws InputError when objects is not 1..500 or level
 // not 2..min(objects + 1, 60), or when no draw of 10000 qualifies.
 SyntheticProblem GenerateSynthetic(int objects, int level, uint64_t seed);
 

@@ -50,6 +50,7 @@ SyntheticOracle SyntheticOracle::FromFile(const std::string& path) {
   MapReader r(root, "synthetic oracle", &problems);
   if (!r.ok()) problems.ThrowIfAny();
   const std::string target = r.String("target");
+  if (r.Has("target") && !IsValidName(target)) r.Problem("target", std::string("expected ") + kNameRule);
   std::vector<std::string> objects;
   std::set<std::string> known;
   if (YAML::Node n = r.Child("objects", true); n.IsDefined()) {
@@ -57,8 +58,11 @@ SyntheticOracle SyntheticOracle::FromFile(const std::string& path) {
       r.ProblemAt(n, "objects: expected a list of names");
     } else {
       for (const YAML::Node& o : n) {
-        if (!o.IsScalar() || o.Scalar().empty()) {
-          r.ProblemAt(o, "objects: expected a name");
+        if (!o.IsScalar() || !IsValidName(o.Scalar())) {
+          r.ProblemAt(o, std::string("objects: expected ") + kNameRule);
+        } else if (objects.size() >= kMaxSyntheticObjects) {
+          r.ProblemAt(o, "objects: expected at most " + std::to_string(kMaxSyntheticObjects) + " objects");
+          break;
         } else if (o.Scalar() == target) {
           r.ProblemAt(o, "objects: the target '" + target + "' must not be listed as an obstacle");
         } else if (!known.insert(o.Scalar()).second) {

@@ -10,6 +10,9 @@
 
 namespace qtree::taskplan {
 
+// The most obstacles a synthetic problem may have (the planners stay within seconds).
+constexpr size_t kMaxSyntheticObjects = 500;
+
 // Feasibility from access sets: X is relocatable once every object of one of its sets was
 // relocated (the order does not matter, the paper's Assumption 2). Objects not in `access` are
 // never relocatable.
