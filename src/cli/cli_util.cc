@@ -2,8 +2,11 @@
 #include "cli/cli_util.h"
 
 #include <filesystem>
-#include <fstream>
+#include <sys/wait.h>
 #include <unistd.h>
+
+#include <cstdlib>
+#include <fstream>
 
 #include "common/error.h"
 
@@ -49,6 +52,37 @@ void WritePngInPlace(const render::Image& image, const std::string& path) {
   const std::string tmp = path + ".tmp." + std::to_string(::getpid()) + ".png";
   render::WritePng(image, tmp);
   fs::rename(tmp, path);
+}
+
+std::string FindProgram(const std::string& name) {
+  const char* path = std::getenv("PATH");
+  std::string dirs = path != nullptr ? path : "/usr/bin:/bin";
+  size_t start = 0;
+  while (start <= dirs.size()) {
+    const size_t end = std::min(dirs.find(':', start), dirs.size());
+    const fs::path candidate = fs::path(dirs.substr(start, end - start)) / name;
+    if (end > start && ::access(candidate.c_str(), X_OK) == 0 && fs::is_regular_file(candidate)) {
+      return candidate.string();
+    }
+    start = end + 1;
+  }
+  return "";
+}
+
+int RunProgram(const std::vector<std::string>& argv) {
+  if (argv.empty() || argv[0].empty()) return -1;
+  std::vector<char*> args;
+  for (const std::string& a : argv) args.push_back(const_cast<char*>(a.c_str()));
+  args.push_back(nullptr);
+  const pid_t pid = ::fork();
+  if (pid < 0) return -1;
+  if (pid == 0) {
+    ::execv(args[0], args.data());
+    ::_exit(127);
+  }
+  int status = 0;
+  if (::waitpid(pid, &status, 0) < 0) return -1;
+  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
 }
 
 }  // namespace qtree::cli

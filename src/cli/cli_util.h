@@ -21,6 +21,13 @@ void WritePngInPlace(const render::Image& image, const std::string& path);
 // Refuses (InputError) an output path whose folder does not exist, before any work.
 void CheckOutputFolder(const std::string& path);
 
+// The full path of a program found on PATH, or "" when there is none.
+std::string FindProgram(const std::string& name);
+
+// Runs a program with these arguments (argv[0] its path) without a shell and waits for it;
+// returns its exit code (-1 when it could not run or ended by a signal).
+int RunProgram(const std::vector<std::string>& argv);
+
 // Seconds since construction.
 class Stopwatch {
  public:

@@ -180,7 +180,7 @@ int RenderPlan(const RenderArgs& args) {
   if (args.width < 16 || args.height < 16 || args.width > 4096 || args.height > 4096) {
     throw InputError("--width/--height: expected 16 to 4096 pixels");
   }
-  if (!args.video.empty() && std::system("command -v ffmpeg >/dev/null 2>&1") != 0) {
+  if (!args.video.empty() && FindProgram("ffmpeg").empty()) {
     throw InputError("--video: ffmpeg is not installed");
   }
   const fs::path out(args.out_dir);
@@ -276,9 +276,11 @@ int RenderPlan(const RenderArgs& args) {
     if (ec) throw InputError({InputProblem{args.out_dir, 0, 0, "cannot write in the output folder"}});
   }
   if (!args.video.empty()) {
-    const std::string cmd = "ffmpeg -loglevel error -y -framerate " + std::to_string(args.fps) + " -i '" +
-                            (out / "frame_%05d.png").string() + "' -pix_fmt yuv420p '" + args.video + "'";
-    if (std::system(cmd.c_str()) != 0) throw InputError({InputProblem{args.video, 0, 0, "ffmpeg failed"}});
+    // no shell: the paths go to ffmpeg as they are
+    const int rc = RunProgram({FindProgram("ffmpeg"), "-loglevel", "error", "-y", "-framerate",
+                               std::to_string(args.fps), "-i", (out / "frame_%05d.png").string(), "-pix_fmt",
+                               "yuv420p", args.video});
+    if (rc != 0) throw InputError({InputProblem{args.video, 0, 0, "ffmpeg failed (exit " + std::to_string(rc) + ")"}});
   }
   std::fprintf(stderr, "render: %d frames, keyframes.png and plan.json in %s\n", frame, args.out_dir.c_str());
   return static_cast<int>(ExitCode::kOk);
@@ -331,19 +333,9 @@ int MainJob(const std::string& path) {
   return static_cast<int>(ExitCode::kOk);
 }
 
-int Relocate(const std::string& path, const std::string& object, const std::string& after,
+int Relocate(const std::string& path, const std::string& object, const taskplan::Sequence& prefix,
              bool json, bool no_physics) {
   const scene::SceneSpec s = scene::LoadScene(path);
-  taskplan::Sequence prefix;
-  std::string part;
-  for (char c : after + ",") {
-    if (c == ',') {
-      if (!part.empty()) prefix.push_back(part);
-      part.clear();
-    } else {
-      part += c;
-    }
-  }
   for (const std::string& name : prefix) {
     if (s.Find(name) == nullptr) throw InputError("--after: no object named '" + name + "' in " + path);
   }
@@ -477,12 +469,13 @@ int Run(int argc, char** argv) {
   synth_gen->callback([&] { code = SynthGenerate(synth_objects, synth_level, seed, out_path); });
 
   // one motion-layer call, and rendering a plan
-  std::string object_name, after;
+  std::string object_name;
+  std::vector<std::string> after;
   bool no_physics = false;
   CLI::App* relocate = app.add_subcommand("relocate", "ask the motion layer one relocation");
   relocate->add_option("SCENE", scene_path, "scene YAML file")->required();
   relocate->add_option("--object", object_name, "object to relocate")->required();
-  relocate->add_option("--after", after, "objects relocated before, in order (A,B,...)");
+  relocate->add_option("--after", after, "objects relocated before, in order (A,B,...)")->delimiter(',');
   relocate->add_flag("--json", json, "print the answer as JSON");
   relocate->add_flag("--no-physics", no_physics, "plan and STPIK-check only, no MuJoCo run");
   relocate->callback([&] { code = Relocate(scene_path, object_name, after, json, no_physics); });
