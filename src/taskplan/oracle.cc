@@ -6,6 +6,8 @@
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <stdexcept>
+#include <fcntl.h>
+#include <sys/file.h>
 #include <unistd.h>
 
 namespace qtree::taskplan {
@@ -83,22 +85,20 @@ void FeasibilityOracle::ResetCounts() {
   computed_calls_ = 0;
 }
 
-int FeasibilityOracle::LoadCache(const std::string& path) {
+bool FeasibilityOracle::ReadCacheFile(const std::string& path, std::map<std::string, Entry>* loaded,
+                                      bool warn) const {
   std::ifstream in(path);
-  if (!in) return 0;
-  std::map<std::string, Entry> loaded;
+  if (!in) return false;
+  auto warning = [&](const std::string& what) {
+    if (warn) std::fprintf(stderr, "warning: %s: oracle cache %s; rebuilding it\n", path.c_str(), what.c_str());
+    return false;
+  };
   try {
     const json j = json::parse(in);
     if (j.at("format") != kCacheFormat || j.at("version") != kCacheVersion) {
-      std::fprintf(stderr, "warning: %s: oracle cache of another format version; rebuilding it\n",
-                   path.c_str());
-      return 0;
+      return warning("of another format version");
     }
-    if (j.at("content_hash") != ContentHash()) {
-      std::fprintf(stderr, "warning: %s: oracle cache is for other content; rebuilding it\n",
-                   path.c_str());
-      return 0;
-    }
+    if (j.at("content_hash") != ContentHash()) return warning("is for other content");
     for (const json& e : j.at("answers")) {
       Entry entry;
       entry.question.relocated = e.at("sequence").get<Sequence>();
@@ -106,40 +106,62 @@ int FeasibilityOracle::LoadCache(const std::string& path) {
       entry.answer.feasible = e.at("feasible").get<bool>();
       entry.answer.reason = e.at("reason").get<std::string>();
       entry.answer.blockers = e.at("blockers").get<std::vector<std::vector<std::string>>>();
-      loaded[Key(entry.question.relocated, entry.question.object)] = entry;
+      (*loaded)[Key(entry.question.relocated, entry.question.object)] = entry;
     }
   } catch (const std::exception& e) {
-    std::fprintf(stderr, "warning: %s: oracle cache is corrupt (%s); rebuilding it\n",
-                 path.c_str(), e.what());
-    return 0;
+    loaded->clear();
+    return warning(std::string("is corrupt (") + e.what() + ")");
   }
+  return true;
+}
+
+int FeasibilityOracle::LoadCache(const std::string& path) {
+  std::map<std::string, Entry> loaded;
+  if (!ReadCacheFile(path, &loaded, true)) return 0;
   std::lock_guard<std::mutex> lock(mutex_);
   for (auto& [k, entry] : loaded) cache_[k] = entry;
   return static_cast<int>(loaded.size());
 }
 
 void FeasibilityOracle::SaveCache(const std::string& path) const {
+  // processes sharing the file take turns (an advisory lock beside it) and each adds its
+  // answers to what the file holds, so that none is lost
+  const std::string lock_path = path + ".lock";
+  const int lock_fd = ::open(lock_path.c_str(), O_RDWR | O_CREAT, 0644);
+  if (lock_fd >= 0) ::flock(lock_fd, LOCK_EX);
+  std::map<std::string, Entry> merged;
+  ReadCacheFile(path, &merged, false);
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    for (const auto& [key, e] : cache_) merged[key] = e;
+  }
   json j;
   j["format"] = kCacheFormat;
   j["version"] = kCacheVersion;
   j["content_hash"] = ContentHash();
   j["answers"] = json::array();
-  {
-    std::lock_guard<std::mutex> lock(mutex_);
-    for (const auto& [key, e] : cache_) {
-      j["answers"].push_back({{"sequence", e.question.relocated},
-                              {"object", e.question.object},
-                              {"feasible", e.answer.feasible},
-                              {"reason", e.answer.reason},
-                              {"blockers", e.answer.blockers}});
-    }
+  for (const auto& [key, e] : merged) {
+    j["answers"].push_back({{"sequence", e.question.relocated},
+                            {"object", e.question.object},
+                            {"feasible", e.answer.feasible},
+                            {"reason", e.answer.reason},
+                            {"blockers", e.answer.blockers}});
   }
   // a temporary file of this process's own, renamed over the cache: readers never see half
   const std::string tmp = path + ".tmp." + std::to_string(::getpid());
   std::ofstream out(tmp);
   out << j.dump() << "\n";
   out.close();
-  if (out) std::filesystem::rename(tmp, path);
+  std::error_code ec;
+  if (out) std::filesystem::rename(tmp, path, ec);
+  if (!out || ec) {
+    std::filesystem::remove(tmp, ec);
+    std::fprintf(stderr, "warning: %s: cannot write the oracle cache\n", path.c_str());
+  }
+  if (lock_fd >= 0) {
+    ::flock(lock_fd, LOCK_UN);
+    ::close(lock_fd);
+  }
 }
 
 }  // namespace qtree::taskplan

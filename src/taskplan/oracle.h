@@ -74,7 +74,9 @@ class FeasibilityOracle {
   // another format version, for other content, or corrupt, is ignored with a warning on stderr
   // (and overwritten by the next SaveCache). Returns the number of answers loaded.
   int LoadCache(const std::string& path);
-  // Writes every answer known to the cache file (atomically).
+  // Adds every answer known to the cache file, atomically: under an advisory lock
+  // (`path`.lock) the file's own answers are read and kept, so that processes sharing it lose
+  // none. A failure to write is a warning on stderr.
   void SaveCache(const std::string& path) const;
 
   static constexpr int kCacheVersion = 2;
@@ -90,6 +92,9 @@ class FeasibilityOracle {
     Question question;
     Answer answer;
   };
+  // Reads a cache file for this oracle's content into `loaded`; false (with a warning when
+  // `warn`) when it is missing, of another version or content, or corrupt.
+  bool ReadCacheFile(const std::string& path, std::map<std::string, Entry>* loaded, bool warn) const;
   // An unambiguous key: every name length-prefixed.
   static std::string Key(const Sequence& relocated, const std::string& object);
 
