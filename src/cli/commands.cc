@@ -343,7 +343,7 @@ int Relocate(const std::string& path, const std::string& object, const taskplan:
   PhysicsOracle oracle(s, RelocationOptionsOf(no_physics), 1);
   const taskplan::Answer a = oracle.Ask(prefix, object);
   const motion::Relocation& r = oracle.last();
-  if (a.reason == "prefix_infeasible") throw InputError("--after: " + r.detail);
+  if (oracle.last_prefix_infeasible()) throw InputError("--after: " + r.detail);
   ordered_json j;
   j["object"] = object;
   j["after"] = prefix;

@@ -57,17 +57,17 @@ struct TimedPath {
   control::TrackResult check;
 };
 
-std::string ReasonOf(control::TrackStatus s) {
+RelocationStatus ReasonOf(control::TrackStatus s) {
   switch (s) {
-    case control::TrackStatus::kOk: return "";
-    case control::TrackStatus::kJointLimit: return "joint_limit";
-    case control::TrackStatus::kSelfCollision: return "self_collision";
-    case control::TrackStatus::kCollision: return "collision";
-    case control::TrackStatus::kContact: return "collision";
+    case control::TrackStatus::kOk: return RelocationStatus::kFeasible;
+    case control::TrackStatus::kJointLimit: return RelocationStatus::kJointLimit;
+    case control::TrackStatus::kSelfCollision: return RelocationStatus::kSelfCollision;
+    case control::TrackStatus::kCollision: return RelocationStatus::kCollision;
+    case control::TrackStatus::kContact: return RelocationStatus::kCollision;
     case control::TrackStatus::kTrackingError:
-    case control::TrackStatus::kNotReached: return "no_ik";
+    case control::TrackStatus::kNotReached: return RelocationStatus::kNoIk;
   }
-  return "no_ik";
+  return RelocationStatus::kNoIk;
 }
 
 // The objects named in a failure's active tasks ("link_4_col/O3, finger_1_col/O2 ..." -> O3, O2),
@@ -185,7 +185,7 @@ std::map<std::string, std::array<double, 3>> ObjectPositions(const sim::World& w
   return out;
 }
 
-std::string JudgeOutcome(const sim::World& world, const std::string& object,
+RelocationStatus JudgeOutcome(const sim::World& world, const std::string& object,
                          const std::map<std::string, std::array<double, 3>>& start,
                          double peak_z, const std::array<double, 2>& destination,
                          const RelocationOptions& options, std::string* detail) {
@@ -195,24 +195,24 @@ std::string JudgeOutcome(const sim::World& world, const std::string& object,
     const double moved = std::hypot(p[0] - p0[0], p[1] - p0[1], p[2] - p0[2]);
     if (moved > options.others_tolerance) {
       *detail = name + " moved " + std::to_string(static_cast<int>(moved * 1e3)) + " mm";
-      return "disturbed_others";
+      return RelocationStatus::kDisturbedOthers;
     }
   }
   const int body = world.BodyId(object);
   const auto end = world.BodyPosition(body);
   if (peak_z - start.at(object)[2] < options.lift_min) {
     *detail = "the object was not lifted";
-    return "grasp_slipped";
+    return RelocationStatus::kGraspSlipped;
   }
   if (std::hypot(end[0] - destination[0], end[1] - destination[1]) > options.place_tolerance) {
     *detail = "the object ended off its place";
-    return "misplaced";
+    return RelocationStatus::kMisplaced;
   }
   if (world.BodyTilt(body) * 180.0 / M_PI > options.max_tilt_deg) {
     *detail = "the object ended tilted";
-    return "misplaced";
+    return RelocationStatus::kMisplaced;
   }
-  return "";
+  return RelocationStatus::kFeasible;
 }
 
 std::vector<std::vector<std::string>> MinimalSets(std::vector<std::vector<std::string>> sets) {
@@ -232,6 +232,27 @@ std::vector<std::vector<std::string>> MinimalSets(std::vector<std::vector<std::s
     if (!covered) out.push_back(s);
   }
   return out;
+}
+
+const char* StatusName(RelocationStatus status) {
+  switch (status) {
+    case RelocationStatus::kFeasible: return "";
+    case RelocationStatus::kOccluded: return "occluded";
+    case RelocationStatus::kNoGrasp: return "no_grasp";
+    case RelocationStatus::kNoPath: return "no_path";
+    case RelocationStatus::kNoIk: return "no_ik";
+    case RelocationStatus::kJointLimit: return "joint_limit";
+    case RelocationStatus::kSelfCollision: return "self_collision";
+    case RelocationStatus::kCollision: return "collision";
+    case RelocationStatus::kGraspFailed: return "grasp_failed";
+    case RelocationStatus::kGraspSlipped: return "grasp_slipped";
+    case RelocationStatus::kDisturbedOthers: return "disturbed_others";
+    case RelocationStatus::kMisplaced: return "misplaced";
+    case RelocationStatus::kUnstable: return "unstable";
+    case RelocationStatus::kNoPlace: return "no_place";
+    case RelocationStatus::kUnknownObject: return "unknown_object";
+  }
+  return "?";
 }
 
 const char* StageName(Stage stage) {
@@ -255,7 +276,8 @@ Relocation Relocator::Relocate(sim::World& world, const std::string& object,
   const auto start_time = Clock::now();
   Relocation out;
   if (destinations.empty()) {
-    out.reason = "no_place";
+    out.status = RelocationStatus::kNoPlace;
+    out.reason = StatusName(out.status);
     out.refused_at = Stage::kPlanning;
     out.detail = "no free place to put the object";
     return out;
@@ -263,7 +285,8 @@ Relocation Relocator::Relocate(sim::World& world, const std::string& object,
   const scene::ObjectSpec* spec = scene_.Find(object);
   const int body = world.BodyId(object);
   if (spec == nullptr || body < 0) {
-    out.reason = "unknown_object";
+    out.status = RelocationStatus::kUnknownObject;
+    out.reason = StatusName(out.status);
     out.refused_at = Stage::kPlanning;
     out.detail = "no object named '" + object + "'";
     return out;
@@ -334,7 +357,8 @@ Relocation Relocator::Relocate(sim::World& world, const std::string& object,
   };
 
   std::vector<std::vector<std::string>> blockers;
-  std::string last_reason = "occluded", last_detail;
+  RelocationStatus last_reason = RelocationStatus::kOccluded;
+  std::string last_detail;
   Stage last_stage = Stage::kPlanning;  // where the reported refusal happened
   int physics_tries = 0;
   out.timing["grasps"] = 0.0;
@@ -373,7 +397,7 @@ Relocation Relocator::Relocate(sim::World& world, const std::string& object,
     const bool down_ok = with_object.SegmentValid(above_pre, pre, hand);
     out.timing["planning"] += Seconds(t0);
     if (to_pre.status != PlanStatus::kOk || !down_ok) {
-      last_reason = "no_path";
+      last_reason = RelocationStatus::kNoPath;
       last_stage = Stage::kPlanning;
       last_detail = std::string("no collision-free tool path to the pre-grasp (") +
                     PlanStatusName(to_pre.status) + ")";
@@ -427,7 +451,7 @@ Relocation Relocator::Relocate(sim::World& world, const std::string& object,
       const bool set_down_ok = without_object.SegmentValid(above_place, place, carrying);
       out.timing["planning"] += Seconds(t0);
       if (carry.status != PlanStatus::kOk || !set_down_ok) {
-        last_reason = "no_path";
+        last_reason = RelocationStatus::kNoPath;
         last_stage = Stage::kPlanning;
       last_stage = Stage::kPlanning;
         last_detail = std::string("no collision-free carry (") + PlanStatusName(carry.status) + ")";
@@ -473,6 +497,7 @@ Relocation Relocator::Relocate(sim::World& world, const std::string& object,
         // planning only: the object is set down at its place without simulating the move
         world.PlaceBody(object, {destination[0], destination[1], table + 0.5 * spec->height});
         out.feasible = true;
+        out.status = RelocationStatus::kFeasible;
         out.reason.clear();
         out.detail = "planned and checked (no physics)";
         out.timing["total"] = Seconds(start_time);
@@ -516,7 +541,8 @@ Relocation Relocator::Relocate(sim::World& world, const std::string& object,
       kin_phys.SyncPositions(phys);
       control::Stpik loop(&kin_phys, loop_options);
       const std::map<std::string, std::array<double, 3>> start_pos = ObjectPositions(phys, scene_);
-      std::string failure, failure_detail;
+      RelocationStatus failure = RelocationStatus::kFeasible;  // none yet
+      std::string failure_detail;
       double top = xyz[2];
       try {
         phys.SetFingerTargets(0.0);
@@ -527,7 +553,7 @@ Relocation Relocator::Relocate(sim::World& world, const std::string& object,
           failure = ReasonOf(run.status);
           failure_detail = "approach: " + run.reason;
         }
-        if (failure.empty()) {
+        if (failure == RelocationStatus::kFeasible) {
           // close the fingers gently, then let the hand hold what they hold
           const int steps = static_cast<int>(options_.close_time / phys.model()->opt.timestep);
           for (int i = 0; i < steps; ++i) {
@@ -537,13 +563,13 @@ Relocation Relocator::Relocate(sim::World& world, const std::string& object,
           phys.Step(100);
           const std::set<std::string> fingers = FingersOn(phys, object);
           if (fingers.size() < 2) {
-            failure = "grasp_failed";
+            failure = RelocationStatus::kGraspFailed;
             failure_detail = std::to_string(fingers.size()) + " finger(s) touch the object";
           } else {
             phys.SetWeld(object, true);
           }
         }
-        if (failure.empty()) {
+        if (failure == RelocationStatus::kFeasible) {
           loop.SetObstacles(all, {object});
           control::TrackResult run_lift = control::Track(loop, phys, path_lift.path, {object}, false);
           out.trajectory.insert(out.trajectory.end(), run_lift.q.begin(), run_lift.q.end());
@@ -557,11 +583,11 @@ Relocation Relocator::Relocate(sim::World& world, const std::string& object,
             failure = ReasonOf(run_b.status);
             failure_detail = "carry: " + run_b.reason;
           } else if (FingersOn(phys, object).size() < 2) {
-            failure = "grasp_slipped";
+            failure = RelocationStatus::kGraspSlipped;
             failure_detail = "the fingers lost the object during the carry";
           }
         }
-        if (failure.empty()) {
+        if (failure == RelocationStatus::kFeasible) {
           phys.SetWeld(object, false);
           const int steps = static_cast<int>(options_.close_time / phys.model()->opt.timestep);
           for (int i = 0; i < steps; ++i) {
@@ -578,21 +604,21 @@ Relocation Relocator::Relocate(sim::World& world, const std::string& object,
             failure_detail = "retreat: " + run_c.reason;
           }
           // back to the home configuration in joint space, the servos interpolating (as checked)
-          if (failure.empty()) {
+          if (failure == RelocationStatus::kFeasible) {
             const std::vector<double> q0 = phys.ArmQ();
             double span = 0.0;
             for (int k = 0; k < sim::kArmDof; ++k) span = std::max(span, std::abs(kin_phys.home()[k] - q0[k]));
             const int steps =
                 std::max(1, static_cast<int>(span / options_.homing_speed / phys.model()->opt.timestep));
             std::vector<double> target(sim::kArmDof);
-            for (int i = 1; i <= steps + 250 && failure.empty(); ++i) {
+            for (int i = 1; i <= steps + 250 && failure == RelocationStatus::kFeasible; ++i) {
               const double u = std::min(1.0, static_cast<double>(i) / steps);
               for (int k = 0; k < sim::kArmDof; ++k) target[k] = q0[k] + u * (kin_phys.home()[k] - q0[k]);
               phys.SetArmTargets(target);
               phys.Step(1);
               for (const sim::Contact& c : phys.Contacts()) {
                 if (sim::IsArmBody(c.body1) != sim::IsArmBody(c.body2)) {
-                  failure = "collision";
+                  failure = RelocationStatus::kCollision;
                   failure_detail = "homing: the arm touched " + (sim::IsArmBody(c.body1) ? c.body2 : c.body1);
                 }
               }
@@ -601,24 +627,27 @@ Relocation Relocator::Relocate(sim::World& world, const std::string& object,
           phys.Step(100);
         }
       } catch (const sim::SimError& e) {
-        failure = "unstable";
+        failure = RelocationStatus::kUnstable;
         failure_detail = e.what();
       }
       // contacts decide: nobody else moved, no unplanned contact, lifted, placed upright
-      if (failure.empty() || failure == "collision") {
+      if (failure == RelocationStatus::kFeasible || failure == RelocationStatus::kCollision) {
         phys.Step(250);  // let whatever was touched come to rest
         std::string detail;
-        const std::string verdict =
+        const RelocationStatus verdict =
             JudgeOutcome(phys, object, start_pos, top, destination, options_, &detail);
-        if (verdict == "disturbed_others" || (failure.empty() && !verdict.empty())) {
+        if (verdict == RelocationStatus::kDisturbedOthers ||
+            (failure == RelocationStatus::kFeasible && verdict != RelocationStatus::kFeasible)) {
           failure = verdict;
           failure_detail = detail + (failure_detail.empty() ? "" : " (" + failure_detail + ")");
         }
       }
       out.timing["physics"] += Seconds(t0);
-      if (failure.empty()) {
+      if (failure == RelocationStatus::kFeasible) {
         if (reduced) world.CopyStateFrom(phys);
         out.feasible = true;
+        out.status = RelocationStatus::kFeasible;
+        out.reason.clear();
         out.detail = "relocated";
         out.timing["total"] = Seconds(start_time);
         return out;
@@ -642,15 +671,16 @@ Relocation Relocator::Relocate(sim::World& world, const std::string& object,
                                 }),
                  blockers.end());
   out.blockers = MinimalSets(blockers);
-  out.reason = last_reason;
+  out.status = last_reason;
   out.refused_at = last_stage;
   out.detail = last_detail.empty() ? (blockers.empty() ? "no side grasp can reach the object"
                                                        : "every approach is blocked")
                                    : last_detail;
-  if (blockers.empty() && last_reason == "occluded") out.reason = "no_grasp";
+  if (blockers.empty() && last_reason == RelocationStatus::kOccluded) out.status = RelocationStatus::kNoGrasp;
   // objects in the way of some approaches, and the others impossible whatever is moved:
   // occluded (the detail says why the clear approaches failed)
-  if (!out.blockers.empty()) out.reason = "occluded";
+  if (!out.blockers.empty()) out.status = RelocationStatus::kOccluded;
+  out.reason = StatusName(out.status);
   out.timing["total"] = Seconds(start_time);
   return out;
 }

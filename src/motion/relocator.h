@@ -58,6 +58,27 @@ struct RelocationOptions {
 };
 
 // The answer for one relocation.
+// How a relocation attempt ended (its JSON name: StatusName).
+enum class RelocationStatus {
+  kFeasible,         // ""
+  kOccluded,         // "occluded": some approach is blocked by objects
+  kNoGrasp,          // "no_grasp": no side grasp can reach the object
+  kNoPath,           // "no_path": no collision-free tool path
+  kNoIk,             // "no_ik": the arm cannot follow the path (lost it, or never reached)
+  kJointLimit,       // "joint_limit"
+  kSelfCollision,    // "self_collision"
+  kCollision,        // "collision": the arm comes too close to, or touches, something else
+  kGraspFailed,      // "grasp_failed": fewer than two fingers on the object
+  kGraspSlipped,     // "grasp_slipped": the object left the hand, or was not lifted
+  kDisturbedOthers,  // "disturbed_others": another object moved
+  kMisplaced,        // "misplaced": off its place, or tilted there
+  kUnstable,         // "unstable": MuJoCo diverged
+  kNoPlace,          // "no_place": no free relocation slot
+  kUnknownObject,    // "unknown_object"
+};
+// The name in JSON and messages ("" for kFeasible).
+const char* StatusName(RelocationStatus status);
+
 // The stage of a relocation attempt that refused it.
 enum class Stage {
   kNone,      // not refused
@@ -70,7 +91,8 @@ const char* StageName(Stage stage);
 
 struct Relocation {
   bool feasible = false;
-  std::string reason;  // "" when feasible: occluded, no_path, no_ik, joint_limit, collision,
+  RelocationStatus status = RelocationStatus::kOccluded;
+  std::string reason;  // StatusName(status), for JSON: "" when feasible: occluded, no_path, no_ik, joint_limit, collision,
                        // self_collision, grasp_failed, grasp_slipped, disturbed_others,
                        // misplaced, unstable
   std::string detail;  // a sentence on what happened
@@ -126,7 +148,7 @@ std::map<std::string, std::array<double, 3>> ObjectPositions(const sim::World& w
 // above its start), stands within `place_tolerance` of `destination` and upright. Returns ""
 // when all hold, else the reason ("disturbed_others", "grasp_slipped", "misplaced") with a
 // sentence in *detail.
-std::string JudgeOutcome(const sim::World& world, const std::string& object,
+RelocationStatus JudgeOutcome(const sim::World& world, const std::string& object,
                          const std::map<std::string, std::array<double, 3>>& start,
                          double peak_z, const std::array<double, 2>& destination,
                          const RelocationOptions& options, std::string* detail);

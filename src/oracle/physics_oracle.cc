@@ -95,6 +95,7 @@ PhysicsOracle::Outcome PhysicsOracle::Compute(Worker& worker, const taskplan::Se
   Outcome out;
   std::string why;
   if (!Reach(worker, relocated, &why)) {
+    out.prefix_infeasible = true;
     out.answer.reason = "prefix_infeasible";
     out.relocation.reason = out.answer.reason;
     out.relocation.detail = why;
@@ -123,6 +124,7 @@ PhysicsOracle::Outcome PhysicsOracle::Compute(Worker& worker, const taskplan::Se
 
 void PhysicsOracle::Keep(const Outcome& outcome) {
   last_ = outcome.relocation;
+  last_prefix_infeasible_ = outcome.prefix_infeasible;
   if (outcome.recorded) calls_.push_back(outcome.record);
 }
 

@@ -39,6 +39,9 @@ class PhysicsOracle : public taskplan::FeasibilityOracle {
 
   // The full answer of the last computed call (timings, trajectory).
   const motion::Relocation& last() const { return last_; }
+  // Whether the last computed call could not even reach its prefix (some step of it refused;
+  // last().detail says which).
+  bool last_prefix_infeasible() const { return last_prefix_infeasible_; }
 
   // Every computed call (not the cached ones): how it ended and its wall time.
   struct CallRecord {
@@ -63,6 +66,7 @@ class PhysicsOracle : public taskplan::FeasibilityOracle {
   // One computed call: the answer, the motion layer's whole result, the record.
   struct Outcome {
     taskplan::Answer answer;
+    bool prefix_infeasible = false;
     motion::Relocation relocation;
     CallRecord record;
     bool recorded = false;
@@ -85,6 +89,7 @@ class PhysicsOracle : public taskplan::FeasibilityOracle {
   std::atomic<int> prefix_relocations_{0};
   std::string hash_;
   motion::Relocation last_;
+  bool last_prefix_infeasible_ = false;
   std::vector<CallRecord> calls_;
 };
 

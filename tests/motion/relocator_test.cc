@@ -27,6 +27,7 @@ TEST_F(FreeTest, AFreeObstacleIsRelocatedInPhysics) {
   const std::array<double, 2> slot = scene_.zone.slots[0];
   const Relocation r = relocator.Relocate(world, "B", slot);
   ASSERT_TRUE(r.feasible) << r.reason << ": " << r.detail;
+  EXPECT_EQ(r.status, RelocationStatus::kFeasible);
   EXPECT_TRUE(r.reason.empty());
   EXPECT_GT(r.trajectory.size(), 1000u);
   EXPECT_GT(r.timing.at("physics"), 0.0);
@@ -57,7 +58,7 @@ TEST_F(FreeTest, TheOccludedTargetBecomesFeasibleOnceItsBlockerIsMoved) {
   Relocator relocator(scene_, RelocationOptions{});
   const Relocation blocked = relocator.Relocate(world, "target", scene_.target_place);
   EXPECT_FALSE(blocked.feasible);
-  EXPECT_EQ(blocked.reason, "occluded");
+  EXPECT_EQ(blocked.status, RelocationStatus::kOccluded);
   ASSERT_FALSE(blocked.blockers.empty());
   // B alone is one of the alternatives
   bool has_b = false;
@@ -91,7 +92,7 @@ TEST_F(FreeTest, BlockersAreSound) {
     }
     if (!moved_all) continue;  // a set that cannot be relocated itself says nothing
     const Relocation again = relocator.Relocate(world, "target", scene_.target_place);
-    EXPECT_TRUE(again.feasible || again.reason != refused.reason || again.blockers != refused.blockers)
+    EXPECT_TRUE(again.feasible || again.status != refused.status || again.blockers != refused.blockers)
         << "relocating " << set.front() << " changed nothing";
     ++checked;
   }
@@ -105,7 +106,7 @@ TEST_F(FreeTest, SameInputsGiveIdenticalAnswersAndTrajectories) {
     runs.push_back(Relocator(scene_, RelocationOptions{}).Relocate(world, "B", scene_.zone.slots[0]));
   }
   EXPECT_EQ(runs[0].feasible, runs[1].feasible);
-  EXPECT_EQ(runs[0].reason, runs[1].reason);
+  EXPECT_EQ(runs[0].status, runs[1].status);
   ASSERT_EQ(runs[0].trajectory.size(), runs[1].trajectory.size());
   for (size_t i = 0; i < runs[0].trajectory.size(); ++i) {
     ASSERT_EQ(runs[0].trajectory[i], runs[1].trajectory[i]) << i;
@@ -123,10 +124,11 @@ TEST_F(FreeTest, AKnockedOverNeighbourIsJudgedDisturbed) {
   world.Step(500);
   ASSERT_GT(world.BodyTilt(a), 0.3);  // it really fell
   std::string detail;
-  const std::string verdict = JudgeOutcome(world, "B", start, start.at("B")[2] + 0.1,
+  const RelocationStatus verdict = JudgeOutcome(world, "B", start, start.at("B")[2] + 0.1,
                                            {start.at("B")[0], start.at("B")[1]},
                                            RelocationOptions{}, &detail);
-  EXPECT_EQ(verdict, "disturbed_others");
+  EXPECT_EQ(verdict, RelocationStatus::kDisturbedOthers);
+  EXPECT_STREQ(StatusName(verdict), "disturbed_others");
   EXPECT_NE(detail.find("A moved"), std::string::npos);
 }
 
@@ -142,7 +144,7 @@ TEST_F(FreeTest, ARelocationThatKnocksANeighbourIsRefusedAsDisturbed) {
   options.physics_attempts = 1;
   const Relocation r = Relocator(scene_, options).Relocate(world, "target", scene_.target_place);
   EXPECT_FALSE(r.feasible);
-  EXPECT_EQ(r.reason, "disturbed_others") << r.detail;
+  EXPECT_EQ(r.status, RelocationStatus::kDisturbedOthers) << r.detail;
   EXPECT_NE(r.detail.find("B moved"), std::string::npos) << r.detail;
   EXPECT_GT(r.timing.at("physics"), 0.0);  // decided by the simulation, not by planning
   EXPECT_EQ(ObjectPositions(world, scene_), start);
@@ -179,7 +181,7 @@ TEST_P(ScenarioChain, TargetIsOccludedUntilItsOptimalSequenceIsRelocated) {
   const Relocator relocator(s, RelocationOptions{});
   const Relocation first = relocator.Relocate(world, "target", FreeDestinations(world, s, "target"));
   EXPECT_FALSE(first.feasible);
-  EXPECT_EQ(first.reason, "occluded");
+  EXPECT_EQ(first.status, RelocationStatus::kOccluded);
   EXPECT_FALSE(first.blockers.empty());
   const std::vector<std::string>& optimum = GetParam().optimum;
   for (size_t k = 0; k < optimum.size(); ++k) {
@@ -192,7 +194,7 @@ TEST_P(ScenarioChain, TargetIsOccludedUntilItsOptimalSequenceIsRelocated) {
     if (k + 1 < optimum.size()) {
       const Relocation early = relocator.Relocate(world, "target", s.target_place);
       EXPECT_FALSE(early.feasible) << "after " << k + 1 << " of the chain";
-      EXPECT_EQ(early.reason, "occluded") << "after " << k + 1 << " of the chain";
+      EXPECT_EQ(early.status, RelocationStatus::kOccluded) << "after " << k + 1 << " of the chain";
     }
   }
   const Relocation last = relocator.Relocate(world, "target", FreeDestinations(world, s, "target"));
@@ -227,7 +229,8 @@ TEST(FreeDestinations, SkipTakenSlotsAndRefuseWhenNoneIsLeft) {
   const auto before = ObjectPositions(world, s);
   const Relocation none = Relocator(s, options).Relocate(world, "B", std::vector<std::array<double, 2>>{});
   EXPECT_FALSE(none.feasible);
-  EXPECT_EQ(none.reason, "no_place");
+  EXPECT_EQ(none.status, RelocationStatus::kNoPlace);
+  EXPECT_EQ(none.reason, "no_place");  // the JSON name
   EXPECT_EQ(ObjectPositions(world, s), before);
 }
 
@@ -265,7 +268,7 @@ TEST_P(BlockerSoundness, RelocatingABlockerSetChangesTheAnswer) {
       }
       if (moved.size() != set.size()) continue;
       const Relocation again = relocator.Relocate(world, o->name, FreeDestinations(world, s, o->name), moved);
-      EXPECT_TRUE(again.feasible || again.reason != refused.reason || again.blockers != refused.blockers)
+      EXPECT_TRUE(again.feasible || again.status != refused.status || again.blockers != refused.blockers)
           << o->name << " after relocating " << set.front();
       for (const auto& other : again.blockers) {
         for (const std::string& name : other) EXPECT_EQ(moved.count(name), 0u) << o->name << ": " << name;
