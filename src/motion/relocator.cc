@@ -234,6 +234,170 @@ std::vector<std::vector<std::string>> MinimalSets(std::vector<std::vector<std::s
   return out;
 }
 
+namespace {
+
+// What one physics run needs: the object, its checked paths and where it goes.
+struct MovePlan {
+  std::string object;
+  const scene::ObjectSpec* spec = nullptr;
+  double grasp_height = 0.0;                // above the table (m)
+  double start_z = 0.0;                     // the object's centre height at the start (m)
+  std::array<double, 2> destination = {0.0, 0.0};
+  const control::CartesianPath* approach = nullptr;  // home to the grasp
+  const control::CartesianPath* lift = nullptr;
+  const control::CartesianPath* carry = nullptr;     // to the set-down
+  const control::CartesianPath* retreat = nullptr;
+  std::vector<const control::TrackResult*> checked;  // the STPIK check of every phase
+};
+
+// How a physics run ended, and the joint positions it went through.
+struct PhysicsRun {
+  RelocationStatus status = RelocationStatus::kFeasible;
+  std::string detail;
+  std::vector<sim::ArmVector> trajectory;
+  bool ok() const { return status == RelocationStatus::kFeasible; }
+};
+
+// Moves the finger servos' targets from one opening to another over `seconds`, stepping.
+void MoveFingers(sim::World& world, double from, double to, double seconds) {
+  const int steps = static_cast<int>(seconds / world.model()->opt.timestep);
+  for (int i = 0; i < steps; ++i) {
+    world.SetFingerTargets(from + (to - from) * (i + 1) / steps);
+    world.Step(1);
+  }
+}
+
+// Tracks a path in closed loop; on failure records the reason under `phase`. True when it held.
+bool Follow(control::Stpik& loop, sim::World& world, const control::CartesianPath& path,
+            const std::vector<std::string>& allowed, const char* phase, PhysicsRun* run) {
+  const control::TrackResult r = control::Track(loop, world, path, allowed, false);
+  run->trajectory.insert(run->trajectory.end(), r.q.begin(), r.q.end());
+  if (r.ok()) return true;
+  run->status = ReasonOf(r.status);
+  run->detail = std::string(phase) + ": " + r.reason;
+  return false;
+}
+
+// Back to `home` in joint space, the servos interpolating at `speed` (as checked); any contact
+// of the arm with something else fails it.
+void GoHome(sim::World& world, const sim::ArmVector& home, double speed, PhysicsRun* run) {
+  const std::vector<double> q0 = world.ArmQ();
+  double span = 0.0;
+  for (int k = 0; k < sim::kArmDof; ++k) span = std::max(span, std::abs(home[k] - q0[k]));
+  const int steps = std::max(1, static_cast<int>(span / speed / world.model()->opt.timestep));
+  std::vector<double> target(sim::kArmDof);
+  for (int i = 1; i <= steps + 250 && run->ok(); ++i) {
+    const double u = std::min(1.0, static_cast<double>(i) / steps);
+    for (int k = 0; k < sim::kArmDof; ++k) target[k] = q0[k] + u * (home[k] - q0[k]);
+    world.SetArmTargets(target);
+    world.Step(1);
+    for (const sim::Contact& c : world.Contacts()) {
+      if (sim::IsArmBody(c.body1) != sim::IsArmBody(c.body2)) {
+        run->status = RelocationStatus::kCollision;
+        run->detail = "homing: the arm touched " + (sim::IsArmBody(c.body1) ? c.body2 : c.body1);
+      }
+    }
+  }
+}
+
+// The move itself: approach, close the fingers, hold (weld), lift, carry, release, retreat,
+// home. `*top` tracks the object's highest point.
+void RunMove(sim::World& world, control::Stpik& loop, const sim::ArmVector& home,
+             const std::vector<sim::ObstacleShape>& all, const MovePlan& plan, const RelocationOptions& o,
+             double* top, PhysicsRun* run) {
+  const std::string& object = plan.object;
+  world.SetFingerTargets(0.0);
+  loop.SetObstacles(all, {object});
+  if (!Follow(loop, world, *plan.approach, {object}, "approach", run)) return;
+  // close the fingers gently, then let the hand hold what they hold
+  MoveFingers(world, 0.0, o.finger_close, o.close_time);
+  world.Step(100);
+  const std::set<std::string> fingers = FingersOn(world, object);
+  if (fingers.size() < 2) {
+    run->status = RelocationStatus::kGraspFailed;
+    run->detail = std::to_string(fingers.size()) + " finger(s) touch the object";
+    return;
+  }
+  world.SetWeld(object, true);
+  loop.SetObstacles(all, {object});
+  const bool lifted = Follow(loop, world, *plan.lift, {object}, "carry", run);
+  *top = std::max(*top, world.BodyPosition(world.BodyId(object))[2]);
+  if (!lifted || !Follow(loop, world, *plan.carry, {object}, "carry", run)) return;
+  if (FingersOn(world, object).size() < 2) {
+    run->status = RelocationStatus::kGraspSlipped;
+    run->detail = "the fingers lost the object during the carry";
+    return;
+  }
+  world.SetWeld(object, false);
+  MoveFingers(world, o.finger_close, 0.0, o.close_time);
+  // the retreat starts with the open fingers around the object: it is left out of the
+  // clearance tasks, and any contact with it still fails the move
+  loop.SetObstacles(Without(sim::ArmKinematics::Obstacles(world), o.unperceived), {object});
+  if (Follow(loop, world, *plan.retreat, {}, "retreat", run)) GoHome(world, home, o.homing_speed, run);
+  world.Step(100);
+}
+
+// Executes a checked move in MuJoCo with the same controller (its path tolerances looser in
+// closed loop: servo lag under load), in a world of only the objects it can touch (the others
+// fixed where they stand), and judges it by what the physics did. On success the state goes
+// back to `world`; on failure `world` is as it was.
+PhysicsRun ExecuteInPhysics(const scene::SceneSpec& scene, const RelocationOptions& o, sim::World& world,
+                            sim::ArmKinematics& kin, const std::vector<sim::ObstacleShape>& all,
+                            const MovePlan& plan) {
+  control::StpikOptions loop_options = o.stpik;
+  loop_options.path_position_tolerance = std::max(loop_options.path_position_tolerance, 0.03);
+  loop_options.path_orientation_tolerance = std::max(loop_options.path_orientation_tolerance, 10.0);
+  loop_options.position_tolerance = std::max(loop_options.position_tolerance, 0.004);
+  loop_options.orientation_tolerance = std::max(loop_options.orientation_tolerance, 2.0);
+  const scene::ObjectSpec& spec = *plan.spec;
+  std::vector<std::string> far;
+  if (o.freeze_margin > 0.0) {
+    far = OutOfReach(world, kin, plan.object, spec.FootprintRadius(), plan.grasp_height,
+                     spec.height - plan.grasp_height, plan.checked, o.freeze_margin);
+  }
+  std::unique_ptr<sim::World> reduced;
+  std::unique_ptr<sim::ArmKinematics> reduced_kin;
+  if (!far.empty()) {
+    reduced = std::make_unique<sim::World>(WithFixed(scene, world, far));
+    reduced->CopyStateFrom(world);
+    if (world.step_observer()) {  // a render watches the scene's world
+      reduced->set_step_observer([&world](const sim::World& p) {
+        world.CopyStateFrom(p);
+        world.step_observer()(world);
+      });
+    }
+    reduced_kin = std::make_unique<sim::ArmKinematics>(*reduced);
+  }
+  sim::World& phys = reduced ? *reduced : world;
+  sim::ArmKinematics& kin_phys = reduced ? *reduced_kin : kin;
+  kin_phys.SyncPositions(phys);
+  control::Stpik loop(&kin_phys, loop_options);
+  const std::map<std::string, std::array<double, 3>> start_pos = ObjectPositions(phys, scene);
+  PhysicsRun run;
+  double top = plan.start_z;
+  try {
+    RunMove(phys, loop, kin_phys.home(), all, plan, o, &top, &run);
+  } catch (const sim::SimError& e) {
+    run.status = RelocationStatus::kUnstable;
+    run.detail = e.what();
+  }
+  // contacts decide: nobody else moved, no unplanned contact, lifted, placed upright
+  if (run.ok() || run.status == RelocationStatus::kCollision) {
+    phys.Step(250);  // let whatever was touched come to rest
+    std::string detail;
+    const RelocationStatus verdict = JudgeOutcome(phys, plan.object, start_pos, top, plan.destination, o, &detail);
+    if (verdict == RelocationStatus::kDisturbedOthers || (run.ok() && verdict != RelocationStatus::kFeasible)) {
+      run.status = verdict;
+      run.detail = detail + (run.detail.empty() ? "" : " (" + run.detail + ")");
+    }
+  }
+  if (run.ok() && reduced) world.CopyStateFrom(phys);
+  if (!run.ok()) run.trajectory.clear();
+  return run;
+}
+
+}  // namespace
+
 const char* StatusName(RelocationStatus status) {
   switch (status) {
     case RelocationStatus::kFeasible: return "";
@@ -505,146 +669,24 @@ Relocation Relocator::Relocate(sim::World& world, const std::string& object,
       }
       if (physics_tries++ >= options_.physics_attempts) break;
 
-      // execution in MuJoCo with the same controller; the path tolerances are looser in closed
-      // loop (servo lag under load), contacts decide
+      // execution in MuJoCo with the same controller; contacts decide
       t0 = Clock::now();
-      control::StpikOptions loop_options = options_.stpik;
-      loop_options.path_position_tolerance = std::max(loop_options.path_position_tolerance, 0.03);
-      loop_options.path_orientation_tolerance = std::max(loop_options.path_orientation_tolerance, 10.0);
-      loop_options.position_tolerance = std::max(loop_options.position_tolerance, 0.004);
-      loop_options.orientation_tolerance = std::max(loop_options.orientation_tolerance, 2.0);
       if (!before) before = world.Save();
-      // the physics world: the scene with the objects that no part of the move comes near
-      // fixed where they stand (fewer degrees of freedom and contacts to solve); the state goes
-      // back to `world` when the move succeeds
-      std::vector<std::string> far;
-      if (options_.freeze_margin > 0.0) {
-        far = OutOfReach(world, kin, object, spec->FootprintRadius(), g.grasp_height, spec->height - g.grasp_height,
-                         {&path_a.check, &path_lift.check, &path_b.check, &path_c.check, &homing},
-                         options_.freeze_margin);
-      }
-      std::unique_ptr<sim::World> reduced;
-      if (!far.empty()) reduced = std::make_unique<sim::World>(WithFixed(scene_, world, far));
-      sim::World& phys = reduced ? *reduced : world;
-      if (reduced) {
-        phys.CopyStateFrom(world);
-        if (world.step_observer()) {
-          phys.set_step_observer([&world](const sim::World& p) {
-            world.CopyStateFrom(p);
-            world.step_observer()(world);
-          });
-        }
-      }
-      std::unique_ptr<sim::ArmKinematics> reduced_kin;
-      if (reduced) reduced_kin = std::make_unique<sim::ArmKinematics>(phys);
-      sim::ArmKinematics& kin_phys = reduced ? *reduced_kin : kin;
-      kin_phys.SyncPositions(phys);
-      control::Stpik loop(&kin_phys, loop_options);
-      const std::map<std::string, std::array<double, 3>> start_pos = ObjectPositions(phys, scene_);
-      RelocationStatus failure = RelocationStatus::kFeasible;  // none yet
-      std::string failure_detail;
-      double top = xyz[2];
-      try {
-        phys.SetFingerTargets(0.0);
-        loop.SetObstacles(all, {object});
-        control::TrackResult run = control::Track(loop, phys, path_a.path, {object}, false);
-        out.trajectory.insert(out.trajectory.end(), run.q.begin(), run.q.end());
-        if (!run.ok()) {
-          failure = ReasonOf(run.status);
-          failure_detail = "approach: " + run.reason;
-        }
-        if (failure == RelocationStatus::kFeasible) {
-          // close the fingers gently, then let the hand hold what they hold
-          const int steps = static_cast<int>(options_.close_time / phys.model()->opt.timestep);
-          for (int i = 0; i < steps; ++i) {
-            phys.SetFingerTargets(options_.finger_close * (i + 1) / steps);
-            phys.Step(1);
-          }
-          phys.Step(100);
-          const std::set<std::string> fingers = FingersOn(phys, object);
-          if (fingers.size() < 2) {
-            failure = RelocationStatus::kGraspFailed;
-            failure_detail = std::to_string(fingers.size()) + " finger(s) touch the object";
-          } else {
-            phys.SetWeld(object, true);
-          }
-        }
-        if (failure == RelocationStatus::kFeasible) {
-          loop.SetObstacles(all, {object});
-          control::TrackResult run_lift = control::Track(loop, phys, path_lift.path, {object}, false);
-          out.trajectory.insert(out.trajectory.end(), run_lift.q.begin(), run_lift.q.end());
-          top = std::max(top, phys.BodyPosition(phys.BodyId(object))[2]);
-          control::TrackResult run_b = run_lift;
-          if (run_lift.ok()) {
-            run_b = control::Track(loop, phys, path_b.path, {object}, false);
-            out.trajectory.insert(out.trajectory.end(), run_b.q.begin(), run_b.q.end());
-          }
-          if (!run_b.ok()) {
-            failure = ReasonOf(run_b.status);
-            failure_detail = "carry: " + run_b.reason;
-          } else if (FingersOn(phys, object).size() < 2) {
-            failure = RelocationStatus::kGraspSlipped;
-            failure_detail = "the fingers lost the object during the carry";
-          }
-        }
-        if (failure == RelocationStatus::kFeasible) {
-          phys.SetWeld(object, false);
-          const int steps = static_cast<int>(options_.close_time / phys.model()->opt.timestep);
-          for (int i = 0; i < steps; ++i) {
-            phys.SetFingerTargets(options_.finger_close * (steps - i - 1) / steps);
-            phys.Step(1);
-          }
-          // the retreat starts with the open fingers around the object: it is left out of the
-          // clearance tasks, and any contact with it still fails the move
-          loop.SetObstacles(Without(sim::ArmKinematics::Obstacles(phys), options_.unperceived), {object});
-          control::TrackResult run_c = control::Track(loop, phys, path_c.path, {}, false);
-          out.trajectory.insert(out.trajectory.end(), run_c.q.begin(), run_c.q.end());
-          if (!run_c.ok()) {
-            failure = ReasonOf(run_c.status);
-            failure_detail = "retreat: " + run_c.reason;
-          }
-          // back to the home configuration in joint space, the servos interpolating (as checked)
-          if (failure == RelocationStatus::kFeasible) {
-            const std::vector<double> q0 = phys.ArmQ();
-            double span = 0.0;
-            for (int k = 0; k < sim::kArmDof; ++k) span = std::max(span, std::abs(kin_phys.home()[k] - q0[k]));
-            const int steps =
-                std::max(1, static_cast<int>(span / options_.homing_speed / phys.model()->opt.timestep));
-            std::vector<double> target(sim::kArmDof);
-            for (int i = 1; i <= steps + 250 && failure == RelocationStatus::kFeasible; ++i) {
-              const double u = std::min(1.0, static_cast<double>(i) / steps);
-              for (int k = 0; k < sim::kArmDof; ++k) target[k] = q0[k] + u * (kin_phys.home()[k] - q0[k]);
-              phys.SetArmTargets(target);
-              phys.Step(1);
-              for (const sim::Contact& c : phys.Contacts()) {
-                if (sim::IsArmBody(c.body1) != sim::IsArmBody(c.body2)) {
-                  failure = RelocationStatus::kCollision;
-                  failure_detail = "homing: the arm touched " + (sim::IsArmBody(c.body1) ? c.body2 : c.body1);
-                }
-              }
-            }
-          }
-          phys.Step(100);
-        }
-      } catch (const sim::SimError& e) {
-        failure = RelocationStatus::kUnstable;
-        failure_detail = e.what();
-      }
-      // contacts decide: nobody else moved, no unplanned contact, lifted, placed upright
-      if (failure == RelocationStatus::kFeasible || failure == RelocationStatus::kCollision) {
-        phys.Step(250);  // let whatever was touched come to rest
-        std::string detail;
-        const RelocationStatus verdict =
-            JudgeOutcome(phys, object, start_pos, top, destination, options_, &detail);
-        if (verdict == RelocationStatus::kDisturbedOthers ||
-            (failure == RelocationStatus::kFeasible && verdict != RelocationStatus::kFeasible)) {
-          failure = verdict;
-          failure_detail = detail + (failure_detail.empty() ? "" : " (" + failure_detail + ")");
-        }
-      }
+      MovePlan plan;
+      plan.object = object;
+      plan.spec = spec;
+      plan.grasp_height = g.grasp_height;
+      plan.start_z = xyz[2];
+      plan.destination = destination;
+      plan.approach = &path_a.path;
+      plan.lift = &path_lift.path;
+      plan.carry = &path_b.path;
+      plan.retreat = &path_c.path;
+      plan.checked = {&path_a.check, &path_lift.check, &path_b.check, &path_c.check, &homing};
+      PhysicsRun run = ExecuteInPhysics(scene_, options_, world, kin, all, plan);
       out.timing["physics"] += Seconds(t0);
-      if (failure == RelocationStatus::kFeasible) {
-        if (reduced) world.CopyStateFrom(phys);
+      if (run.status == RelocationStatus::kFeasible) {
+        out.trajectory = std::move(run.trajectory);
         out.feasible = true;
         out.status = RelocationStatus::kFeasible;
         out.reason.clear();
@@ -652,10 +694,11 @@ Relocation Relocator::Relocate(sim::World& world, const std::string& object,
         out.timing["total"] = Seconds(start_time);
         return out;
       }
+      const RelocationStatus failure = run.status;
+      const std::string failure_detail = run.detail;
       last_reason = failure;
       last_stage = Stage::kPhysics;
       last_detail = failure_detail;
-      out.trajectory.clear();
       world.SetWeld(object, false);
       world.Restore(*before);
     }
