@@ -9,6 +9,18 @@ if(NOT CMAKE_BUILD_TYPE)
 endif()
 add_compile_options(-Wall -Wextra)
 
+# tools/sanitize builds build-san/ with these (clang): the unit tests under AddressSanitizer
+# and UndefinedBehaviorSanitizer, and the libFuzzer targets of tests/fuzz/
+option(QTREE_SANITIZE "build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(QTREE_FUZZ "also build the libFuzzer targets (needs clang)" OFF)
+if(QTREE_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+if(QTREE_FUZZ)
+  add_compile_options(-fsanitize=fuzzer-no-link)
+endif()
+
 find_package(mujoco REQUIRED)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(yaml-cpp REQUIRED)
@@ -89,6 +101,7 @@ add_library(qtree_cli STATIC
   src/cli/commands.cc
   src/cli/cli_util.cc
   src/cli/plan_commands.cc
+  src/cli/plan_file.cc
   src/cli/plot.cc)
 target_link_libraries(qtree_cli PUBLIC qtree_oracle qtree_render CLI11::CLI11 nlohmann_json::nlohmann_json)
 
@@ -128,3 +141,12 @@ add_executable(qtree_bench_render tests/bench/render_bench.cc)
 target_link_libraries(qtree_bench_render PRIVATE qtree_render benchmark::benchmark)
 add_executable(qtree_bench_taskplan tests/bench/taskplan_bench.cc)
 target_link_libraries(qtree_bench_taskplan PRIVATE qtree_taskplan benchmark::benchmark)
+
+# fuzz targets (QTREE_FUZZ, clang): each reads one input as its kind of file
+if(QTREE_FUZZ)
+  foreach(target scene_loader synthetic_loader plan_reader oracle_cache)
+    add_executable(fuzz_${target} tests/fuzz/${target}_fuzz.cc)
+    target_link_libraries(fuzz_${target} PRIVATE qtree_cli)
+    target_link_options(fuzz_${target} PRIVATE -fsanitize=fuzzer)
+  endforeach()
+endif()

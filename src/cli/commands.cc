@@ -22,6 +22,7 @@
 #include "cli/cli_util.h"
 #include "oracle/physics_oracle.h"
 #include "cli/plan_commands.h"
+#include "cli/plan_file.h"
 #include "sim/settle.h"
 #include "sim/world.h"
 #include "taskplan/blocker_search.h"
@@ -132,50 +133,8 @@ struct RenderArgs {
 int RenderPlan(const RenderArgs& args) {
   // every input is checked before any work
   scene::SceneSpec s = scene::LoadScene(args.scene);
-  std::ifstream in(args.plan);
-  if (!in) throw InputError({InputProblem{args.plan, 0, 0, "cannot open the plan file"}});
   ordered_json plan;
-  try {
-    plan = ordered_json::parse(in);
-  } catch (const std::exception& e) {
-    throw InputError({InputProblem{args.plan, 0, 0, std::string("not a JSON plan: ") + e.what()}});
-  }
-  if (!plan.contains("sequence") || !plan["sequence"].is_array() || plan["sequence"].empty()) {
-    throw InputError({InputProblem{args.plan, 0, 0, "expected a non-empty \"sequence\" of object names"}});
-  }
-  taskplan::Sequence sequence;
-  std::vector<InputProblem> problems;
-  for (const auto& x : plan["sequence"]) {
-    if (!x.is_string() || s.Find(x.get<std::string>()) == nullptr) {
-      problems.push_back({args.plan, 0, 0, "\"sequence\" names " + x.dump(-1, ' ', false, ordered_json::error_handler_t::replace).substr(0, 80) +
-                                               ", not an object of " + args.scene});
-    } else if (std::find(sequence.begin(), sequence.end(), x.get<std::string>()) != sequence.end()) {
-      problems.push_back({args.plan, 0, 0, "\"sequence\" names " + x.get<std::string>() + " twice"});
-    } else {
-      sequence.push_back(x.get<std::string>());
-    }
-  }
-  // the recorded steps, when given: one per relocation, each with positions of 3 numbers
-  if (plan.contains("steps")) {
-    const ordered_json& steps = plan["steps"];
-    if (!steps.is_array() || steps.size() > plan["sequence"].size()) {
-      problems.push_back({args.plan, 0, 0, "\"steps\": expected a list with one entry per relocation"});
-    } else {
-      for (size_t k = 0; k < steps.size(); ++k) {
-        const std::string at = "\"steps\"[" + std::to_string(k) + "].positions";
-        if (!steps[k].is_object() || !steps[k].contains("positions") || !steps[k]["positions"].is_object()) {
-          problems.push_back({args.plan, 0, 0, at + ": expected a map from object name to [x, y, z]"});
-          continue;
-        }
-        for (const auto& [name, p] : steps[k]["positions"].items()) {
-          const bool ok = p.is_array() && p.size() == 3 &&
-                          std::all_of(p.begin(), p.end(), [](const ordered_json& v) { return v.is_number(); });
-          if (!ok) problems.push_back({args.plan, 0, 0, at + "." + name.substr(0, 64) + ": expected [x, y, z] in m"});
-        }
-      }
-    }
-  }
-  if (!problems.empty()) throw InputError(problems);
+  const taskplan::Sequence sequence = ReadPlanFile(args.plan, s, args.scene, &plan);
   if (args.fps < 1 || args.fps > 120) throw InputError("--fps: expected 1 to 120");
   if (args.width < 16 || args.height < 16 || args.width > 4096 || args.height > 4096) {
     throw InputError("--width/--height: expected 16 to 4096 pixels");

@@ -108,11 +108,29 @@ ordered_json OptimalFlag(bool found, size_t length, const taskplan::SearchResult
   return length == best.sequence.size();
 }
 
+// With a cache, the sequence about to be reported is asked again of a fresh oracle (no cache)
+// on a synthetic problem (a scene's plan is replayed in physics by StepsOf anyway): an edited or
+// stale cache cannot make a wrong plan look right.
+void CheckWithoutCache(const PlanArgs& a, const taskplan::Sequence& sequence) {
+  if (a.cache.empty() || a.synthetic.empty() || sequence.empty()) return;
+  std::unique_ptr<taskplan::FeasibilityOracle> live = MakeOracle(a);
+  for (size_t k = 0; k < sequence.size(); ++k) {
+    const taskplan::Sequence prefix(sequence.begin(), sequence.begin() + k);
+    if (!live->Ask(prefix, sequence[k]).feasible) {
+      throw InputError({InputProblem{a.cache, 0, 0,
+                                     "its answers contradict the oracle (" + sequence[k] + " after " +
+                                         (prefix.empty() ? std::string("nothing") : Joined(prefix, ", ")) +
+                                         " is refused): the cache is stale or was edited; remove it"}});
+    }
+  }
+}
+
 // The plan of the blocker-guided planner as JSON and text.
 int PlanBySearch(const PlanArgs& a, taskplan::FeasibilityOracle* oracle) {
   const Stopwatch clock;
   const taskplan::SearchResult r = Certified(oracle, a.lookahead, !a.quiet);
   const double seconds = clock.Seconds();
+  CheckWithoutCache(a, r.sequence);
   if (!a.cache.empty()) oracle->SaveCache(a.cache);
   ordered_json j;
   j["source"] = a.synthetic.empty() ? a.scene : a.synthetic;
@@ -191,7 +209,8 @@ ordered_json StepsOf(PhysicsOracle* oracle, const taskplan::Sequence& sequence) 
   for (size_t k = 1; k <= sequence.size(); ++k) {
     std::string why;
     if (!oracle->ShowStateAfter(taskplan::Sequence(sequence.begin(), sequence.begin() + k), &why)) {
-      throw std::runtime_error("the planned sequence does not replay: " + why);
+      throw InputError("the planned sequence does not replay in physics (" + why +
+                       "); with --cache, the cache is stale or was edited: remove it");
     }
     ordered_json positions;
     for (const auto& [name, p] : motion::ObjectPositions(oracle->world(), oracle->scene())) {
@@ -223,6 +242,8 @@ int Plan(const PlanArgs& a) {
   // the certified optimum, for 1st* and the optimality flag: on the same oracle after training,
   // so that the training's call count stays its own and its answers are reused
   const taskplan::SearchResult best = Certified(oracle.get(), a.lookahead, !a.quiet);
+  CheckWithoutCache(a, r.sequence);
+  CheckWithoutCache(a, best.sequence);
   if (!a.cache.empty()) oracle->SaveCache(a.cache);
   const bool proven = best.certificate.proven && best.found;
   ordered_json j;

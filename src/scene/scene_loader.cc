@@ -51,6 +51,9 @@ void InRange(MapReader& r, const std::string& key, double value, double lo, doub
 }
 
 // Reads one object (target or obstacle) from its map.
+// The largest mesh file read (bytes).
+constexpr uintmax_t kMaxMeshBytes = 64ull << 20;
+
 ObjectSpec ReadObject(const YAML::Node& node, const std::string& what, bool is_target,
                       const fs::path& scene_dir, ProblemList* problems) {
   ObjectSpec o;
@@ -95,8 +98,14 @@ ObjectSpec ReadObject(const YAML::Node& node, const std::string& what, bool is_t
       o.mesh_file = fs::absolute(p).lexically_normal().string();
       ImportedMesh mesh;
       std::string error;
-      if (!fs::exists(p)) {
-        r.Problem("mesh", "file not found: " + p.string());
+      std::error_code ec;
+      const fs::file_status st = fs::status(p, ec);  // follows links; a loop is an error here
+      if (ec || !fs::exists(st)) {
+        r.Problem("mesh", "file not found: " + p.string().substr(0, 200));
+      } else if (!fs::is_regular_file(st)) {
+        r.Problem("mesh", "expected a regular file (not a folder, FIFO or device): " + p.string().substr(0, 200));
+      } else if (fs::file_size(p, ec) > kMaxMeshBytes || ec) {
+        r.Problem("mesh", "expected a mesh file of at most 64 MB: " + p.string().substr(0, 200));
       } else if (!ImportMesh(p.string(), o.mesh_scale, &mesh, &error)) {
         r.Problem("mesh", error);
       } else {

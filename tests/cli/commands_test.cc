@@ -316,3 +316,75 @@ TEST(Cli, SynthGenerateWritesAUniqueOptimumAtTheLevelAsked) {
 
 }  // namespace
 }  // namespace qtree::cli
+
+namespace qtree::cli {
+namespace {
+
+// The regression inputs of the fuzz targets (tests/fuzz/regressions/): each refused with exit
+// 2 and a message naming the file, never a crash or an internal error.
+TEST(Cli, HostileInputsAreRefusedWithExitTwo) {
+  const std::string dir = DataPath("tests/fuzz/regressions");
+  const std::string out = TempDir("hostile");
+  for (const auto& e : std::filesystem::directory_iterator(dir + "/scene_loader")) {
+    const auto r = RunQtree("scene check " + e.path().string(), "hostile_scene");
+    EXPECT_EQ(r.exit_code, 2) << e.path() << ": " << r.err.substr(0, 300);
+    EXPECT_NE(r.err.find(e.path().string() + ":"), std::string::npos) << r.err.substr(0, 300);
+  }
+  for (const auto& e : std::filesystem::directory_iterator(dir + "/synthetic_loader")) {
+    const auto r = RunQtree("plan --synthetic " + e.path().string() + " --policy search", "hostile_synthetic");
+    EXPECT_EQ(r.exit_code, 2) << e.path() << ": " << r.err.substr(0, 300);
+  }
+  for (const auto& e : std::filesystem::directory_iterator(dir + "/plan_reader")) {
+    const auto r = RunQtree("render " + DataPath("scenes/free_test.yaml") + " --plan " + e.path().string() +
+                                " -o " + out + "/r",
+                            "hostile_plan");
+    EXPECT_EQ(r.exit_code, 2) << e.path() << ": " << r.err.substr(0, 300);
+    EXPECT_FALSE(std::filesystem::exists(out + "/r"));
+  }
+  // an edited cache whose header does not match is not trusted: the plan is the real optimum
+  const std::string cache = out + "/cache.json";
+  std::filesystem::copy_file(dir + "/oracle_cache/edited.json", cache);
+  const auto r = RunQtree("plan --synthetic " + DataPath("scenes/synthetic/paper_n5.yaml") +
+                              " --policy search --json --quiet --cache " + cache,
+                          "hostile_cache");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_EQ(nlohmann::json::parse(r.out)["sequence"].size(), 4u);
+  // output over a device is refused before any work, the device left as it is
+  EXPECT_EQ(RunQtree("plan --synthetic " + DataPath("scenes/synthetic/paper_n5.yaml") + " --out /dev/null",
+                     "hostile_out")
+                .exit_code,
+            2);
+  EXPECT_TRUE(std::filesystem::is_character_file("/dev/null"));
+}
+
+}  // namespace
+}  // namespace qtree::cli
+
+namespace qtree::cli {
+namespace {
+
+// A cache whose header matches but whose answers were edited (the target free from the start)
+// cannot make a wrong plan look right: the plan is asked again without it, and refused.
+TEST(Cli, AnEditedCacheIsCaughtBeforeThePlanIsReported) {
+  const std::string dir = TempDir("edited_cache");
+  const std::string problem = DataPath("scenes/synthetic/paper_n5.yaml");
+  const std::string cache = dir + "/cache.json";
+  ASSERT_EQ(RunQtree("plan --synthetic " + problem + " --policy search --quiet --cache " + cache, "cache_a").exit_code, 0);
+  nlohmann::json j = nlohmann::json::parse(Slurp(cache));
+  for (auto& e : j["answers"]) {
+    if (e["object"] == "T" && e["sequence"].empty()) {
+      e["feasible"] = true;
+      e["reason"] = "";
+      e["blockers"] = nlohmann::json::array();
+    }
+  }
+  qtree::testing::WriteFile(cache, j.dump());
+  const auto r = RunQtree("plan --synthetic " + problem + " --policy search --json --quiet --cache " + cache, "cache_b");
+  EXPECT_EQ(r.exit_code, 2) << r.out;
+  EXPECT_NE(r.err.find(cache), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("edited"), std::string::npos) << r.err;
+  EXPECT_TRUE(r.out.empty());  // nothing reported
+}
+
+}  // namespace
+}  // namespace qtree::cli

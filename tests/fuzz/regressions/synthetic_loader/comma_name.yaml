@@ -1,0 +1,5 @@
+target: T
+objects: ["A,B", A]
+access:
+  A: [[]]
+  T: [[A]]
