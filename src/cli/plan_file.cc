@@ -35,7 +35,7 @@ taskplan::Sequence ReadPlanFile(const std::string& path, const scene::SceneSpec&
   std::vector<InputProblem> problems;
   for (const auto& x : plan["sequence"]) {
     if (!x.is_string() || s.Find(x.get<std::string>()) == nullptr) {
-      const std::string what = x.is_string() ? "'" + x.get<std::string>().substr(0, 64) + "'" : std::string("a ") + x.type_name();
+      const std::string what = x.is_string() ? "\"" + x.get<std::string>().substr(0, 64) + "\"" : std::string("a ") + x.type_name();
       problems.push_back({path, 0, 0, "\"sequence\" names " + what + ", not an object of " + scene_label});
     } else if (std::find(sequence.begin(), sequence.end(), x.get<std::string>()) != sequence.end()) {
       problems.push_back({path, 0, 0, "\"sequence\" names " + x.get<std::string>() + " twice"});

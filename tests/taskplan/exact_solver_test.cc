@@ -42,7 +42,9 @@ INSTANTIATE_TEST_SUITE_P(
     Synthetic, PaperScenario,
     ::testing::Values(Shape{"scenes/synthetic/paper_n5.yaml", 4, 10, 5},
                       Shape{"scenes/synthetic/paper_n10.yaml", 5, 20, 10},
-                      Shape{"scenes/synthetic/paper_n15.yaml", 6, 20, 15}));
+                      Shape{"scenes/synthetic/paper_n15.yaml", 6, 20, 15}),
+    // a stable name (the default prints the struct's bytes, pointers included)
+    [](const ::testing::TestParamInfo<Shape>& info) { return "N" + std::to_string(info.param.obstacles); });
 
 }  // namespace
 }  // namespace qtree::taskplan
