@@ -361,8 +361,9 @@ int Analyze(const PlanArgs& a) {
     std::cout << j.dump(2) << "\n";
   } else {
     const std::string seq = Joined(j["optimal"].get<std::vector<std::string>>(), " -> ");
-    std::printf("optimum: %s (level %d, %s such)\n", seq.c_str(), j["optimal_level"].get<int>(),
-                j["optimal_sequences"].dump().c_str());
+    const std::string such = j["optimal_sequences"].is_null() ? std::string("how many such: out of reach")
+                                                               : j["optimal_sequences"].dump() + " such";
+    std::printf("optimum: %s (level %d, %s)\n", seq.c_str(), j["optimal_level"].get<int>(), such.c_str());
     if (j["feasible_sequences"].is_null()) {
       std::printf("feasible sequences: out of reach (%s) of xi_t = %.6g\n",
                   j.value("count_out_of_reach", std::string()).c_str(), j["xi_t"].get<double>());
