@@ -14,11 +14,10 @@ namespace {
 
 using qtree::taskplan::Policy;
 
-void BM_Train(benchmark::State& state) {
-  const int n = static_cast<int>(state.range(0));
-  const Policy policy = static_cast<Policy>(state.range(1));
-  const auto proto = qtree::taskplan::SyntheticOracle::FromFile(
-      std::string(QTREE_DATA_DIR) + "/scenes/synthetic/paper_n" + std::to_string(n) + ".yaml");
+// Trainings from scratch with seeds 1, 2, ..., one per iteration; the counters give the mean
+// episodes and oracle calls.
+void TrainRepeatedly(benchmark::State& state, const qtree::taskplan::SyntheticOracle& proto, Policy policy,
+                     const std::string& label) {
   uint64_t seed = 0;
   double episodes = 0, calls = 0;
   for (auto _ : state) {
@@ -32,11 +31,18 @@ void BM_Train(benchmark::State& state) {
     calls += r.oracle_calls;
     benchmark::DoNotOptimize(r.sequence.data());
   }
-  state.SetLabel(std::string("N=") + std::to_string(n) + " " + qtree::taskplan::PolicyName(policy));
+  state.SetLabel(label + " " + qtree::taskplan::PolicyName(policy));
   state.counters["trainings_per_s"] = benchmark::Counter(static_cast<double>(state.iterations()),
                                                          benchmark::Counter::kIsRate);
   state.counters["episodes"] = episodes / state.iterations();
   state.counters["oracle_calls"] = calls / state.iterations();
+}
+
+void BM_Train(benchmark::State& state) {
+  const int n = static_cast<int>(state.range(0));
+  const auto proto = qtree::taskplan::SyntheticOracle::FromFile(
+      std::string(QTREE_DATA_DIR) + "/scenes/synthetic/paper_n" + std::to_string(n) + ".yaml");
+  TrainRepeatedly(state, proto, static_cast<Policy>(state.range(1)), "N=" + std::to_string(n));
 }
 BENCHMARK(BM_Train)->ArgsProduct({{5, 10, 15}, {1, 2, 3}})->Unit(benchmark::kMillisecond);
 
@@ -80,20 +86,8 @@ BENCHMARK(BM_Search)->DenseRange(0, 3)->Unit(benchmark::kMillisecond);
 
 // One training with the blocker-informed policy, and with H-eps-greedy, on the generated ones.
 void BM_TrainGenerated(benchmark::State& state) {
-  const auto proto = Bundled(kProblems[state.range(0)]);
-  const Policy policy = static_cast<Policy>(state.range(1));
-  uint64_t seed = 0;
-  double calls = 0;
-  for (auto _ : state) {
-    qtree::taskplan::SyntheticOracle oracle(proto);
-    qtree::taskplan::QTreeOptions o;
-    o.policy = policy;
-    o.seed = ++seed;
-    qtree::taskplan::QTree tree(&oracle, o);
-    calls += tree.Train().oracle_calls;
-  }
-  state.SetLabel(std::string(kProblems[state.range(0)]) + " " + qtree::taskplan::PolicyName(policy));
-  state.counters["oracle_calls"] = calls / state.iterations();
+  TrainRepeatedly(state, Bundled(kProblems[state.range(0)]), static_cast<Policy>(state.range(1)),
+                  kProblems[state.range(0)]);
 }
 BENCHMARK(BM_TrainGenerated)->ArgsProduct({{1, 3}, {3, 4}})->Unit(benchmark::kMillisecond);
 
