@@ -108,6 +108,20 @@ ordered_json OptimalFlag(bool found, size_t length, const taskplan::SearchResult
   return length == best.sequence.size();
 }
 
+// What every plan's output shares: where each object stood after each step (on a scene), the
+// timing, the --out file and --json on stdout. True when it printed the JSON (no text wanted).
+bool Emit(const PlanArgs& a, taskplan::FeasibilityOracle* oracle, const taskplan::Sequence& sequence, bool found,
+          ordered_json timing, ordered_json* j) {
+  if (auto* physics = dynamic_cast<PhysicsOracle*>(oracle); physics != nullptr && found) {
+    (*j)["scene"] = a.scene;
+    (*j)["steps"] = StepsOf(physics, sequence);
+  }
+  (*j)["timing"] = std::move(timing);
+  if (!a.out.empty()) WriteText(a.out, j->dump(2) + "\n");
+  if (a.json) std::cout << j->dump(2) << "\n";
+  return a.json;
+}
+
 // With a cache, the sequence about to be reported is asked again of a fresh oracle (no cache)
 // on a synthetic problem (a scene's plan is replayed in physics by StepsOf anyway): an edited or
 // stale cache cannot make a wrong plan look right.
@@ -143,15 +157,7 @@ int PlanBySearch(const PlanArgs& a, taskplan::FeasibilityOracle* oracle) {
   j["oracle_calls"] = r.oracle_calls;
   j["rounds"] = r.rounds;
   j["named_objects"] = r.named_objects;
-  if (auto* physics = dynamic_cast<PhysicsOracle*>(oracle); physics != nullptr && r.found) {
-    j["scene"] = a.scene;
-    j["steps"] = StepsOf(physics, r.sequence);
-  }
-  j["timing"] = {{"search_seconds", seconds}};
-  if (!a.out.empty()) WriteText(a.out, j.dump(2) + "\n");
-  if (a.json) {
-    std::cout << j.dump(2) << "\n";
-  } else {
+  if (!Emit(a, oracle, r.sequence, r.found, {{"search_seconds", seconds}}, &j)) {
     const std::string seq = Joined(r.sequence, " -> ");
     const char* verdict = !r.found ? (r.no_solution ? "  (no sequence reaches the target)" : "  (not found)")
                           : r.certificate.proven ? "  (optimal, proven)"
@@ -264,15 +270,7 @@ int Plan(const PlanArgs& a) {
                   {"level", best.sequence.size()},
                   {"certificate", CertificateJson(best.certificate)},
                   {"search_oracle_calls", best.oracle_calls}};
-  if (auto* physics = dynamic_cast<PhysicsOracle*>(oracle.get()); physics != nullptr && r.found) {
-    j["scene"] = a.scene;
-    j["steps"] = StepsOf(physics, r.sequence);
-  }
-  j["timing"] = {{"train_seconds", train_seconds}};
-  if (!a.out.empty()) WriteText(a.out, j.dump(2) + "\n");
-  if (a.json) {
-    std::cout << j.dump(2) << "\n";
-  } else {
+  if (!Emit(a, oracle.get(), r.sequence, r.found, {{"train_seconds", train_seconds}}, &j)) {
     const std::string seq = Joined(r.sequence, " -> ");
     const char* verdict = !r.found                 ? "  (target not reached)"
                           : j["optimal"].is_null()  ? "  (optimality unknown)"

@@ -8,7 +8,24 @@
 namespace qtree::taskplan {
 
 BlockerKnowledge::BlockerKnowledge(std::vector<std::string> names)
-    : names_(std::move(names)), facts_(names_.size()) {}
+    : names_(std::move(names)), facts_(names_.size()) {
+  for (size_t i = 0; i < names_.size(); ++i) index_[names_[i]] = static_cast<int>(i);
+}
+
+std::vector<ObjectSet> BlockerKnowledge::Alternatives(const std::vector<std::vector<std::string>>& blockers) const {
+  std::vector<ObjectSet> out;
+  for (const std::vector<std::string>& alternative : blockers) {
+    ObjectSet s = EmptySet();
+    bool known = true;
+    for (const std::string& name : alternative) {
+      auto it = index_.find(name);
+      known = known && it != index_.end();
+      if (known) s.Insert(it->second);
+    }
+    if (known) out.push_back(s);
+  }
+  return out;
+}
 
 std::string BlockerKnowledge::Text(const ObjectSet& s) const {
   std::string out = "{";

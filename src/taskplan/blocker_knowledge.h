@@ -4,6 +4,7 @@
 
 #include <cstdint>
 #include <string>
+#include <unordered_map>
 #include <vector>
 
 #include "taskplan/object_set.h"
@@ -22,6 +23,10 @@ class BlockerKnowledge {
   explicit BlockerKnowledge(std::vector<std::string> names);
 
   int objects() const { return static_cast<int>(facts_.size()); }  // obstacles + target
+
+  // An answer's blockers as object sets; an alternative naming an object that is not in the
+  // problem is left out (it can never be met).
+  std::vector<ObjectSet> Alternatives(const std::vector<std::vector<std::string>>& blockers) const;
   int target() const { return objects() - 1; }
   ObjectSet EmptySet() const { return ObjectSet(objects()); }
 
@@ -74,6 +79,7 @@ class BlockerKnowledge {
   std::string Text(const ObjectSet& s) const;
 
   std::vector<std::string> names_;
+  std::unordered_map<std::string, int> index_;  // name -> index
   std::vector<Facts> facts_;
 };
 

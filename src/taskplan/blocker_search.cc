@@ -102,21 +102,8 @@ class Planner {
   }
 
   void Record(const Prefix& p, int object, const Answer& a) {
-    Asked asked{a.feasible, {}};
-    for (const std::vector<std::string>& alternative : a.blockers) {
-      ObjectSet s = knowledge_.EmptySet();
-      bool known = true;
-      for (const std::string& name : alternative) {
-        auto it = index_.find(name);
-        if (it == index_.end()) {
-          known = false;  // names no object of the problem: it can never be met
-        } else {
-          s.Insert(it->second);
-        }
-      }
-      if (known) asked.alternatives.push_back(s);
-      named_ |= s;
-    }
+    const Asked asked{a.feasible, knowledge_.Alternatives(a.blockers)};
+    for (const ObjectSet& s : asked.alternatives) named_ |= s;
     const ObjectSet after = SetOf(p);
     const std::string violation = a.feasible ? knowledge_.AddFeasible(after, object)
                                              : knowledge_.AddRefusal(after, object, asked.alternatives);

@@ -105,6 +105,12 @@ std::vector<bool> QTree::TakenOnPath(int node) const {
   return taken;
 }
 
+ObjectSet QTree::TakenSet(int node) const {
+  ObjectSet taken(static_cast<int>(actions_.size()));
+  for (; node > 0; node = nodes_[node].parent) taken.Insert(nodes_[node].action);
+  return taken;
+}
+
 std::vector<int> QTree::Available(int node) const {
   std::vector<bool> used = TakenOnPath(node);
   for (const Edge& e : nodes_[node].edges) {
@@ -137,22 +143,8 @@ Edge* QTree::Expand(int node, int action, TrainingResult* result) {
   if (answer.feasible) reward = is_target ? options_.reward_target : options_.reward_relocated;
   AddEdgeForTest(node, action, reward, reward, !answer.feasible || is_target);
   if (knowledge_ != nullptr) {
-    ObjectSet after(static_cast<int>(actions_.size()));
-    const std::vector<bool> taken = TakenOnPath(node);
-    for (size_t a = 0; a < taken.size(); ++a) {
-      if (taken[a]) after.Insert(static_cast<int>(a));
-    }
-    std::vector<ObjectSet> alternatives;
-    for (const std::vector<std::string>& names : answer.blockers) {
-      ObjectSet set(static_cast<int>(actions_.size()));
-      bool known = true;
-      for (const std::string& name : names) {
-        auto it = std::find(actions_.begin(), actions_.end(), name);
-        known = known && it != actions_.end();
-        if (known) set.Insert(static_cast<int>(it - actions_.begin()));
-      }
-      if (known) alternatives.push_back(set);
-    }
+    const ObjectSet after = TakenSet(node);
+    const std::vector<ObjectSet> alternatives = knowledge_->Alternatives(answer.blockers);
     if (answer.feasible) {
       knowledge_->AddFeasible(after, action);
     } else {
@@ -210,12 +202,7 @@ std::pair<int, double> QTree::Heuristic(int node) {
   revision = knowledge_revision_;
   action = -1;
   value = 0.0;
-  const int n = static_cast<int>(actions_.size());
-  ObjectSet given(n);
-  const std::vector<bool> taken = TakenOnPath(node);
-  for (int a = 0; a < n; ++a) {
-    if (taken[a]) given.Insert(a);
-  }
+  const ObjectSet given = TakenSet(node);
   bool exhausted = false;
   const std::vector<ObjectSet> sets = knowledge_->ShortestSets(given, 1, 20000, &exhausted);
   if (sets.empty()) return {action, value};
@@ -258,11 +245,7 @@ int QTree::Greedy(int node, const std::vector<int>& available, const std::vector
 
 std::vector<int> QTree::Demanded(int node, const std::vector<int>& available) {
   const int n = static_cast<int>(actions_.size());
-  ObjectSet done(n);
-  const std::vector<bool> taken = TakenOnPath(node);
-  for (int a = 0; a < n; ++a) {
-    if (taken[a]) done.Insert(a);
-  }
+  const ObjectSet done = TakenSet(node);
   auto met = [&](const std::vector<ObjectSet>& alternatives) {
     for (const ObjectSet& s : alternatives) {
       if (s.SubsetOf(done)) return true;

@@ -131,6 +131,7 @@ class QTree {
   int RandomWalk(TrainingResult* result);
   // Which actions the path from the root to `node` has taken.
   std::vector<bool> TakenOnPath(int node) const;
+  ObjectSet TakenSet(int node) const;  // the same as a set
   Sequence SequenceOf(int node) const;
   const Edge* FindEdge(int node, int action) const;
   Edge* FindEdge(int node, int action);
