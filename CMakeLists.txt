@@ -75,6 +75,9 @@ add_library(qtree_control STATIC
 add_library(qtree_motion STATIC
   src/motion/grasp.cc
   src/motion/cartesian_planner.cc
+  src/motion/stages.cc
+  src/motion/physics_run.cc
+  src/motion/physical_stages.cc
   src/motion/relocator.cc)
 target_include_directories(qtree_motion PUBLIC ${OMPL_INCLUDE_DIRS})
 target_link_libraries(qtree_motion PUBLIC qtree_control ${OMPL_LIBRARIES})
@@ -125,6 +128,7 @@ qtree_test(taskplan_tests tests/taskplan/synthetic_oracle_test.cc tests/taskplan
   tests/taskplan/blocker_search_test.cc tests/taskplan/set_count_test.cc
   tests/taskplan/synthetic_generator_test.cc)
 qtree_test(control_tests tests/control/geometry_test.cc tests/control/stpik_test.cc)
+qtree_test(motion_search_tests tests/motion/relocation_search_test.cc)
 qtree_test(motion_tests tests/motion/relocator_test.cc tests/motion/cartesian_planner_test.cc)
 qtree_test(render_tests tests/render/renderer_test.cc)
 qtree_test(oracle_tests tests/oracle/physics_oracle_test.cc)

@@ -190,7 +190,7 @@ int RenderPlan(const RenderArgs& args) {
     if (!r.feasible) {
       throw InputError({InputProblem{args.plan, 0, 0, "the plan is infeasible in " + args.scene + ": step " +
                                                           std::to_string(k + 1) + " (" + object + ") " +
-                                                          r.reason + ": " + r.detail}});
+                                                          motion::StatusName(r.status) + ": " + r.detail}});
     }
     // the replay must reach the states planning reached
     if (plan.contains("steps") && plan["steps"].size() > k) {
@@ -314,7 +314,11 @@ int Relocate(const std::string& path, const std::string& object, const taskplan:
   if (a.feasible) j["destination"] = r.destination;
   j["physics"] = !no_physics;
   j["trajectory_steps"] = r.trajectory.size();
-  j["timing"] = r.timing;
+  j["timing"] = {{"grasps", r.timing.grasps},
+                 {"planning", r.timing.planning},
+                 {"stpik_check", r.timing.check},
+                 {"physics", r.timing.physics},
+                 {"total", r.timing.total}};
   if (json) {
     std::cout << j.dump(2) << "\n";
   } else {

@@ -97,7 +97,7 @@ StpikOptions StpikOptions::FromYaml(const YAML::Node& node, const std::string& f
 std::string ActiveTasks::Describe() const {
   std::string out;
   for (int j : joints) out += (out.empty() ? "" : ", ") + ("joint_" + std::to_string(j + 1) + " limit");
-  for (const std::string& d : distances) out += (out.empty() ? "" : ", ") + d;
+  for (const DistancePair& d : distances) out += (out.empty() ? "" : ", ") + d.Name();
   return out.empty() ? "none" : out;
 }
 
@@ -161,7 +161,6 @@ void Stpik::CollectSetTasks(StepResult* result, std::vector<SetTask>* tasks) {
     t.joint = k;
     t.row.setZero();
     t.row[k] = 1.0;
-    t.name = "joint_" + std::to_string(k + 1);
     if (q[k] < lo + horizon) {
       t.value = q[k];
       t.threshold = lo;
@@ -190,7 +189,7 @@ void Stpik::CollectSetTasks(StepResult* result, std::vector<SetTask>* tasks) {
     t.upper = false;
     t.row = p.normal.transpose() *
             (kin_->PointJacobian(caps[i].body, p.p1) - kin_->PointJacobian(caps[j].body, p.p2));
-    t.name = caps[i].name + "/" + caps[j].name;
+    t.pair = {caps[i].name, caps[j].name};
     tasks->push_back(t);
   }
   // clearance to objects and the table; bounding spheres skip the far pairs
@@ -209,7 +208,7 @@ void Stpik::CollectSetTasks(StepResult* result, std::vector<SetTask>* tasks) {
         if (lower > reach) {
           if (lower < result->min_obstacle_distance) {
             result->min_obstacle_distance = lower;  // a lower bound of this pair's distance
-            result->closest_obstacle = caps[i].name + "/" + o.name;
+            result->closest_obstacle = {caps[i].name, o.name};
           }
           continue;
         }
@@ -221,7 +220,7 @@ void Stpik::CollectSetTasks(StepResult* result, std::vector<SetTask>* tasks) {
       const double margin = p.distance - (plane ? options_.table_minimum : options_.obstacle_minimum);
       if (margin + options_.obstacle_minimum < result->min_obstacle_distance) {
         result->min_obstacle_distance = margin + options_.obstacle_minimum;
-        result->closest_obstacle = caps[i].name + "/" + o.name;
+        result->closest_obstacle = {caps[i].name, o.name};
       }
       if (p.distance > threshold + horizon) continue;
       SetTask t;
@@ -230,7 +229,7 @@ void Stpik::CollectSetTasks(StepResult* result, std::vector<SetTask>* tasks) {
       t.threshold = threshold;
       t.upper = false;
       t.row = p.normal.transpose() * kin_->PointJacobian(caps[i].body, p.p1);
-      t.name = caps[i].name + "/" + o.name;
+      t.pair = {caps[i].name, o.name};
       tasks->push_back(t);
     }
   }
@@ -329,7 +328,7 @@ StepResult Stpik::Solve(const sim::ArmVector& q, const PoseTarget& target) {
     if (t->level == 0) {
       result.active.joints.push_back(t->joint);
     } else {
-      result.active.distances.push_back(t->name);
+      result.active.distances.push_back(t->pair);
     }
   }
   return result;

@@ -53,10 +53,18 @@ struct PoseTarget {
   Eigen::Vector3d w = Eigen::Vector3d::Zero();  // angular velocity feed-forward (rad/s)
 };
 
+// The two ends of a distance task: an arm capsule and what it is kept clear of (another
+// capsule of the arm, an object, the table).
+struct DistancePair {
+  std::string link;   // "link_4_col"
+  std::string other;  // "O3", "hand_col", "table"
+  std::string Name() const { return link + "/" + other; }  // "link_4_col/O3"
+};
+
 // Which set-based tasks were in the hierarchy at a step.
 struct ActiveTasks {
-  std::vector<int> joints;             // joint indices 0..6 held at a limit threshold
-  std::vector<std::string> distances;  // "link_4_col/O3", "link_2_col/hand_col", ...
+  std::vector<int> joints;               // joint indices 0..6 held at a limit threshold
+  std::vector<DistancePair> distances;
   bool empty() const { return joints.empty() && distances.empty(); }
   std::string Describe() const;
 };
@@ -67,7 +75,7 @@ struct StepResult {
   ActiveTasks active;
   double min_self_distance = 1e9;      // m, over the pairs measured
   double min_obstacle_distance = 1e9;  // m
-  std::string closest_obstacle;        // "capsule/obstacle" of the smallest clearance
+  DistancePair closest_obstacle;       // the pair of the smallest clearance
   double position_error = 0.0;         // m
   double orientation_error = 0.0;      // rad
 };
@@ -101,7 +109,7 @@ class Stpik {
     bool upper;  // the threshold bounds the value from above (joint upper limits)
     Eigen::Matrix<double, 1, sim::kArmDof> row;
     int joint = -1;
-    std::string name;
+    DistancePair pair;
   };
   void CollectSetTasks(StepResult* result, std::vector<SetTask>* tasks);
   sim::ArmVector SolveHierarchy(const std::vector<const SetTask*>& active,

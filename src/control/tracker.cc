@@ -38,10 +38,20 @@ bool JudgeSafety(const StpikOptions& o, const StepResult& step, const sim::ArmVe
   }
   if (step.min_obstacle_distance < o.obstacle_minimum) {
     r->status = TrackStatus::kCollision;
-    r->reason = step.closest_obstacle + Fmt(" clearance %.1f mm", step.min_obstacle_distance * 1e3);
+    r->held_by = {step.closest_obstacle.other};
+    r->reason = step.closest_obstacle.Name() + Fmt(" clearance %.1f mm", step.min_obstacle_distance * 1e3);
     return true;
   }
   return false;
+}
+
+// The other ends of the active distance tasks, each once.
+std::vector<std::string> HeldBy(const ActiveTasks& active) {
+  std::vector<std::string> out;
+  for (const DistancePair& d : active.distances) {
+    if (std::find(out.begin(), out.end(), d.other) == out.end()) out.push_back(d.other);
+  }
+  return out;
 }
 
 // Common per-step bookkeeping; returns true when the run must stop.
@@ -57,6 +67,7 @@ bool Judge(const StpikOptions& o, const StepResult& step, const sim::ArmVector& 
     if (step.position_error > o.path_position_tolerance ||
         step.orientation_error > o.path_orientation_tolerance * M_PI / 180.0) {
       r->status = TrackStatus::kTrackingError;
+      r->held_by = HeldBy(step.active);
       r->reason = Fmt("path lost: %.1f mm, %.1f deg off; ", step.position_error * 1e3,
                       step.orientation_error * kRadToDeg) +
                   "active set-based tasks: " + step.active.Describe();
@@ -72,6 +83,7 @@ bool Judge(const StpikOptions& o, const StepResult& step, const sim::ArmVector& 
   }
   if (t > duration + o.settle_time) {
     r->status = TrackStatus::kNotReached;
+    r->held_by = HeldBy(step.active);
     r->reason = Fmt("end pose not reached: residual %.2f mm, %.2f deg; ", step.position_error * 1e3,
                     step.orientation_error * kRadToDeg) +
                 "active set-based tasks: " + step.active.Describe();
@@ -156,6 +168,7 @@ TrackResult Track(Stpik& stpik, sim::World& world, const CartesianPath& path,
     if (Judge(o, step, q, lim, t, path.duration(), &r)) {
       if (!r.contacts.empty()) {
         r.status = TrackStatus::kContact;
+        r.held_by = {r.contacts.front().substr(r.contacts.front().find('/') + 1)};
         r.reason = "the arm touched " + r.contacts.front();
       }
       return r;
@@ -176,6 +189,7 @@ TrackResult Track(Stpik& stpik, sim::World& world, const CartesianPath& path,
       }
       if (stop_on_contact) {
         r.status = TrackStatus::kContact;
+        r.held_by = {other};
         r.reason = "the arm touched " + other;
         return r;
       }

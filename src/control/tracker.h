@@ -36,6 +36,9 @@ struct TrackResult {
   double min_self_distance = 1e9;      // m
   std::vector<sim::ArmVector> q;       // joint positions at every control step
   std::vector<std::string> contacts;   // closed loop: "body/body" touched by the arm
+  // On a failure, what held the arm: the other ends of the distance tasks active then (or the
+  // closest one on a collision, the body touched on a contact), each once, in order.
+  std::vector<std::string> held_by;
 
   bool ok() const { return status == TrackStatus::kOk; }
 };

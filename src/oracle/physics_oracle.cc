@@ -82,7 +82,7 @@ bool PhysicsOracle::Reach(Worker& worker, const taskplan::Sequence& prefix, std:
     const motion::Relocation r =
         worker.relocator->Relocate(world, prefix[i], motion::FreeDestinations(world, scene_, prefix[i]));
     if (!r.feasible) {
-      *why = prefix[i] + " cannot be relocated after the ones before it (" + r.reason + ")";
+      *why = prefix[i] + " cannot be relocated after the ones before it (" + motion::StatusName(r.status) + ")";
       return false;
     }
     Store(PrefixKey(taskplan::Sequence(prefix.begin(), prefix.begin() + i + 1)), world.Save());
@@ -97,7 +97,6 @@ PhysicsOracle::Outcome PhysicsOracle::Compute(Worker& worker, const taskplan::Se
   if (!Reach(worker, relocated, &why)) {
     out.prefix_infeasible = true;
     out.answer.reason = "prefix_infeasible";
-    out.relocation.reason = out.answer.reason;
     out.relocation.detail = why;
     return out;
   }
@@ -106,13 +105,13 @@ PhysicsOracle::Outcome PhysicsOracle::Compute(Worker& worker, const taskplan::Se
                                               std::set<std::string>(relocated.begin(), relocated.end()));
   const motion::Relocation& r = out.relocation;
   out.recorded = true;
-  out.record.seconds = r.timing.count("total") != 0 ? r.timing.at("total") : 0.0;
+  out.record.seconds = r.timing.total;
   out.record.outcome = r.feasible                              ? "feasible"
                        : r.refused_at == motion::Stage::kPhysics ? "refused_in_physics"
                        : r.refused_at == motion::Stage::kCheck   ? "refused_in_check"
                                                                  : "refused_in_planning";
   out.answer.feasible = r.feasible;
-  out.answer.reason = r.reason;
+  out.answer.reason = motion::StatusName(r.status);
   out.answer.blockers = r.blockers;
   if (r.feasible) {
     taskplan::Sequence next = relocated;

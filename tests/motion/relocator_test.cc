@@ -26,11 +26,11 @@ TEST_F(FreeTest, AFreeObstacleIsRelocatedInPhysics) {
   Relocator relocator(scene_, RelocationOptions{});
   const std::array<double, 2> slot = scene_.zone.slots[0];
   const Relocation r = relocator.Relocate(world, "B", slot);
-  ASSERT_TRUE(r.feasible) << r.reason << ": " << r.detail;
+  ASSERT_TRUE(r.feasible) << StatusName(r.status) << ": " << r.detail;
   EXPECT_EQ(r.status, RelocationStatus::kFeasible);
-  EXPECT_TRUE(r.reason.empty());
+  EXPECT_TRUE(r.status == RelocationStatus::kFeasible);
   EXPECT_GT(r.trajectory.size(), 1000u);
-  EXPECT_GT(r.timing.at("physics"), 0.0);
+  EXPECT_GT(r.timing.physics, 0.0);
   // B stands upright in its slot; nothing else moved; the arm is back at home
   const int b = world.BodyId("B");
   const auto p = world.BodyPosition(b);
@@ -66,7 +66,7 @@ TEST_F(FreeTest, TheOccludedTargetBecomesFeasibleOnceItsBlockerIsMoved) {
   EXPECT_TRUE(has_b);
   ASSERT_TRUE(relocator.Relocate(world, "B", scene_.zone.slots[0]).feasible);
   const Relocation after = relocator.Relocate(world, "target", scene_.target_place);
-  EXPECT_TRUE(after.feasible) << after.reason << ": " << after.detail;
+  EXPECT_TRUE(after.feasible) << StatusName(after.status) << ": " << after.detail;
   const auto p = world.BodyPosition(world.BodyId("target"));
   EXPECT_LT(std::hypot(p[0] - scene_.target_place[0], p[1] - scene_.target_place[1]), 0.02);
 }
@@ -146,14 +146,8 @@ TEST_F(FreeTest, ARelocationThatKnocksANeighbourIsRefusedAsDisturbed) {
   EXPECT_FALSE(r.feasible);
   EXPECT_EQ(r.status, RelocationStatus::kDisturbedOthers) << r.detail;
   EXPECT_NE(r.detail.find("B moved"), std::string::npos) << r.detail;
-  EXPECT_GT(r.timing.at("physics"), 0.0);  // decided by the simulation, not by planning
+  EXPECT_GT(r.timing.physics, 0.0);  // decided by the simulation, not by planning
   EXPECT_EQ(ObjectPositions(world, scene_), start);
-}
-
-TEST(MinimalSets, DropsSupersetsAndDuplicates) {
-  const auto sets = MinimalSets({{"B", "A"}, {"A"}, {"C", "D"}, {"D", "C"}, {"A", "C"}});
-  const std::vector<std::vector<std::string>> expected = {{"A"}, {"C", "D"}};
-  EXPECT_EQ(sets, expected);
 }
 
 }  // namespace
@@ -186,7 +180,7 @@ TEST_P(ScenarioChain, TargetIsOccludedUntilItsOptimalSequenceIsRelocated) {
   const std::vector<std::string>& optimum = GetParam().optimum;
   for (size_t k = 0; k < optimum.size(); ++k) {
     const Relocation r = relocator.Relocate(world, optimum[k], FreeDestinations(world, s, optimum[k]));
-    ASSERT_TRUE(r.feasible) << optimum[k] << ": " << r.reason << ": " << r.detail;
+    ASSERT_TRUE(r.feasible) << optimum[k] << ": " << StatusName(r.status) << ": " << r.detail;
     const int body = world.BodyId(optimum[k]);
     const auto p = world.BodyPosition(body);
     EXPECT_LT(std::hypot(p[0] - r.destination[0], p[1] - r.destination[1]), 0.02) << optimum[k];
@@ -198,7 +192,7 @@ TEST_P(ScenarioChain, TargetIsOccludedUntilItsOptimalSequenceIsRelocated) {
     }
   }
   const Relocation last = relocator.Relocate(world, "target", FreeDestinations(world, s, "target"));
-  ASSERT_TRUE(last.feasible) << last.reason << ": " << last.detail;
+  ASSERT_TRUE(last.feasible) << StatusName(last.status) << ": " << last.detail;
   const auto t = world.BodyPosition(world.BodyId("target"));
   EXPECT_LT(std::hypot(t[0] - s.target_place[0], t[1] - s.target_place[1]), 0.02);
 }
@@ -230,7 +224,8 @@ TEST(FreeDestinations, SkipTakenSlotsAndRefuseWhenNoneIsLeft) {
   const Relocation none = Relocator(s, options).Relocate(world, "B", std::vector<std::array<double, 2>>{});
   EXPECT_FALSE(none.feasible);
   EXPECT_EQ(none.status, RelocationStatus::kNoPlace);
-  EXPECT_EQ(none.reason, "no_place");  // the JSON name
+  EXPECT_EQ(none.status, RelocationStatus::kNoPlace);
+  EXPECT_STREQ(StatusName(none.status), "no_place");  // the JSON name
   EXPECT_EQ(ObjectPositions(world, s), before);
 }
 

@@ -1,0 +1,249 @@
+// The stages of a relocation in a simulated world.
+#include "motion/physical_stages.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <set>
+
+#include "motion/physics_run.h"
+
+namespace qtree::motion {
+
+namespace {
+
+// The planner's options with its bounds over the table.
+PlannerOptions OverTheTable(const scene::SceneSpec& scene, PlannerOptions po) {
+  const double table = scene.table.height;
+  po.table_height = table;
+  po.lo = Eigen::Vector3d(scene.table.center[0] - 0.5 * scene.table.size[0],
+                          scene.table.center[1] - 0.5 * scene.table.size[1], table + 0.03);
+  po.hi = Eigen::Vector3d(scene.table.center[0] + 0.5 * scene.table.size[0],
+                          scene.table.center[1] + 0.5 * scene.table.size[1], table + 0.6);
+  return po;
+}
+
+std::vector<sim::ObstacleShape> Planes(const std::vector<sim::ObstacleShape>& all) {
+  std::vector<sim::ObstacleShape> out;
+  for (const sim::ObstacleShape& o : all) {
+    if (o.kind == sim::ObstacleShape::Kind::kPlane) out.push_back(o);
+  }
+  return out;
+}
+
+// The check's controller options: path tolerances as in closed loop, at the check's rate.
+control::StpikOptions CheckOptions(const RelocationOptions& o) {
+  control::StpikOptions c = AlongPathsLoosened(o.stpik);
+  c.rate = o.check_rate;
+  return c;
+}
+
+// Samples along the pre-grasp to grasp segment where the corridor is screened.
+constexpr int kCorridorSamples = 24;
+
+}  // namespace
+
+PhysicalStages::PhysicalStages(const scene::SceneSpec& scene, const RelocationOptions& options, sim::World& world,
+                               sim::ArmKinematics& kin, const scene::ObjectSpec& object)
+    : scene_(scene),
+      options_(options),
+      world_(world),
+      kin_(kin),
+      object_(object),
+      start_(world.BodyPosition(world.BodyId(object.name))),
+      all_(Without(sim::ArmKinematics::Obstacles(world), options.unperceived)),
+      with_object_(all_, OverTheTable(scene, options.planner)),
+      without_object_(Without(all_, {object.name}), OverTheTable(scene, options.planner)),
+      table_only_(Planes(all_), OverTheTable(scene, options.planner)),
+      stpik_(&kin, CheckOptions(options)) {
+  for (const sim::ObstacleShape& o : all_) {
+    if (o.name != object.name && o.kind != sim::ObstacleShape::Kind::kPlane) {
+      each_object_.emplace_back(std::vector{o}, OverTheTable(scene, options.planner));
+    }
+  }
+  kin_.SyncPositions(world);
+  kin_.SetQ(kin_.home());
+  p_home_ = kin_.ToolPosition();
+  R_home_ = kin_.ToolRotation();
+}
+
+HandVolume PhysicalStages::Carrying(const GraspCandidate& g) const {
+  HandVolume carrying = options_.hand;
+  carrying.carrying = true;
+  carrying.object_radius = object_.FootprintRadius();
+  carrying.object_below = g.grasp_height;
+  carrying.object_above = object_.height - g.grasp_height;
+  return carrying;
+}
+
+double PhysicalStages::SafeHeight() const {
+  return scene_.table.height + std::max(options_.safe_height, object_.height + 0.12);
+}
+
+std::vector<GraspCandidate> PhysicalStages::Grasps() {
+  return SideGrasps(scene_, object_, {start_[0], start_[1]}, options_.grasp);
+}
+
+std::optional<std::vector<std::string>> PhysicalStages::Corridor(const GraspCandidate& g) {
+  const ToolState pre{g.pre_grasp, g.yaw}, grasp{g.grasp, g.yaw}, lift{g.lift, g.yaw};
+  if (!table_only_.SegmentValid(pre, grasp, options_.hand) || !table_only_.SegmentValid(grasp, lift, Carrying(g))) {
+    return std::nullopt;
+  }
+  std::set<std::string> in_way;
+  for (int i = 0; i <= kCorridorSamples; ++i) {
+    const double u = static_cast<double>(i) / kCorridorSamples;
+    const ToolState s{pre.p + u * (grasp.p - pre.p), g.yaw};
+    for (const CartesianPlanner& single : each_object_) {
+      if (const std::optional<std::string> hit = single.Collides(s, options_.hand)) in_way.insert(*hit);
+    }
+  }
+  return std::vector<std::string>(in_way.begin(), in_way.end());
+}
+
+StageResult<ToolPaths> PhysicalStages::PlanApproach(const GraspCandidate& g) {
+  // home -> above the pre-grasp -> pre-grasp -> grasp, then the lift
+  const ToolState pre{g.pre_grasp, g.yaw};
+  const ToolState above_pre{Eigen::Vector3d(pre.p.x(), pre.p.y(), SafeHeight()), g.yaw};
+  const PlanResult to_pre = with_object_.Plan(ToolState{p_home_, g.yaw}, above_pre, options_.hand);
+  if (to_pre.status != PlanStatus::kOk || !with_object_.SegmentValid(above_pre, pre, options_.hand)) {
+    return StageResult<ToolPaths>::Refused(
+        {RelocationStatus::kNoPath, Stage::kPlanning,
+         std::string("no collision-free tool path to the pre-grasp (") + PlanStatusName(to_pre.status) + ")", {}});
+  }
+  ToolPaths paths;
+  paths.start_p = p_home_;
+  paths.start_R = R_home_;
+  std::vector<ToolState> approach(to_pre.waypoints.begin() + 1, to_pre.waypoints.end());
+  approach.push_back(pre);
+  approach.push_back({g.grasp, g.yaw});
+  paths.phases = {approach, {{g.lift, g.yaw}}};
+  return StageResult<ToolPaths>::Ok(std::move(paths));
+}
+
+StageResult<ToolPaths> PhysicalStages::PlanTransfer(const GraspCandidate& g, const Destination& d) {
+  // the place: the same grasp height above the destination, approached along its bearing
+  const double table = scene_.table.height, safe = SafeHeight();
+  const double place_yaw = std::atan2(d[1] - scene_.robot_xy[1], d[0] - scene_.robot_xy[0]);
+  const Eigen::Vector3d place_p(d[0], d[1], table + g.grasp_height + 0.004);
+  const ToolState place{place_p, place_yaw};
+  const ToolState above_place{Eigen::Vector3d(place_p.x(), place_p.y(), safe), place_yaw};
+  const Eigen::Vector3d back_dir(std::cos(place_yaw), std::sin(place_yaw), 0.0);
+  const ToolState retreat{place_p - options_.grasp.standoff * back_dir, place_yaw};
+  const ToolState above_retreat{Eigen::Vector3d(retreat.p.x(), retreat.p.y(), safe), place_yaw};
+  const HandVolume carrying = Carrying(g);
+  const PlanResult carry = without_object_.Plan(ToolState{g.lift, g.yaw}, above_place, carrying);
+  if (carry.status != PlanStatus::kOk || !without_object_.SegmentValid(above_place, place, carrying)) {
+    Refusal r{RelocationStatus::kNoPath, Stage::kPlanning,
+              std::string("no collision-free carry (") + PlanStatusName(carry.status) + ")", {}};
+    if (!carry.blocking.empty()) r.blockers = {carry.blocking};
+    return StageResult<ToolPaths>::Refused(std::move(r));
+  }
+  ToolPaths paths;
+  paths.start_p = g.lift;
+  paths.start_R = SideGraspRotation(g.yaw);
+  std::vector<ToolState> to_place(carry.waypoints.begin() + 1, carry.waypoints.end());
+  to_place.push_back(place);
+  paths.phases = {to_place, {retreat, above_retreat}};
+  return StageResult<ToolPaths>::Ok(std::move(paths));
+}
+
+CheckedPhase PhysicalStages::CheckPhase(const sim::ArmVector& q0, const Eigen::Vector3d& p0,
+                                        const Eigen::Matrix3d& R0, const std::vector<ToolState>& states) {
+  // each phase starts and ends at rest: timed at the brisk speeds if the check passes them,
+  // else at the careful ones (whose failure is the one reported)
+  const std::vector<ToolSpeed> speeds = {{options_.linear_speed, options_.angular_speed},
+                                         {options_.careful_linear_speed, options_.careful_angular_speed}};
+  return CheckAtSpeeds(
+      speeds, [&](const ToolSpeed& s) { return PathThrough(p0, R0, states, s); },
+      [&](const control::CartesianPath& path) { return control::Check(stpik_, q0, path); });
+}
+
+StageResult<CheckedMove> PhysicalStages::CheckPhases(const sim::ArmVector& q0, const ToolPaths& paths,
+                                                     const std::vector<const char*>& names) {
+  CheckedMove move;
+  sim::ArmVector q = q0;
+  Eigen::Vector3d p = paths.start_p;
+  Eigen::Matrix3d R = paths.start_R;
+  for (size_t i = 0; i < paths.phases.size(); ++i) {
+    move.phases.push_back(CheckPhase(q, p, R, paths.phases[i]));
+    const control::TrackResult& check = move.phases.back().check;
+    if (!check.ok()) return StageResult<CheckedMove>::Refused(RefusedByCheck(names[i], check));
+    q = check.q.back();
+    p = paths.phases[i].back().p;
+    R = SideGraspRotation(paths.phases[i].back().yaw);
+  }
+  return StageResult<CheckedMove>::Ok(std::move(move));
+}
+
+Refusal PhysicalStages::RefusedByCheck(const char* phase, const control::TrackResult& check) const {
+  Refusal r;
+  r.status = StatusOf(check.status);
+  r.stage = Stage::kCheck;
+  char at[64];
+  std::snprintf(at, sizeof at, " at %.1f s", check.time);
+  r.detail = std::string("STPIK check, ") + phase + at + ": " + check.reason;
+  // the objects that held the arm: moving them (all) opens this approach
+  for (const std::string& name : check.held_by) {
+    if (name != object_.name && scene_.Find(name) != nullptr) r.blockers.push_back(name);
+  }
+  return r;
+}
+
+StageResult<CheckedMove> PhysicalStages::CheckApproach(const ToolPaths& paths) {
+  stpik_.SetObstacles(all_, {object_.name});
+  return CheckPhases(kin_.home(), paths, {"approach", "lift"});
+}
+
+StageResult<CheckedMove> PhysicalStages::CheckTransfer(const CheckedMove& approach, const ToolPaths& paths,
+                                                       const Destination& d) {
+  // the retreat starts with the open fingers around the set-down object: it stays out of the
+  // clearance tasks (as in the physics run, where any contact with it still fails)
+  stpik_.SetObstacles(all_, {object_.name});
+  StageResult<CheckedMove> move = CheckPhases(approach.phases.back().check.q.back(), paths, {"carry", "retreat"});
+  if (!move.ok()) return move;
+  // then home in joint space, at the homing speed, clear of the object where it now stands
+  std::vector<sim::ObstacleShape> placed = all_;
+  const Eigen::Vector3d shift(d[0] - start_[0], d[1] - start_[1], 0.0);
+  for (sim::ObstacleShape& o : placed) {
+    if (o.name != object_.name) continue;
+    o.a_W += shift;
+    o.b_W += shift;
+  }
+  stpik_.SetObstacles(placed);
+  control::TrackResult& homing = move.value->homing;
+  homing = control::CheckJointLine(stpik_, move.value->phases.back().check.q.back(), kin_.home(),
+                                   options_.homing_speed);
+  stpik_.SetObstacles(all_, {object_.name});
+  if (!homing.ok()) return StageResult<CheckedMove>::Refused(RefusedByCheck("homing", homing));
+  return move;
+}
+
+std::optional<Refusal> PhysicalStages::Execute(const GraspCandidate& g, const CheckedMove& approach,
+                                               const CheckedMove& transfer, const Destination& d,
+                                               std::vector<sim::ArmVector>* trajectory) {
+  // the state to go back to after a failed attempt (saved before the first one: a full mjData
+  // copy costs more than a refusal in planning)
+  if (!before_) before_ = world_.Save();
+  MovePlan plan;
+  plan.object = object_.name;
+  plan.spec = &object_;
+  plan.grasp_height = g.grasp_height;
+  plan.start_z = start_[2];
+  plan.destination = d;
+  plan.approach = &approach;
+  plan.transfer = &transfer;
+  PhysicsRun run = ExecuteInPhysics(scene_, options_, world_, kin_, all_, plan);
+  if (run.ok()) {
+    *trajectory = std::move(run.trajectory);
+    return std::nullopt;
+  }
+  world_.SetWeld(object_.name, false);
+  world_.Restore(*before_);
+  return Refusal{run.status, Stage::kPhysics, run.detail, {}};
+}
+
+void PhysicalStages::SetDown(const Destination& d) {
+  world_.PlaceBody(object_.name, {d[0], d[1], scene_.table.height + 0.5 * object_.height});
+}
+
+}  // namespace qtree::motion

@@ -1,0 +1,69 @@
+// The stages of a relocation in a simulated world: side grasps, corridor screening, OMPL tool
+// paths, the STPIK check of the whole arm, execution in MuJoCo.
+#pragma once
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "control/stpik.h"
+#include "motion/cartesian_planner.h"
+#include "motion/relocation.h"
+#include "motion/stages.h"
+#include "scene/scene_spec.h"
+#include "sim/arm_kinematics.h"
+#include "sim/world.h"
+
+namespace qtree::motion {
+
+class PhysicalStages : public RelocationStages {
+ public:
+  // Stages for relocating `object` (in `scene`, standing in `world`); `kin` is the arm's
+  // kinematics for `world`.
+  PhysicalStages(const scene::SceneSpec& scene, const RelocationOptions& options, sim::World& world,
+                 sim::ArmKinematics& kin, const scene::ObjectSpec& object);
+
+  std::vector<GraspCandidate> Grasps() override;
+  std::optional<std::vector<std::string>> Corridor(const GraspCandidate& grasp) override;
+  StageResult<ToolPaths> PlanApproach(const GraspCandidate& grasp) override;
+  StageResult<ToolPaths> PlanTransfer(const GraspCandidate& grasp, const Destination& destination) override;
+  StageResult<CheckedMove> CheckApproach(const ToolPaths& paths) override;
+  StageResult<CheckedMove> CheckTransfer(const CheckedMove& approach, const ToolPaths& paths,
+                                         const Destination& destination) override;
+  std::optional<Refusal> Execute(const GraspCandidate& grasp, const CheckedMove& approach,
+                                 const CheckedMove& transfer, const Destination& destination,
+                                 std::vector<sim::ArmVector>* trajectory) override;
+  void SetDown(const Destination& destination) override;
+
+ private:
+  // The hand carrying the object taken by `grasp`.
+  HandVolume Carrying(const GraspCandidate& grasp) const;
+  // The height transfers run at (z).
+  double SafeHeight() const;
+  // A phase checked at the brisk, then the careful speeds, from q0.
+  CheckedPhase CheckPhase(const sim::ArmVector& q0, const Eigen::Vector3d& p0, const Eigen::Matrix3d& R0,
+                          const std::vector<ToolState>& states);
+  // Checks the phases of `paths` in turn from q0; the refusal names the failing phase.
+  StageResult<CheckedMove> CheckPhases(const sim::ArmVector& q0, const ToolPaths& paths,
+                                       const std::vector<const char*>& names);
+  // The refusal of a failed check in `phase`, with the objects that held the arm.
+  Refusal RefusedByCheck(const char* phase, const control::TrackResult& check) const;
+
+  const scene::SceneSpec& scene_;
+  const RelocationOptions& options_;
+  sim::World& world_;
+  sim::ArmKinematics& kin_;
+  const scene::ObjectSpec& object_;
+  std::array<double, 3> start_;                // where the object stands
+  std::vector<sim::ObstacleShape> all_;        // the world as the planner and the check know it
+  CartesianPlanner with_object_;               // the object is an obstacle
+  CartesianPlanner without_object_;            // the object is being handled
+  CartesianPlanner table_only_;                // movable objects ignored
+  std::vector<CartesianPlanner> each_object_;  // one per other movable object
+  Eigen::Vector3d p_home_;
+  Eigen::Matrix3d R_home_;
+  control::Stpik stpik_;                       // the check's controller
+  std::optional<sim::Snapshot> before_;        // the state before the first execution
+};
+
+}  // namespace qtree::motion

@@ -1,0 +1,241 @@
+// Executing a checked move in MuJoCo.
+#include "motion/physics_run.h"
+
+#include <algorithm>
+#include <cmath>
+#include <memory>
+
+#include "control/geometry.h"
+#include "control/tracker.h"
+#include "motion/relocator.h"
+#include "sim/settle.h"
+
+namespace qtree::motion {
+
+namespace {
+
+// Finger bodies touching the object.
+std::set<std::string> FingersOn(const sim::World& world, const std::string& object) {
+  std::set<std::string> fingers;
+  for (const sim::Contact& c : world.Contacts()) {
+    if (c.body1 == object && c.body2.rfind("finger", 0) == 0) fingers.insert(c.body2);
+    if (c.body2 == object && c.body1.rfind("finger", 0) == 0) fingers.insert(c.body1);
+  }
+  return fingers;
+}
+
+// The objects other than `object` that no arm capsule (fingers included) and no carried
+// object (a vertical capsule around the tool: `below` and `above` it, `radius` wide) comes
+// within `margin` of, at any configuration of the checked joint paths sampled every `stride`
+// steps. Physics fixes them in place (WithFixed): they cannot take part in the move.
+std::vector<std::string> OutOfReach(const sim::World& world, sim::ArmKinematics& kin, const std::string& object,
+                                    double radius, double below, double above,
+                                    const std::vector<const control::TrackResult*>& paths, double margin,
+                                    int stride = 5) {
+  std::vector<sim::ObstacleShape> shapes;
+  for (const sim::ObstacleShape& o : sim::ArmKinematics::Obstacles(world)) {
+    if (o.kind != sim::ObstacleShape::Kind::kPlane && o.name != object) shapes.push_back(o);
+  }
+  std::vector<bool> near(shapes.size(), false);
+  const sim::ArmVector q_saved = kin.q();
+  auto visit = [&](const sim::ArmVector& q) {
+    kin.SetQ(q);
+    const Eigen::Vector3d tool = kin.ToolPosition();
+    const Eigen::Vector3d carried_a = tool - below * Eigen::Vector3d::UnitZ();
+    const Eigen::Vector3d carried_b = tool + above * Eigen::Vector3d::UnitZ();
+    for (size_t k = 0; k < shapes.size(); ++k) {
+      if (near[k]) continue;
+      near[k] = control::CapsuleObstacle(carried_a, carried_b, radius, shapes[k]).distance < margin;
+      for (size_t c = 0; c < kin.capsules().size() && !near[k]; ++c) {
+        Eigen::Vector3d a, b;
+        kin.CapsuleWorld(kin.capsules()[c], &a, &b);
+        near[k] = control::CapsuleObstacle(a, b, kin.capsules()[c].radius, shapes[k]).distance < margin;
+      }
+    }
+  };
+  for (const control::TrackResult* path : paths) {
+    for (size_t i = 0; i < path->q.size(); i += stride) visit(path->q[i]);
+    if (!path->q.empty()) visit(path->q.back());
+  }
+  kin.SetQ(q_saved);
+  std::vector<std::string> far;
+  for (size_t k = 0; k < shapes.size(); ++k) {
+    if (!near[k]) far.push_back(shapes[k].name);
+  }
+  return far;
+}
+
+// The scene with the named objects fixed where they stand in `world` (no free joint).
+scene::SceneSpec WithFixed(const scene::SceneSpec& scene, const sim::World& world,
+                           const std::vector<std::string>& names) {
+  scene::SceneSpec out = scene;
+  std::vector<scene::ObjectSpec*> objects = {&out.target};
+  for (scene::ObjectSpec& o : out.obstacles) objects.push_back(&o);
+  for (scene::ObjectSpec* o : objects) {
+    if (std::find(names.begin(), names.end(), o->name) == names.end()) continue;
+    const int b = world.BodyId(o->name);
+    const std::array<double, 3> p = world.BodyPosition(b);
+    const std::array<double, 4> q = world.BodyQuat(b);
+    o->fixed = true;
+    o->fixed_pose = {p[0], p[1], p[2], q[0], q[1], q[2], q[3]};
+  }
+  return out;
+}
+
+// Moves the finger servos' targets from one opening to another over `seconds`, stepping.
+void MoveFingers(sim::World& world, double from, double to, double seconds) {
+  const int steps = static_cast<int>(seconds / world.model()->opt.timestep);
+  for (int i = 0; i < steps; ++i) {
+    world.SetFingerTargets(from + (to - from) * (i + 1) / steps);
+    world.Step(1);
+  }
+}
+
+// Tracks a path in closed loop; on failure records the reason under `phase`. True when it held.
+bool Follow(control::Stpik& loop, sim::World& world, const control::CartesianPath& path,
+            const std::vector<std::string>& allowed, const char* phase, PhysicsRun* run) {
+  const control::TrackResult r = control::Track(loop, world, path, allowed, false);
+  run->trajectory.insert(run->trajectory.end(), r.q.begin(), r.q.end());
+  if (r.ok()) return true;
+  run->status = StatusOf(r.status);
+  run->detail = std::string(phase) + ": " + r.reason;
+  return false;
+}
+
+// Back to `home` in joint space, the servos interpolating at `speed` (as checked); any contact
+// of the arm with something else fails it.
+void GoHome(sim::World& world, const sim::ArmVector& home, double speed, PhysicsRun* run) {
+  const std::vector<double> q0 = world.ArmQ();
+  double span = 0.0;
+  for (int k = 0; k < sim::kArmDof; ++k) span = std::max(span, std::abs(home[k] - q0[k]));
+  const int steps = std::max(1, static_cast<int>(span / speed / world.model()->opt.timestep));
+  std::vector<double> target(sim::kArmDof);
+  for (int i = 1; i <= steps + 250 && run->ok(); ++i) {
+    const double u = std::min(1.0, static_cast<double>(i) / steps);
+    for (int k = 0; k < sim::kArmDof; ++k) target[k] = q0[k] + u * (home[k] - q0[k]);
+    world.SetArmTargets(target);
+    world.Step(1);
+    for (const sim::Contact& c : world.Contacts()) {
+      if (sim::IsArmBody(c.body1) != sim::IsArmBody(c.body2)) {
+        run->status = RelocationStatus::kCollision;
+        run->detail = "homing: the arm touched " + (sim::IsArmBody(c.body1) ? c.body2 : c.body1);
+      }
+    }
+  }
+}
+
+// The move itself: approach, close the fingers, hold (weld), lift, carry, release, retreat,
+// home. `*top` tracks the object's highest point.
+void RunMove(sim::World& world, control::Stpik& loop, const sim::ArmVector& home,
+             const std::vector<sim::ObstacleShape>& all, const MovePlan& plan, const RelocationOptions& o,
+             double* top, PhysicsRun* run) {
+  const std::string& object = plan.object;
+  world.SetFingerTargets(0.0);
+  loop.SetObstacles(all, {object});
+  if (!Follow(loop, world, plan.approach->phases[0].path, {object}, "approach", run)) return;
+  // close the fingers gently, then let the hand hold what they hold
+  MoveFingers(world, 0.0, o.finger_close, o.close_time);
+  world.Step(100);
+  const std::set<std::string> fingers = FingersOn(world, object);
+  if (fingers.size() < 2) {
+    run->status = RelocationStatus::kGraspFailed;
+    run->detail = std::to_string(fingers.size()) + " finger(s) touch the object";
+    return;
+  }
+  world.SetWeld(object, true);
+  loop.SetObstacles(all, {object});
+  const bool lifted = Follow(loop, world, plan.approach->phases[1].path, {object}, "carry", run);
+  *top = std::max(*top, world.BodyPosition(world.BodyId(object))[2]);
+  if (!lifted || !Follow(loop, world, plan.transfer->phases[0].path, {object}, "carry", run)) return;
+  if (FingersOn(world, object).size() < 2) {
+    run->status = RelocationStatus::kGraspSlipped;
+    run->detail = "the fingers lost the object during the carry";
+    return;
+  }
+  world.SetWeld(object, false);
+  MoveFingers(world, o.finger_close, 0.0, o.close_time);
+  // the retreat starts with the open fingers around the object: it is left out of the
+  // clearance tasks, and any contact with it still fails the move
+  loop.SetObstacles(Without(sim::ArmKinematics::Obstacles(world), o.unperceived), {object});
+  if (Follow(loop, world, plan.transfer->phases[1].path, {}, "retreat", run)) GoHome(world, home, o.homing_speed, run);
+  world.Step(100);
+}
+
+}  // namespace
+
+// The obstacles without the named ones.
+std::vector<sim::ObstacleShape> Without(const std::vector<sim::ObstacleShape>& all,
+                                        const std::set<std::string>& names) {
+  std::vector<sim::ObstacleShape> out;
+  for (const sim::ObstacleShape& o : all) {
+    if (names.count(o.name) == 0) out.push_back(o);
+  }
+  return out;
+}
+
+// A timed path through tool states, starting from a full pose; each segment's duration
+
+control::StpikOptions AlongPathsLoosened(control::StpikOptions options) {
+  options.path_position_tolerance = std::max(options.path_position_tolerance, 0.03);
+  options.path_orientation_tolerance = std::max(options.path_orientation_tolerance, 10.0);
+  return options;
+}
+
+PhysicsRun ExecuteInPhysics(const scene::SceneSpec& scene, const RelocationOptions& o, sim::World& world,
+                            sim::ArmKinematics& kin, const std::vector<sim::ObstacleShape>& all,
+                            const MovePlan& plan) {
+  control::StpikOptions loop_options = AlongPathsLoosened(o.stpik);
+  loop_options.position_tolerance = std::max(loop_options.position_tolerance, 0.004);
+  loop_options.orientation_tolerance = std::max(loop_options.orientation_tolerance, 2.0);
+  const scene::ObjectSpec& spec = *plan.spec;
+  std::vector<const control::TrackResult*> checked = {&plan.transfer->homing};
+  for (const CheckedMove* part : {plan.approach, plan.transfer}) {
+    for (const CheckedPhase& phase : part->phases) checked.push_back(&phase.check);
+  }
+  std::vector<std::string> far;
+  if (o.freeze_margin > 0.0) {
+    far = OutOfReach(world, kin, plan.object, spec.FootprintRadius(), plan.grasp_height,
+                     spec.height - plan.grasp_height, checked, o.freeze_margin);
+  }
+  std::unique_ptr<sim::World> reduced;
+  std::unique_ptr<sim::ArmKinematics> reduced_kin;
+  if (!far.empty()) {
+    reduced = std::make_unique<sim::World>(WithFixed(scene, world, far));
+    reduced->CopyStateFrom(world);
+    if (world.step_observer()) {  // a render watches the scene's world
+      reduced->set_step_observer([&world](const sim::World& p) {
+        world.CopyStateFrom(p);
+        world.step_observer()(world);
+      });
+    }
+    reduced_kin = std::make_unique<sim::ArmKinematics>(*reduced);
+  }
+  sim::World& phys = reduced ? *reduced : world;
+  sim::ArmKinematics& kin_phys = reduced ? *reduced_kin : kin;
+  kin_phys.SyncPositions(phys);
+  control::Stpik loop(&kin_phys, loop_options);
+  const std::map<std::string, std::array<double, 3>> start_pos = ObjectPositions(phys, scene);
+  PhysicsRun run;
+  double top = plan.start_z;
+  try {
+    RunMove(phys, loop, kin_phys.home(), all, plan, o, &top, &run);
+  } catch (const sim::SimError& e) {
+    run.status = RelocationStatus::kUnstable;
+    run.detail = e.what();
+  }
+  // contacts decide: nobody else moved, no unplanned contact, lifted, placed upright
+  if (run.ok() || run.status == RelocationStatus::kCollision) {
+    phys.Step(250);  // let whatever was touched come to rest
+    std::string detail;
+    const RelocationStatus verdict = JudgeOutcome(phys, plan.object, start_pos, top, plan.destination, o, &detail);
+    if (verdict == RelocationStatus::kDisturbedOthers || (run.ok() && verdict != RelocationStatus::kFeasible)) {
+      run.status = verdict;
+      run.detail = detail + (run.detail.empty() ? "" : " (" + run.detail + ")");
+    }
+  }
+  if (run.ok() && reduced) world.CopyStateFrom(phys);
+  if (!run.ok()) run.trajectory.clear();
+  return run;
+}
+
+}  // namespace qtree::motion

@@ -1,0 +1,120 @@
+// What a relocation is asked with and what it answers: options, statuses, stages, timing.
+#pragma once
+
+#include <array>
+#include <set>
+#include <string>
+#include <vector>
+
+#include "control/stpik.h"
+#include "motion/cartesian_planner.h"
+#include "motion/grasp.h"
+#include "sim/arm_kinematics.h"
+
+namespace qtree::motion {
+
+// Changes whenever the relocation logic changes its answers (persistent oracle caches made
+// before are then rebuilt).
+constexpr int kAnswersRevision = 3;
+
+// Options of a relocation; defaults suit the bundled scenes.
+struct RelocationOptions {
+  GraspOptions grasp;
+  HandVolume hand;                // the planner's model of the hand and wrist
+  PlannerOptions planner;
+  control::StpikOptions stpik;
+  // Mean tool speed and turn rate along a segment (quintic timing: peaks 1.875 times these).
+  // A phase runs briskly (peaks 0.375 m/s, 0.56 rad/s, under the published 36 deg/s of joints
+  // 1-4) when the STPIK check passes it so, else carefully.
+  double linear_speed = 0.2;             // m/s
+  double angular_speed = 0.3;            // rad/s
+  double careful_linear_speed = 0.1;     // m/s
+  double careful_angular_speed = 0.2;    // rad/s
+  double homing_speed = 0.4;             // fastest joint going home in joint space (rad/s)
+  // The STPIK check integrates the paths at this rate (Hz); the physics loop runs at the
+  // controller's (stpik.rate, 500 Hz). At 250 Hz a joint at full speed moves 3.4 mrad a step,
+  // about 2.5 mm at the tool, against 30 mm clearance thresholds.
+  double check_rate = 250.0;
+  double safe_height = 0.24;     // transfers run this high above the table (m)
+  double finger_close = 1.3;     // finger servo target when closed (rad)
+  double close_time = 0.5;       // time to close (and to open) the fingers (s)
+  double lift_min = 0.03;        // the object must rise at least this much (m)
+  double others_tolerance = 0.005;  // every other object must move less (m)
+  double place_tolerance = 0.02;    // the object must end this close to its place (m)
+  double max_tilt_deg = 10.0;       // and stand upright within this
+  int physics_attempts = 2;         // approaches tried in physics before giving up
+  // Objects farther than this from every part of the arm, the fingers and the carried object
+  // along the checked paths are held still in physics, their contacts with the table and
+  // other objects off (a touch by the arm still shows); <= 0: every object simulated (m).
+  double freeze_margin = 0.08;
+  bool physics = true;              // execute in MuJoCo (false: planning and STPIK check only)
+  // Objects that planning and the STPIK check do not know about (as when perception misses
+  // them); the physics still has them, and the contacts judge what the arm did to them.
+  std::set<std::string> unperceived;
+};
+
+// How a relocation attempt ended (its JSON name: StatusName).
+enum class RelocationStatus {
+  kFeasible,         // ""
+  kOccluded,         // "occluded": some approach is blocked by objects
+  kNoGrasp,          // "no_grasp": no side grasp can reach the object
+  kNoPath,           // "no_path": no collision-free tool path
+  kNoIk,             // "no_ik": the arm cannot follow the path (lost it, or never reached)
+  kJointLimit,       // "joint_limit"
+  kSelfCollision,    // "self_collision"
+  kCollision,        // "collision": the arm comes too close to, or touches, something else
+  kGraspFailed,      // "grasp_failed": fewer than two fingers on the object
+  kGraspSlipped,     // "grasp_slipped": the object left the hand, or was not lifted
+  kDisturbedOthers,  // "disturbed_others": another object moved
+  kMisplaced,        // "misplaced": off its place, or tilted there
+  kUnstable,         // "unstable": MuJoCo diverged
+  kNoPlace,          // "no_place": no free relocation slot
+  kUnknownObject,    // "unknown_object"
+};
+// The name in JSON and messages ("" for kFeasible).
+const char* StatusName(RelocationStatus status);
+
+// The stage of a relocation attempt that refused it.
+enum class Stage {
+  kNone,      // not refused
+  kPlanning,  // grasp candidates, corridors and blockers, OMPL tool paths
+  kCheck,     // the STPIK check of the whole arm
+  kPhysics,   // execution in MuJoCo, judged by the contacts
+};
+// "none", "planning", "stpik_check", "physics".
+const char* StageName(Stage stage);
+
+// Seconds spent by each stage of a relocation (JSON "timing": grasps, planning, stpik_check,
+// physics, total).
+struct RelocationTiming {
+  double grasps = 0.0;    // grasp candidates and their approach corridors
+  double planning = 0.0;  // OMPL tool paths
+  double check = 0.0;     // the STPIK check of the whole arm
+  double physics = 0.0;   // execution in MuJoCo and the verdict
+  double total = 0.0;
+};
+
+// A stage's refusal of one way to relocate: why, where, and the objects whose relocation (all
+// of them) would open this way (empty: none known).
+struct Refusal {
+  RelocationStatus status = RelocationStatus::kNoPath;
+  Stage stage = Stage::kPlanning;
+  std::string detail;
+  std::vector<std::string> blockers;
+};
+
+// The answer for one relocation.
+struct Relocation {
+  bool feasible = false;
+  RelocationStatus status = RelocationStatus::kOccluded;
+  std::string detail;  // a sentence on what happened
+  // Alternatives: each a set of objects whose relocation opens some approach (minimal sets).
+  std::vector<std::vector<std::string>> blockers;
+  RelocationTiming timing;
+  std::vector<sim::ArmVector> trajectory;          // executed joint positions per control step
+  double approach_yaw = 0.0;                       // heading of the approach used
+  std::array<double, 2> destination = {0.0, 0.0};  // where the object was put
+  Stage refused_at = Stage::kNone;                 // the stage whose refusal is reported
+};
+
+}  // namespace qtree::motion

@@ -1,0 +1,191 @@
+// The search over grasps and destinations, and the stage helpers that need no physics.
+#include "motion/stages.h"
+
+#include <algorithm>
+#include <chrono>
+
+namespace qtree::motion {
+
+namespace {
+
+// Adds the seconds a call takes to *total.
+template <class F>
+auto Timed(double* total, F&& f) {
+  const auto t0 = std::chrono::steady_clock::now();
+  struct Add {
+    double* total;
+    std::chrono::steady_clock::time_point t0;
+    ~Add() { *total += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(); }
+  } add{total, t0};
+  return f();
+}
+
+// What the search has learnt so far: the last refusal and the blocker sets.
+struct Refusals {
+  Refusal last{RelocationStatus::kOccluded, Stage::kPlanning, "", {}};
+  std::vector<std::vector<std::string>> blockers;
+
+  void Add(const Refusal& r) {
+    last = r;
+    if (!r.blockers.empty()) blockers.push_back(r.blockers);
+  }
+};
+
+// The refused answer from what the search met.
+Relocation Refused(const Refusals& seen, const std::set<std::string>& settled) {
+  Relocation out;
+  // a set naming an object that is not to be moved again cannot clear its approach
+  std::vector<std::vector<std::string>> open;
+  for (const std::vector<std::string>& set : seen.blockers) {
+    if (std::none_of(set.begin(), set.end(), [&](const std::string& n) { return settled.count(n) != 0; })) {
+      open.push_back(set);
+    }
+  }
+  out.blockers = MinimalSets(open);
+  out.status = seen.last.status;
+  out.refused_at = seen.last.stage;
+  out.detail = !seen.last.detail.empty() ? seen.last.detail
+               : seen.blockers.empty()   ? "no side grasp can reach the object"
+                                         : "every approach is blocked";
+  if (seen.blockers.empty() && out.status == RelocationStatus::kOccluded) out.status = RelocationStatus::kNoGrasp;
+  // objects in the way of some approaches, the others impossible whatever is moved: occluded
+  // (the detail says why the clear approaches failed)
+  if (!out.blockers.empty()) out.status = RelocationStatus::kOccluded;
+  return out;
+}
+
+}  // namespace
+
+Relocation SearchRelocation(RelocationStages& stages, const std::vector<Destination>& destinations,
+                            const std::set<std::string>& settled, const SearchLimits& limits) {
+  const auto start = std::chrono::steady_clock::now();
+  RelocationTiming timing;
+  auto answer = [&](Relocation r) {
+    r.timing = timing;
+    r.timing.total = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    return r;
+  };
+  if (destinations.empty()) {
+    Relocation none;
+    none.status = RelocationStatus::kNoPlace;
+    none.refused_at = Stage::kPlanning;
+    none.detail = "no free place to put the object";
+    return answer(none);
+  }
+  Refusals seen;
+  int executions = 0;
+  const std::vector<GraspCandidate> grasps = Timed(&timing.grasps, [&] { return stages.Grasps(); });
+  for (const GraspCandidate& g : grasps) {
+    const auto in_way = Timed(&timing.grasps, [&] { return stages.Corridor(g); });
+    if (!in_way) continue;  // the table itself is in the way
+    if (!in_way->empty()) {
+      seen.blockers.push_back(*in_way);
+      continue;
+    }
+    const StageResult<ToolPaths> to_grasp = Timed(&timing.planning, [&] { return stages.PlanApproach(g); });
+    if (!to_grasp.ok()) {
+      seen.Add(to_grasp.refusal);
+      continue;
+    }
+    const StageResult<CheckedMove> approach = Timed(&timing.check, [&] { return stages.CheckApproach(*to_grasp.value); });
+    if (!approach.ok()) {
+      seen.Add(approach.refusal);
+      continue;
+    }
+    for (const Destination& d : destinations) {
+      const StageResult<ToolPaths> carry = Timed(&timing.planning, [&] { return stages.PlanTransfer(g, d); });
+      if (!carry.ok()) {
+        seen.Add(carry.refusal);
+        continue;
+      }
+      const StageResult<CheckedMove> transfer =
+          Timed(&timing.check, [&] { return stages.CheckTransfer(*approach.value, *carry.value, d); });
+      if (!transfer.ok()) {
+        seen.Add(transfer.refusal);
+        continue;
+      }
+      Relocation done;
+      done.feasible = true;
+      done.status = RelocationStatus::kFeasible;
+      done.approach_yaw = g.yaw;
+      done.destination = d;
+      if (!limits.physics) {
+        stages.SetDown(d);
+        done.detail = "planned and checked (no physics)";
+        return answer(done);
+      }
+      if (executions++ >= limits.physics_attempts) return answer(Refused(seen, settled));
+      const std::optional<Refusal> failed = Timed(&timing.physics, [&] {
+        return stages.Execute(g, *approach.value, *transfer.value, d, &done.trajectory);
+      });
+      if (!failed) {
+        done.detail = "relocated";
+        return answer(done);
+      }
+      seen.Add(*failed);
+    }
+  }
+  return answer(Refused(seen, settled));
+}
+
+control::CartesianPath PathThrough(const Eigen::Vector3d& p0, const Eigen::Matrix3d& R0,
+                                   const std::vector<ToolState>& states, const ToolSpeed& speed) {
+  std::vector<control::Waypoint> wps;
+  wps.push_back({0.0, p0, Eigen::Quaterniond(R0)});
+  double t = 0.0;
+  for (const ToolState& s : states) {
+    const Eigen::Quaterniond q(SideGraspRotation(s.yaw));
+    const double d = (s.p - wps.back().p).norm();
+    const double a = wps.back().q.angularDistance(q);
+    if (d < 1e-6 && a < 1e-6) continue;
+    t += std::max({0.3, 1.875 * d / speed.linear, 1.875 * a / speed.angular});
+    wps.push_back({t, s.p, q});
+  }
+  return control::CartesianPath(wps);
+}
+
+CheckedPhase CheckAtSpeeds(const std::vector<ToolSpeed>& speeds,
+                           const std::function<control::CartesianPath(const ToolSpeed&)>& timed,
+                           const std::function<control::TrackResult(const control::CartesianPath&)>& check) {
+  CheckedPhase phase;
+  for (const ToolSpeed& s : speeds) {
+    phase.path = timed(s);
+    phase.check = check(phase.path);
+    if (phase.check.ok()) break;
+  }
+  return phase;
+}
+
+RelocationStatus StatusOf(control::TrackStatus s) {
+  switch (s) {
+    case control::TrackStatus::kOk: return RelocationStatus::kFeasible;
+    case control::TrackStatus::kJointLimit: return RelocationStatus::kJointLimit;
+    case control::TrackStatus::kSelfCollision: return RelocationStatus::kSelfCollision;
+    case control::TrackStatus::kCollision: return RelocationStatus::kCollision;
+    case control::TrackStatus::kContact: return RelocationStatus::kCollision;
+    case control::TrackStatus::kTrackingError:
+    case control::TrackStatus::kNotReached: return RelocationStatus::kNoIk;
+  }
+  return RelocationStatus::kNoIk;
+}
+
+std::vector<std::vector<std::string>> MinimalSets(std::vector<std::vector<std::string>> sets) {
+  for (auto& s : sets) {
+    std::sort(s.begin(), s.end());
+    s.erase(std::unique(s.begin(), s.end()), s.end());
+  }
+  std::sort(sets.begin(), sets.end(), [](const auto& a, const auto& b) {
+    return a.size() != b.size() ? a.size() < b.size() : a < b;
+  });
+  std::vector<std::vector<std::string>> out;
+  for (const auto& s : sets) {
+    bool covered = false;
+    for (const auto& kept : out) {
+      covered = covered || std::includes(s.begin(), s.end(), kept.begin(), kept.end());
+    }
+    if (!covered) out.push_back(s);
+  }
+  return out;
+}
+
+}  // namespace qtree::motion
