@@ -9,6 +9,7 @@
 #include <fstream>
 
 #include "common/error.h"
+#include "common/files.h"
 
 namespace qtree::cli {
 
@@ -20,38 +21,8 @@ std::string Joined(const std::vector<std::string>& names, const char* separator)
   return out;
 }
 
-void CheckOutputFolder(const std::string& path) {
-  if (path.empty()) throw InputError("an output path is empty");
-  const fs::path p(path);
-  std::error_code ec;
-  if (p.has_parent_path() && !fs::is_directory(p.parent_path(), ec)) {
-    throw InputError({InputProblem{path, 0, 0, "output folder does not exist"}});
-  }
-  // a device, a FIFO or a folder is never replaced by a file
-  const fs::file_status st = fs::symlink_status(p, ec);
-  if (!ec && fs::exists(st) && !fs::is_regular_file(st)) {
-    throw InputError({InputProblem{path, 0, 0, "exists and is not a regular file: refusing to replace it"}});
-  }
-}
-
-void WriteText(const std::string& path, const std::string& text) {
-  CheckOutputFolder(path);
-  const std::string tmp = path + ".tmp." + std::to_string(::getpid());
-  std::ofstream f(tmp);
-  f << text;
-  f.close();
-  if (!f) {
-    fs::remove(tmp);
-    throw InputError({InputProblem{path, 0, 0, "cannot write file"}});
-  }
-  fs::rename(tmp, path);
-}
-
 void WritePngInPlace(const render::Image& image, const std::string& path) {
-  CheckOutputFolder(path);
-  const std::string tmp = path + ".tmp." + std::to_string(::getpid()) + ".png";
-  render::WritePng(image, tmp);
-  fs::rename(tmp, path);
+  WriteAtomically(path, [&](const std::string& tmp) { render::WritePng(image, tmp); }, ".png");
 }
 
 std::string FindProgram(const std::string& name) {

@@ -5,6 +5,7 @@
 #include <string>
 #include <vector>
 
+#include "common/files.h"
 #include "render/renderer.h"
 
 namespace qtree::cli {
@@ -12,14 +13,8 @@ namespace qtree::cli {
 // The names joined by a separator ("O3 -> O5", "O1 + O2").
 std::string Joined(const std::vector<std::string>& names, const char* separator);
 
-// Writes a text file atomically (a temporary file renamed into place); InputError otherwise.
-void WriteText(const std::string& path, const std::string& text);
-
 // Writes a PNG atomically (a temporary file renamed into place).
 void WritePngInPlace(const render::Image& image, const std::string& path);
-
-// Refuses (InputError) an output path whose folder does not exist, before any work.
-void CheckOutputFolder(const std::string& path);
 
 // The full path of a program found on PATH, or "" when there is none.
 std::string FindProgram(const std::string& name);

@@ -2,10 +2,10 @@
 #include "cli/plan_file.h"
 
 #include <algorithm>
-#include <fstream>
 #include <stdexcept>
 
 #include "common/error.h"
+#include "common/files.h"
 
 namespace qtree::cli {
 
@@ -16,12 +16,11 @@ constexpr int kMaxPlanDepth = 16;
 taskplan::Sequence ReadPlanFile(const std::string& path, const scene::SceneSpec& s, const std::string& scene_label,
                                 nlohmann::ordered_json* out) {
   using nlohmann::ordered_json;
-  std::ifstream in(path);
-  if (!in) throw InputError({InputProblem{path, 0, 0, "cannot open the plan file"}});
+  const std::string text = ReadFile(path);
   ordered_json& plan = *out;
   try {
     // a plan is shallow: refuse deep nesting before it costs a deep recursion
-    plan = ordered_json::parse(in, [](int depth, ordered_json::parse_event_t, ordered_json&) {
+    plan = ordered_json::parse(text, [](int depth, ordered_json::parse_event_t, ordered_json&) {
       if (depth > kMaxPlanDepth) throw std::runtime_error("nested deeper than " + std::to_string(kMaxPlanDepth));
       return true;
     });

@@ -4,18 +4,15 @@
 #include <map>
 
 #include <cmath>
-#include <fstream>
-#include <sstream>
+
+#include "common/files.h"
 
 namespace qtree {
 
 YAML::Node LoadYamlFile(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw InputError({InputProblem{path, 0, 0, "cannot open file for reading"}});
-  std::stringstream text;
-  text << in.rdbuf();
+  const std::string text = ReadFile(path);
   try {
-    return YAML::Load(text.str());
+    return YAML::Load(text);
   } catch (const YAML::ParserException& e) {
     throw InputError({InputProblem{path, e.mark.line + 1, e.mark.column + 1,
                                    "YAML syntax error: " + e.msg}});

@@ -147,10 +147,23 @@ void Stpik::SetObstacles(std::vector<sim::ObstacleShape> obstacles, std::set<std
   }
 }
 
+// Tasks are considered when within this of their threshold (rad or m).
+constexpr double kHorizon = 0.05;
+
 void Stpik::CollectSetTasks(StepResult* result, std::vector<SetTask>* tasks) {
+  CollectJointTasks(tasks);
+  // world end points of every capsule
+  const auto& caps = kin_->capsules();
+  std::vector<Eigen::Vector3d> a(caps.size()), b(caps.size());
+  for (size_t i = 0; i < caps.size(); ++i) kin_->CapsuleWorld(caps[i], &a[i], &b[i]);
+  CollectSelfTasks(a, b, result, tasks);
+  CollectClearanceTasks(a, b, result, tasks);
+}
+
+void Stpik::CollectJointTasks(std::vector<SetTask>* tasks) const {
   const sim::ArmVector& q = kin_->q();
   const sim::ArmLimits& lim = kin_->limits();
-  const double horizon = 0.05;  // consider a task when within this of its threshold (rad or m)
+  const double horizon = kHorizon;
   // joint limits (soft range on the continuous joints)
   for (int k = 0; k < sim::kArmDof; ++k) {
     const bool continuous = lim.hi[k] - lim.lo[k] > 4.0 * M_PI - 1e-3;
@@ -173,10 +186,12 @@ void Stpik::CollectSetTasks(StepResult* result, std::vector<SetTask>* tasks) {
       tasks->push_back(t);
     }
   }
-  // world end points of every capsule
+}
+
+void Stpik::CollectSelfTasks(const std::vector<Eigen::Vector3d>& a, const std::vector<Eigen::Vector3d>& b,
+                             StepResult* result, std::vector<SetTask>* tasks) const {
   const auto& caps = kin_->capsules();
-  std::vector<Eigen::Vector3d> a(caps.size()), b(caps.size());
-  for (size_t i = 0; i < caps.size(); ++i) kin_->CapsuleWorld(caps[i], &a[i], &b[i]);
+  const double horizon = kHorizon;
   // self-hit
   for (const auto& [i, j] : self_pairs_) {
     const Proximity p = CapsuleCapsule(a[i], b[i], caps[i].radius, a[j], b[j], caps[j].radius);
@@ -192,6 +207,12 @@ void Stpik::CollectSetTasks(StepResult* result, std::vector<SetTask>* tasks) {
     t.pair = {caps[i].name, caps[j].name};
     tasks->push_back(t);
   }
+}
+
+void Stpik::CollectClearanceTasks(const std::vector<Eigen::Vector3d>& a, const std::vector<Eigen::Vector3d>& b,
+                                  StepResult* result, std::vector<SetTask>* tasks) const {
+  const auto& caps = kin_->capsules();
+  const double horizon = kHorizon;
   // clearance to objects and the table; bounding spheres skip the far pairs
   const double reach = options_.obstacle_threshold + horizon;
   for (size_t i = 0; i < caps.size(); ++i) {

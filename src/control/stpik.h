@@ -111,7 +111,13 @@ class Stpik {
     int joint = -1;
     DistancePair pair;
   };
+  // The set-based tasks near their thresholds at the kinematics' configuration.
   void CollectSetTasks(StepResult* result, std::vector<SetTask>* tasks);
+  void CollectJointTasks(std::vector<SetTask>* tasks) const;
+  void CollectSelfTasks(const std::vector<Eigen::Vector3d>& a, const std::vector<Eigen::Vector3d>& b,
+                        StepResult* result, std::vector<SetTask>* tasks) const;
+  void CollectClearanceTasks(const std::vector<Eigen::Vector3d>& a, const std::vector<Eigen::Vector3d>& b,
+                             StepResult* result, std::vector<SetTask>* tasks) const;
   sim::ArmVector SolveHierarchy(const std::vector<const SetTask*>& active,
                                 const Eigen::Matrix<double, 6, sim::kArmDof>& J_tool,
                                 const Eigen::Matrix<double, 6, 1>& xdot_tool,

@@ -3,10 +3,10 @@
 
 #include "oracle/options_key.h"
 
+#include "common/files.h"
+
 #include <atomic>
 #include <cstdio>
-#include <fstream>
-#include <sstream>
 #include <thread>
 
 namespace qtree::oracle {
@@ -20,18 +20,6 @@ std::string PrefixKey(const taskplan::Sequence& s) {
   return k;
 }
 
-uint64_t Fnv(const std::string& bytes, uint64_t h = 1469598103934665603ull) {
-  for (unsigned char c : bytes) h = (h ^ c) * 1099511628211ull;
-  return h;
-}
-
-std::string FileBytes(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
 }  // namespace
 
 PhysicsOracle::PhysicsOracle(const scene::SceneSpec& scene, motion::RelocationOptions options, int threads)
@@ -39,12 +27,10 @@ PhysicsOracle::PhysicsOracle(const scene::SceneSpec& scene, motion::RelocationOp
   workers_.push_back(MakeWorker());
   after_[""] = workers_.front().world->Save();
   // everything the answers depend on: the scene file, the arm model and every option
-  uint64_t h = Fnv(FileBytes(scene.source_file));
-  h = Fnv(FileBytes(scene::ArmModelPath()), h);
-  h = Fnv(SerializeOptions(options), h);
-  char hex[32];
-  std::snprintf(hex, sizeof hex, "scene:%016llx", static_cast<unsigned long long>(h));
-  hash_ = hex;
+  uint64_t h = Fnv1a(ReadFile(scene.source_file));
+  h = Fnv1a(ReadFile(scene::ArmModelPath()), h);
+  h = Fnv1a(SerializeOptions(options), h);
+  hash_ = "scene:" + Hex(h);
 }
 
 std::vector<std::string> PhysicsOracle::Obstacles() const {

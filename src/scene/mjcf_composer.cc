@@ -59,25 +59,20 @@ std::string DataDir() {
 
 std::string ArmModelPath() { return (fs::path(DataDir()) / "mjcf" / "j2s7s300.xml").string(); }
 
-ComposedModel ComposeMjcf(const SceneSpec& s) {
-  XMLDocument doc;
-  const std::string arm_path = ArmModelPath();
-  if (doc.LoadFile(arm_path.c_str()) != tinyxml2::XML_SUCCESS) {
-    throw std::runtime_error("cannot read the arm model " + arm_path + ": " + doc.ErrorStr());
-  }
-  XMLElement* root = doc.RootElement();
-  root->SetAttribute("model", s.name.c_str());
-  ComposedModel out;
+namespace {
 
-  // physics options
+// Physics options.
+void AddOptions(XMLElement* root, const SceneSpec& s) {
   XMLElement* option = Child(root, "option");
   option->SetAttribute("timestep", Num(s.physics.timestep).c_str());
   option->SetAttribute("integrator", s.physics.integrator.c_str());
   option->SetAttribute("impratio", Num(s.physics.impratio).c_str());
   option->SetAttribute("noslip_iterations", s.physics.noslip_iterations);
   option->SetAttribute("gravity", Nums(0, 0, s.physics.gravity).c_str());
+}
 
-  // visual: off-screen buffer sized for rendering, soft light
+// Visual: off-screen buffer sized for rendering, soft light.
+void AddVisual(XMLElement* root, const SceneSpec& s) {
   XMLElement* visual = root->InsertNewChildElement("visual");
   XMLElement* global = visual->InsertNewChildElement("global");
   global->SetAttribute("offwidth", s.render_width);
@@ -88,8 +83,10 @@ ComposedModel ComposeMjcf(const SceneSpec& s) {
   XMLElement* quality = visual->InsertNewChildElement("quality");
   quality->SetAttribute("shadowsize", 1024);
   quality->SetAttribute("offsamples", 0);
+}
 
-  // assets: textures and meshes
+// Assets: the table's texture, the objects' meshes (their files into out->files).
+void AddAssets(XMLElement* root, const SceneSpec& s, ComposedModel* out) {
   XMLElement* asset = Child(root, "asset");
   XMLElement* tex = asset->InsertNewChildElement("texture");
   tex->SetAttribute("name", "table_tex");
@@ -109,17 +106,12 @@ ComposedModel ComposeMjcf(const SceneSpec& s) {
     XMLElement* mesh = asset->InsertNewChildElement("mesh");
     mesh->SetAttribute("name", (o->name + "_mesh").c_str());
     mesh->SetAttribute("file", file.c_str());
-    out.files[file] = o->mesh_stl;
+    out->files[file] = o->mesh_stl;
   }
+}
 
-  // world: light, floor, table (top plane and legs), arm base placement, objects, cameras
-  XMLElement* world = Child(root, "worldbody");
-  XMLElement* arm = world->FirstChildElement("body");
-  if (arm == nullptr) throw std::runtime_error("arm model " + arm_path + " has no body");
-  arm->SetAttribute("pos", Nums(s.robot_xy[0], s.robot_xy[1], s.table.height).c_str());
-  const auto q_base = YawQuat(s.robot_yaw);
-  arm->SetAttribute("quat", Nums(q_base[0], q_base[1], q_base[2], q_base[3]).c_str());
-
+// The floor, the table (top plane, slab and legs) and the light, first in the world body.
+void AddTable(XMLDocument& doc, XMLElement* world, const SceneSpec& s) {
   auto first = [&](const char* tag) {
     XMLElement* e = doc.NewElement(tag);
     world->InsertFirstChild(e);
@@ -166,8 +158,11 @@ ComposedModel ComposeMjcf(const SceneSpec& s) {
   light->SetAttribute("dir", "0 0 -1");
   light->SetAttribute("directional", "true");
   light->SetAttribute("diffuse", "0.5 0.5 0.5");
+}
 
-  // relocation slots and the final place as flat, contact-free markers
+// Relocation slots and the final place as flat, contact-free markers.
+void AddMarkers(XMLElement* world, const SceneSpec& s) {
+  const double th = s.table.height;
   for (size_t k = 0; k < s.zone.slots.size(); ++k) {
     XMLElement* m = world->InsertNewChildElement("site");
     m->SetAttribute("name", ("slot_" + std::to_string(k + 1)).c_str());
@@ -182,7 +177,10 @@ ComposedModel ComposeMjcf(const SceneSpec& s) {
   place->SetAttribute("size", Nums(s.target.FootprintRadius(), 0.0005).c_str());
   place->SetAttribute("pos", Nums(s.target_place[0], s.target_place[1], th + 0.0005).c_str());
   place->SetAttribute("rgba", "0.2 0.8 0.3 0.35");
+}
 
+// The objects (free, or fixed where the spec says); returns their rest poses for the keyframe.
+std::string AddObjects(XMLElement* world, const SceneSpec& s) {
   std::string key_qpos;
   for (const ObjectSpec* o : s.Objects()) {
     auto c = s.RestingCenter(*o);
@@ -222,8 +220,11 @@ ComposedModel ComposeMjcf(const SceneSpec& s) {
     geom->SetAttribute("rgba", Rgba(o->rgba).c_str());
     if (!o->fixed) key_qpos += " " + Nums(c[0], c[1], c[2], q[0], q[1], q[2], q[3]);
   }
+  return key_qpos;
+}
 
-  // one inactive weld per object: the hand holds what the fingers hold (see World::SetWeld)
+// One inactive weld per object: the hand holds what the fingers hold (see World::SetWeld).
+void AddWelds(XMLElement* root, const SceneSpec& s) {
   XMLElement* equality = Child(root, "equality");
   for (const ObjectSpec* o : s.Objects()) {
     if (o->fixed) continue;
@@ -233,8 +234,11 @@ ComposedModel ComposeMjcf(const SceneSpec& s) {
     weld->SetAttribute("body2", o->name.c_str());
     weld->SetAttribute("active", "false");
   }
+}
 
-  // cameras; a default one framing the table and arm when the scene names none
+// The scene's cameras; a default one framing the table and arm when the scene names none.
+void AddCameras(XMLElement* world, const SceneSpec& s) {
+  const double tx = s.table.center[0], ty = s.table.center[1], th = s.table.height;
   std::vector<CameraSpec> cameras = s.cameras;
   if (cameras.empty()) {
     CameraSpec def;
@@ -266,17 +270,49 @@ ComposedModel ComposeMjcf(const SceneSpec& s) {
     cam->SetAttribute("xyaxes", Nums(xx, xy, xz, yx, yy, yz).c_str());
     cam->SetAttribute("fovy", Num(c.fovy).c_str());
   }
+}
 
-  // keyframe: the arm's home pose followed by every object at rest
+// The keyframe: the arm's home pose followed by every object at rest (`objects_qpos`).
+void SetHomeKey(XMLElement* root, const std::string& arm_path, const std::string& objects_qpos,
+                ComposedModel* out) {
   XMLElement* keyframe = root->FirstChildElement("keyframe");
   XMLElement* home = keyframe ? keyframe->FirstChildElement("key") : nullptr;
   if (home == nullptr || home->Attribute("qpos") == nullptr) {
     throw std::runtime_error("arm model " + arm_path + " has no home keyframe");
   }
   std::istringstream arm_q(home->Attribute("qpos"));
-  for (double x; arm_q >> x;) out.home_q.push_back(x);
-  home->SetAttribute("qpos", (std::string(home->Attribute("qpos")) + key_qpos).c_str());
+  for (double x; arm_q >> x;) out->home_q.push_back(x);
+  home->SetAttribute("qpos", (std::string(home->Attribute("qpos")) + objects_qpos).c_str());
+}
 
+}  // namespace
+
+ComposedModel ComposeMjcf(const SceneSpec& s) {
+  XMLDocument doc;
+  const std::string arm_path = ArmModelPath();
+  if (doc.LoadFile(arm_path.c_str()) != tinyxml2::XML_SUCCESS) {
+    throw std::runtime_error("cannot read the arm model " + arm_path + ": " + doc.ErrorStr());
+  }
+  XMLElement* root = doc.RootElement();
+  root->SetAttribute("model", s.name.c_str());
+  ComposedModel out;
+  AddOptions(root, s);
+  AddVisual(root, s);
+  AddAssets(root, s, &out);
+  // world: light, floor, table (top plane and legs), arm base placement, objects, cameras
+  XMLElement* world = Child(root, "worldbody");
+  XMLElement* arm = world->FirstChildElement("body");
+  if (arm == nullptr) throw std::runtime_error("arm model " + arm_path + " has no body");
+  arm->SetAttribute("pos", Nums(s.robot_xy[0], s.robot_xy[1], s.table.height).c_str());
+  const auto q_base = YawQuat(s.robot_yaw);
+  arm->SetAttribute("quat", Nums(q_base[0], q_base[1], q_base[2], q_base[3]).c_str());
+
+  AddTable(doc, world, s);
+  AddMarkers(world, s);
+  const std::string objects_qpos = AddObjects(world, s);
+  AddWelds(root, s);
+  AddCameras(world, s);
+  SetHomeKey(root, arm_path, objects_qpos, &out);
   tinyxml2::XMLPrinter printer;
   doc.Print(&printer);
   out.xml = printer.CStr();

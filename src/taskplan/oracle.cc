@@ -10,6 +10,9 @@
 #include <sys/file.h>
 #include <unistd.h>
 
+#include "common/error.h"
+#include "common/files.h"
+
 namespace qtree::taskplan {
 
 namespace {
@@ -147,15 +150,10 @@ void FeasibilityOracle::SaveCache(const std::string& path) const {
                             {"reason", e.answer.reason},
                             {"blockers", e.answer.blockers}});
   }
-  // a temporary file of this process's own, renamed over the cache: readers never see half
-  const std::string tmp = path + ".tmp." + std::to_string(::getpid());
-  std::ofstream out(tmp);
-  out << j.dump() << "\n";
-  out.close();
-  std::error_code ec;
-  if (out) std::filesystem::rename(tmp, path, ec);
-  if (!out || ec) {
-    std::filesystem::remove(tmp, ec);
+  // written atomically: readers never see half
+  try {
+    WriteText(path, j.dump() + "\n");
+  } catch (const InputError&) {
     std::fprintf(stderr, "warning: %s: cannot write the oracle cache\n", path.c_str());
   }
   if (lock_fd >= 0) {

@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include "common/error.h"
+#include "common/files.h"
 #include "common/yaml_reader.h"
 
 namespace qtree::taskplan {
@@ -120,14 +121,7 @@ SyntheticOracle SyntheticOracle::FromFile(const std::string& path) {
   r.Finish();
   problems.ThrowIfAny();
   // the content hash: the file's bytes (FNV-1a)
-  std::ifstream in(path, std::ios::binary);
-  std::stringstream bytes;
-  bytes << in.rdbuf();
-  uint64_t h = 1469598103934665603ull;
-  for (unsigned char c : bytes.str()) h = (h ^ c) * 1099511628211ull;
-  char hex[17];
-  std::snprintf(hex, sizeof hex, "%016llx", static_cast<unsigned long long>(h));
-  return SyntheticOracle(target, objects, access, std::string("synthetic:") + hex);
+  return SyntheticOracle(target, objects, access, "synthetic:" + Hex(Fnv1a(ReadFile(path))));
 }
 
 Answer SyntheticOracle::DoAsk(const Sequence& relocated, const std::string& object) {
