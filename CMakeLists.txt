@@ -105,6 +105,8 @@ add_library(qtree_cli STATIC
   src/cli/commands.cc
   src/cli/cli_util.cc
   src/cli/plan_commands.cc
+  src/cli/scene_commands.cc
+  src/cli/render_commands.cc
   src/cli/plan_file.cc
   src/cli/plot.cc)
 target_link_libraries(qtree_cli PUBLIC qtree_oracle qtree_render CLI11::CLI11 nlohmann_json::nlohmann_json)

@@ -444,4 +444,82 @@ int SynthGenerate(int objects, int level, uint64_t seed, const std::string& out)
   return static_cast<int>(ExitCode::kOk);
 }
 
+namespace {
+
+// What bench and synth generate are given beyond the plan options.
+struct BenchArgs {
+  int runs = 50, threads = 0;
+  std::vector<std::string> policies = {"lrnd", "hlrnd", "heg"};
+  std::string csv, plot;
+  bool count = false;
+};
+struct SynthArgs {
+  int objects = 20, level = 5;
+  uint64_t seed = 1;
+  std::string out;
+};
+
+}  // namespace
+
+void AddPlanCommands(CLI::App& app, CLI::App* scene_cmd, int* code) {
+  auto pa = std::make_shared<PlanArgs>();
+  auto b = std::make_shared<BenchArgs>();
+  auto g = std::make_shared<SynthArgs>();
+  // plan
+  auto add_plan_options = [pa](CLI::App* cmd) {
+    cmd->add_option("SCENE", pa->scene, "scene YAML file");
+    cmd->add_option("--synthetic", pa->synthetic, "synthetic oracle YAML instead of a scene");
+    cmd->add_option("--max-episodes", pa->max_episodes, "Ep_max (default 5000)");
+    cmd->add_option("--beta", pa->beta, "steady-state threshold on Qbar (default 1e-3)");
+    cmd->add_flag("--no-physics", pa->no_physics,
+                  "scene oracle: plan and STPIK-check only, no MuJoCo run");
+    cmd->add_option("--cache", pa->cache, "persistent oracle cache file");
+    cmd->add_option("--steady-episodes", pa->steady_episodes,
+                    "consecutive steady episodes that stop training (default 100)");
+    cmd->add_flag("--lookahead", pa->lookahead,
+                  "search: ask the plan's unasked objects in the same batch (more calls, fewer rounds)");
+    cmd->add_option("--oracle-threads", pa->threads,
+                    "scene oracle: physics worlds answering a batch of questions at once (default 2)");
+  };
+  CLI::App* plan = app.add_subcommand("plan", "train a Q-Tree and print the optimal sequence");
+  add_plan_options(plan);
+  plan->add_option("--policy", pa->policy,
+                   "rnd, lrnd, hlrnd, heg (the paper's), bheg (blocker-informed heg) or search "
+                   "(the blocker-guided planner); default heg");
+  plan->add_option("--seed", pa->seed, "random seed (default 1)");
+  plan->add_flag("--json", pa->json, "print the result as JSON");
+  plan->add_option("--out", pa->out, "also write the result JSON to this file");
+  plan->add_flag("--quiet", pa->quiet, "no progress on stderr");
+  plan->callback([pa, code] { *code = Plan(*pa); });
+
+  // exhaustive search, on a synthetic oracle (qtree analyze) or a scene (qtree scene analyze)
+  for (CLI::App* analyze : {app.add_subcommand("analyze", "exhaustive search: optimum, xi, xi_t"),
+                            scene_cmd->add_subcommand("analyze", "exhaustive search on a scene")}) {
+    add_plan_options(analyze);
+    analyze->add_flag("--json", pa->json, "print the result as JSON");
+    analyze->callback([pa, code] { *code = Analyze(*pa); });
+  }
+
+  CLI::App* bench = app.add_subcommand("bench", "repeat trainings per policy (Tables 1-3)");
+  add_plan_options(bench);
+  bench->add_option("--runs", b->runs, "trainings per policy, seeds 1..runs (default 50)");
+  bench->add_option("--policies", b->policies, "policies to compare (default lrnd hlrnd heg)");
+  bench->add_option("--csv", b->csv, "write every run as CSV");
+  bench->add_option("--plot", b->plot, "write Fig. 4 and 5 (1st*, episodes, MP calls) as PNG");
+  bench->add_option("--threads", b->threads, "worker threads (default: all cores)");
+  bench->add_flag("--count", b->count, "also count the feasible sequences (xi, as analyze does)");
+  bench->callback([pa, b, code] { *code = Bench(*pa, b->runs, b->policies, b->csv, b->plot, b->threads, b->count); });
+
+  // synthetic problems
+  CLI::App* synth = app.add_subcommand("synth", "synthetic oracle problems");
+  synth->require_subcommand(1);
+  CLI::App* synth_gen = synth->add_subcommand("generate", "write a random problem with a unique optimum");
+  synth_gen->add_option("--objects", g->objects, "number of obstacles (1..500)")->required();
+  synth_gen->add_option("--level", g->level, "level of the unique optimum (2..objects+1)")->required();
+  synth_gen->add_option("--seed", g->seed, "random seed")->required();
+  synth_gen->add_option("-o,--out", g->out, "output YAML file (default stdout)");
+  synth_gen->callback([g, code] { *code = SynthGenerate(g->objects, g->level, g->seed, g->out); });
+
+}
+
 }  // namespace qtree::cli

@@ -2,6 +2,7 @@
 // render share with them.
 #pragma once
 
+#include <CLI/CLI.hpp>
 #include <nlohmann/json.hpp>
 
 #include <cstdint>
@@ -52,5 +53,9 @@ int Analyze(const PlanArgs& a);
 int Bench(const PlanArgs& a, int runs, const std::vector<std::string>& policy_names,
           const std::string& csv, const std::string& plot, int threads, bool count);
 int SynthGenerate(int objects, int level, uint64_t seed, const std::string& out);
+
+// Adds plan, analyze (and `scene analyze` to scene_cmd), bench and synth to the app; a
+// command's exit code goes to *code.
+void AddPlanCommands(CLI::App& app, CLI::App* scene_cmd, int* code);
 
 }  // namespace qtree::cli

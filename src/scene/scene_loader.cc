@@ -318,6 +318,186 @@ void CheckLayout(const SceneSpec& s) {
   problems.ThrowIfAny();
 }
 
+// The table.
+void ReadTable(MapReader& r, ProblemList* problems, SceneSpec* s) {
+  if (YAML::Node n = r.Child("table", true); n.IsDefined()) {
+    MapReader t(n, "table", problems);
+    std::vector<double> size = t.Numbers("size", 2);
+    if (t.Has("size") && !(size[0] > 0.2 && size[1] > 0.2 && size[0] < 5 && size[1] < 5)) {
+      t.Problem("size", "expected two sizes between 0.2 and 5 m");
+    }
+    s->table.size = {size[0], size[1]};
+    std::vector<double> c = t.Numbers("center", {0.5, 0.0}, true);
+    s->table.center = {c[0], c[1]};
+    s->table.height = t.Number("height", 0.7);
+    InRange(t, "height", s->table.height, 0.2, 1.5);
+    t.Finish();
+  }
+}
+
+// The arm's base.
+void ReadRobot(MapReader& r, ProblemList* problems, SceneSpec* s) {
+  if (YAML::Node n = r.Child("robot", true); n.IsDefined()) {
+    MapReader rb(n, "robot", problems);
+    std::vector<double> b = rb.Numbers("base", 2);
+    s->robot_xy = {b[0], b[1]};
+    s->robot_yaw = rb.Number("yaw", 0.0, true);
+    rb.Finish();
+  }
+}
+
+// The target and its final place.
+void ReadTarget(MapReader& r, ProblemList* problems, const fs::path& dir, SceneSpec* s) {
+  if (YAML::Node n = r.Child("target", true); n.IsDefined()) {
+    s->target = ReadObject(n, "target", true, dir, problems);
+    MapReader t(n, "target", problems);
+    if (t.ok()) {
+      for (const char* k : {"name", "shape", "radius", "height", "size", "mesh", "scale", "bound",
+                            "position", "yaw", "mass", "friction", "color"}) {
+        t.Child(k, false);
+      }
+      std::vector<double> p = t.Numbers("place", 2);
+      s->target_place = {p[0], p[1]};
+      if (t.Has("place")) s->target_place_line = t.node()["place"].Mark().line + 1;
+      t.Finish();
+    }
+  }
+}
+
+// The obstacles, their names unique (the target's included).
+void ReadObstacles(MapReader& r, ProblemList* problems, const fs::path& dir, SceneSpec* s) {
+  std::map<std::string, int> names;
+  if (!s->target.name.empty()) names[s->target.name] = s->target.line;
+  if (YAML::Node n = r.Child("obstacles", true); n.IsDefined()) {
+    if (!n.IsSequence() || n.size() == 0) {
+      r.ProblemAt(n, "obstacles: expected a non-empty list of objects");
+    } else {
+      for (size_t i = 0; i < n.size(); ++i) {
+        ObjectSpec o = ReadObject(n[i], "obstacles[" + std::to_string(i) + "]", false, dir,
+                                  problems);
+        if (!o.name.empty()) {
+          auto [it, fresh] = names.emplace(o.name, o.line);
+          if (!fresh) {
+            problems->Add(o.line - 1, -1, "duplicate object name '" + o.name +
+                                             "' (first used on line " +
+                                             std::to_string(it->second) + ")");
+          }
+        }
+        s->obstacles.push_back(std::move(o));
+      }
+    }
+  }
+}
+
+// The relocation zone: explicit slots, or a region filled with a grid of slots.
+void ReadZone(MapReader& r, ProblemList* problems, SceneSpec* s) {
+  if (YAML::Node n = r.Child("relocation_zone", true); n.IsDefined()) {
+    MapReader z(n, "relocation_zone", problems);
+    s->zone.line = n.Mark().line + 1;
+    if (z.Has("slots")) {
+      YAML::Node slots = z.Child("slots", true);
+      if (!slots.IsSequence()) {
+        z.ProblemAt(slots, "relocation_zone.slots: expected a list of [x, y]");
+      } else {
+        for (const YAML::Node& p : slots) {
+          double x, y;
+          if (!p.IsSequence() || p.size() != 2 || !YAML::convert<double>::decode(p[0], x) ||
+              !YAML::convert<double>::decode(p[1], y) || !std::isfinite(x) || !std::isfinite(y)) {
+            z.ProblemAt(p, "relocation_zone.slots: expected [x, y] with finite numbers");
+          } else {
+            s->zone.slots.push_back({x, y});
+            s->zone.slot_lines.push_back(p.Mark().line + 1);
+          }
+        }
+      }
+    } else if (z.Has("region")) {
+      MapReader g(z.Child("region", true), "relocation_zone.region", problems);
+      std::vector<double> lo = g.Numbers("min", 2), hi = g.Numbers("max", 2);
+      const double pitch = g.Number("pitch", 0.1, true);
+      Positive(g, "pitch", pitch);
+      g.Finish();
+      if (g.ok() && pitch > 0.0 && hi[0] >= lo[0] && hi[1] >= lo[1]) {
+        for (double x = lo[0]; x <= hi[0] + 1e-9; x += pitch) {
+          for (double y = lo[1]; y <= hi[1] + 1e-9; y += pitch) {
+            s->zone.slots.push_back({x, y});
+            s->zone.slot_lines.push_back(s->zone.line);
+          }
+        }
+      } else if (g.ok()) {
+        z.Problem("region", "expected min <= max and a positive pitch");
+      }
+    } else {
+      z.Problem("slots", "missing: give 'slots' (a list of [x, y]) or 'region'");
+    }
+    z.Finish();
+  }
+}
+
+// The cameras (optional).
+void ReadCameras(MapReader& r, ProblemList* problems, SceneSpec* s) {
+  if (YAML::Node n = r.Child("cameras", false); n.IsDefined()) {
+    if (!n.IsSequence()) {
+      r.ProblemAt(n, "cameras: expected a list of cameras");
+    } else {
+      std::set<std::string> camera_names;
+      for (size_t i = 0; i < n.size(); ++i) {
+        MapReader c(n[i], "cameras[" + std::to_string(i) + "]", problems);
+        CameraSpec cam;
+        cam.name = c.String("name");
+        if (c.Has("name") && !IsValidName(cam.name)) c.Problem("name", std::string("expected ") + kNameRule);
+        std::vector<double> p = c.Numbers("position", 3), l = c.Numbers("lookat", 3);
+        cam.position = {p[0], p[1], p[2]};
+        cam.lookat = {l[0], l[1], l[2]};
+        cam.fovy = c.Number("fovy", 45.0, true);
+        InRange(c, "fovy", cam.fovy, 5.0, 150.0);
+        if (c.ok() && std::hypot(p[0] - l[0], p[1] - l[1], p[2] - l[2]) < 1e-6) {
+          c.Problem("lookat", "expected a point different from the camera's position");
+        }
+        if (!cam.name.empty() && !camera_names.insert(cam.name).second) {
+          c.Problem("name", "duplicate camera name '" + cam.name + "'");
+        }
+        c.Finish();
+        s->cameras.push_back(cam);
+      }
+    }
+  }
+}
+
+// Physics options (optional).
+void ReadPhysics(MapReader& r, ProblemList* problems, SceneSpec* s) {
+  if (YAML::Node n = r.Child("physics", false); n.IsDefined()) {
+    MapReader p(n, "physics", problems);
+    s->physics.timestep = p.Number("timestep", s->physics.timestep, true);
+    InRange(p, "timestep", s->physics.timestep, 1e-4, 0.01);
+    s->physics.integrator = p.String("integrator", s->physics.integrator, true);
+    if (s->physics.integrator != "implicit" && s->physics.integrator != "Euler" &&
+        s->physics.integrator != "RK4") {
+      p.Problem("integrator", "expected implicit, Euler or RK4 (MuJoCo 2.2)");
+    }
+    s->physics.impratio = p.Number("impratio", s->physics.impratio, true);
+    InRange(p, "impratio", s->physics.impratio, 1.0, 100.0);
+    s->physics.noslip_iterations = p.Integer("noslip_iterations", s->physics.noslip_iterations, true);
+    if (s->physics.noslip_iterations < 0 || s->physics.noslip_iterations > 50) {
+      p.Problem("noslip_iterations", "expected an integer in [0, 50]");
+    }
+    s->physics.gravity = p.Number("gravity", s->physics.gravity, true);
+    InRange(p, "gravity", s->physics.gravity, -20.0, 0.0);
+    p.Finish();
+  }
+}
+
+// The render buffer (optional).
+void ReadRender(MapReader& r, ProblemList* problems, SceneSpec* s) {
+  if (YAML::Node n = r.Child("render", false); n.IsDefined()) {
+    MapReader p(n, "render", problems);
+    s->render_width = p.Integer("width", s->render_width, true);
+    s->render_height = p.Integer("height", s->render_height, true);
+    if (s->render_width < 16 || s->render_width > 4096) p.Problem("width", "expected 16 to 4096");
+    if (s->render_height < 16 || s->render_height > 4096) p.Problem("height", "expected 16 to 4096");
+    p.Finish();
+  }
+}
+
 SceneSpec LoadScene(const std::string& path) {
   YAML::Node root = LoadYamlFile(path);
   ProblemList problems(path);
@@ -337,169 +517,14 @@ SceneSpec LoadScene(const std::string& path) {
   s.name = r.String("name", stem.substr(0, kMaxNameLength), true);
   if (r.Has("name") && !IsValidName(s.name)) r.Problem("name", std::string("expected ") + kNameRule);
 
-  // table
-  if (YAML::Node n = r.Child("table", true); n.IsDefined()) {
-    MapReader t(n, "table", &problems);
-    std::vector<double> size = t.Numbers("size", 2);
-    if (t.Has("size") && !(size[0] > 0.2 && size[1] > 0.2 && size[0] < 5 && size[1] < 5)) {
-      t.Problem("size", "expected two sizes between 0.2 and 5 m");
-    }
-    s.table.size = {size[0], size[1]};
-    std::vector<double> c = t.Numbers("center", {0.5, 0.0}, true);
-    s.table.center = {c[0], c[1]};
-    s.table.height = t.Number("height", 0.7);
-    InRange(t, "height", s.table.height, 0.2, 1.5);
-    t.Finish();
-  }
-
-  // robot
-  if (YAML::Node n = r.Child("robot", true); n.IsDefined()) {
-    MapReader rb(n, "robot", &problems);
-    std::vector<double> b = rb.Numbers("base", 2);
-    s.robot_xy = {b[0], b[1]};
-    s.robot_yaw = rb.Number("yaw", 0.0, true);
-    rb.Finish();
-  }
-
-  // target and its final place
-  if (YAML::Node n = r.Child("target", true); n.IsDefined()) {
-    s.target = ReadObject(n, "target", true, dir, &problems);
-    MapReader t(n, "target", &problems);
-    if (t.ok()) {
-      for (const char* k : {"name", "shape", "radius", "height", "size", "mesh", "scale", "bound",
-                            "position", "yaw", "mass", "friction", "color"}) {
-        t.Child(k, false);
-      }
-      std::vector<double> p = t.Numbers("place", 2);
-      s.target_place = {p[0], p[1]};
-      if (t.Has("place")) s.target_place_line = t.node()["place"].Mark().line + 1;
-      t.Finish();
-    }
-  }
-
-  // obstacles
-  std::map<std::string, int> names;
-  if (!s.target.name.empty()) names[s.target.name] = s.target.line;
-  if (YAML::Node n = r.Child("obstacles", true); n.IsDefined()) {
-    if (!n.IsSequence() || n.size() == 0) {
-      r.ProblemAt(n, "obstacles: expected a non-empty list of objects");
-    } else {
-      for (size_t i = 0; i < n.size(); ++i) {
-        ObjectSpec o = ReadObject(n[i], "obstacles[" + std::to_string(i) + "]", false, dir,
-                                  &problems);
-        if (!o.name.empty()) {
-          auto [it, fresh] = names.emplace(o.name, o.line);
-          if (!fresh) {
-            problems.Add(o.line - 1, -1, "duplicate object name '" + o.name +
-                                             "' (first used on line " +
-                                             std::to_string(it->second) + ")");
-          }
-        }
-        s.obstacles.push_back(std::move(o));
-      }
-    }
-  }
-
-  // relocation zone: explicit slots, or a region filled with a grid of slots
-  if (YAML::Node n = r.Child("relocation_zone", true); n.IsDefined()) {
-    MapReader z(n, "relocation_zone", &problems);
-    s.zone.line = n.Mark().line + 1;
-    if (z.Has("slots")) {
-      YAML::Node slots = z.Child("slots", true);
-      if (!slots.IsSequence()) {
-        z.ProblemAt(slots, "relocation_zone.slots: expected a list of [x, y]");
-      } else {
-        for (const YAML::Node& p : slots) {
-          double x, y;
-          if (!p.IsSequence() || p.size() != 2 || !YAML::convert<double>::decode(p[0], x) ||
-              !YAML::convert<double>::decode(p[1], y) || !std::isfinite(x) || !std::isfinite(y)) {
-            z.ProblemAt(p, "relocation_zone.slots: expected [x, y] with finite numbers");
-          } else {
-            s.zone.slots.push_back({x, y});
-            s.zone.slot_lines.push_back(p.Mark().line + 1);
-          }
-        }
-      }
-    } else if (z.Has("region")) {
-      MapReader g(z.Child("region", true), "relocation_zone.region", &problems);
-      std::vector<double> lo = g.Numbers("min", 2), hi = g.Numbers("max", 2);
-      const double pitch = g.Number("pitch", 0.1, true);
-      Positive(g, "pitch", pitch);
-      g.Finish();
-      if (g.ok() && pitch > 0.0 && hi[0] >= lo[0] && hi[1] >= lo[1]) {
-        for (double x = lo[0]; x <= hi[0] + 1e-9; x += pitch) {
-          for (double y = lo[1]; y <= hi[1] + 1e-9; y += pitch) {
-            s.zone.slots.push_back({x, y});
-            s.zone.slot_lines.push_back(s.zone.line);
-          }
-        }
-      } else if (g.ok()) {
-        z.Problem("region", "expected min <= max and a positive pitch");
-      }
-    } else {
-      z.Problem("slots", "missing: give 'slots' (a list of [x, y]) or 'region'");
-    }
-    z.Finish();
-  }
-
-  // cameras (optional)
-  if (YAML::Node n = r.Child("cameras", false); n.IsDefined()) {
-    if (!n.IsSequence()) {
-      r.ProblemAt(n, "cameras: expected a list of cameras");
-    } else {
-      std::set<std::string> camera_names;
-      for (size_t i = 0; i < n.size(); ++i) {
-        MapReader c(n[i], "cameras[" + std::to_string(i) + "]", &problems);
-        CameraSpec cam;
-        cam.name = c.String("name");
-        if (c.Has("name") && !IsValidName(cam.name)) c.Problem("name", std::string("expected ") + kNameRule);
-        std::vector<double> p = c.Numbers("position", 3), l = c.Numbers("lookat", 3);
-        cam.position = {p[0], p[1], p[2]};
-        cam.lookat = {l[0], l[1], l[2]};
-        cam.fovy = c.Number("fovy", 45.0, true);
-        InRange(c, "fovy", cam.fovy, 5.0, 150.0);
-        if (c.ok() && std::hypot(p[0] - l[0], p[1] - l[1], p[2] - l[2]) < 1e-6) {
-          c.Problem("lookat", "expected a point different from the camera's position");
-        }
-        if (!cam.name.empty() && !camera_names.insert(cam.name).second) {
-          c.Problem("name", "duplicate camera name '" + cam.name + "'");
-        }
-        c.Finish();
-        s.cameras.push_back(cam);
-      }
-    }
-  }
-
-  // physics (optional)
-  if (YAML::Node n = r.Child("physics", false); n.IsDefined()) {
-    MapReader p(n, "physics", &problems);
-    s.physics.timestep = p.Number("timestep", s.physics.timestep, true);
-    InRange(p, "timestep", s.physics.timestep, 1e-4, 0.01);
-    s.physics.integrator = p.String("integrator", s.physics.integrator, true);
-    if (s.physics.integrator != "implicit" && s.physics.integrator != "Euler" &&
-        s.physics.integrator != "RK4") {
-      p.Problem("integrator", "expected implicit, Euler or RK4 (MuJoCo 2.2)");
-    }
-    s.physics.impratio = p.Number("impratio", s.physics.impratio, true);
-    InRange(p, "impratio", s.physics.impratio, 1.0, 100.0);
-    s.physics.noslip_iterations = p.Integer("noslip_iterations", s.physics.noslip_iterations, true);
-    if (s.physics.noslip_iterations < 0 || s.physics.noslip_iterations > 50) {
-      p.Problem("noslip_iterations", "expected an integer in [0, 50]");
-    }
-    s.physics.gravity = p.Number("gravity", s.physics.gravity, true);
-    InRange(p, "gravity", s.physics.gravity, -20.0, 0.0);
-    p.Finish();
-  }
-
-  // render buffer (optional)
-  if (YAML::Node n = r.Child("render", false); n.IsDefined()) {
-    MapReader p(n, "render", &problems);
-    s.render_width = p.Integer("width", s.render_width, true);
-    s.render_height = p.Integer("height", s.render_height, true);
-    if (s.render_width < 16 || s.render_width > 4096) p.Problem("width", "expected 16 to 4096");
-    if (s.render_height < 16 || s.render_height > 4096) p.Problem("height", "expected 16 to 4096");
-    p.Finish();
-  }
+  ReadTable(r, &problems, &s);
+  ReadRobot(r, &problems, &s);
+  ReadTarget(r, &problems, dir, &s);
+  ReadObstacles(r, &problems, dir, &s);
+  ReadZone(r, &problems, &s);
+  ReadCameras(r, &problems, &s);
+  ReadPhysics(r, &problems, &s);
+  ReadRender(r, &problems, &s);
   r.Finish();
 
   // layout checks only make sense on a structurally sound file

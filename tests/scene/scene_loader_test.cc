@@ -1,5 +1,6 @@
 // Tests for scene_loader.
 #include "scene/scene_loader.h"
+#include "scene/mesh_import.h"
 
 #include <gtest/gtest.h>
 
@@ -182,6 +183,21 @@ TEST(SceneLoader, RefusesAnOpenMesh) {
   } catch (const InputError& e) {
     EXPECT_TRUE(HasProblem(e, 11, "not closed")) << e.what();
   }
+}
+
+TEST(MeshImport, RefusesAnInsideOutMeshAndTakesItsOutwardTwin) {
+  const std::string dir = TempDir("insideout");
+  const std::string vertices = "v 0 0 0\nv 0.1 0 0\nv 0 0.1 0\nv 0 0 0.1\n";
+  // a tetrahedron with its triangles wound counter-clockwise seen from outside, and reversed
+  const std::string outward = WriteFile(dir + "/out.obj", vertices + "f 1 3 2\nf 1 2 4\nf 1 4 3\nf 2 3 4\n");
+  const std::string inward = WriteFile(dir + "/in.obj", vertices + "f 1 2 3\nf 1 4 2\nf 1 3 4\nf 2 4 3\n");
+  ImportedMesh mesh;
+  std::string error;
+  ASSERT_TRUE(ImportMesh(outward, 1.0, &mesh, &error)) << error;
+  EXPECT_EQ(mesh.triangles, 4);
+  EXPECT_NEAR(mesh.height, 0.1, 1e-6);
+  EXPECT_FALSE(ImportMesh(inward, 1.0, &mesh, &error));
+  EXPECT_NE(error.find("inside out"), std::string::npos) << error;
 }
 
 }  // namespace
