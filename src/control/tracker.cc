@@ -54,6 +54,16 @@ std::vector<std::string> HeldBy(const ActiveTasks& active) {
   return out;
 }
 
+// The end effector left its path or did not reach its end: the status, the errors (mm, deg,
+// through `format`) and the set-based tasks that held it. Returns true (the run stops).
+bool Lost(TrackStatus status, const char* format, const StepResult& step, TrackResult* r) {
+  r->status = status;
+  r->held_by = HeldBy(step.active);
+  r->reason = Fmt(format, step.position_error * 1e3, step.orientation_error * kRadToDeg) +
+              "active set-based tasks: " + step.active.Describe();
+  return true;
+}
+
 // Common per-step bookkeeping; returns true when the run must stop.
 bool Judge(const StpikOptions& o, const StepResult& step, const sim::ArmVector& q,
            const sim::ArmLimits& lim, double t, double duration, TrackResult* r) {
@@ -66,12 +76,7 @@ bool Judge(const StpikOptions& o, const StepResult& step, const sim::ArmVector& 
     r->max_orientation_error = std::max(r->max_orientation_error, step.orientation_error);
     if (step.position_error > o.path_position_tolerance ||
         step.orientation_error > o.path_orientation_tolerance * M_PI / 180.0) {
-      r->status = TrackStatus::kTrackingError;
-      r->held_by = HeldBy(step.active);
-      r->reason = Fmt("path lost: %.1f mm, %.1f deg off; ", step.position_error * 1e3,
-                      step.orientation_error * kRadToDeg) +
-                  "active set-based tasks: " + step.active.Describe();
-      return true;
+      return Lost(TrackStatus::kTrackingError, "path lost: %.1f mm, %.1f deg off; ", step, r);
     }
     return false;
   }
@@ -82,12 +87,7 @@ bool Judge(const StpikOptions& o, const StepResult& step, const sim::ArmVector& 
     return true;
   }
   if (t > duration + o.settle_time) {
-    r->status = TrackStatus::kNotReached;
-    r->held_by = HeldBy(step.active);
-    r->reason = Fmt("end pose not reached: residual %.2f mm, %.2f deg; ", step.position_error * 1e3,
-                    step.orientation_error * kRadToDeg) +
-                "active set-based tasks: " + step.active.Describe();
-    return true;
+    return Lost(TrackStatus::kNotReached, "end pose not reached: residual %.2f mm, %.2f deg; ", step, r);
   }
   return false;
 }

@@ -112,47 +112,36 @@ void AddAssets(XMLElement* root, const SceneSpec& s, ComposedModel* out) {
 
 // The floor, the table (top plane, slab and legs) and the light, first in the world body.
 void AddTable(XMLDocument& doc, XMLElement* world, const SceneSpec& s) {
-  auto first = [&](const char* tag) {
-    XMLElement* e = doc.NewElement(tag);
+  // a geom first in the world body; `rgba` given: a visual one, with no contacts
+  auto geom = [&](const std::string& name, const char* type, const std::string& size, const std::string& pos,
+                  const char* rgba) {
+    XMLElement* e = doc.NewElement("geom");
     world->InsertFirstChild(e);
+    e->SetAttribute("name", name.c_str());
+    e->SetAttribute("type", type);
+    e->SetAttribute("size", size.c_str());
+    e->SetAttribute("pos", pos.c_str());
+    if (rgba != nullptr) {
+      e->SetAttribute("rgba", rgba);
+      e->SetAttribute("contype", 0);
+      e->SetAttribute("conaffinity", 0);
+    }
     return e;
   };
   const double tx = s.table.center[0], ty = s.table.center[1], th = s.table.height;
   const double hx = 0.5 * s.table.size[0], hy = 0.5 * s.table.size[1];
   for (int k = 0; k < 4; ++k) {
-    XMLElement* leg = first("geom");
-    leg->SetAttribute("name", ("table_leg_" + std::to_string(k)).c_str());
-    leg->SetAttribute("type", "box");
-    leg->SetAttribute("size", Nums(0.03, 0.03, 0.5 * th - 0.02).c_str());
     const double lx = tx + (k % 2 ? 1 : -1) * (hx - 0.05), ly = ty + (k / 2 ? 1 : -1) * (hy - 0.05);
-    leg->SetAttribute("pos", Nums(lx, ly, 0.5 * th - 0.02).c_str());
-    leg->SetAttribute("rgba", "0.45 0.35 0.25 1");
-    leg->SetAttribute("contype", 0);
-    leg->SetAttribute("conaffinity", 0);
+    geom("table_leg_" + std::to_string(k), "box", Nums(0.03, 0.03, 0.5 * th - 0.02), Nums(lx, ly, 0.5 * th - 0.02),
+         "0.45 0.35 0.25 1");
   }
-  XMLElement* slab = first("geom");
-  slab->SetAttribute("name", "table_slab");
-  slab->SetAttribute("type", "box");
-  slab->SetAttribute("size", Nums(hx, hy, 0.02).c_str());
-  slab->SetAttribute("pos", Nums(tx, ty, th - 0.0201).c_str());
-  slab->SetAttribute("rgba", "0.55 0.42 0.3 1");
-  slab->SetAttribute("contype", 0);
-  slab->SetAttribute("conaffinity", 0);
-  XMLElement* top = first("geom");
-  top->SetAttribute("name", "table_top");
-  top->SetAttribute("type", "plane");
-  top->SetAttribute("size", Nums(hx, hy, 0.02).c_str());
-  top->SetAttribute("pos", Nums(tx, ty, th).c_str());
+  geom("table_slab", "box", Nums(hx, hy, 0.02), Nums(tx, ty, th - 0.0201), "0.55 0.42 0.3 1");
+  XMLElement* top = geom("table_top", "plane", Nums(hx, hy, 0.02), Nums(tx, ty, th), nullptr);
   top->SetAttribute("material", "table_mat");
   top->SetAttribute("condim", 3);
-  XMLElement* floor = first("geom");
-  floor->SetAttribute("name", "floor");
-  floor->SetAttribute("type", "plane");
-  floor->SetAttribute("size", "3 3 0.05");
-  floor->SetAttribute("rgba", "0.9 0.9 0.92 1");
-  floor->SetAttribute("contype", 0);
-  floor->SetAttribute("conaffinity", 0);
-  XMLElement* light = first("light");
+  geom("floor", "plane", "3 3 0.05", Nums(0, 0, 0), "0.9 0.9 0.92 1");
+  XMLElement* light = doc.NewElement("light");
+  world->InsertFirstChild(light);
   light->SetAttribute("name", "sun");
   light->SetAttribute("pos", Nums(tx, ty, th + 2.0).c_str());
   light->SetAttribute("dir", "0 0 -1");
