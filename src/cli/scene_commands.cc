@@ -144,7 +144,8 @@ int Relocate(const std::string& path, const std::string& object, const taskplan:
                  {"planning", r.timing.planning},
                  {"stpik_check", r.timing.check},
                  {"physics", r.timing.physics},
-                 {"total", r.timing.total}};
+                 {"total", r.timing.total},
+                 {"simulated", r.timing.simulated}};
   if (json) {
     std::cout << j.dump(2) << "\n";
   } else {

@@ -233,6 +233,7 @@ std::optional<Refusal> PhysicalStages::Execute(const GraspCandidate& g, const Ch
   plan.approach = &approach;
   plan.transfer = &transfer;
   PhysicsRun run = ExecuteInPhysics(scene_, options_, world_, kin_, all_, plan);
+  simulated_ += run.simulated;
   if (run.ok()) {
     *trajectory = std::move(run.trajectory);
     return std::nullopt;

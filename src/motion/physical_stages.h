@@ -34,6 +34,7 @@ class PhysicalStages : public RelocationStages {
                                  const CheckedMove& transfer, const Destination& destination,
                                  std::vector<sim::ArmVector>* trajectory) override;
   void SetDown(const Destination& destination) override;
+  double SimulatedSeconds() const override { return simulated_; }
 
  private:
   // The hand carrying the object taken by `grasp`.
@@ -64,6 +65,7 @@ class PhysicalStages : public RelocationStages {
   Eigen::Matrix3d R_home_;
   control::Stpik stpik_;                       // the check's controller
   std::optional<sim::Snapshot> before_;        // the state before the first execution
+  double simulated_ = 0.0;
 };
 
 }  // namespace qtree::motion

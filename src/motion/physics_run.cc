@@ -216,6 +216,7 @@ PhysicsRun ExecuteInPhysics(const scene::SceneSpec& scene, const RelocationOptio
   control::Stpik loop(&kin_phys, loop_options);
   const std::map<std::string, std::array<double, 3>> start_pos = ObjectPositions(phys, scene);
   PhysicsRun run;
+  const double t_start = phys.data()->time;
   double top = plan.start_z;
   try {
     RunMove(phys, loop, kin_phys.home(), all, plan, o, &top, &run);
@@ -233,6 +234,7 @@ PhysicsRun ExecuteInPhysics(const scene::SceneSpec& scene, const RelocationOptio
       run.detail = detail + (run.detail.empty() ? "" : " (" + run.detail + ")");
     }
   }
+  run.simulated = phys.data()->time - t_start;
   if (run.ok() && reduced) world.CopyStateFrom(phys);
   if (!run.ok()) run.trajectory.clear();
   return run;

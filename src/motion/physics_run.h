@@ -31,6 +31,7 @@ struct PhysicsRun {
   RelocationStatus status = RelocationStatus::kFeasible;
   std::string detail;
   std::vector<sim::ArmVector> trajectory;
+  double simulated = 0.0;  // seconds of simulated time
   bool ok() const { return status == RelocationStatus::kFeasible; }
 };
 

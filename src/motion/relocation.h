@@ -92,6 +92,7 @@ struct RelocationTiming {
   double check = 0.0;     // the STPIK check of the whole arm
   double physics = 0.0;   // execution in MuJoCo and the verdict
   double total = 0.0;
+  double simulated = 0.0;  // simulated seconds of the executions (not wall time)
 };
 
 // A stage's refusal of one way to relocate: why, where, and the objects whose relocation (all

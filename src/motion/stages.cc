@@ -62,6 +62,7 @@ Relocation SearchRelocation(RelocationStages& stages, const std::vector<Destinat
   RelocationTiming timing;
   auto answer = [&](Relocation r) {
     r.timing = timing;
+    r.timing.simulated = stages.SimulatedSeconds();
     r.timing.total = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     return r;
   };

@@ -78,6 +78,8 @@ class RelocationStages {
                                          std::vector<sim::ArmVector>* trajectory) = 0;
   // Without physics: the object set down at its place.
   virtual void SetDown(const Destination& destination) = 0;
+  // Simulated seconds of the executions so far.
+  virtual double SimulatedSeconds() const { return 0.0; }
 };
 
 // How the search may use physics.

@@ -4,6 +4,7 @@
 #include "oracle/options_key.h"
 
 #include "common/files.h"
+#include "scene/mjcf_composer.h"
 
 #include <atomic>
 #include <cstdio>
@@ -26,9 +27,12 @@ PhysicsOracle::PhysicsOracle(const scene::SceneSpec& scene, motion::RelocationOp
     : scene_(scene), options_(options), threads_(std::max(1, threads)) {
   workers_.push_back(MakeWorker());
   after_[""] = workers_.front().world->Save();
-  // everything the answers depend on: the scene file, the arm model and every option
+  // everything the answers depend on: the scene file, the model composed from it (the arm
+  // model, the scene's defaults, its meshes) and every option
   uint64_t h = Fnv1a(ReadFile(scene.source_file));
-  h = Fnv1a(ReadFile(scene::ArmModelPath()), h);
+  const scene::ComposedModel model = scene::ComposeMjcf(scene);
+  h = Fnv1a(model.xml, h);
+  for (const auto& [name, bytes] : model.files) h = Fnv1a(bytes, Fnv1a(name, h));
   h = Fnv1a(SerializeOptions(options), h);
   hash_ = "scene:" + Hex(h);
 }

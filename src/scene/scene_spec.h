@@ -58,7 +58,7 @@ struct CameraSpec {
 // Physics options passed to MuJoCo.
 struct PhysicsSpec {
   double timestep = 0.002;       // s
-  std::string integrator = "implicit";
+  std::string integrator = "Euler";
   double impratio = 10.0;
   int noslip_iterations = 3;
   double gravity = -9.81;        // m/s^2 along z

@@ -57,13 +57,20 @@ void RelocateInScenario3(benchmark::State& state, const char* object, bool expec
   const auto scene = qtree::scene::LoadScene(Scene("scenario3"));
   const Relocator relocator(scene, RelocationOptions{});
   bool feasible = !expect;
+  double simulated = 0.0;
   for (auto _ : state) {
     state.PauseTiming();
     qtree::sim::World world(scene);
     state.ResumeTiming();
-    feasible = relocator.Relocate(world, object, qtree::motion::FreeDestinations(world, scene, object)).feasible;
+    const auto r = relocator.Relocate(world, object, qtree::motion::FreeDestinations(world, scene, object));
+    feasible = r.feasible;
+    simulated = r.timing.simulated;
   }
   state.counters["feasible"] = feasible;
+  // simulated seconds per call, and the physics steps per wall second they took
+  state.counters["simulated_s"] = simulated;
+  state.counters["sim_steps_per_s"] = benchmark::Counter(
+      simulated / scene.physics.timestep * static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
   if (feasible != expect) state.SkipWithError("the scene no longer has the measured structure");
 }
 

@@ -144,6 +144,21 @@ TEST(PhysicsOracle, ACacheKeyChangesWithEveryOption) {
   EXPECT_EQ(stale.LoadCache(path), 0);
 }
 
+// The key covers what the loaded scene holds beyond its file: a changed physics default (the
+// integrator, the timestep) or object property gives another key with the file unchanged.
+TEST(PhysicsOracle, ACacheKeyChangesWithTheSceneDefaults) {
+  const scene::SceneSpec s = Scene("free_test");
+  const motion::RelocationOptions o = cli::RelocationOptionsOf(true);
+  const std::string key = PhysicsOracle(s, o).ContentHash();
+  scene::SceneSpec integrator = s, timestep = s, friction = s;
+  integrator.physics.integrator = s.physics.integrator == "Euler" ? "implicit" : "Euler";
+  timestep.physics.timestep = 0.5 * s.physics.timestep;
+  friction.obstacles.front().friction += 0.1;
+  EXPECT_NE(PhysicsOracle(integrator, o).ContentHash(), key);
+  EXPECT_NE(PhysicsOracle(timestep, o).ContentHash(), key);
+  EXPECT_NE(PhysicsOracle(friction, o).ContentHash(), key);
+}
+
 // A prefix is relocated once: its state is kept for every later question after it.
 TEST(PhysicsOracle, PrefixStatesAreReused) {
   const scene::SceneSpec s = Scene("scenario1");
