@@ -42,6 +42,7 @@ include_directories(${CMAKE_SOURCE_DIR}/src)
 add_library(qtree_common STATIC
   src/common/error.cc
   src/common/files.cc
+  src/common/format.cc
   src/common/rng.cc
   src/common/yaml_reader.cc)
 target_link_libraries(qtree_common PUBLIC yaml-cpp)

@@ -290,7 +290,7 @@ namespace {
 // deterministic answer).
 void PrintCallTimes(const PhysicsOracle& physics) {
   std::map<std::string, std::vector<double>> by_outcome;
-  for (const PhysicsOracle::CallRecord& c : physics.calls()) by_outcome[c.outcome].push_back(c.seconds);
+  for (const PhysicsOracle::CallRecord& c : physics.calls()) by_outcome[c.OutcomeName()].push_back(c.seconds);
   for (auto& [outcome, t] : by_outcome) {
     std::sort(t.begin(), t.end());
     const size_t m = t.size() / 2;

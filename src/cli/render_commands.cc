@@ -15,6 +15,7 @@
 #include "cli/plan_file.h"
 #include "cli/scene_commands.h"
 #include "common/error.h"
+#include "common/format.h"
 #include "oracle/physics_oracle.h"
 #include "render/renderer.h"
 #include "scene/mjcf_composer.h"
@@ -126,9 +127,7 @@ int RenderPlan(const RenderArgs& args) {
   int frame = 0;
   double next_time = 0.0;
   auto shoot = [&](const sim::World& w) {
-    char name[32];
-    std::snprintf(name, sizeof name, "frame_%05d.png", frame++);
-    render::WritePng(renderer.Render(w, camera), scratch.File(name));
+    render::WritePng(renderer.Render(w, camera), scratch.File(Format("frame_%05d.png", frame++)));
   };
   world.set_step_observer([&](const sim::World& w) {
     if (w.data()->time + 1e-9 >= next_time) {

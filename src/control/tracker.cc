@@ -5,6 +5,7 @@
 #include <cmath>
 #include <cstdio>
 
+#include "common/format.h"
 #include "sim/settle.h"
 
 namespace qtree::control {
@@ -13,11 +14,6 @@ namespace {
 
 constexpr double kRadToDeg = 180.0 / M_PI;
 
-std::string Fmt(const char* format, double a, double b = 0.0) {
-  char buf[160];
-  std::snprintf(buf, sizeof buf, format, a, b);
-  return buf;
-}
 
 // Joint ranges, self-hits and clearance at one step; true (with the status) when one failed.
 bool JudgeSafety(const StpikOptions& o, const StepResult& step, const sim::ArmVector& q,
@@ -33,13 +29,13 @@ bool JudgeSafety(const StpikOptions& o, const StepResult& step, const sim::ArmVe
   }
   if (step.min_self_distance < o.self_minimum) {
     r->status = TrackStatus::kSelfCollision;
-    r->reason = Fmt("links closer than %.1f mm", o.self_minimum * 1e3);
+    r->reason = Format("links closer than %.1f mm", o.self_minimum * 1e3);
     return true;
   }
   if (step.min_obstacle_distance < o.obstacle_minimum) {
     r->status = TrackStatus::kCollision;
     r->held_by = {step.closest_obstacle.other};
-    r->reason = step.closest_obstacle.Name() + Fmt(" clearance %.1f mm", step.min_obstacle_distance * 1e3);
+    r->reason = step.closest_obstacle.Name() + Format(" clearance %.1f mm", step.min_obstacle_distance * 1e3);
     return true;
   }
   return false;
@@ -59,7 +55,7 @@ std::vector<std::string> HeldBy(const ActiveTasks& active) {
 bool Lost(TrackStatus status, const char* format, const StepResult& step, TrackResult* r) {
   r->status = status;
   r->held_by = HeldBy(step.active);
-  r->reason = Fmt(format, step.position_error * 1e3, step.orientation_error * kRadToDeg) +
+  r->reason = Format(format, step.position_error * 1e3, step.orientation_error * kRadToDeg) +
               "active set-based tasks: " + step.active.Describe();
   return true;
 }

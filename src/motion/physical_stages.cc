@@ -6,6 +6,7 @@
 #include <cstdio>
 #include <set>
 
+#include "common/format.h"
 #include "motion/physics_run.h"
 
 namespace qtree::motion {
@@ -179,9 +180,7 @@ Refusal PhysicalStages::RefusedByCheck(const char* phase, const control::TrackRe
   Refusal r;
   r.status = StatusOf(check.status);
   r.stage = Stage::kCheck;
-  char at[64];
-  std::snprintf(at, sizeof at, " at %.1f s", check.time);
-  r.detail = std::string("STPIK check, ") + phase + at + ": " + check.reason;
+  r.detail = Format("STPIK check, %s at %.1f s: ", phase, check.time) + check.reason;
   // the objects that held the arm: moving them (all) opens this approach
   for (const std::string& name : check.held_by) {
     if (name != object_.name && scene_.Find(name) != nullptr) r.blockers.push_back(name);

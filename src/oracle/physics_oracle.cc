@@ -96,10 +96,8 @@ PhysicsOracle::Outcome PhysicsOracle::Compute(Worker& worker, const taskplan::Se
   const motion::Relocation& r = out.relocation;
   out.recorded = true;
   out.record.seconds = r.timing.total;
-  out.record.outcome = r.feasible                              ? "feasible"
-                       : r.refused_at == motion::Stage::kPhysics ? "refused_in_physics"
-                       : r.refused_at == motion::Stage::kCheck   ? "refused_in_check"
-                                                                 : "refused_in_planning";
+  out.record.feasible = r.feasible;
+  out.record.refused_at = r.refused_at;
   out.answer.feasible = r.feasible;
   out.answer.reason = motion::StatusName(r.status);
   out.answer.blockers = r.blockers;
@@ -109,6 +107,17 @@ PhysicsOracle::Outcome PhysicsOracle::Compute(Worker& worker, const taskplan::Se
     Store(PrefixKey(next), world.Save());
   }
   return out;
+}
+
+std::string PhysicsOracle::CallRecord::OutcomeName() const {
+  if (feasible) return "feasible";
+  switch (refused_at) {
+    case motion::Stage::kCheck: return "refused_in_check";
+    case motion::Stage::kPhysics: return "refused_in_physics";
+    case motion::Stage::kNone:
+    case motion::Stage::kPlanning: break;
+  }
+  return "refused_in_planning";
 }
 
 void PhysicsOracle::Keep(const Outcome& outcome) {

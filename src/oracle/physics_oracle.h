@@ -45,9 +45,11 @@ class PhysicsOracle : public taskplan::FeasibilityOracle {
 
   // Every computed call (not the cached ones): how it ended and its wall time.
   struct CallRecord {
-    std::string outcome;  // feasible, refused_in_planning, refused_in_check, refused_in_physics,
-                          // prefix_infeasible
+    bool feasible = false;
+    motion::Stage refused_at = motion::Stage::kNone;  // the stage that refused it
     double seconds = 0.0;
+    // "feasible", "refused_in_planning", "refused_in_check", "refused_in_physics"
+    std::string OutcomeName() const;
   };
   const std::vector<CallRecord>& calls() const { return calls_; }
   // Relocations run to reach a prefix that no snapshot held (not counted as calls).

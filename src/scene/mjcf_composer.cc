@@ -12,6 +12,7 @@
 #include <stdexcept>
 
 #include "common/error.h"
+#include "common/format.h"
 
 namespace qtree::scene {
 
@@ -21,11 +22,7 @@ namespace fs = std::filesystem;
 using tinyxml2::XMLDocument;
 using tinyxml2::XMLElement;
 
-std::string Num(double x) {
-  char buf[40];
-  std::snprintf(buf, sizeof buf, "%.9g", x);
-  return buf;
-}
+std::string Num(double x) { return Format("%.9g", x); }
 
 template <typename... T>
 std::string Nums(T... xs) {

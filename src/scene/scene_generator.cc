@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "common/error.h"
+#include "common/format.h"
 #include "common/rng.h"
 #include "scene/scene_loader.h"
 
@@ -13,11 +14,7 @@ namespace qtree::scene {
 
 namespace {
 
-std::string F(double x) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.6g", x);
-  return buf;
-}
+std::string F(double x) { return Format("%.6g", x); }
 
 std::string Color(const std::array<double, 4>& c) {
   return "[" + F(c[0]) + ", " + F(c[1]) + ", " + F(c[2]) + ", " + F(c[3]) + "]";

@@ -8,6 +8,7 @@
 #include <map>
 #include <set>
 
+#include "common/format.h"
 #include "common/yaml_reader.h"
 #include "scene/mesh_import.h"
 
@@ -231,11 +232,7 @@ bool OnTable(const TableSpec& t, const Footprint& f, double margin) {
   return true;
 }
 
-std::string Fmt(double x) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.3f", x);
-  return buf;
-}
+std::string Fmt(double x) { return Format("%.3f", x); }
 
 }  // namespace
 

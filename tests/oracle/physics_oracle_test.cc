@@ -30,7 +30,7 @@ TEST(PhysicsOracle, ABatchOnTwoWorldsAnswersAsOnOne) {
     answers.push_back(oracle.AskMany(batch));
     EXPECT_EQ(oracle.computed_calls(), 3) << threads;  // the repeated question is asked once
     std::vector<std::string> o;
-    for (const auto& c : oracle.calls()) o.push_back(c.outcome);
+    for (const auto& c : oracle.calls()) o.push_back(c.OutcomeName());
     outcomes.push_back(o);
     // the states reached agree: the world after B shows B at its slot in both
     std::string why;
@@ -183,10 +183,11 @@ TEST(PhysicsOracle, CallsAreRecordedByTheStageThatRefused) {
   o.Ask({}, "target");  // clear approaches held off in the check
   o.Ask({}, "O7");      // feasible
   ASSERT_EQ(o.calls().size(), 3u);
-  EXPECT_EQ(o.calls()[0].outcome, "refused_in_planning");
+  EXPECT_EQ(o.calls()[0].refused_at, motion::Stage::kPlanning);
   EXPECT_EQ(o.last().refused_at, motion::Stage::kNone);
-  EXPECT_EQ(o.calls()[2].outcome, "feasible");
-  EXPECT_EQ(o.calls()[1].outcome, "refused_in_check");
+  EXPECT_TRUE(o.calls()[2].feasible);
+  EXPECT_EQ(o.calls()[1].refused_at, motion::Stage::kCheck);
+  EXPECT_EQ(o.calls()[1].OutcomeName(), "refused_in_check");
 }
 
 }  // namespace
