@@ -108,8 +108,7 @@ add_library(qtree_cli STATIC
   src/cli/plan_commands.cc
   src/cli/scene_commands.cc
   src/cli/render_commands.cc
-  src/cli/plan_file.cc
-  src/cli/plot.cc)
+  src/cli/plan_file.cc)
 target_link_libraries(qtree_cli PUBLIC qtree_oracle qtree_render CLI11::CLI11 nlohmann_json::nlohmann_json)
 
 add_executable(qtree src/cli/main.cc)
@@ -136,7 +135,7 @@ qtree_test(motion_search_tests tests/motion/relocation_search_test.cc)
 qtree_test(motion_tests tests/motion/relocator_test.cc tests/motion/cartesian_planner_test.cc)
 qtree_test(render_tests tests/render/renderer_test.cc)
 qtree_test(oracle_tests tests/oracle/physics_oracle_test.cc)
-qtree_test(cli_tests tests/cli/commands_test.cc)
+qtree_test(cli_tests tests/cli/commands_test.cc tests/cli/render_records_test.cc)
 
 # benchmarks (run on demand, never part of ctest)
 add_executable(qtree_bench_world tests/bench/world_bench.cc)

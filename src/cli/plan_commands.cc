@@ -1,14 +1,17 @@
 // The planning commands.
 #include "cli/plan_commands.h"
 
+#include <unistd.h>
+
 #include <cmath>
+#include <filesystem>
 #include <cstdio>
 #include <iostream>
 #include <map>
 #include <memory>
 
 #include "cli/cli_util.h"
-#include "cli/plot.h"
+#include "scene/mjcf_composer.h"
 #include "common/error.h"
 #include "scene/scene_loader.h"
 #include "taskplan/bench.h"
@@ -19,6 +22,8 @@
 #include "taskplan/synthetic_oracle.h"
 
 namespace qtree::cli {
+
+namespace fs = std::filesystem;
 
 namespace {
 
@@ -286,6 +291,29 @@ int Plan(const PlanArgs& a) {
 
 namespace {
 
+// The Python that draws the plots (Debian's, where python3-matplotlib lives, before any
+// other on PATH), or "" when none has matplotlib.
+std::string Plotter() {
+  for (const std::string& python : {std::string("/usr/bin/python3"), FindProgram("python3")}) {
+    if (!python.empty() && ::access(python.c_str(), X_OK) == 0 &&
+        RunProgram({python, "-c", "import matplotlib"}) == 0) {
+      return python;
+    }
+  }
+  return "";
+}
+
+// Draws the bench's CSV with tools/plot_bench.py (matplotlib) into `png`.
+void PlotBench(const std::string& csv_text, const std::string& png, const std::string& title) {
+  const std::string csv_path = png + ".csv.tmp." + std::to_string(::getpid());
+  WriteText(csv_path, csv_text);
+  const std::string script = (fs::path(scene::DataDir()) / "tools" / "plot_bench.py").string();
+  const int rc = RunProgram({Plotter(), script, csv_path, png, "--title", title});
+  std::error_code ec;
+  fs::remove(csv_path, ec);
+  if (rc != 0) throw InputError({InputProblem{png, 0, 0, "the plot could not be drawn (plot_bench.py exit " + std::to_string(rc) + ")"}});
+}
+
 // Wall time per motion-layer call by how it ended, on stderr (timings are not part of the
 // deterministic answer).
 void PrintCallTimes(const PhysicsOracle& physics) {
@@ -378,7 +406,12 @@ int Bench(const PlanArgs& a, int runs, const std::vector<std::string>& policy_na
           const std::string& csv, const std::string& plot, int threads_wanted, bool count) {
   int threads = threads_wanted;
   if (runs < 1 || runs > 100000) throw InputError("--runs: expected 1 to 100000");
-  if (!plot.empty()) CheckOutputFolder(plot);
+  if (!plot.empty()) {
+    CheckOutputFolder(plot);
+    if (Plotter().empty()) {
+      throw InputError("--plot: needs python3 with matplotlib (tools/setup installs python3-matplotlib)");
+    }
+  }
   if (!csv.empty()) CheckOutputFolder(csv);
   const taskplan::QTreeOptions options = OptionsOf(a);
   std::vector<taskplan::Policy> policies;
@@ -408,19 +441,12 @@ int Bench(const PlanArgs& a, int runs, const std::vector<std::string>& policy_na
   if (!a.cache.empty()) proto->SaveCache(a.cache);
   const std::vector<taskplan::PolicySummary> summary = taskplan::Summarize(result);
   std::cout << taskplan::FormatTable(summary);
-  if (!plot.empty()) {
-    // Fig. 4 (first time the optimum is reached) and Fig. 5 (episodes to steady state)
-    Panel first{"1st* episode", {}}, converge{"episodes", {}}, calls{"mp calls", {}};
-    for (const taskplan::PolicySummary& ps : summary) {
-      first.bars.push_back({taskplan::PolicyName(ps.policy), ps.first_optimal.mean, ps.first_optimal.std});
-      converge.bars.push_back({taskplan::PolicyName(ps.policy), ps.episodes.mean, ps.episodes.std});
-      calls.bars.push_back({taskplan::PolicyName(ps.policy), ps.oracle_calls.mean, ps.oracle_calls.std});
-    }
-    WritePngInPlace(BarChart({first, converge, calls}), plot);
-    std::fprintf(stderr, "bench: wrote %s\n", plot.c_str());
-  }
   std::fprintf(stderr, "bench: %zu runs in %.3f s\n", result.size(), clock.Seconds());
   if (!csv.empty()) WriteText(csv, taskplan::FormatCsv(result));
+  if (!plot.empty()) {
+    PlotBench(taskplan::FormatCsv(result), plot, fs::path(!a.synthetic.empty() ? a.synthetic : a.scene).stem().string());
+    std::fprintf(stderr, "bench: wrote %s\n", plot.c_str());
+  }
   return static_cast<int>(ExitCode::kOk);
 }
 

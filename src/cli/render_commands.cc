@@ -9,6 +9,10 @@
 #include <cstdio>
 #include <filesystem>
 #include <memory>
+#include <condition_variable>
+#include <deque>
+#include <mutex>
+#include <thread>
 
 #include "cli/cli_util.h"
 #include "cli/plan_commands.h"
@@ -30,12 +34,15 @@ namespace fs = std::filesystem;
 using nlohmann::ordered_json;
 using oracle::PhysicsOracle;
 
+constexpr int kMainJobFps = 10;
+
 // Refuses bad options before any work.
 void CheckRenderArgs(const RenderArgs& args) {
   if (args.fps < 1 || args.fps > 120) throw InputError("--fps: expected 1 to 120");
   if (args.width < 16 || args.height < 16 || args.width > 4096 || args.height > 4096) {
     throw InputError("--width/--height: expected 16 to 4096 pixels");
   }
+  if (args.threads < 1 || args.threads > 16) throw InputError("--threads: expected 1 to 16");
   if (!args.video.empty() && FindProgram("ffmpeg").empty()) {
     throw InputError("--video: ffmpeg is not installed");
   }
@@ -84,7 +91,8 @@ class Scratch {
   fs::path out_, dir_;
 };
 
-// Refuses a replay whose object positions after step k are not where planning put them.
+// Refuses a replay whose object positions after step k (the drawing world's state) are not
+// where planning put them.
 void CheckReplayMatches(const ordered_json& plan, size_t k, const sim::World& world, const scene::SceneSpec& s,
                         const std::string& plan_path) {
   if (!plan.contains("steps") || plan["steps"].size() <= k) return;
@@ -109,60 +117,235 @@ void EncodeVideo(const fs::path& dir, int fps, const std::string& video) {
   if (rc != 0) throw InputError({InputProblem{video, 0, 0, "ffmpeg failed (exit " + std::to_string(rc) + ")"}});
 }
 
+// The frames of every move of the plan: the oracle's records when it simulated them at this
+// frame rate, else a simulation of the plan from the start (which must succeed step by step).
+std::vector<motion::MotionRecord> RecordsOf(const scene::SceneSpec& s, const taskplan::Sequence& sequence,
+                                            const RenderArgs& args, const PhysicsOracle* oracle, int* simulated) {
+  std::vector<motion::MotionRecord> out;
+  *simulated = 0;
+  for (size_t k = 0; oracle != nullptr && k < sequence.size(); ++k) {
+    const motion::MotionRecord* r = oracle->RecordOf(taskplan::Sequence(sequence.begin(), sequence.begin() + k + 1));
+    if (r == nullptr || r->fps != args.fps) break;
+    out.push_back(*r);
+  }
+  if (out.size() == sequence.size()) return out;
+  out.clear();
+  motion::RelocationOptions options = RelocationOptionsOf(false);
+  options.record_fps = args.fps;
+  const motion::Relocator relocator(s, options);
+  sim::World world(s);
+  for (size_t k = 0; k < sequence.size(); ++k) {
+    const std::string& object = sequence[k];
+    motion::Relocation r = relocator.Relocate(world, object, motion::FreeDestinations(world, s, object));
+    if (!r.feasible) {
+      throw InputError({InputProblem{args.plan, 0, 0, "the plan is infeasible in " + args.scene + ": step " +
+                                                          std::to_string(k + 1) + " (" + object + ") " +
+                                                          motion::StatusName(r.status) + ": " + r.detail}});
+    }
+    std::fprintf(stderr, "render: step %zu/%zu %s simulated\n", k + 1, sequence.size(), object.c_str());
+    out.push_back(std::move(r.record));
+    ++*simulated;
+  }
+  return out;
+}
+
+// The scene's joint coordinates before each step (and after the last), from the moves' ends.
+std::vector<std::vector<float>> StatesBefore(const sim::World& initial, const std::vector<motion::MotionRecord>& moves) {
+  std::vector<std::vector<float>> out(1);
+  for (int i = 0; i < initial.model()->nq; ++i) out[0].push_back(static_cast<float>(initial.data()->qpos[i]));
+  for (const motion::MotionRecord& m : moves) {
+    out.push_back(out.back());
+    for (size_t i = 0; i < m.qpos_index.size() && i < m.end.size(); ++i) out.back()[m.qpos_index[i]] = m.end[i];
+  }
+  return out;
+}
+
+// One frame to draw: the step it belongs to (sequence.size() for none) and its recorded state.
+struct FrameJob {
+  size_t step = 0;
+  const motion::RecordedFrame* frame = nullptr;  // nullptr: the state before `step`
+};
+
+// Puts a drawing world in a frame's state.
+void Pose(sim::World& w, const std::vector<std::vector<float>>& before, const std::vector<motion::MotionRecord>& moves,
+          const FrameJob& job) {
+  std::vector<int> all(before[job.step].size());
+  for (size_t i = 0; i < all.size(); ++i) all[i] = static_cast<int>(i);
+  w.SetPositions(all, before[job.step]);
+  if (job.frame != nullptr) w.SetPositions(moves[job.step].qpos_index, job.frame->values);
+}
+
+// The moved object in orange, labelled; the target in green, labelled.
+render::Decorations Highlights(const scene::SceneSpec& s, const std::string& moving) {
+  render::Decorations d;
+  if (!moving.empty() && moving != s.target.name) d.highlights.push_back({moving, {1.0f, 0.55f, 0.1f, 1}, 0.35f, moving});
+  d.highlights.push_back({s.target.name, {0.2f, 0.85f, 0.3f, 1}, 0.3f, "target"});
+  return d;
+}
+
 }  // namespace
 
-int RenderPlan(const RenderArgs& args) {
+std::string RenderCaption(size_t step, size_t steps, const std::string& object, const std::string& phase) {
+  if (step >= steps) return steps == 0 ? "the scene" : "plan done: " + std::to_string(steps) + " moves";
+  return "step " + std::to_string(step + 1) + " of " + std::to_string(steps) + ": " + object + "\n" + phase;
+}
+
+namespace {
+
+// Draws the frames on one OSMesa context (llvmpipe spreads each frame over the cores itself;
+// two contexts drawing at once crash Mesa's OSMesa) while `threads` - 1 others encode them
+// (at least one): frame i goes to frame_%05d.png whoever encoded it.
+void DrawFrames(const scene::SceneSpec& s, const taskplan::Sequence& sequence,
+                const std::vector<motion::MotionRecord>& moves, const std::vector<std::vector<float>>& before,
+                const RenderArgs& args, const std::string& camera, const Scratch& scratch, int* frames) {
+  std::vector<FrameJob> jobs = {{0, nullptr}};
+  for (size_t k = 0; k < moves.size(); ++k) {
+    for (const motion::RecordedFrame& f : moves[k].frames) jobs.push_back({k, &f});
+  }
+  jobs.push_back({moves.size(), nullptr});
+  *frames = static_cast<int>(jobs.size());
+  // the drawn frames waiting for an encoder (a few at most: memory stays bounded)
+  std::mutex mutex;
+  std::condition_variable changed;
+  std::deque<std::pair<size_t, render::Image>> queue;
+  bool done = false;
+  std::exception_ptr failed;
+  const size_t kMaxQueued = 8;
+  std::vector<std::thread> encoders;
+  for (int t = 0; t < std::max(1, args.threads - 1); ++t) {
+    encoders.emplace_back([&] {
+      for (;;) {
+        std::unique_lock<std::mutex> lock(mutex);
+        changed.wait(lock, [&] { return !queue.empty() || done; });
+        if (queue.empty()) return;
+        auto [i, image] = std::move(queue.front());
+        queue.pop_front();
+        changed.notify_all();
+        lock.unlock();
+        try {
+          render::WritePng(image, scratch.File(Format("frame_%05zu.png", i)), 1);
+        } catch (...) {
+          lock.lock();
+          if (!failed) failed = std::current_exception();
+          done = true;
+          changed.notify_all();
+          return;
+        }
+      }
+    });
+  }
+  auto finish = [&] {
+    {
+      std::lock_guard<std::mutex> lock(mutex);
+      done = true;
+    }
+    changed.notify_all();
+    for (std::thread& e : encoders) e.join();
+  };
+  try {
+    sim::World w(s);
+    render::OffscreenRenderer renderer(w, args.width, args.height);
+    renderer.set_shadows(false);  // half the cost of a frame; the keyframes have them
+    for (size_t i = 0; i < jobs.size(); ++i) {
+      Pose(w, before, moves, jobs[i]);
+      const size_t k = jobs[i].step;
+      render::Decorations d = Highlights(s, k < sequence.size() ? sequence[k] : "");
+      d.caption = RenderCaption(k, sequence.size(), k < sequence.size() ? sequence[k] : "",
+                                jobs[i].frame != nullptr ? motion::PhaseName(jobs[i].frame->phase) : "start");
+      render::Image image = renderer.Render(w, camera, d);
+      std::unique_lock<std::mutex> lock(mutex);
+      changed.wait(lock, [&] { return queue.size() < kMaxQueued || done; });
+      if (done) break;
+      queue.emplace_back(i, std::move(image));
+      changed.notify_all();
+    }
+  } catch (...) {
+    finish();
+    throw;
+  }
+  finish();
+  if (failed) std::rethrow_exception(failed);
+}
+
+// The top view: where each moved object went, numbered in the plan's order, on the final state.
+render::Image Overview(const scene::SceneSpec& s, const taskplan::Sequence& sequence,
+                       const std::vector<motion::MotionRecord>& moves, sim::World& w, int size) {
+  render::Decorations d = Highlights(s, "");
+  const std::array<std::array<float, 4>, 6> colours = {{{0.9f, 0.3f, 0.1f, 1}, {0.1f, 0.4f, 0.9f, 1},
+                                                       {0.8f, 0.1f, 0.7f, 1}, {0.1f, 0.7f, 0.7f, 1},
+                                                       {0.9f, 0.7f, 0.1f, 1}, {0.4f, 0.2f, 0.8f, 1}}};
+  for (size_t k = 0; k < moves.size(); ++k) {
+    const int body = w.BodyId(sequence[k]);
+    const int adr = w.model()->jnt_qposadr[w.model()->body_jntadr[body]];
+    const auto at = std::find(moves[k].qpos_index.begin(), moves[k].qpos_index.end(), adr);
+    if (at == moves[k].qpos_index.end()) continue;
+    const size_t i = static_cast<size_t>(at - moves[k].qpos_index.begin());
+    render::Decorations::Polyline line;
+    line.rgba = colours[k % colours.size()];
+    line.label = std::to_string(k + 1) + " " + sequence[k];
+    line.width = 0.008;
+    for (const motion::RecordedFrame& f : moves[k].frames) {
+      line.points.push_back({f.values[i], f.values[i + 1], s.table.height + 0.3});
+    }
+    line.points.push_back({moves[k].end[i], moves[k].end[i + 1], s.table.height + 0.3});
+    d.lines.push_back(std::move(line));
+  }
+  d.caption = "plan overview: " + Joined(sequence, " -> ");
+  (void)size;
+  return render::OffscreenRenderer(w, size, size)
+      .RenderFromAbove(w, {{s.table.center[0], s.table.center[1], s.table.height}, 2.2}, d);
+}
+
+}  // namespace
+
+int RenderPlan(const RenderArgs& args, const PhysicsOracle* oracle) {
   // every input is checked before any work
   scene::SceneSpec s = scene::LoadScene(args.scene);
   ordered_json plan;
   const taskplan::Sequence sequence = ReadPlanFile(args.plan, s, args.scene, &plan);
   CheckRenderArgs(args);
   const Scratch scratch(args.out_dir);
-
-  s.render_width = std::max(s.render_width, args.width);
-  s.render_height = std::max(s.render_height, args.height);
-  sim::World world(s);
-  render::OffscreenRenderer renderer(world, args.width, args.height);
-  const std::string camera = !args.camera.empty() ? args.camera : (s.cameras.empty() ? "" : s.cameras.front().name);
-  int frame = 0;
-  double next_time = 0.0;
-  auto shoot = [&](const sim::World& w) {
-    render::WritePng(renderer.Render(w, camera), scratch.File(Format("frame_%05d.png", frame++)));
-  };
-  world.set_step_observer([&](const sim::World& w) {
-    if (w.data()->time + 1e-9 >= next_time) {
-      shoot(w);
-      next_time += 1.0 / args.fps;
-    }
-  });
-  std::vector<render::Image> keyframes = {renderer.Render(world, camera)};
-  shoot(world);
-  const motion::Relocator relocator(s, RelocationOptionsOf(false));
-  ordered_json steps = ordered_json::array();
-  for (size_t k = 0; k < sequence.size(); ++k) {
-    const std::string& object = sequence[k];
-    const motion::Relocation r = relocator.Relocate(world, object, motion::FreeDestinations(world, s, object));
-    if (!r.feasible) {
-      throw InputError({InputProblem{args.plan, 0, 0, "the plan is infeasible in " + args.scene + ": step " +
-                                                          std::to_string(k + 1) + " (" + object + ") " +
-                                                          motion::StatusName(r.status) + ": " + r.detail}});
-    }
-    CheckReplayMatches(plan, k, world, s, args.plan);
-    keyframes.push_back(renderer.Render(world, camera));
-    steps.push_back({{"object", object}, {"feasible", true}, {"detail", r.detail},
-                     {"destination", r.destination}, {"control_steps", r.trajectory.size()}});
-    std::fprintf(stderr, "render: step %zu/%zu %s relocated, %d frames\n", k + 1, sequence.size(),
-                 object.c_str(), frame);
+  const Stopwatch clock;
+  constexpr int kOverview = 720;
+  s.render_width = std::max({s.render_width, args.width, kOverview});
+  s.render_height = std::max({s.render_height, args.height, kOverview});
+  int simulated = 0;
+  const std::vector<motion::MotionRecord> moves = RecordsOf(s, sequence, args, oracle, &simulated);
+  sim::World w(s);
+  const std::vector<std::vector<float>> before = StatesBefore(w, moves);
+  for (size_t k = 0; k < moves.size(); ++k) {
+    Pose(w, before, moves, {k + 1, nullptr});
+    CheckReplayMatches(plan, k, w, s, args.plan);
   }
-  world.set_step_observer(nullptr);
-  render::WritePng(render::ContactSheet(keyframes, std::min<int>(4, keyframes.size()), 2),
-                   scratch.File("keyframes.png"));
+  const std::string camera = !args.camera.empty() ? args.camera : (s.cameras.empty() ? "" : s.cameras.front().name);
+  int frames = 0;
+  DrawFrames(s, sequence, moves, before, args, camera, scratch, &frames);
+  // keyframes: the start and the end of every step, at full size
+  render::OffscreenRenderer renderer(w, args.width, args.height);
+  std::vector<render::Image> keyframes;
+  ordered_json steps = ordered_json::array();
+  for (size_t k = 0; k <= moves.size(); ++k) {
+    Pose(w, before, moves, {k, nullptr});
+    render::Decorations d = Highlights(s, k > 0 ? sequence[k - 1] : "");
+    d.caption = k == 0 ? "start" : "after step " + std::to_string(k) + ": " + sequence[k - 1];
+    keyframes.push_back(renderer.Render(w, camera, d));
+    if (k > 0) {
+      const motion::MotionRecord& m = moves[k - 1];
+      steps.push_back({{"object", sequence[k - 1]}, {"feasible", true}, {"detail", "relocated"},
+                       {"destination", m.destination}, {"control_steps", m.control_steps},
+                       {"frames", m.frames.size()}});
+    }
+  }
+  render::WritePng(render::ContactSheet(keyframes, std::min<int>(3, keyframes.size()), args.width >= 960 ? 2 : 1),
+                   scratch.File("keyframes.png"), 1);
+  render::WritePng(Overview(s, sequence, moves, w, kOverview), scratch.File("overview.png"), 6);
   const ordered_json report = {{"scene", args.scene}, {"sequence", sequence}, {"steps", steps},
-                               {"frames", frame}, {"fps", args.fps}};
+                               {"frames", frames}, {"fps", args.fps}, {"simulated_steps", simulated}};
   WriteText(scratch.File("plan.json"), report.dump(2) + "\n");
   scratch.MoveIntoPlace();
   if (!args.video.empty()) EncodeVideo(args.out_dir, args.fps, args.video);
-  std::fprintf(stderr, "render: %d frames, keyframes.png and plan.json in %s\n", frame, args.out_dir.c_str());
+  std::fprintf(stderr, "render: %d frames (%d moves simulated again) in %.1f s: %.1f frames/s; keyframes.png, overview.png, plan.json in %s\n",
+               frames, simulated, clock.Seconds(), frames / std::max(1e-9, clock.Seconds()), args.out_dir.c_str());
   return static_cast<int>(ExitCode::kOk);
 }
 
@@ -171,7 +354,9 @@ int MainJob(const std::string& path) {
   if (checked != 0) return checked;
   std::printf("\nplanning with the blocker-guided search on the physics oracle\n");
   const scene::SceneSpec s = scene::LoadScene(path);
-  PhysicsOracle oracle(s, RelocationOptionsOf(false), 2);
+  motion::RelocationOptions options = RelocationOptionsOf(false);
+  options.record_fps = kMainJobFps;  // the moves' frames, drawn by the render below
+  PhysicsOracle oracle(s, options, 2);
   const Stopwatch clock;
   const taskplan::SearchResult r = Certified(&oracle, false, true);
   const std::string seq = Joined(r.sequence, " -> ");
@@ -202,10 +387,11 @@ int MainJob(const std::string& path) {
   ra.scene = path;
   ra.plan = plan_path;
   ra.out_dir = dir.string();
-  ra.fps = 10;
+  ra.fps = kMainJobFps;
   ra.width = 480;
   ra.height = 360;
-  RenderPlan(ra);
+  if (!FindProgram("ffmpeg").empty()) ra.video = (dir / "plan.mp4").string();
+  RenderPlan(ra, &oracle);
   std::printf("rendered: %s (frames, keyframes.png, plan.json)\n", dir.string().c_str());
   return static_cast<int>(ExitCode::kOk);
 }
@@ -221,7 +407,8 @@ void AddRenderCommands(CLI::App& app, int* code) {
   render->add_option("--width", ra->width, "pixels (default 640)");
   render->add_option("--height", ra->height, "pixels (default 480)");
   render->add_option("--camera", ra->camera, "camera name (default: the scene's first)");
-  render->add_option("--video", ra->video, "also encode an MP4 with ffmpeg");
+  render->add_option("--video", ra->video, "also encode an MP4 with ffmpeg (tools/setup ffmpeg installs it)");
+  render->add_option("--threads", ra->threads, "threads: one draws, the others encode PNGs (default 2)");
   render->callback([ra, code] { *code = RenderPlan(*ra); });
   auto scene = std::make_shared<std::string>();
   CLI::App* run = app.add_subcommand("run", "the main job: check, plan with physics, render");

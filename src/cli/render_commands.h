@@ -5,17 +5,25 @@
 
 #include <string>
 
+#include "oracle/physics_oracle.h"
+
 namespace qtree::cli {
 
 // Options of `qtree render`.
 struct RenderArgs {
   std::string scene, plan, out_dir, camera, video;
   int fps = 30, width = 640, height = 480;
+  int threads = 2;  // one draws the frames, the others (at least one) encode them
 };
 
-// Replays a plan's relocations in physics from the initial state and writes numbered frames,
-// a keyframes sheet and the per-step outcome into args.out_dir (all or nothing).
-int RenderPlan(const RenderArgs& args);
+// Draws a plan into args.out_dir (all or nothing): numbered frames, a keyframes sheet, a top
+// view of where each object went (overview.png) and plan.json. The moves' frames come from the
+// oracle's records when it simulated them (`oracle` may be null), else from simulating the
+// plan again from the start; either way the objects must end where the plan says.
+int RenderPlan(const RenderArgs& args, const oracle::PhysicsOracle* oracle = nullptr);
+
+// The caption of a frame of step `step` (0-based; `steps` or more: after the plan).
+std::string RenderCaption(size_t step, size_t steps, const std::string& object, const std::string& phase);
 
 // The main job: check the scene, plan with the blocker-guided planner on the physics oracle,
 // render the plan to renders/<scene>/.

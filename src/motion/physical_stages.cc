@@ -235,6 +235,7 @@ std::optional<Refusal> PhysicalStages::Execute(const GraspCandidate& g, const Ch
   simulated_ += run.simulated;
   if (run.ok()) {
     *trajectory = std::move(run.trajectory);
+    record_ = std::move(run.record);
     return std::nullopt;
   }
   world_.SetWeld(object_.name, false);

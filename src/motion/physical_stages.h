@@ -35,6 +35,8 @@ class PhysicalStages : public RelocationStages {
                                  std::vector<sim::ArmVector>* trajectory) override;
   void SetDown(const Destination& destination) override;
   double SimulatedSeconds() const override { return simulated_; }
+  // The successful execution's frames (RelocationOptions::record_fps).
+  MotionRecord TakeRecord() { return std::move(record_); }
 
  private:
   // The hand carrying the object taken by `grasp`.
@@ -66,6 +68,7 @@ class PhysicalStages : public RelocationStages {
   control::Stpik stpik_;                       // the check's controller
   std::optional<sim::Snapshot> before_;        // the state before the first execution
   double simulated_ = 0.0;
+  MotionRecord record_;
 };
 
 }  // namespace qtree::motion

@@ -124,16 +124,59 @@ void GoHome(sim::World& world, const sim::ArmVector& home, double speed, Physics
   }
 }
 
+// Keeps the frames of a run (RelocationOptions::record_fps) in the scene world's coordinates:
+// at the first step at or after each frame time k / fps, the coordinates the run's world has.
+class Recorder {
+ public:
+  Recorder(double fps, const sim::World& scene_world, const sim::World& phys) : fps_(fps) {
+    if (fps <= 0.0) return;
+    for (const auto& [to, from] : scene_world.QposMap(phys)) {
+      record_.qpos_index.push_back(to);
+      from_.push_back(from);
+    }
+    record_.fps = fps;
+    next_ = FrameAfter(phys.data()->time);
+  }
+  bool on() const { return fps_ > 0.0; }
+  void OnStep(const sim::World& p) {
+    const double t = p.data()->time;
+    if (t + 1e-9 < static_cast<double>(next_) / fps_) return;
+    record_.frames.push_back({t, phase, Values(p)});
+    next_ = FrameAfter(t);
+  }
+  MotionRecord Finish(const sim::World& p) {
+    record_.end = Values(p);
+    return std::move(record_);
+  }
+  Phase phase = Phase::kApproach;
+
+ private:
+  // The first frame index whose time is after t.
+  long FrameAfter(double t) const { return static_cast<long>(std::floor(t * fps_ + 1e-6)) + 1; }
+  std::vector<float> Values(const sim::World& p) const {
+    std::vector<float> v;
+    v.reserve(from_.size());
+    for (int i : from_) v.push_back(static_cast<float>(p.data()->qpos[i]));
+    return v;
+  }
+  double fps_;
+  long next_ = 0;
+  std::vector<int> from_;  // the run's world's qpos addresses, in qpos_index's order
+  MotionRecord record_;
+};
+
 // The move itself: approach, close the fingers, hold (weld), lift, carry, release, retreat,
 // home. `*top` tracks the object's highest point.
 void RunMove(sim::World& world, control::Stpik& loop, const sim::ArmVector& home,
              const std::vector<sim::ObstacleShape>& all, const MovePlan& plan, const RelocationOptions& o,
-             double* top, PhysicsRun* run) {
+             double* top, Phase* phase, PhysicsRun* run) {
   const std::string& object = plan.object;
+  *phase = Phase::kApproach;
   world.SetFingerTargets(0.0);
   loop.SetObstacles(all, {object});
   if (!Follow(loop, world, plan.approach->phases[0].path, {object}, "approach", run)) return;
   // close the fingers gently, then let the hand hold what they hold
+  *phase = Phase::kGrasp;
   MoveFingers(world, 0.0, o.finger_close, o.close_time);
   world.Step(100);
   const std::set<std::string> fingers = FingersOn(world, object);
@@ -144,20 +187,27 @@ void RunMove(sim::World& world, control::Stpik& loop, const sim::ArmVector& home
   }
   world.SetWeld(object, true);
   loop.SetObstacles(all, {object});
+  *phase = Phase::kLift;
   const bool lifted = Follow(loop, world, plan.approach->phases[1].path, {object}, "carry", run);
   *top = std::max(*top, world.BodyPosition(world.BodyId(object))[2]);
+  *phase = Phase::kCarry;
   if (!lifted || !Follow(loop, world, plan.transfer->phases[0].path, {object}, "carry", run)) return;
   if (FingersOn(world, object).size() < 2) {
     run->status = RelocationStatus::kGraspSlipped;
     run->detail = "the fingers lost the object during the carry";
     return;
   }
+  *phase = Phase::kPlace;
   world.SetWeld(object, false);
   MoveFingers(world, o.finger_close, 0.0, o.close_time);
   // the retreat starts with the open fingers around the object: it is left out of the
   // clearance tasks, and any contact with it still fails the move
   loop.SetObstacles(Without(sim::ArmKinematics::Obstacles(world), o.unperceived), {object});
-  if (Follow(loop, world, plan.transfer->phases[1].path, {}, "retreat", run)) GoHome(world, home, o.homing_speed, run);
+  *phase = Phase::kRetreat;
+  if (Follow(loop, world, plan.transfer->phases[1].path, {}, "retreat", run)) {
+    *phase = Phase::kHome;
+    GoHome(world, home, o.homing_speed, run);
+  }
   world.Step(100);
 }
 
@@ -172,8 +222,6 @@ std::vector<sim::ObstacleShape> Without(const std::vector<sim::ObstacleShape>& a
   }
   return out;
 }
-
-// A timed path through tool states, starting from a full pose; each segment's duration
 
 control::StpikOptions AlongPathsLoosened(control::StpikOptions options) {
   options.path_position_tolerance = std::max(options.path_position_tolerance, 0.03);
@@ -202,12 +250,6 @@ PhysicsRun ExecuteInPhysics(const scene::SceneSpec& scene, const RelocationOptio
   if (!far.empty()) {
     reduced = std::make_unique<sim::World>(WithFixed(scene, world, far));
     reduced->CopyStateFrom(world);
-    if (world.step_observer()) {  // a render watches the scene's world
-      reduced->set_step_observer([&world](const sim::World& p) {
-        world.CopyStateFrom(p);
-        world.step_observer()(world);
-      });
-    }
     reduced_kin = std::make_unique<sim::ArmKinematics>(*reduced);
   }
   sim::World& phys = reduced ? *reduced : world;
@@ -218,8 +260,10 @@ PhysicsRun ExecuteInPhysics(const scene::SceneSpec& scene, const RelocationOptio
   PhysicsRun run;
   const double t_start = phys.data()->time;
   double top = plan.start_z;
+  Recorder recorder(o.record_fps, world, phys);
+  if (recorder.on()) phys.set_step_observer([&recorder](const sim::World& p) { recorder.OnStep(p); });
   try {
-    RunMove(phys, loop, kin_phys.home(), all, plan, o, &top, &run);
+    RunMove(phys, loop, kin_phys.home(), all, plan, o, &top, &recorder.phase, &run);
   } catch (const sim::SimError& e) {
     run.status = RelocationStatus::kUnstable;
     run.detail = e.what();
@@ -234,7 +278,9 @@ PhysicsRun ExecuteInPhysics(const scene::SceneSpec& scene, const RelocationOptio
       run.detail = detail + (run.detail.empty() ? "" : " (" + run.detail + ")");
     }
   }
+  phys.set_step_observer(nullptr);
   run.simulated = phys.data()->time - t_start;
+  if (run.ok() && recorder.on()) run.record = recorder.Finish(phys);
   if (run.ok() && reduced) world.CopyStateFrom(phys);
   if (!run.ok()) run.trajectory.clear();
   return run;

@@ -32,6 +32,7 @@ struct PhysicsRun {
   std::string detail;
   std::vector<sim::ArmVector> trajectory;
   double simulated = 0.0;  // seconds of simulated time
+  MotionRecord record;     // with RelocationOptions::record_fps, when it held
   bool ok() const { return status == RelocationStatus::kFeasible; }
 };
 

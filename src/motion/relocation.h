@@ -48,6 +48,9 @@ struct RelocationOptions {
   // other objects off (a touch by the arm still shows); <= 0: every object simulated (m).
   double freeze_margin = 0.08;
   bool physics = true;              // execute in MuJoCo (false: planning and STPIK check only)
+  // Frames per simulated second kept of every successful execution (Relocation::record), on
+  // the scene world's clock; 0: none. Recording changes no answer (not part of a cache key).
+  double record_fps = 0.0;
   // Objects that planning and the STPIK check do not know about (as when perception misses
   // them); the physics still has them, and the contacts judge what the arm did to them.
   std::set<std::string> unperceived;
@@ -84,6 +87,31 @@ enum class Stage {
 // "none", "planning", "stpik_check", "physics".
 const char* StageName(Stage stage);
 
+// What the arm is doing in a recorded frame (its caption).
+enum class Phase { kApproach, kGrasp, kLift, kCarry, kPlace, kRetreat, kHome };
+// "approach", "grasp", "lift", "carry", "place", "retreat", "home".
+const char* PhaseName(Phase phase);
+
+// One recorded frame: the moving coordinates at a frame time.
+struct RecordedFrame {
+  double time = 0.0;  // on the scene world's clock (s)
+  Phase phase = Phase::kApproach;
+  std::vector<float> values;  // MotionRecord::qpos_index's coordinates
+};
+
+// What a successful execution did, enough to draw it again without simulating it: the
+// scene world's joint coordinates that moved (the arm, the fingers, the objects the run let
+// move), sampled at the frame times k / fps after its start, and their values at its end.
+struct MotionRecord {
+  double fps = 0.0;
+  std::vector<int> qpos_index;  // into the scene world's qpos
+  std::vector<RecordedFrame> frames;
+  std::vector<float> end;       // the coordinates when the move ended
+  std::array<double, 2> destination = {0.0, 0.0};  // where the object was put
+  size_t control_steps = 0;     // of the executed trajectory
+  bool empty() const { return qpos_index.empty(); }
+};
+
 // Seconds spent by each stage of a relocation (JSON "timing": grasps, planning, stpik_check,
 // physics, total).
 struct RelocationTiming {
@@ -116,6 +144,7 @@ struct Relocation {
   double approach_yaw = 0.0;                       // heading of the approach used
   std::array<double, 2> destination = {0.0, 0.0};  // where the object was put
   Stage refused_at = Stage::kNone;                 // the stage whose refusal is reported
+  MotionRecord record;                             // with RelocationOptions::record_fps
 };
 
 }  // namespace qtree::motion

@@ -83,6 +83,19 @@ const char* StatusName(RelocationStatus status) {
   return "?";
 }
 
+const char* PhaseName(Phase phase) {
+  switch (phase) {
+    case Phase::kApproach: return "approach";
+    case Phase::kGrasp: return "grasp";
+    case Phase::kLift: return "lift";
+    case Phase::kCarry: return "carry";
+    case Phase::kPlace: return "place";
+    case Phase::kRetreat: return "retreat";
+    case Phase::kHome: return "home";
+  }
+  return "?";
+}
+
 const char* StageName(Stage stage) {
   switch (stage) {
     case Stage::kNone: return "none";
@@ -113,7 +126,13 @@ Relocation Relocator::Relocate(sim::World& world, const std::string& object,
     kin_world_ = world.id();
   }
   PhysicalStages stages(scene_, options_, world, *kin_, *spec);
-  return SearchRelocation(stages, destinations, settled, {options_.physics, options_.physics_attempts});
+  Relocation r = SearchRelocation(stages, destinations, settled, {options_.physics, options_.physics_attempts});
+  if (r.feasible) {
+    r.record = stages.TakeRecord();
+    r.record.destination = r.destination;
+    r.record.control_steps = r.trajectory.size();
+  }
+  return r;
 }
 
 }  // namespace qtree::motion

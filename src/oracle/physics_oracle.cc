@@ -55,9 +55,16 @@ bool PhysicsOracle::Cached(const std::string& key, sim::Snapshot* snapshot) cons
   return true;
 }
 
-void PhysicsOracle::Store(const std::string& key, sim::Snapshot snapshot) {
+void PhysicsOracle::Store(const std::string& key, sim::Snapshot snapshot, motion::MotionRecord record) {
   std::lock_guard<std::mutex> lock(snapshots_mutex_);
   after_.emplace(key, std::move(snapshot));
+  if (!record.empty()) records_.emplace(key, std::move(record));
+}
+
+const motion::MotionRecord* PhysicsOracle::RecordOf(const taskplan::Sequence& sequence) const {
+  std::lock_guard<std::mutex> lock(snapshots_mutex_);
+  auto it = records_.find(PrefixKey(sequence));
+  return it == records_.end() ? nullptr : &it->second;
 }
 
 bool PhysicsOracle::Reach(Worker& worker, const taskplan::Sequence& prefix, std::string* why) {
@@ -69,13 +76,13 @@ bool PhysicsOracle::Reach(Worker& worker, const taskplan::Sequence& prefix, std:
   world.Restore(start);
   for (size_t i = known; i < prefix.size(); ++i) {
     ++prefix_relocations_;
-    const motion::Relocation r =
+    motion::Relocation r =
         worker.relocator->Relocate(world, prefix[i], motion::FreeDestinations(world, scene_, prefix[i]));
     if (!r.feasible) {
       *why = prefix[i] + " cannot be relocated after the ones before it (" + motion::StatusName(r.status) + ")";
       return false;
     }
-    Store(PrefixKey(taskplan::Sequence(prefix.begin(), prefix.begin() + i + 1)), world.Save());
+    Store(PrefixKey(taskplan::Sequence(prefix.begin(), prefix.begin() + i + 1)), world.Save(), std::move(r.record));
   }
   return true;
 }
@@ -104,7 +111,7 @@ PhysicsOracle::Outcome PhysicsOracle::Compute(Worker& worker, const taskplan::Se
   if (r.feasible) {
     taskplan::Sequence next = relocated;
     next.push_back(object);
-    Store(PrefixKey(next), world.Save());
+    Store(PrefixKey(next), world.Save(), out.relocation.record);
   }
   return out;
 }

@@ -37,6 +37,10 @@ class PhysicsOracle : public taskplan::FeasibilityOracle {
   const sim::World& world() const { return *workers_.front().world; }
   const scene::SceneSpec& scene() const { return scene_; }
 
+  // The frames of the move that relocated the last object of `sequence` after the ones before
+  // it (with RelocationOptions::record_fps), when this oracle simulated it; else nullptr.
+  const motion::MotionRecord* RecordOf(const taskplan::Sequence& sequence) const;
+
   // The full answer of the last computed call (timings, trajectory).
   const motion::Relocation& last() const { return last_; }
   // Whether the last computed call could not even reach its prefix (some step of it refused;
@@ -80,7 +84,8 @@ class PhysicsOracle : public taskplan::FeasibilityOracle {
   Outcome Compute(Worker& worker, const taskplan::Sequence& relocated, const std::string& object);
   void Keep(const Outcome& outcome);
   bool Cached(const std::string& key, sim::Snapshot* snapshot) const;
-  void Store(const std::string& key, sim::Snapshot snapshot);
+  // Keeps the state after a feasible prefix, and the frames of the move that reached it.
+  void Store(const std::string& key, sim::Snapshot snapshot, motion::MotionRecord record);
 
   scene::SceneSpec scene_;
   motion::RelocationOptions options_;
@@ -88,6 +93,7 @@ class PhysicsOracle : public taskplan::FeasibilityOracle {
   std::vector<Worker> workers_;  // the first is the one world() shows; the rest made on demand
   mutable std::mutex snapshots_mutex_;
   std::map<std::string, sim::Snapshot> after_;  // state after each feasible prefix
+  std::map<std::string, motion::MotionRecord> records_;  // the move that reached it
   std::atomic<int> prefix_relocations_{0};
   std::string hash_;
   motion::Relocation last_;

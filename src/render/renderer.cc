@@ -4,6 +4,7 @@
 #include <GL/osmesa.h>
 #include <png.h>
 
+#include <algorithm>
 #include <cstdio>
 #include <cstring>
 
@@ -20,6 +21,7 @@ struct OffscreenRenderer::Impl {
   mjrContext context;
   bool scene_made = false, context_made = false;
   int width = 0, height = 0;
+  bool shadows = true;
 };
 
 OffscreenRenderer::OffscreenRenderer(const sim::World& world, int width, int height)
@@ -49,7 +51,7 @@ OffscreenRenderer::OffscreenRenderer(const sim::World& world, int width, int hei
   mjr_defaultContext(&impl_->context);
   mjv_makeScene(m, &impl_->scene, 4000);
   impl_->scene_made = true;
-  mjr_makeContext(m, &impl_->context, mjFONTSCALE_100);
+  mjr_makeContext(m, &impl_->context, height >= 600 ? mjFONTSCALE_200 : mjFONTSCALE_150);
   impl_->context_made = true;
   mjr_setBuffer(mjFB_OFFSCREEN, &impl_->context);
   if (impl_->context.currentBuffer != mjFB_OFFSCREEN) {
@@ -63,22 +65,54 @@ OffscreenRenderer::~OffscreenRenderer() {
   if (impl_->gl != nullptr) OSMesaDestroyContext(impl_->gl);
 }
 
-Image OffscreenRenderer::Render(const sim::World& world, const std::string& camera) {
-  const mjModel* m = world.model();
-  mjvCamera& cam = impl_->camera;
-  if (camera.empty() && m->ncam == 0) {
-    mjv_defaultFreeCamera(m, &cam);
-  } else {
-    const int id = camera.empty() ? 0 : mj_name2id(m, mjOBJ_CAMERA, camera.c_str());
-    if (id < 0) throw RenderError("no camera named '" + camera + "' in the scene");
-    cam.type = mjCAMERA_FIXED;
-    cam.fixedcamid = id;
+namespace {
+
+// Tints and labels the highlighted bodies' geoms and adds the polylines as capsules.
+void Decorate(const mjModel* m, mjvScene* scn, const Decorations& d) {
+  for (const Decorations::Highlight& h : d.highlights) {
+    const int body = mj_name2id(m, mjOBJ_BODY, h.body.c_str());
+    if (body < 0) continue;
+    bool labelled = false;
+    for (int i = 0; i < scn->ngeom; ++i) {
+      mjvGeom& g = scn->geoms[i];
+      if (g.objtype != mjOBJ_GEOM || g.objid < 0 || m->geom_bodyid[g.objid] != body) continue;
+      for (int c = 0; c < 4; ++c) g.rgba[c] = h.rgba[c];
+      g.emission = h.emission;
+      if (!labelled && !h.label.empty()) {
+        std::snprintf(g.label, sizeof g.label, "%s", h.label.c_str());
+        labelled = true;
+      }
+    }
   }
+  for (const Decorations::Polyline& l : d.lines) {
+    for (size_t i = 0; i + 1 < l.points.size() && scn->ngeom < scn->maxgeom; ++i) {
+      mjvGeom* g = &scn->geoms[scn->ngeom++];
+      mjv_initGeom(g, mjGEOM_CAPSULE, nullptr, nullptr, nullptr, l.rgba.data());
+      const auto& p = l.points[i];
+      const auto& q = l.points[i + 1];
+      mjv_makeConnector(g, mjGEOM_CAPSULE, l.width, p[0], p[1], p[2], q[0], q[1], q[2]);
+      g->category = mjCAT_DECOR;
+      g->emission = 0.4f;
+      if (i == 0 && !l.label.empty()) std::snprintf(g->label, sizeof g->label, "%s", l.label.c_str());
+    }
+  }
+}
+
+}  // namespace
+
+Image OffscreenRenderer::Draw(const sim::World& world, mjvCamera* cam, const Decorations& decorations) {
+  const mjModel* m = world.model();
   OSMesaMakeCurrent(impl_->gl, impl_->gl_buffer.data(), GL_UNSIGNED_BYTE, impl_->width, impl_->height);
-  mjv_updateScene(m, const_cast<mjData*>(world.data()), &impl_->option, nullptr, &cam, mjCAT_ALL,
+  mjv_updateScene(m, const_cast<mjData*>(world.data()), &impl_->option, nullptr, cam, mjCAT_ALL,
                   &impl_->scene);
+  Decorate(m, &impl_->scene, decorations);
+  impl_->scene.flags[mjRND_SHADOW] = impl_->shadows ? 1 : 0;
   const mjrRect viewport = {0, 0, impl_->width, impl_->height};
   mjr_render(viewport, &impl_->scene, &impl_->context);
+  if (!decorations.caption.empty()) {
+    mjr_overlay(mjFONT_SHADOW, mjGRID_TOPLEFT, viewport, decorations.caption.c_str(),
+                decorations.caption_right.empty() ? nullptr : decorations.caption_right.c_str(), &impl_->context);
+  }
   Image image;
   image.width = impl_->width;
   image.height = impl_->height;
@@ -93,7 +127,34 @@ Image OffscreenRenderer::Render(const sim::World& world, const std::string& came
   return image;
 }
 
-void WritePng(const Image& image, const std::string& path) {
+void OffscreenRenderer::set_shadows(bool on) { impl_->shadows = on; }
+
+Image OffscreenRenderer::Render(const sim::World& world, const std::string& camera, const Decorations& decorations) {
+  const mjModel* m = world.model();
+  mjvCamera& cam = impl_->camera;
+  if (camera.empty() && m->ncam == 0) {
+    mjv_defaultFreeCamera(m, &cam);
+  } else {
+    const int id = camera.empty() ? 0 : mj_name2id(m, mjOBJ_CAMERA, camera.c_str());
+    if (id < 0) throw RenderError("no camera named '" + camera + "' in the scene");
+    cam.type = mjCAMERA_FIXED;
+    cam.fixedcamid = id;
+  }
+  return Draw(world, &cam, decorations);
+}
+
+Image OffscreenRenderer::RenderFromAbove(const sim::World& world, const TopView& view, const Decorations& decorations) {
+  mjvCamera cam;
+  mjv_defaultCamera(&cam);
+  cam.type = mjCAMERA_FREE;
+  for (int k = 0; k < 3; ++k) cam.lookat[k] = view.center[k];
+  cam.distance = view.height;
+  cam.elevation = -90.0;
+  cam.azimuth = 90.0;  // +x up in the picture, +y to the left
+  return Draw(world, &cam, decorations);
+}
+
+void WritePng(const Image& image, const std::string& path, int level) {
   FILE* f = std::fopen(path.c_str(), "wb");
   if (f == nullptr) throw InputError({InputProblem{path, 0, 0, "cannot write file"}});
   png_structp png = png_create_write_struct(PNG_LIBPNG_VER_STRING, nullptr, nullptr, nullptr);
@@ -105,6 +166,9 @@ void WritePng(const Image& image, const std::string& path) {
     throw InputError({InputProblem{path, 0, 0, "cannot encode PNG"}});
   }
   png_init_io(png, f);
+  png_set_compression_level(png, std::clamp(level, 1, 9));
+  // at the fast levels one cheap filter instead of trying all five on every row
+  if (level <= 2) png_set_filter(png, PNG_FILTER_TYPE_BASE, PNG_FILTER_SUB);
   png_set_IHDR(png, info, image.width, image.height, 8, PNG_COLOR_TYPE_RGB, PNG_INTERLACE_NONE,
                PNG_COMPRESSION_TYPE_DEFAULT, PNG_FILTER_TYPE_DEFAULT);
   png_write_info(png, info);

@@ -1,6 +1,7 @@
 // Off-screen rendering of a World with OSMesa (no display, no X, no EGL) into RGB images.
 #pragma once
 
+#include <array>
 #include <cstdint>
 #include <memory>
 #include <stdexcept>
@@ -27,6 +28,32 @@ struct Image {
   const uint8_t* At(int x, int y) const { return &rgb[3 * (static_cast<size_t>(y) * width + x)]; }
 };
 
+// What is drawn over a scene: bodies tinted and labelled, polylines, a caption.
+struct Decorations {
+  struct Highlight {
+    std::string body;
+    std::array<float, 4> rgba = {1, 1, 1, 1};  // the body's geoms take this colour
+    float emission = 0.3f;
+    std::string label;  // drawn at the body ("" none)
+  };
+  struct Polyline {
+    std::vector<std::array<double, 3>> points;
+    std::array<float, 4> rgba = {1, 0, 0, 1};
+    double width = 0.006;  // m
+    std::string label;     // drawn at the first point
+  };
+  std::vector<Highlight> highlights;
+  std::vector<Polyline> lines;
+  std::string caption;  // top left, MuJoCo's overlay font; '\n' breaks lines
+  std::string caption_right;  // its second column
+};
+
+// A view from above: looking straight down at `center` from `height` metres.
+struct TopView {
+  std::array<double, 3> center = {0, 0, 0};
+  double height = 2.0;
+};
+
 // Owns the OSMesa context and MuJoCo's visualisation and rendering contexts (RAII).
 class OffscreenRenderer {
  public:
@@ -40,16 +67,23 @@ class OffscreenRenderer {
   // Renders the world's current state from the named camera ("" = the model's first camera,
   // or a free camera framing the model when it has none). Throws RenderError for an unknown
   // camera name.
-  Image Render(const sim::World& world, const std::string& camera);
+  Image Render(const sim::World& world, const std::string& camera, const Decorations& decorations = {});
+  // Shadows on (the default) or off: a frame without them costs about half as much.
+  void set_shadows(bool on);
+
+  // Renders the world's current state seen from above.
+  Image RenderFromAbove(const sim::World& world, const TopView& view, const Decorations& decorations = {});
 
  private:
+  Image Draw(const sim::World& world, mjvCamera* camera, const Decorations& decorations);
   struct Impl;
   std::unique_ptr<Impl> impl_;
 };
 
-// Writes the image as a PNG file (no timestamp, so the same image gives the same bytes).
-// Throws InputError naming the path when it cannot be written.
-void WritePng(const Image& image, const std::string& path);
+// Writes the image as a PNG file (no timestamp, so the same image gives the same bytes) at a
+// zlib level (1 fastest .. 9 smallest). Throws InputError naming the path when it cannot be
+// written.
+void WritePng(const Image& image, const std::string& path, int level = 6);
 
 // A contact sheet: images side by side in rows of `columns`, scaled down by `scale` (1, 2, 4).
 Image ContactSheet(const std::vector<Image>& images, int columns, int scale);

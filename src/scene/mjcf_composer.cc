@@ -75,8 +75,9 @@ void AddVisual(XMLElement* root, const SceneSpec& s) {
   global->SetAttribute("offwidth", s.render_width);
   global->SetAttribute("offheight", s.render_height);
   XMLElement* headlight = visual->InsertNewChildElement("headlight");
-  headlight->SetAttribute("ambient", "0.35 0.35 0.35");
-  headlight->SetAttribute("diffuse", "0.55 0.55 0.55");
+  headlight->SetAttribute("ambient", "0.25 0.25 0.27");
+  headlight->SetAttribute("diffuse", "0.3 0.3 0.3");
+  headlight->SetAttribute("specular", "0.1 0.1 0.1");
   XMLElement* quality = visual->InsertNewChildElement("quality");
   quality->SetAttribute("shadowsize", 1024);
   quality->SetAttribute("offsamples", 0);
@@ -93,6 +94,28 @@ void AddAssets(XMLElement* root, const SceneSpec& s, ComposedModel* out) {
   tex->SetAttribute("rgb2", "0.78 0.70 0.58");
   tex->SetAttribute("width", 256);
   tex->SetAttribute("height", 256);
+  // a studio: a sky gradient all round and a grey checked floor
+  XMLElement* sky = asset->InsertNewChildElement("texture");
+  sky->SetAttribute("name", "sky_tex");
+  sky->SetAttribute("type", "skybox");
+  sky->SetAttribute("builtin", "gradient");
+  sky->SetAttribute("rgb1", "0.62 0.74 0.86");
+  sky->SetAttribute("rgb2", "0.96 0.97 0.98");
+  sky->SetAttribute("width", 256);
+  sky->SetAttribute("height", 1536);
+  XMLElement* floor_tex = asset->InsertNewChildElement("texture");
+  floor_tex->SetAttribute("name", "floor_tex");
+  floor_tex->SetAttribute("type", "2d");
+  floor_tex->SetAttribute("builtin", "checker");
+  floor_tex->SetAttribute("rgb1", "0.56 0.58 0.6");
+  floor_tex->SetAttribute("rgb2", "0.5 0.52 0.54");
+  floor_tex->SetAttribute("width", 256);
+  floor_tex->SetAttribute("height", 256);
+  XMLElement* floor_mat = asset->InsertNewChildElement("material");
+  floor_mat->SetAttribute("name", "floor_mat");
+  floor_mat->SetAttribute("texture", "floor_tex");
+  floor_mat->SetAttribute("texrepeat", "8 8");
+  floor_mat->SetAttribute("reflectance", "0.08");
   XMLElement* mat = asset->InsertNewChildElement("material");
   mat->SetAttribute("name", "table_mat");
   mat->SetAttribute("texture", "table_tex");
@@ -136,14 +159,22 @@ void AddTable(XMLDocument& doc, XMLElement* world, const SceneSpec& s) {
   XMLElement* top = geom("table_top", "plane", Nums(hx, hy, 0.02), Nums(tx, ty, th), nullptr);
   top->SetAttribute("material", "table_mat");
   top->SetAttribute("condim", 3);
-  geom("floor", "plane", "3 3 0.05", Nums(0, 0, 0), "0.9 0.9 0.92 1");
-  XMLElement* light = doc.NewElement("light");
-  world->InsertFirstChild(light);
-  light->SetAttribute("name", "sun");
-  light->SetAttribute("pos", Nums(tx, ty, th + 2.0).c_str());
-  light->SetAttribute("dir", "0 0 -1");
-  light->SetAttribute("directional", "true");
-  light->SetAttribute("diffuse", "0.5 0.5 0.5");
+  XMLElement* floor = geom("floor", "plane", "4 4 0.05", Nums(0, 0, 0), "1 1 1 1");
+  floor->SetAttribute("material", "floor_mat");
+  // a key light from above the front that casts the shadows, and a soft fill from the side
+  auto light = [&](const char* name, const std::string& pos, const char* dir, const char* diffuse, bool shadow) {
+    XMLElement* l = doc.NewElement("light");
+    world->InsertFirstChild(l);
+    l->SetAttribute("name", name);
+    l->SetAttribute("pos", pos.c_str());
+    l->SetAttribute("dir", dir);
+    l->SetAttribute("directional", "true");
+    l->SetAttribute("diffuse", diffuse);
+    l->SetAttribute("specular", "0.2 0.2 0.2");
+    l->SetAttribute("castshadow", shadow ? "true" : "false");
+  };
+  light("key", Nums(tx + 1.0, ty - 1.0, th + 2.5), "-0.35 0.35 -0.87", "0.55 0.55 0.52", true);
+  light("fill", Nums(tx - 1.0, ty + 1.5, th + 1.5), "0.4 -0.6 -0.7", "0.25 0.26 0.3", false);
 }
 
 // Relocation slots and the final place as flat, contact-free markers.

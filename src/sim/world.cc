@@ -268,6 +268,27 @@ void World::CopyStateFrom(const World& from) {
   mj_forward(m_, d_);
 }
 
+std::vector<std::pair<int, int>> World::QposMap(const World& from) const {
+  std::vector<std::pair<int, int>> out;
+  for (int j = 0; j < m_->njnt; ++j) {
+    const char* name = mj_id2name(m_, mjOBJ_JOINT, j);
+    const int k = name == nullptr ? -1 : mj_name2id(from.m_, mjOBJ_JOINT, name);
+    if (k < 0 || from.m_->jnt_type[k] != m_->jnt_type[j]) continue;
+    const int type = m_->jnt_type[j];
+    const int nq = type == mjJNT_FREE ? 7 : type == mjJNT_BALL ? 4 : 1;
+    for (int i = 0; i < nq; ++i) out.emplace_back(m_->jnt_qposadr[j] + i, from.m_->jnt_qposadr[k] + i);
+  }
+  return out;
+}
+
+void World::SetPositions(const std::vector<int>& index, const std::vector<float>& values) {
+  for (size_t i = 0; i < index.size() && i < values.size(); ++i) {
+    if (index[i] >= 0 && index[i] < m_->nq) d_->qpos[index[i]] = values[i];
+  }
+  mj_kinematics(m_, d_);
+  mj_camlight(m_, d_);
+}
+
 void World::PlaceBody(const std::string& body, const std::array<double, 3>& position) {
   const int b = BodyId(body);
   if (b < 0 || m_->body_jntnum[b] < 1 || m_->jnt_type[m_->body_jntadr[b]] != mjJNT_FREE) {

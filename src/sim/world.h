@@ -72,6 +72,11 @@ class World {
   // raised a warning (instability, contact buffer full) during the steps.
   void Step(int steps = 1);
   // Called after every physics step (e.g. to record frames); empty to stop.
+  // Pairs (this world's qpos address, `from`'s) of the joint coordinates both worlds have
+  // (joints matched by name and type).
+  std::vector<std::pair<int, int>> QposMap(const World& from) const;
+  // Sets the named qpos coordinates and computes the positions of everything (for drawing).
+  void SetPositions(const std::vector<int>& index, const std::vector<float>& values);
   void set_step_observer(std::function<void(const World&)> observer) { observer_ = std::move(observer); }
 
   // Whether the arm's dofs get bias compensation at each step (default on).

@@ -72,7 +72,15 @@ TEST_F(RenderScene, TheTargetShowsInItsColourWhereItProjects) {
   const auto [u1, v1] = Project(world_, "front", 320, 240, {o1[0], o1[1], o1[2] + 0.03});
   const uint8_t* red = image.At(u1, v1);
   EXPECT_GT(red[0], red[1] + 40);
-  // top of the image is up: dark sky in the top rows, the light floor in the bottom rows
+  // top of the image is up: the light blue sky in the top rows, not in the bottom ones (floor
+  // and table)
+  auto blueness = [&](int y0, int y1) {
+    double sum = 0.0;
+    for (int y = y0; y < y1; ++y) {
+      for (int x = 0; x < image.width; ++x) sum += image.At(x, y)[2] - image.At(x, y)[0];
+    }
+    return sum / ((y1 - y0) * image.width);
+  };
   auto brightness = [&](int y0, int y1) {
     double sum = 0.0;
     for (int y = y0; y < y1; ++y) {
@@ -80,8 +88,9 @@ TEST_F(RenderScene, TheTargetShowsInItsColourWhereItProjects) {
     }
     return sum / ((y1 - y0) * image.width * 3.0);
   };
-  EXPECT_LT(brightness(0, 8), 60.0);
-  EXPECT_GT(brightness(232, 240), 120.0);
+  EXPECT_GT(blueness(0, 8), 15.0);
+  EXPECT_GT(brightness(0, 8), 150.0);
+  EXPECT_LT(blueness(232, 240), 5.0);
 }
 
 TEST_F(RenderScene, SameStateGivesIdenticalPngBytes) {

@@ -1,0 +1,136 @@
+// The render draws planning's records: the same pixels as a render that simulates the plan
+// again, with any thread count; captions; the plot of a bench.
+#include "cli/render_commands.h"
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include <filesystem>
+#include <map>
+
+#include "cli/plan_commands.h"
+#include "common/files.h"
+#include "oracle/physics_oracle.h"
+#include "scene/scene_loader.h"
+#include "test_util.h"
+
+namespace qtree::cli {
+namespace {
+
+namespace fs = std::filesystem;
+using qtree::testing::DataPath;
+using qtree::testing::TempDir;
+
+// Every file of a folder, by name, with its bytes.
+std::map<std::string, std::string> Files(const std::string& dir) {
+  std::map<std::string, std::string> out;
+  for (const auto& e : fs::directory_iterator(dir)) out[e.path().filename().string()] = ReadFile(e.path().string());
+  return out;
+}
+
+TEST(RenderRecords, ARenderFromRecordsMatchesARenderFromSimulationPixelForPixel) {
+  const std::string scene_path = DataPath("scenes/free_test.yaml");
+  const scene::SceneSpec s = scene::LoadScene(scene_path);
+  motion::RelocationOptions options = RelocationOptionsOf(false);
+  options.record_fps = 10;
+  oracle::PhysicsOracle oracle(s, options, 1);
+  const taskplan::Sequence plan = {"B", s.target.name};
+  ASSERT_TRUE(oracle.Ask({}, "B").feasible);
+  ASSERT_TRUE(oracle.Ask({"B"}, s.target.name).feasible);
+  ASSERT_NE(oracle.RecordOf(plan), nullptr);
+  EXPECT_FALSE(oracle.RecordOf(plan)->frames.empty());
+  const std::string dir = TempDir("render_records");
+  const nlohmann::ordered_json plan_json = {{"sequence", plan}, {"steps", StepsOf(&oracle, plan)}};
+  WriteText(dir + "/plan.json", plan_json.dump(2));
+
+  RenderArgs args;
+  args.scene = scene_path;
+  args.plan = dir + "/plan.json";
+  args.fps = 10;
+  args.width = 160;
+  args.height = 120;
+  args.out_dir = dir + "/records";
+  ASSERT_EQ(RenderPlan(args, &oracle), 0);
+  args.out_dir = dir + "/simulated";
+  ASSERT_EQ(RenderPlan(args, nullptr), 0);
+  args.out_dir = dir + "/one_thread";
+  args.threads = 1;
+  ASSERT_EQ(RenderPlan(args, nullptr), 0);
+
+  auto records = Files(dir + "/records"), simulated = Files(dir + "/simulated");
+  const auto one_thread = Files(dir + "/one_thread");
+  // the reports differ only in how many moves were simulated again
+  const auto report_r = nlohmann::json::parse(records.at("plan.json"));
+  const auto report_s = nlohmann::json::parse(simulated.at("plan.json"));
+  EXPECT_EQ(report_r.at("simulated_steps"), 0);
+  EXPECT_EQ(report_s.at("simulated_steps"), 2);
+  EXPECT_EQ(report_r.at("frames"), report_s.at("frames"));
+  EXPECT_EQ(simulated, one_thread);  // any thread count, the same bytes
+  records.erase("plan.json");
+  simulated.erase("plan.json");
+  ASSERT_GT(records.size(), 20u);
+  EXPECT_TRUE(records.count("overview.png") == 1 && records.count("keyframes.png") == 1);
+  EXPECT_EQ(records, simulated);
+  // frames: the start, every recorded frame of the two moves, the end
+  int frames = 0;
+  for (const auto& [name, bytes] : records) frames += name.rfind("frame_", 0) == 0;
+  const size_t recorded = oracle.RecordOf({"B"})->frames.size() + oracle.RecordOf(plan)->frames.size();
+  EXPECT_EQ(static_cast<size_t>(frames), recorded + 2);
+  EXPECT_EQ(report_r.at("frames"), frames);
+}
+
+TEST(RenderRecords, RecordedFramesFollowThePhasesOfAMoveInOrder) {
+  const scene::SceneSpec s = scene::LoadScene(DataPath("scenes/free_test.yaml"));
+  motion::RelocationOptions options = RelocationOptionsOf(false);
+  options.record_fps = 10;
+  oracle::PhysicsOracle oracle(s, options, 1);
+  ASSERT_TRUE(oracle.Ask({}, "B").feasible);
+  const motion::MotionRecord& r = *oracle.RecordOf({"B"});
+  EXPECT_DOUBLE_EQ(r.fps, 10.0);
+  std::vector<motion::Phase> seen;
+  double last = -1.0;
+  for (const motion::RecordedFrame& f : r.frames) {
+    EXPECT_GT(f.time, last);  // one frame a frame time, in time order
+    if (last >= 0.0) {
+      EXPECT_LT(f.time - last, 0.1 + 0.003);
+    }
+    last = f.time;
+    if (seen.empty() || seen.back() != f.phase) seen.push_back(f.phase);
+    EXPECT_EQ(f.values.size(), r.qpos_index.size());
+  }
+  const std::vector<motion::Phase> expected = {motion::Phase::kApproach, motion::Phase::kGrasp,
+                                               motion::Phase::kLift, motion::Phase::kCarry,
+                                               motion::Phase::kPlace, motion::Phase::kRetreat,
+                                               motion::Phase::kHome};
+  EXPECT_EQ(seen, expected);
+}
+
+TEST(RenderRecords, TheCaptionNamesTheStepTheObjectAndThePhase) {
+  EXPECT_EQ(RenderCaption(1, 6, "O6", "carry"), "step 2 of 6: O6\ncarry");
+  EXPECT_EQ(RenderCaption(0, 1, "target", "approach"), "step 1 of 1: target\napproach");
+  EXPECT_EQ(RenderCaption(6, 6, "", "start"), "plan done: 6 moves");
+  EXPECT_EQ(RenderCaption(0, 0, "", "start"), "the scene");
+}
+
+TEST(BenchPlot, APlotIsDrawnFromASmallBench) {
+  const std::string dir = TempDir("bench_plot");
+  PlanArgs a;
+  a.synthetic = DataPath("scenes/synthetic/paper_n5.yaml");
+  a.quiet = true;
+  const std::string png = dir + "/fig.png";
+  ASSERT_EQ(Bench(a, 2, {"heg", "search"}, dir + "/runs.csv", png, 1, false), 0);
+  const std::string bytes = ReadFile(png);
+  ASSERT_GT(bytes.size(), 10000u);
+  EXPECT_EQ(bytes.substr(1, 3), "PNG");
+  // the width and height in the IHDR chunk: a figure, not an icon
+  auto be32 = [&](size_t at) {
+    return (static_cast<unsigned char>(bytes[at]) << 24) | (static_cast<unsigned char>(bytes[at + 1]) << 16) |
+           (static_cast<unsigned char>(bytes[at + 2]) << 8) | static_cast<unsigned char>(bytes[at + 3]);
+  };
+  EXPECT_GT(be32(16), 800);
+  EXPECT_GT(be32(20), 300);
+  EXPECT_NE(ReadFile(dir + "/runs.csv").find("search,2,"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace qtree::cli
