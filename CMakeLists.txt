@@ -99,7 +99,8 @@ target_link_libraries(qtree_taskplan PUBLIC qtree_common nlohmann_json::nlohmann
 
 add_library(qtree_oracle STATIC
   src/oracle/options_key.cc
-  src/oracle/physics_oracle.cc)
+  src/oracle/physics_oracle.cc
+  src/oracle/record_json.cc)
 target_link_libraries(qtree_oracle PUBLIC qtree_motion qtree_taskplan nlohmann_json::nlohmann_json)
 
 add_library(qtree_cli STATIC

@@ -56,7 +56,11 @@ std::unique_ptr<taskplan::FeasibilityOracle> MakeOracle(const PlanArgs& a) {
     return std::make_unique<taskplan::SyntheticOracle>(taskplan::SyntheticOracle::FromFile(a.synthetic));
   }
   if (a.scene.empty()) throw InputError("give a SCENE or --synthetic FILE");
-  return std::make_unique<PhysicsOracle>(scene::LoadScene(a.scene), RelocationOptionsOf(a.no_physics), a.threads);
+  motion::RelocationOptions options = RelocationOptionsOf(a.no_physics);
+  // with a cache, the moves' frames go into it too, at render's default rate (render --cache
+  // draws them without simulating again)
+  if (!a.cache.empty() && !a.no_physics) options.record_fps = kRecordFps;
+  return std::make_unique<PhysicsOracle>(scene::LoadScene(a.scene), options, a.threads);
 }
 
 taskplan::QTreeOptions OptionsOf(const PlanArgs& a) {

@@ -36,6 +36,9 @@ struct PlanArgs {
   int threads = 2;         // physics oracle: worlds answering a batch at once (both cores)
 };
 
+// The frame rate at which a scene's oracle with a cache records its moves (render's default).
+constexpr int kRecordFps = 30;
+
 // The relocation options of the physics oracle (physics on or off).
 motion::RelocationOptions RelocationOptionsOf(bool no_physics);
 

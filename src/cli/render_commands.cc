@@ -409,7 +409,18 @@ void AddRenderCommands(CLI::App& app, int* code) {
   render->add_option("--camera", ra->camera, "camera name (default: the scene's first)");
   render->add_option("--video", ra->video, "also encode an MP4 with ffmpeg (tools/setup ffmpeg installs it)");
   render->add_option("--threads", ra->threads, "threads: one draws, the others encode PNGs (default 2)");
-  render->callback([ra, code] { *code = RenderPlan(*ra); });
+  render->add_option("--cache", ra->cache, "the oracle cache of plan --cache: draw its recorded moves");
+  render->callback([ra, code] {
+    if (ra->cache.empty()) {
+      *code = RenderPlan(*ra);
+      return;
+    }
+    motion::RelocationOptions options = RelocationOptionsOf(false);
+    options.record_fps = ra->fps;
+    PhysicsOracle cached(scene::LoadScene(ra->scene), options, 1);
+    cached.LoadCache(ra->cache);
+    *code = RenderPlan(*ra, &cached);
+  });
   auto scene = std::make_shared<std::string>();
   CLI::App* run = app.add_subcommand("run", "the main job: check, plan with physics, render");
   run->add_option("SCENE", *scene, "scene YAML file")->required();

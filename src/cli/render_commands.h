@@ -12,6 +12,7 @@ namespace qtree::cli {
 // Options of `qtree render`.
 struct RenderArgs {
   std::string scene, plan, out_dir, camera, video;
+  std::string cache;  // an oracle cache (plan --cache) whose motion records are drawn
   int fps = 30, width = 640, height = 480;
   int threads = 2;  // one draws the frames, the others (at least one) encode them
 };

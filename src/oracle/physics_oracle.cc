@@ -4,6 +4,7 @@
 #include "oracle/options_key.h"
 
 #include "common/files.h"
+#include "oracle/record_json.h"
 #include "scene/mjcf_composer.h"
 
 #include <atomic>
@@ -19,6 +20,19 @@ std::string PrefixKey(const taskplan::Sequence& s) {
   std::string k;
   for (const std::string& x : s) k += std::to_string(x.size()) + ":" + x;
   return k;
+}
+
+// The sequence back from its key.
+taskplan::Sequence SequenceOfKey(const std::string& k) {
+  taskplan::Sequence s;
+  size_t at = 0;
+  while (at < k.size()) {
+    const size_t colon = k.find(':', at);
+    const size_t n = std::stoul(k.substr(at, colon - at));
+    s.push_back(k.substr(colon + 1, n));
+    at = colon + 1 + n;
+  }
+  return s;
 }
 
 }  // namespace
@@ -59,6 +73,42 @@ void PhysicsOracle::Store(const std::string& key, sim::Snapshot snapshot, motion
   std::lock_guard<std::mutex> lock(snapshots_mutex_);
   after_.emplace(key, std::move(snapshot));
   if (!record.empty()) records_.emplace(key, std::move(record));
+}
+
+nlohmann::json PhysicsOracle::MergeExtra(const nlohmann::json& on_disk) const {
+  // the file's records, then this oracle's (the same moves: the same records), by key
+  std::map<std::string, nlohmann::json> merged;
+  if (on_disk.is_object() && on_disk.contains("records") && on_disk["records"].is_array()) {
+    for (const nlohmann::json& r : on_disk["records"]) {
+      if (r.is_object() && r.contains("sequence") && r["sequence"].is_array()) merged[r["sequence"].dump()] = r;
+    }
+  }
+  std::lock_guard<std::mutex> lock(snapshots_mutex_);
+  for (const auto& [key, record] : records_) {
+    const taskplan::Sequence sequence = SequenceOfKey(key);
+    merged[nlohmann::json(sequence).dump()] = RecordToJson(sequence, record);
+  }
+  if (merged.empty()) return nullptr;
+  nlohmann::json out = {{"records", nlohmann::json::array()}};
+  for (auto& [key, r] : merged) out["records"].push_back(std::move(r));
+  return out;
+}
+
+void PhysicsOracle::LoadExtra(const nlohmann::json& extra) {
+  if (!extra.is_object() || !extra.contains("records") || !extra["records"].is_array()) return;
+  const int nq = workers_.front().world->model()->nq;
+  int refused = 0;
+  std::lock_guard<std::mutex> lock(snapshots_mutex_);
+  for (const nlohmann::json& j : extra["records"]) {
+    taskplan::Sequence sequence;
+    motion::MotionRecord record;
+    if (!RecordFromJson(j, nq, &sequence, &record)) {
+      ++refused;
+      continue;
+    }
+    records_.emplace(PrefixKey(sequence), std::move(record));
+  }
+  if (refused > 0) std::fprintf(stderr, "warning: %d motion records in the cache are malformed; ignored\n", refused);
 }
 
 const motion::MotionRecord* PhysicsOracle::RecordOf(const taskplan::Sequence& sequence) const {

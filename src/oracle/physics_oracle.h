@@ -60,6 +60,9 @@ class PhysicsOracle : public taskplan::FeasibilityOracle {
   int prefix_relocations() const { return prefix_relocations_; }
 
  protected:
+  // The motion records go into the cache file too (with the answers they belong to).
+  nlohmann::json MergeExtra(const nlohmann::json& on_disk) const override;
+  void LoadExtra(const nlohmann::json& extra) override;
   taskplan::Answer DoAsk(const taskplan::Sequence& relocated, const std::string& object) override;
   std::vector<taskplan::Answer> DoAskMany(const std::vector<taskplan::Question>& questions) override;
 

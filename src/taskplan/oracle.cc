@@ -89,7 +89,7 @@ void FeasibilityOracle::ResetCounts() {
 }
 
 bool FeasibilityOracle::ReadCacheFile(const std::string& path, std::map<std::string, Entry>* loaded,
-                                      bool warn) const {
+                                      bool warn, json* extra) const {
   std::ifstream in(path);
   if (!in) return false;
   auto warning = [&](const std::string& what) {
@@ -111,6 +111,7 @@ bool FeasibilityOracle::ReadCacheFile(const std::string& path, std::map<std::str
       entry.answer.blockers = e.at("blockers").get<std::vector<std::vector<std::string>>>();
       (*loaded)[Key(entry.question.relocated, entry.question.object)] = entry;
     }
+    if (extra != nullptr && j.contains("extra")) *extra = j.at("extra");
   } catch (const std::exception& e) {
     loaded->clear();
     return warning(std::string("is corrupt (") + e.what() + ")");
@@ -120,7 +121,9 @@ bool FeasibilityOracle::ReadCacheFile(const std::string& path, std::map<std::str
 
 int FeasibilityOracle::LoadCache(const std::string& path) {
   std::map<std::string, Entry> loaded;
-  if (!ReadCacheFile(path, &loaded, true)) return 0;
+  json extra;
+  if (!ReadCacheFile(path, &loaded, true, &extra)) return 0;
+  if (!extra.is_null()) LoadExtra(extra);
   std::lock_guard<std::mutex> lock(mutex_);
   for (auto& [k, entry] : loaded) cache_[k] = entry;
   return static_cast<int>(loaded.size());
@@ -133,7 +136,8 @@ void FeasibilityOracle::SaveCache(const std::string& path) const {
   const int lock_fd = ::open(lock_path.c_str(), O_RDWR | O_CREAT, 0644);
   if (lock_fd >= 0) ::flock(lock_fd, LOCK_EX);
   std::map<std::string, Entry> merged;
-  ReadCacheFile(path, &merged, false);
+  json on_disk;
+  ReadCacheFile(path, &merged, false, &on_disk);
   {
     std::lock_guard<std::mutex> lock(mutex_);
     for (const auto& [key, e] : cache_) merged[key] = e;
@@ -150,6 +154,7 @@ void FeasibilityOracle::SaveCache(const std::string& path) const {
                             {"reason", e.answer.reason},
                             {"blockers", e.answer.blockers}});
   }
+  if (json extra = MergeExtra(on_disk); !extra.is_null()) j["extra"] = std::move(extra);
   // written atomically: readers never see half
   try {
     WriteText(path, j.dump() + "\n");

@@ -1,6 +1,8 @@
 // The feasibility oracle: what the task layer asks the motion layer, counted and cached.
 #pragma once
 
+#include <nlohmann/json.hpp>
+
 #include <map>
 #include <mutex>
 #include <string>
@@ -82,6 +84,15 @@ class FeasibilityOracle {
   static constexpr int kCacheVersion = 2;
 
  protected:
+  // What a kind of oracle keeps in its cache file beyond the answers (its "extra" field):
+  // SaveCache writes MergeExtra(what the file holds, null when nothing); LoadCache hands the
+  // file's to LoadExtra. By default there is none.
+  virtual nlohmann::json MergeExtra(const nlohmann::json& on_disk) const {
+    (void)on_disk;
+    return nullptr;
+  }
+  virtual void LoadExtra(const nlohmann::json& extra) { (void)extra; }
+
   virtual Answer DoAsk(const Sequence& relocated, const std::string& object) = 0;
   // Default: DoAsk on each question in order.
   virtual std::vector<Answer> DoAskMany(const std::vector<Question>& questions);
@@ -94,7 +105,8 @@ class FeasibilityOracle {
   };
   // Reads a cache file for this oracle's content into `loaded`; false (with a warning when
   // `warn`) when it is missing, of another version or content, or corrupt.
-  bool ReadCacheFile(const std::string& path, std::map<std::string, Entry>* loaded, bool warn) const;
+  bool ReadCacheFile(const std::string& path, std::map<std::string, Entry>* loaded, bool warn,
+                     nlohmann::json* extra = nullptr) const;
   // An unambiguous key: every name length-prefixed.
   static std::string Key(const Sequence& relocated, const std::string& object);
 

@@ -105,6 +105,40 @@ TEST(RenderRecords, RecordedFramesFollowThePhasesOfAMoveInOrder) {
   EXPECT_EQ(seen, expected);
 }
 
+// The records go through the persistent cache unchanged, and a malformed one is ignored.
+TEST(RenderRecords, RecordsSurviveThePersistentCache) {
+  const scene::SceneSpec s = scene::LoadScene(DataPath("scenes/free_test.yaml"));
+  motion::RelocationOptions options = RelocationOptionsOf(false);
+  options.record_fps = 10;
+  const std::string path = TempDir("record_cache") + "/cache.json";
+  oracle::PhysicsOracle first(s, options, 1);
+  ASSERT_TRUE(first.Ask({}, "B").feasible);
+  first.SaveCache(path);
+  oracle::PhysicsOracle second(s, options, 1);
+  EXPECT_EQ(second.LoadCache(path), 1);
+  const motion::MotionRecord* a = first.RecordOf({"B"});
+  const motion::MotionRecord* b = second.RecordOf({"B"});
+  ASSERT_NE(a, nullptr);
+  ASSERT_NE(b, nullptr);
+  EXPECT_EQ(second.computed_calls(), 0);
+  EXPECT_EQ(a->qpos_index, b->qpos_index);
+  EXPECT_EQ(a->end, b->end);
+  EXPECT_EQ(a->destination, b->destination);
+  ASSERT_EQ(a->frames.size(), b->frames.size());
+  for (size_t i = 0; i < a->frames.size(); ++i) {
+    EXPECT_EQ(a->frames[i].time, b->frames[i].time);
+    EXPECT_EQ(a->frames[i].phase, b->frames[i].phase);
+    EXPECT_EQ(a->frames[i].values, b->frames[i].values);
+  }
+  // an edited record (its coordinates cut short) is not drawn
+  nlohmann::json j = nlohmann::json::parse(ReadFile(path));
+  j["extra"]["records"][0]["values"] = "AAAA";
+  WriteText(path, j.dump());
+  oracle::PhysicsOracle third(s, options, 1);
+  EXPECT_EQ(third.LoadCache(path), 1);
+  EXPECT_EQ(third.RecordOf({"B"}), nullptr);
+}
+
 TEST(RenderRecords, TheCaptionNamesTheStepTheObjectAndThePhase) {
   EXPECT_EQ(RenderCaption(1, 6, "O6", "carry"), "step 2 of 6: O6\ncarry");
   EXPECT_EQ(RenderCaption(0, 1, "target", "approach"), "step 1 of 1: target\napproach");
