@@ -399,7 +399,7 @@ int MainJob(const std::string& path) {
 
 void AddRenderCommands(CLI::App& app, int* code) {
   auto ra = std::make_shared<RenderArgs>();
-  CLI::App* render = app.add_subcommand("render", "replay a plan in physics and render PNG frames");
+  CLI::App* render = app.add_subcommand("render", "draw a plan: PNG frames, keyframes, a top-view overview");
   render->add_option("SCENE", ra->scene, "scene YAML file")->required();
   render->add_option("--plan", ra->plan, "plan JSON (qtree plan --out)")->required();
   render->add_option("-o,--out", ra->out_dir, "output folder")->required();
