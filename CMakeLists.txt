@@ -43,6 +43,7 @@ add_library(qtree_common STATIC
   src/common/error.cc
   src/common/files.cc
   src/common/format.cc
+  src/common/interrupt.cc
   src/common/rng.cc
   src/common/yaml_reader.cc)
 target_link_libraries(qtree_common PUBLIC yaml-cpp)
@@ -136,7 +137,7 @@ qtree_test(motion_search_tests tests/motion/relocation_search_test.cc)
 qtree_test(motion_tests tests/motion/relocator_test.cc tests/motion/cartesian_planner_test.cc)
 qtree_test(render_tests tests/render/renderer_test.cc)
 qtree_test(oracle_tests tests/oracle/physics_oracle_test.cc)
-qtree_test(cli_tests tests/cli/commands_test.cc tests/cli/render_records_test.cc)
+qtree_test(cli_tests tests/cli/commands_test.cc tests/cli/render_records_test.cc tests/cli/interrupt_test.cc)
 
 # benchmarks (run on demand, never part of ctest)
 add_executable(qtree_bench_world tests/bench/world_bench.cc)

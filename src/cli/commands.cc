@@ -11,6 +11,7 @@
 #include "cli/render_commands.h"
 #include "cli/scene_commands.h"
 #include "common/error.h"
+#include "common/interrupt.h"
 #include "render/renderer.h"
 #include "sim/world.h"
 
@@ -21,6 +22,7 @@ int Run(int argc, char** argv) {
   app.require_subcommand(1);
   app.set_version_flag("--version", "qtree 0.1.0");
   int code = 0;
+  InstallInterruptHandlers();
 
   CLI::App* scene_cmd = AddSceneCommands(app, &code);
   AddPlanCommands(app, scene_cmd, &code);
@@ -31,6 +33,9 @@ int Run(int argc, char** argv) {
   } catch (const CLI::ParseError& e) {
     const int rc = app.exit(e);
     return rc == 0 ? 0 : static_cast<int>(ExitCode::kBadInput);
+  } catch (const Interrupted& e) {
+    std::cerr << "error: " << e.what() << ": stopped, nothing half written\n";
+    return 128 + e.signal();
   } catch (const InputError& e) {
     std::cerr << "error: " << e.what() << "\n";
     return static_cast<int>(ExitCode::kBadInput);

@@ -8,6 +8,7 @@
 #include <cstdio>
 #include <iostream>
 #include <map>
+#include <exception>
 #include <memory>
 
 #include "cli/cli_util.h"
@@ -50,6 +51,30 @@ class ForwardingOracle : public taskplan::FeasibilityOracle {
 };
 
 // The oracle of a plan: synthetic, or the motion layer on a scene.
+// Saves an oracle's cache when the work ends by an exception (an interrupt, a refusal) before
+// it saved it itself: the answers computed are kept.
+class SaveCacheOnUnwind {
+ public:
+  SaveCacheOnUnwind(const taskplan::FeasibilityOracle* oracle, std::string path)
+      : oracle_(oracle), path_(std::move(path)), exceptions_(std::uncaught_exceptions()) {}
+  ~SaveCacheOnUnwind() {
+    if (path_.empty() || std::uncaught_exceptions() <= exceptions_) return;
+    try {
+      oracle_->SaveCache(path_);
+      std::fprintf(stderr, "stopped: the oracle cache %s keeps the answers computed so far\n", path_.c_str());
+    } catch (...) {
+      // unwinding already: the first error is the one reported
+    }
+  }
+  SaveCacheOnUnwind(const SaveCacheOnUnwind&) = delete;
+  SaveCacheOnUnwind& operator=(const SaveCacheOnUnwind&) = delete;
+
+ private:
+  const taskplan::FeasibilityOracle* oracle_;
+  std::string path_;
+  int exceptions_;
+};
+
 std::unique_ptr<taskplan::FeasibilityOracle> MakeOracle(const PlanArgs& a) {
   if (a.threads < 1 || a.threads > 64) throw InputError("--threads: expected 1 to 64");
   if (!a.synthetic.empty()) {
@@ -241,6 +266,7 @@ int Plan(const PlanArgs& a) {
   const taskplan::QTreeOptions options = OptionsOf(a);
   std::unique_ptr<taskplan::FeasibilityOracle> oracle = MakeOracle(a);
   if (!a.cache.empty()) CheckOutputFolder(a.cache), oracle->LoadCache(a.cache);
+  const SaveCacheOnUnwind keep(oracle.get(), a.cache);
   if (!a.out.empty()) CheckOutputFolder(a.out);
   if (options.policy == taskplan::Policy::kSearch) {
     std::fprintf(stderr, "plan: blocker-guided search\n");
@@ -381,6 +407,7 @@ ordered_json AnalyzeByEnumeration(taskplan::FeasibilityOracle* oracle) {
 int Analyze(const PlanArgs& a) {
   std::unique_ptr<taskplan::FeasibilityOracle> oracle = MakeOracle(a);
   if (!a.cache.empty()) CheckOutputFolder(a.cache), oracle->LoadCache(a.cache);
+  const SaveCacheOnUnwind keep(oracle.get(), a.cache);
   ordered_json j;
   j["source"] = a.synthetic.empty() ? a.scene : a.synthetic;
   j["obstacles"] = oracle->Obstacles().size();
@@ -422,6 +449,7 @@ int Bench(const PlanArgs& a, int runs, const std::vector<std::string>& policy_na
   for (const std::string& p : policy_names) policies.push_back(taskplan::ParsePolicy(p));
   std::unique_ptr<taskplan::FeasibilityOracle> proto = MakeOracle(a);
   if (!a.cache.empty()) CheckOutputFolder(a.cache), proto->LoadCache(a.cache);
+  const SaveCacheOnUnwind keep(proto.get(), a.cache);
   auto* synthetic = dynamic_cast<taskplan::SyntheticOracle*>(proto.get());
   const taskplan::SearchResult best = Certified(proto.get(), a.lookahead, synthetic == nullptr);
   if (!best.certificate.proven || !best.found) {

@@ -20,6 +20,7 @@
 #include "cli/scene_commands.h"
 #include "common/error.h"
 #include "common/format.h"
+#include "common/interrupt.h"
 #include "oracle/physics_oracle.h"
 #include "render/renderer.h"
 #include "scene/mjcf_composer.h"
@@ -135,6 +136,7 @@ std::vector<motion::MotionRecord> RecordsOf(const scene::SceneSpec& s, const tas
   const motion::Relocator relocator(s, options);
   sim::World world(s);
   for (size_t k = 0; k < sequence.size(); ++k) {
+    ThrowIfInterrupted();
     const std::string& object = sequence[k];
     motion::Relocation r = relocator.Relocate(world, object, motion::FreeDestinations(world, s, object));
     if (!r.feasible) {
@@ -247,6 +249,7 @@ void DrawFrames(const scene::SceneSpec& s, const taskplan::Sequence& sequence,
     render::OffscreenRenderer renderer(w, args.width, args.height);
     renderer.set_shadows(false);  // half the cost of a frame; the keyframes have them
     for (size_t i = 0; i < jobs.size(); ++i) {
+      ThrowIfInterrupted();
       Pose(w, before, moves, jobs[i]);
       const size_t k = jobs[i].step;
       render::Decorations d = Highlights(s, k < sequence.size() ? sequence[k] : "");

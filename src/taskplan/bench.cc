@@ -6,6 +6,8 @@
 #include <cmath>
 #include <cstdio>
 #include <sstream>
+#include <exception>
+#include <mutex>
 #include <thread>
 
 #include "taskplan/blocker_search.h"
@@ -25,6 +27,34 @@ Stat StatOf(const std::vector<double>& xs) {
   return s;
 }
 
+// Trains (or searches) the runs not taken yet by another thread, each into its own slot.
+void Runs(std::vector<BenchRun>& out, std::atomic<size_t>& next, const QTreeOptions& base,
+          const std::function<std::unique_ptr<FeasibilityOracle>()>& make_oracle, int optimal_level) {
+  for (size_t i; (i = next.fetch_add(1)) < out.size();) {
+    BenchRun& run = out[i];
+    QTreeOptions options = base;
+    options.policy = run.policy;
+    options.seed = run.seed;
+    std::unique_ptr<FeasibilityOracle> oracle = make_oracle();
+    const auto start = std::chrono::steady_clock::now();
+    if (run.policy == Policy::kSearch) {
+      const SearchResult s = BlockerSearch(oracle.get(), SearchOptions{});
+      run.result.sequence = s.sequence;
+      run.result.found = s.found;
+      run.result.oracle_calls = s.oracle_calls;
+      run.result.episodes = s.rounds;
+      run.result.converged = true;
+      run.proven = s.certificate.proven;
+    } else {
+      QTree tree(oracle.get(), options);
+      run.result = tree.Train();
+      run.first_optimal_episode = run.result.FirstOptimalEpisode(optimal_level);
+    }
+    run.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    run.optimal = run.result.found && static_cast<int>(run.result.sequence.size()) == optimal_level;
+  }
+}
+
 }  // namespace
 
 std::vector<BenchRun> RunBench(const std::function<std::unique_ptr<FeasibilityOracle>()>& make_oracle,
@@ -39,37 +69,25 @@ std::vector<BenchRun> RunBench(const std::function<std::unique_ptr<FeasibilityOr
   }
   // every run writes only its own slot, so the result does not depend on the thread count
   std::atomic<size_t> next{0};
+  std::mutex failed_mutex;
+  std::exception_ptr failed;
   auto worker = [&] {
-    for (size_t i; (i = next.fetch_add(1)) < out.size();) {
-      BenchRun& run = out[i];
-      QTreeOptions options = base;
-      options.policy = run.policy;
-      options.seed = run.seed;
-      std::unique_ptr<FeasibilityOracle> oracle = make_oracle();
-      const auto start = std::chrono::steady_clock::now();
-      if (run.policy == Policy::kSearch) {
-        const SearchResult s = BlockerSearch(oracle.get(), SearchOptions{});
-        run.result.sequence = s.sequence;
-        run.result.found = s.found;
-        run.result.oracle_calls = s.oracle_calls;
-        run.result.episodes = s.rounds;
-        run.result.converged = true;
-        run.proven = s.certificate.proven;
-      } else {
-        QTree tree(oracle.get(), options);
-        run.result = tree.Train();
-        run.first_optimal_episode = run.result.FirstOptimalEpisode(optimal_level);
-      }
-      run.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-      run.optimal = run.result.found && static_cast<int>(run.result.sequence.size()) == optimal_level;
+    try {
+      Runs(out, next, base, make_oracle, optimal_level);
+    } catch (...) {
+      std::lock_guard<std::mutex> lock(failed_mutex);
+      if (!failed) failed = std::current_exception();
+      next = out.size();  // the others stop at their next run
     }
   };
   if (threads <= 0) threads = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
   std::vector<std::thread> pool;
   for (int t = 0; t < threads; ++t) pool.emplace_back(worker);
   for (std::thread& t : pool) t.join();
+  if (failed) std::rethrow_exception(failed);
   return out;
 }
+
 
 std::vector<PolicySummary> Summarize(const std::vector<BenchRun>& runs) {
   std::vector<PolicySummary> out;

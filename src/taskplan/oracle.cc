@@ -12,6 +12,7 @@
 
 #include "common/error.h"
 #include "common/files.h"
+#include "common/interrupt.h"
 
 namespace qtree::taskplan {
 
@@ -31,10 +32,12 @@ bool FeasibilityOracle::FeasibleForSet(const ObjectSet&, int) const {
 }
 
 Answer FeasibilityOracle::Ask(const Sequence& relocated, const std::string& object) {
+  ThrowIfInterrupted();
   return AskMany({Question{relocated, object}}).front();
 }
 
 std::vector<Answer> FeasibilityOracle::AskMany(const std::vector<Question>& questions) {
+  ThrowIfInterrupted();
   std::vector<Answer> out(questions.size());
   std::vector<Question> todo;         // distinct, not cached, in first-asked order
   std::map<std::string, size_t> slot;  // key -> index in todo

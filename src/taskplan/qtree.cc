@@ -1,6 +1,8 @@
 // The Q-Tree.
 #include "taskplan/qtree.h"
 
+#include "common/interrupt.h"
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -344,6 +346,7 @@ TrainingResult QTree::Train(const std::function<void(const Progress&)>& progress
   int rnd_target = -1;  // RND: the node where a walk relocated the target
   double previous = QBar();
   for (int k = 1; k <= options_.max_episodes; ++k) {
+    ThrowIfInterrupted();
     result.episodes = k;
     const bool greedy_policy = options_.policy == Policy::kHeg || options_.policy == Policy::kBheg;
     result.final_epsilon = greedy_policy ? Epsilon(options_, k) : 0.0;

@@ -1,0 +1,86 @@
+// Ctrl-C and kill: qtree stops at its next check point with exit 128 + the signal, keeps the
+// oracle answers it computed in its cache and leaves no half-written file.
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+#include <signal.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <cstdlib>
+#include <filesystem>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include "common/files.h"
+#include "test_util.h"
+
+namespace qtree::cli {
+namespace {
+
+using qtree::testing::DataPath;
+using qtree::testing::TempDir;
+
+// Starts qtree with the arguments (stdout and stderr to files in `dir`), sends `signal` after
+// `seconds`, and returns its exit code (-1 when it ended otherwise) and how long it took to
+// stop after the signal.
+int InterruptAfter(const std::vector<std::string>& args, const std::string& dir, double seconds, int signal,
+                   double* stop_seconds) {
+  const char* bin = std::getenv("QTREE_BIN");
+  const pid_t pid = ::fork();
+  if (pid == 0) {
+    const std::string out = dir + "/stdout", err = dir + "/stderr";
+    if (!std::freopen(out.c_str(), "w", stdout) || !std::freopen(err.c_str(), "w", stderr)) ::_exit(99);
+    std::vector<char*> argv = {const_cast<char*>(bin ? bin : "qtree")};
+    for (const std::string& a : args) argv.push_back(const_cast<char*>(a.c_str()));
+    argv.push_back(nullptr);
+    ::execv(argv[0], argv.data());
+    ::_exit(98);
+  }
+  std::this_thread::sleep_for(std::chrono::duration<double>(seconds));
+  const auto sent = std::chrono::steady_clock::now();
+  ::kill(pid, signal);
+  int status = 0;
+  ::waitpid(pid, &status, 0);
+  *stop_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - sent).count();
+  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+}
+
+// No temporary file left beside the outputs.
+void ExpectNoTemporaryFiles(const std::string& dir) {
+  for (const auto& e : std::filesystem::directory_iterator(dir)) {
+    EXPECT_EQ(e.path().filename().string().find(".tmp"), std::string::npos) << e.path();
+  }
+}
+
+TEST(Interrupt, SigintStopsAPlanAndKeepsTheAnswersInItsCache) {
+  const std::string dir = TempDir("interrupt_plan");
+  double stop = 0.0;
+  const int code = InterruptAfter({"plan", DataPath("scenes/scenario1.yaml"), "--no-physics", "--policy", "heg",
+                                   "--max-episodes", "100000000", "--steady-episodes", "100000000", "--cache", dir + "/cache.json",
+                                   "--out", dir + "/plan.json"},
+                                  dir, 4.0, SIGINT, &stop);
+  EXPECT_EQ(code, 130) << ReadFile(dir + "/stderr");
+  EXPECT_LT(stop, 10.0);
+  EXPECT_FALSE(std::filesystem::exists(dir + "/plan.json"));  // nothing half written
+  const nlohmann::json cache = nlohmann::json::parse(ReadFile(dir + "/cache.json"));
+  EXPECT_GT(cache.at("answers").size(), 5u);
+  EXPECT_NE(ReadFile(dir + "/stderr").find("interrupted by SIGINT"), std::string::npos);
+  ExpectNoTemporaryFiles(dir);
+}
+
+TEST(Interrupt, SigtermStopsABenchWithNothingWritten) {
+  const std::string dir = TempDir("interrupt_bench");
+  double stop = 0.0;
+  const int code = InterruptAfter({"bench", "--synthetic", DataPath("scenes/synthetic/gen_n40_l10.yaml"), "--runs",
+                                   "100000", "--policies", "heg", "--threads", "2", "--csv", dir + "/runs.csv"},
+                                  dir, 1.5, SIGTERM, &stop);
+  EXPECT_EQ(code, 143) << ReadFile(dir + "/stderr");
+  EXPECT_LT(stop, 5.0);
+  EXPECT_FALSE(std::filesystem::exists(dir + "/runs.csv"));
+  ExpectNoTemporaryFiles(dir);
+}
+
+}  // namespace
+}  // namespace qtree::cli
