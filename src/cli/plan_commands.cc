@@ -14,6 +14,7 @@
 #include "cli/cli_util.h"
 #include "scene/mjcf_composer.h"
 #include "common/error.h"
+#include "common/interrupt.h"
 #include "scene/scene_loader.h"
 #include "taskplan/bench.h"
 #include "taskplan/exact_solver.h"
@@ -74,6 +75,18 @@ class SaveCacheOnUnwind {
   std::string path_;
   int exceptions_;
 };
+
+// The time and memory limits of a plan, analyze or bench run, from now on.
+void ApplyLimits(const PlanArgs& a) {
+  if (!(a.time_limit >= 0.0 && a.time_limit <= 1e7)) throw InputError("--time-limit: expected 0 (none) to 1e7 s");
+  if (!(a.memory_limit == 0.0 || (a.memory_limit >= 1.0 && a.memory_limit <= 1e7))) {
+    throw InputError("--memory-limit: expected 0 (none) or 1 to 1e7 MB");
+  }
+  if (!SetMemoryLimit(a.memory_limit)) {
+    throw InputError("--memory-limit: the system refused a limit of " + std::to_string(a.memory_limit) + " MB");
+  }
+  SetTimeLimit(a.time_limit);
+}
 
 std::unique_ptr<taskplan::FeasibilityOracle> MakeOracle(const PlanArgs& a) {
   if (a.threads < 1 || a.threads > 64) throw InputError("--threads: expected 1 to 64");
@@ -263,6 +276,7 @@ ordered_json StepsOf(PhysicsOracle* oracle, const taskplan::Sequence& sequence) 
 }
 
 int Plan(const PlanArgs& a) {
+  ApplyLimits(a);
   const taskplan::QTreeOptions options = OptionsOf(a);
   std::unique_ptr<taskplan::FeasibilityOracle> oracle = MakeOracle(a);
   if (!a.cache.empty()) CheckOutputFolder(a.cache), oracle->LoadCache(a.cache);
@@ -405,6 +419,7 @@ ordered_json AnalyzeByEnumeration(taskplan::FeasibilityOracle* oracle) {
 }  // namespace
 
 int Analyze(const PlanArgs& a) {
+  ApplyLimits(a);
   std::unique_ptr<taskplan::FeasibilityOracle> oracle = MakeOracle(a);
   if (!a.cache.empty()) CheckOutputFolder(a.cache), oracle->LoadCache(a.cache);
   const SaveCacheOnUnwind keep(oracle.get(), a.cache);
@@ -435,6 +450,7 @@ int Analyze(const PlanArgs& a) {
 
 int Bench(const PlanArgs& a, int runs, const std::vector<std::string>& policy_names,
           const std::string& csv, const std::string& plot, int threads_wanted, bool count) {
+  ApplyLimits(a);
   int threads = threads_wanted;
   if (runs < 1 || runs > 100000) throw InputError("--runs: expected 1 to 100000");
   if (!plot.empty()) {
@@ -536,6 +552,10 @@ void AddPlanCommands(CLI::App& app, CLI::App* scene_cmd, int* code) {
                     "consecutive steady episodes that stop training (default 100)");
     cmd->add_flag("--lookahead", pa->lookahead,
                   "search: ask the plan's unasked objects in the same batch (more calls, fewer rounds)");
+    cmd->add_option("--time-limit", pa->time_limit,
+                    "stop after this many seconds, the cache kept (exit 3; default none)");
+    cmd->add_option("--memory-limit", pa->memory_limit,
+                    "MB of data the run may hold (default 2048; 0 none); past it: exit 3, the cache kept");
     cmd->add_option("--oracle-threads", pa->threads,
                     "scene oracle: physics worlds answering a batch of questions at once (default 2)");
   };

@@ -34,6 +34,8 @@ struct PlanArgs {
   bool no_physics = false;
   bool lookahead = false;  // search: ask the plan's unasked objects in the same batch
   int threads = 2;         // physics oracle: worlds answering a batch at once (both cores)
+  double time_limit = 0.0;      // s; 0: none
+  double memory_limit = 2048.0; // MB of data (heap); 0: none
 };
 
 // The frame rate at which a scene's oracle with a cache records its moves (render's default).

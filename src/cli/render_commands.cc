@@ -395,7 +395,7 @@ int MainJob(const std::string& path) {
   ra.height = 360;
   if (!FindProgram("ffmpeg").empty()) ra.video = (dir / "plan.mp4").string();
   RenderPlan(ra, &oracle);
-  std::printf("rendered: %s (frames, keyframes.png, plan.json)\n", dir.string().c_str());
+  std::printf("rendered: %s (frames, keyframes.png, overview.png, plan.json%s)\n", dir.string().c_str(), ra.video.empty() ? "" : ", plan.mp4");
   return static_cast<int>(ExitCode::kOk);
 }
 

@@ -1,15 +1,34 @@
 // Interrupts.
 #include "common/interrupt.h"
 
+#include <sys/resource.h>
+
 #include <atomic>
+#include <chrono>
+#include <cstdint>
 #include <csignal>
 #include <string>
+
+#if defined(__has_feature)
+#if __has_feature(address_sanitizer)
+#define QTREE_ASAN 1
+#endif
+#endif
 
 namespace qtree {
 
 namespace {
 
 std::atomic<int> pending{0};
+// the time limit: its length and when it ends (steady clock, ns; 0 none)
+std::atomic<int64_t> deadline_ns{0};
+double limit_seconds = 0.0;
+double memory_limit_mb = 0.0;
+
+int64_t NowNs() {
+  return std::chrono::duration_cast<std::chrono::nanoseconds>(std::chrono::steady_clock::now().time_since_epoch())
+      .count();
+}
 static_assert(std::atomic<int>::is_always_lock_free, "the handler only stores into a lock-free atomic");
 
 extern "C" void NoteSignal(int signal) {
@@ -26,6 +45,33 @@ Interrupted::Interrupted(int signal)
     : std::runtime_error(std::string("interrupted by ") + (signal == SIGINT ? "SIGINT" : signal == SIGTERM ? "SIGTERM" : "a signal")),
       signal_(signal) {}
 
+TimeLimitReached::TimeLimitReached(double seconds)
+    : Interrupted(0, "the time limit of " + std::to_string(seconds) + " s was reached"), seconds_(seconds) {}
+
+void SetTimeLimit(double seconds) {
+  limit_seconds = seconds;
+  deadline_ns = seconds > 0.0 ? NowNs() + static_cast<int64_t>(seconds * 1e9) : 0;
+}
+
+bool SetMemoryLimit(double megabytes) {
+#if defined(__SANITIZE_ADDRESS__) || defined(QTREE_ASAN)
+  (void)megabytes;
+  return true;
+#else
+  if (megabytes <= 0.0) return true;
+  rlimit r;
+  if (::getrlimit(RLIMIT_DATA, &r) != 0) return false;
+  const rlim_t want = static_cast<rlim_t>(megabytes * 1024.0 * 1024.0);
+  if (r.rlim_max != RLIM_INFINITY && want > r.rlim_max) return false;
+  r.rlim_cur = want;
+  if (::setrlimit(RLIMIT_DATA, &r) != 0) return false;
+  memory_limit_mb = megabytes;
+  return true;
+#endif
+}
+
+double MemoryLimit() { return memory_limit_mb; }
+
 void InstallInterruptHandlers() {
   std::signal(SIGINT, NoteSignal);
   std::signal(SIGTERM, NoteSignal);
@@ -35,6 +81,9 @@ int PendingSignal() { return pending.load(std::memory_order_relaxed); }
 
 void ThrowIfInterrupted() {
   if (const int s = PendingSignal(); s != 0) throw Interrupted(s);
+  if (const int64_t d = deadline_ns.load(std::memory_order_relaxed); d != 0 && NowNs() > d) {
+    throw TimeLimitReached(limit_seconds);
+  }
 }
 
 }  // namespace qtree

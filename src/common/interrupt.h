@@ -3,6 +3,7 @@
 #pragma once
 
 #include <stdexcept>
+#include <string>
 
 namespace qtree {
 
@@ -12,9 +13,32 @@ class Interrupted : public std::runtime_error {
   explicit Interrupted(int signal);
   int signal() const { return signal_; }
 
+ protected:
+  Interrupted(int signal, const std::string& what) : std::runtime_error(what), signal_(signal) {}
+
  private:
   int signal_;
 };
+
+// Thrown at a check point once the time limit (SetTimeLimit) has passed; signal() is 0.
+class TimeLimitReached : public Interrupted {
+ public:
+  explicit TimeLimitReached(double seconds);
+  double seconds() const { return seconds_; }
+
+ private:
+  double seconds_;
+};
+
+// From now on, check points throw TimeLimitReached once `seconds` have passed (<= 0: no limit).
+void SetTimeLimit(double seconds);
+
+// Limits the process's data (heap and anonymous mappings) to `megabytes` (<= 0: no limit), so
+// that a run asking for more fails an allocation (std::bad_alloc) instead of swapping. False
+// when the system refused the limit. A sanitizer build sets none (its shadow memory counts).
+bool SetMemoryLimit(double megabytes);
+// The limit set, in MB (0: none).
+double MemoryLimit();
 
 // Notes SIGINT and SIGTERM from now on (a second one ends the process at once, as usual).
 void InstallInterruptHandlers();

@@ -82,5 +82,34 @@ TEST(Interrupt, SigtermStopsABenchWithNothingWritten) {
   ExpectNoTemporaryFiles(dir);
 }
 
+// The limits: a run past its time or memory stops with exit 3 and the cache kept. (Named Cli.*:
+// the sanitizer build, whose shadow memory a data limit would count, leaves them out.)
+TEST(Cli, LimitATimeLimitStopsAPlanAndKeepsItsCache) {
+  const std::string dir = TempDir("limit_time");
+  const auto start = std::chrono::steady_clock::now();
+  const auto r = qtree::testing::RunQtree("plan " + DataPath("scenes/scenario1.yaml") +
+                                              " --no-physics --policy heg --max-episodes 100000000 --steady-episodes "
+                                              "100000000 --time-limit 2 --cache " + dir + "/cache.json --out " +
+                                              dir + "/plan.json",
+                                          "limit_time");
+  const double took = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  EXPECT_EQ(r.exit_code, 3) << r.err;
+  EXPECT_LT(took, 10.0);
+  EXPECT_NE(r.err.find("time limit of 2"), std::string::npos) << r.err;
+  EXPECT_FALSE(std::filesystem::exists(dir + "/plan.json"));
+  EXPECT_GT(nlohmann::json::parse(ReadFile(dir + "/cache.json")).at("answers").size(), 5u);
+}
+
+TEST(Cli, LimitAMemoryLimitStopsARunThatNeedsMore) {
+  const auto r = qtree::testing::RunQtree(
+      "analyze --synthetic " + DataPath("scenes/synthetic/gen_n20_l6.yaml") + " --memory-limit 1", "limit_memory");
+  EXPECT_EQ(r.exit_code, 3) << r.err;
+  EXPECT_NE(r.err.find("memory limit of 1 MB"), std::string::npos) << r.err;
+  const auto ok = qtree::testing::RunQtree(
+      "analyze --synthetic " + DataPath("scenes/synthetic/paper_n5.yaml") + " --memory-limit 512", "limit_ok");
+  EXPECT_EQ(ok.exit_code, 0) << ok.err;
+  EXPECT_EQ(qtree::testing::RunQtree("analyze --synthetic x.yaml --memory-limit -3", "limit_bad").exit_code, 2);
+}
+
 }  // namespace
 }  // namespace qtree::cli
