@@ -46,8 +46,7 @@ void Positive(MapReader& r, const std::string& key, double value) {
 
 void InRange(MapReader& r, const std::string& key, double value, double lo, double hi) {
   if (r.Has(key) && !(value >= lo && value <= hi)) {
-    r.Problem(key, "expected a value in [" + std::to_string(lo) + ", " + std::to_string(hi) +
-                       "], got " + std::to_string(value));
+    r.Problem(key, Format("expected a value in [%g, %g], got %g", lo, hi, value));
   }
 }
 
@@ -75,12 +74,16 @@ ObjectSpec ReadObject(const YAML::Node& node, const std::string& what, bool is_t
     o.height = r.Number("height", 0.12);
     Positive(r, "radius", o.radius);
     Positive(r, "height", o.height);
+    // sizes a hand can take and MuJoCo simulates stably (a huge or tiny one diverges or never
+    // compiles)
+    if (o.radius > 0.0) InRange(r, "radius", o.radius, 0.005, 0.3);
+    if (o.height > 0.0) InRange(r, "height", o.height, 0.01, 1.0);
   } else if (shape == "box") {
     o.shape = Shape::kBox;
     std::vector<double> s = r.Numbers("size", 3);
     for (double x : s) {
-      if (!(x > 0.0)) {
-        r.Problem("size", "expected 3 positive sizes (x y z, full extents)");
+      if (!(x >= 0.01 && x <= 1.0)) {
+        r.Problem("size", "expected 3 positive sizes of 0.01 to 1 m (x y z, full extents)");
         break;
       }
     }
@@ -91,6 +94,7 @@ ObjectSpec ReadObject(const YAML::Node& node, const std::string& what, bool is_t
     const std::string file = r.String("mesh", "");
     o.mesh_scale = r.Number("scale", 1.0, true);
     Positive(r, "scale", o.mesh_scale);
+    if (o.mesh_scale > 0.0) InRange(r, "scale", o.mesh_scale, 1e-4, 1e4);
     const std::string bound = r.String("bound", "cylinder", true);
     if (bound != "cylinder" && bound != "box") r.Problem("bound", "expected cylinder or box");
     o.mesh_bound_is_box = bound == "box";
@@ -124,7 +128,7 @@ ObjectSpec ReadObject(const YAML::Node& node, const std::string& what, bool is_t
   o.yaw = r.Number("yaw", 0.0, true);
   o.mass = r.Number("mass", 0.2, true);
   Positive(r, "mass", o.mass);
-  InRange(r, "mass", o.mass, 0.0, 5.0);
+  InRange(r, "mass", o.mass, 0.001, 5.0);
   o.friction = r.Number("friction", 1.0, true);
   InRange(r, "friction", o.friction, 0.05, 3.0);
   o.rgba = ReadColor(r, is_target ? std::array<double, 4>{0.15, 0.75, 0.2, 1.0}

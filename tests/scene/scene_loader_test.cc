@@ -125,6 +125,15 @@ TEST(SceneLoader, RefusesNonPositiveSizesAndOutOfRangeNumbers) {
   EXPECT_TRUE(HasProblem(LoadBad("height: 0.7", "height: 7"), 5, "expected a value in"));
 }
 
+// Sizes and masses outside what a hand takes and MuJoCo simulates stably are refused with
+// their line (a height of 1e308 used to reach the simulation and hang it).
+TEST(SceneLoader, RefusesSizesAndMassesBeyondWhatCanBeSimulated) {
+  EXPECT_TRUE(HasProblem(LoadBad("radius: 0.03\n  height", "radius: 1e-9\n  height"), 11, "expected a value in"));
+  EXPECT_TRUE(HasProblem(LoadBad("radius: 0.03\n  height: 0.12", "radius: 0.03\n  height: 1e308"), 12,
+                         "expected a value in"));
+  EXPECT_TRUE(HasProblem(LoadBad("size: [0.05, 0.05, 0.12]", "size: [0.05, 5, 0.12]"), 17, "0.01 to 1 m"));
+}
+
 TEST(SceneLoader, RefusesDuplicateNames) {
   EXPECT_TRUE(HasProblem(LoadBad("{name: B,", "{name: A,"), 17, "duplicate object name 'A'"));
 }
