@@ -294,7 +294,6 @@ render::Image Overview(const scene::SceneSpec& s, const taskplan::Sequence& sequ
     d.lines.push_back(std::move(line));
   }
   d.caption = "plan overview: " + Joined(sequence, " -> ");
-  (void)size;
   return render::OffscreenRenderer(w, size, size)
       .RenderFromAbove(w, {{s.table.center[0], s.table.center[1], s.table.height}, 2.2}, d);
 }

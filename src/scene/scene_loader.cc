@@ -50,9 +50,45 @@ void InRange(MapReader& r, const std::string& key, double value, double lo, doub
   }
 }
 
-// Reads one object (target or obstacle) from its map.
 // The largest mesh file read (bytes).
 constexpr uintmax_t kMaxMeshBytes = 64ull << 20;
+
+// A mesh object's file, scale and bound: imported (closed, outward, sized) into `o`.
+void ReadMesh(MapReader& r, const fs::path& scene_dir, ObjectSpec* o_ptr) {
+  ObjectSpec& o = *o_ptr;
+  o.shape = Shape::kMesh;
+  const std::string file = r.String("mesh", "");
+  o.mesh_scale = r.Number("scale", 1.0, true);
+  Positive(r, "scale", o.mesh_scale);
+  if (o.mesh_scale > 0.0) InRange(r, "scale", o.mesh_scale, 1e-4, 1e4);
+  const std::string bound = r.String("bound", "cylinder", true);
+  if (bound != "cylinder" && bound != "box") r.Problem("bound", "expected cylinder or box");
+  o.mesh_bound_is_box = bound == "box";
+  if (!file.empty() && o.mesh_scale > 0.0) {
+    fs::path p = fs::path(file).is_absolute() ? fs::path(file) : scene_dir / file;
+    o.mesh_file = fs::absolute(p).lexically_normal().string();
+    ImportedMesh mesh;
+    std::string error;
+    std::error_code ec;
+    const fs::file_status st = fs::status(p, ec);  // follows links; a loop is an error here
+    if (ec || !fs::exists(st)) {
+      r.Problem("mesh", "file not found: " + p.string().substr(0, 200));
+    } else if (!fs::is_regular_file(st)) {
+      r.Problem("mesh", "expected a regular file (not a folder, FIFO or device): " + p.string().substr(0, 200));
+    } else if (fs::file_size(p, ec) > kMaxMeshBytes || ec) {
+      r.Problem("mesh", "expected a mesh file of at most 64 MB: " + p.string().substr(0, 200));
+    } else if (!ImportMesh(p.string(), o.mesh_scale, &mesh, &error)) {
+      r.Problem("mesh", error);
+    } else {
+      o.mesh_stl = std::move(mesh.stl);
+      o.radius = mesh.radius;
+      o.box = {mesh.size_x, mesh.size_y, mesh.height};
+      o.height = mesh.height;
+    }
+  }
+}
+
+// Reads one object (target or obstacle) from its map.
 
 ObjectSpec ReadObject(const YAML::Node& node, const std::string& what, bool is_target,
                       const fs::path& scene_dir, ProblemList* problems) {
@@ -90,36 +126,7 @@ ObjectSpec ReadObject(const YAML::Node& node, const std::string& what, bool is_t
     o.box = {s[0], s[1], s[2]};
     o.height = s[2];
   } else if (shape == "mesh") {
-    o.shape = Shape::kMesh;
-    const std::string file = r.String("mesh", "");
-    o.mesh_scale = r.Number("scale", 1.0, true);
-    Positive(r, "scale", o.mesh_scale);
-    if (o.mesh_scale > 0.0) InRange(r, "scale", o.mesh_scale, 1e-4, 1e4);
-    const std::string bound = r.String("bound", "cylinder", true);
-    if (bound != "cylinder" && bound != "box") r.Problem("bound", "expected cylinder or box");
-    o.mesh_bound_is_box = bound == "box";
-    if (!file.empty() && o.mesh_scale > 0.0) {
-      fs::path p = fs::path(file).is_absolute() ? fs::path(file) : scene_dir / file;
-      o.mesh_file = fs::absolute(p).lexically_normal().string();
-      ImportedMesh mesh;
-      std::string error;
-      std::error_code ec;
-      const fs::file_status st = fs::status(p, ec);  // follows links; a loop is an error here
-      if (ec || !fs::exists(st)) {
-        r.Problem("mesh", "file not found: " + p.string().substr(0, 200));
-      } else if (!fs::is_regular_file(st)) {
-        r.Problem("mesh", "expected a regular file (not a folder, FIFO or device): " + p.string().substr(0, 200));
-      } else if (fs::file_size(p, ec) > kMaxMeshBytes || ec) {
-        r.Problem("mesh", "expected a mesh file of at most 64 MB: " + p.string().substr(0, 200));
-      } else if (!ImportMesh(p.string(), o.mesh_scale, &mesh, &error)) {
-        r.Problem("mesh", error);
-      } else {
-        o.mesh_stl = std::move(mesh.stl);
-        o.radius = mesh.radius;
-        o.box = {mesh.size_x, mesh.size_y, mesh.height};
-        o.height = mesh.height;
-      }
-    }
+    ReadMesh(r, scene_dir, &o);
   } else if (r.Has("shape")) {
     r.Problem("shape", "expected cylinder, box or mesh, got '" + shape + "'");
   }
