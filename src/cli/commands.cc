@@ -17,9 +17,6 @@
 
 namespace qtree::cli {
 
-// Exit code of a run stopped by --time-limit or --memory-limit.
-constexpr int kLimitReached = 3;
-
 int Run(int argc, char** argv) {
   CLI::App app{"qtree: task-and-motion planning to grasp a target out of clutter (Q-Tree)"};
   app.require_subcommand(1);
@@ -38,7 +35,7 @@ int Run(int argc, char** argv) {
     return rc == 0 ? 0 : static_cast<int>(ExitCode::kBadInput);
   } catch (const TimeLimitReached& e) {
     std::cerr << "error: " << e.what() << ": stopped, nothing half written\n";
-    return kLimitReached;
+    return static_cast<int>(ExitCode::kLimitReached);
   } catch (const Interrupted& e) {
     std::cerr << "error: " << e.what() << ": stopped, nothing half written\n";
     return 128 + e.signal();
@@ -58,7 +55,7 @@ int Run(int argc, char** argv) {
   } catch (const std::bad_alloc&) {
     if (MemoryLimit() > 0.0) {
       std::cerr << "error: the memory limit of " << MemoryLimit() << " MB was reached: stopped, nothing half written\n";
-      return kLimitReached;
+      return static_cast<int>(ExitCode::kLimitReached);
     }
     std::cerr << "error: out of memory: the input asks for more than this machine has\n";
     return static_cast<int>(ExitCode::kBadInput);

@@ -3,6 +3,7 @@
 
 #include <unistd.h>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <cstdio>
@@ -186,11 +187,22 @@ void CheckWithoutCache(const PlanArgs& a, const taskplan::Sequence& sequence) {
   }
 }
 
+// The exit code of a plan: 3 when the time limit cut it (after a message; the partial result
+// was printed), else 0 or 1 by whether it reaches the target.
+int LimitedExit(bool limited, bool found) {
+  if (limited) {
+    std::fprintf(stderr, "qtree: the time limit was reached: the result above is partial\n");
+    return static_cast<int>(ExitCode::kLimitReached);
+  }
+  return static_cast<int>(found ? ExitCode::kOk : ExitCode::kNoSolution);
+}
+
 // The plan of the blocker-guided planner as JSON and text.
 int PlanBySearch(const PlanArgs& a, taskplan::FeasibilityOracle* oracle) {
   const Stopwatch clock;
   const taskplan::SearchResult r = Certified(oracle, a.lookahead, !a.quiet);
   const double seconds = clock.Seconds();
+  const bool limited = TimeLimitPassed();
   CheckWithoutCache(a, r.sequence);
   if (!a.cache.empty()) oracle->SaveCache(a.cache);
   ordered_json j;
@@ -204,7 +216,7 @@ int PlanBySearch(const PlanArgs& a, taskplan::FeasibilityOracle* oracle) {
   j["oracle_calls"] = r.oracle_calls;
   j["rounds"] = r.rounds;
   j["named_objects"] = r.named_objects;
-  if (!Emit(a, oracle, r.sequence, r.found, {{"search_seconds", seconds}}, &j)) {
+  if (!Emit(a, oracle, r.sequence, r.found && !limited, {{"search_seconds", seconds}}, &j)) {
     const std::string seq = Joined(r.sequence, " -> ");
     const char* verdict = !r.found ? (r.no_solution ? "  (no sequence reaches the target)" : "  (not found)")
                           : r.certificate.proven ? "  (optimal, proven)"
@@ -217,7 +229,7 @@ int PlanBySearch(const PlanArgs& a, taskplan::FeasibilityOracle* oracle) {
     for (const std::string& v : r.certificate.violations) std::printf("  assumption broken: %s\n", v.c_str());
     if (!r.certificate.stopped.empty()) std::printf("  stopped: %s\n", r.certificate.stopped.c_str());
   }
-  return static_cast<int>(r.found ? ExitCode::kOk : ExitCode::kNoSolution);
+  return LimitedExit(limited, r.found);
 }
 
 }  // namespace
@@ -294,6 +306,7 @@ int Plan(const PlanArgs& a) {
     if (!a.quiet) PrintProgress(p, clock.Seconds());
   });
   const double train_seconds = clock.Seconds();
+  const bool limited = TimeLimitPassed();  // a partial result: the tree as the limit left it
   // the certified optimum, for 1st* and the optimality flag: on the same oracle after training,
   // so that the training's call count stays its own and its answers are reused
   const taskplan::SearchResult best = Certified(oracle.get(), a.lookahead, !a.quiet);
@@ -312,6 +325,7 @@ int Plan(const PlanArgs& a) {
   j["oracle_calls"] = r.oracle_calls;
   j["first_optimal_episode"] = proven ? r.FirstOptimalEpisode(static_cast<int>(best.sequence.size())) : -1;
   j["converged"] = r.converged;
+  j["stopped"] = limited ? ordered_json(r.stopped.empty() ? best.certificate.stopped : r.stopped) : ordered_json(nullptr);
   j["tree_nodes"] = r.tree_nodes;
   j["final_epsilon"] = r.final_epsilon;
   j["qbar_final"] = r.qbar.empty() ? 0.0 : r.qbar.back();
@@ -319,7 +333,7 @@ int Plan(const PlanArgs& a) {
                   {"level", best.sequence.size()},
                   {"certificate", CertificateJson(best.certificate)},
                   {"search_oracle_calls", best.oracle_calls}};
-  if (!Emit(a, oracle.get(), r.sequence, r.found, {{"train_seconds", train_seconds}}, &j)) {
+  if (!Emit(a, oracle.get(), r.sequence, r.found && !limited, {{"train_seconds", train_seconds}}, &j)) {
     const std::string seq = Joined(r.sequence, " -> ");
     const char* verdict = !r.found                 ? "  (target not reached)"
                           : j["optimal"].is_null()  ? "  (optimality unknown)"
@@ -328,9 +342,10 @@ int Plan(const PlanArgs& a) {
     std::printf("sequence: %s%s\n", seq.empty() ? "(none)" : seq.c_str(), verdict);
     std::printf("episodes %d, oracle calls %d, 1st* %d, %s, tree nodes %d, %.3f s\n", r.episodes,
                 r.oracle_calls, j["first_optimal_episode"].get<int>(),
-                r.converged ? "steady state" : "stopped at Ep_max", r.tree_nodes, train_seconds);
+                limited ? "stopped at the time limit" : r.converged ? "steady state" : "stopped at Ep_max",
+                r.tree_nodes, train_seconds);
   }
-  return static_cast<int>(r.found ? ExitCode::kOk : ExitCode::kNoSolution);
+  return LimitedExit(limited, r.found);
 }
 
 namespace {
@@ -403,7 +418,8 @@ ordered_json AnalyzeByEnumeration(taskplan::FeasibilityOracle* oracle) {
   const taskplan::ScenarioAnalysis x = Exhaustive(oracle, kUnbounded, true);
   ordered_json j;
   j["method"] = "enumeration";
-  j["solvable"] = x.solvable;
+  // cut short before any sequence reached the target: not known
+  j["solvable"] = x.solvable || !x.truncated ? ordered_json(x.solvable) : ordered_json(nullptr);
   j["optimal"] = x.optimal;
   j["optimal_level"] = x.optimal_level;
   j["optimal_sequences"] = x.optimal_count;
@@ -413,6 +429,7 @@ ordered_json AnalyzeByEnumeration(taskplan::FeasibilityOracle* oracle) {
   j["xi_over_xi_t"] = x.FeasibleRatio();
   j["oracle_calls"] = x.oracle_calls;
   j["truncated"] = x.truncated;
+  if (!x.stopped.empty()) j["stopped"] = x.stopped;
   return j;
 }
 
@@ -429,23 +446,30 @@ int Analyze(const PlanArgs& a) {
   j.update(oracle->SetDependent() ? AnalyzeBySets(oracle.get()) : AnalyzeByEnumeration(oracle.get()));
   if (!a.cache.empty()) oracle->SaveCache(a.cache);
   if (const auto* physics = dynamic_cast<const PhysicsOracle*>(oracle.get())) PrintCallTimes(*physics);
+  const bool limited = TimeLimitPassed();
+  if (limited && !j.contains("stopped")) j["stopped"] = j["certificate"]["stopped"];
   if (a.json) {
     std::cout << j.dump(2) << "\n";
   } else {
     const std::string seq = Joined(j["optimal"].get<std::vector<std::string>>(), " -> ");
     const std::string such = j["optimal_sequences"].is_null() ? std::string("how many such: out of reach")
                                                                : j["optimal_sequences"].dump() + " such";
-    std::printf("optimum: %s (level %d, %s)\n", seq.c_str(), j["optimal_level"].get<int>(), such.c_str());
+    const bool partial = j["truncated"].get<bool>();
+    if (j.contains("stopped")) std::printf("stopped: %s\n", j["stopped"].get<std::string>().c_str());
+    std::printf("%s: %s (level %d, %s%s)\n", partial ? "shortest found" : "optimum",
+                seq.empty() ? "none yet" : seq.c_str(),
+                j["optimal_level"].get<int>(), partial && !j["optimal_sequences"].is_null() ? "at least " : "",
+                such.c_str());
     if (j["feasible_sequences"].is_null()) {
       std::printf("feasible sequences: out of reach (%s) of xi_t = %.6g\n",
                   j.value("count_out_of_reach", std::string()).c_str(), j["xi_t"].get<double>());
     } else {
-      std::printf("feasible sequences xi = %s of xi_t = %.6g; xi*/xi_t = %.3g%%, xi/xi_t = %.3g%%\n",
-                  j["feasible_sequences"].dump().c_str(), j["xi_t"].get<double>(),
+      std::printf("feasible sequences xi = %s%s of xi_t = %.6g; xi*/xi_t = %.3g%%, xi/xi_t = %.3g%%\n",
+                  partial ? "at least " : "", j["feasible_sequences"].dump().c_str(), j["xi_t"].get<double>(),
                   100.0 * j["xi_opt_over_xi_t"].get<double>(), 100.0 * j["xi_over_xi_t"].get<double>());
     }
   }
-  return static_cast<int>(j["solvable"].get<bool>() ? ExitCode::kOk : ExitCode::kNoSolution);
+  return LimitedExit(limited, j["solvable"] == true);
 }
 
 int Bench(const PlanArgs& a, int runs, const std::vector<std::string>& policy_names,
@@ -480,22 +504,29 @@ int Bench(const PlanArgs& a, int runs, const std::vector<std::string>& policy_na
   std::fprintf(stderr, "bench: %d runs per policy, seeds 1..%d, optimum level %zu\n", runs, runs,
                best.sequence.size());
   const Stopwatch clock;
-  const std::vector<taskplan::BenchRun> result = taskplan::RunBench(
+  std::vector<taskplan::BenchRun> result = taskplan::RunBench(
       [&]() -> std::unique_ptr<taskplan::FeasibilityOracle> {
         if (synthetic != nullptr) return std::make_unique<taskplan::SyntheticOracle>(*synthetic);
         return std::make_unique<ForwardingOracle>(proto.get());
       },
       policies, runs, options, static_cast<int>(best.sequence.size()), threads);
   if (!a.cache.empty()) proto->SaveCache(a.cache);
+  const size_t planned = result.size();
+  result.erase(std::remove_if(result.begin(), result.end(), [](const taskplan::BenchRun& r) { return !r.finished; }),
+               result.end());
+  if (result.size() < planned) {
+    std::fprintf(stderr, "bench: the time limit was reached after %zu of %zu runs; the figures count those\n",
+                 result.size(), planned);
+  }
   const std::vector<taskplan::PolicySummary> summary = taskplan::Summarize(result);
   std::cout << taskplan::FormatTable(summary);
   std::fprintf(stderr, "bench: %zu runs in %.3f s\n", result.size(), clock.Seconds());
   if (!csv.empty()) WriteText(csv, taskplan::FormatCsv(result));
-  if (!plot.empty()) {
+  if (!plot.empty() && !result.empty()) {
     PlotBench(taskplan::FormatCsv(result), plot, fs::path(!a.synthetic.empty() ? a.synthetic : a.scene).stem().string());
     std::fprintf(stderr, "bench: wrote %s\n", plot.c_str());
   }
-  return static_cast<int>(ExitCode::kOk);
+  return static_cast<int>(result.size() < planned ? ExitCode::kLimitReached : ExitCode::kOk);
 }
 
 int SynthGenerate(int objects, int level, uint64_t seed, const std::string& out) {

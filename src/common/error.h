@@ -67,6 +67,7 @@ enum class ExitCode : int {
   kOk = 0,            // success
   kNoSolution = 1,    // the question has no solution (e.g. no feasible sequence)
   kBadInput = 2,      // bad input or usage
+  kLimitReached = 3,  // stopped by --time-limit or --memory-limit (a partial result, if any)
 };
 
 }  // namespace qtree

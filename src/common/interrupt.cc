@@ -9,6 +9,8 @@
 #include <csignal>
 #include <string>
 
+#include "common/format.h"
+
 #if defined(__has_feature)
 #if __has_feature(address_sanitizer)
 #define QTREE_ASAN 1
@@ -46,7 +48,7 @@ Interrupted::Interrupted(int signal)
       signal_(signal) {}
 
 TimeLimitReached::TimeLimitReached(double seconds)
-    : Interrupted(0, "the time limit of " + std::to_string(seconds) + " s was reached"), seconds_(seconds) {}
+    : Interrupted(0, Format("the time limit of %g s was reached", seconds)), seconds_(seconds) {}
 
 void SetTimeLimit(double seconds) {
   limit_seconds = seconds;
@@ -79,11 +81,14 @@ void InstallInterruptHandlers() {
 
 int PendingSignal() { return pending.load(std::memory_order_relaxed); }
 
+bool TimeLimitPassed() {
+  const int64_t d = deadline_ns.load(std::memory_order_relaxed);
+  return d != 0 && NowNs() > d;
+}
+
 void ThrowIfInterrupted() {
   if (const int s = PendingSignal(); s != 0) throw Interrupted(s);
-  if (const int64_t d = deadline_ns.load(std::memory_order_relaxed); d != 0 && NowNs() > d) {
-    throw TimeLimitReached(limit_seconds);
-  }
+  if (TimeLimitPassed()) throw TimeLimitReached(limit_seconds);
 }
 
 }  // namespace qtree

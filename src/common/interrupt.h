@@ -33,6 +33,9 @@ class TimeLimitReached : public Interrupted {
 // From now on, check points throw TimeLimitReached once `seconds` have passed (<= 0: no limit).
 void SetTimeLimit(double seconds);
 
+// Whether the time limit set by SetTimeLimit has passed (false without one).
+bool TimeLimitPassed();
+
 // Limits the process's data (heap and anonymous mappings) to `megabytes` (<= 0: no limit), so
 // that a run asking for more fails an allocation (std::bad_alloc) instead of swapping. False
 // when the system refused the limit. A sanitizer build sets none (its shadow memory counts).

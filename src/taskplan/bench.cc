@@ -10,6 +10,7 @@
 #include <mutex>
 #include <thread>
 
+#include "common/interrupt.h"
 #include "taskplan/blocker_search.h"
 
 namespace qtree::taskplan {
@@ -37,6 +38,7 @@ void Runs(std::vector<BenchRun>& out, std::atomic<size_t>& next, const QTreeOpti
     options.seed = run.seed;
     std::unique_ptr<FeasibilityOracle> oracle = make_oracle();
     const auto start = std::chrono::steady_clock::now();
+    bool cut = false;  // by the time limit
     if (run.policy == Policy::kSearch) {
       const SearchResult s = BlockerSearch(oracle.get(), SearchOptions{});
       run.result.sequence = s.sequence;
@@ -45,13 +47,20 @@ void Runs(std::vector<BenchRun>& out, std::atomic<size_t>& next, const QTreeOpti
       run.result.episodes = s.rounds;
       run.result.converged = true;
       run.proven = s.certificate.proven;
+      cut = TimeLimitPassed() && !s.certificate.stopped.empty();
     } else {
       QTree tree(oracle.get(), options);
       run.result = tree.Train();
       run.first_optimal_episode = run.result.FirstOptimalEpisode(optimal_level);
+      cut = !run.result.stopped.empty();
     }
     run.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     run.optimal = run.result.found && static_cast<int>(run.result.sequence.size()) == optimal_level;
+    if (cut) {  // not counted, and no run starts after it
+      next = out.size();
+      return;
+    }
+    run.finished = true;
   }
 }
 

@@ -19,6 +19,7 @@ struct BenchRun {
   bool proven = false;             // search: the planner proved its sequence optimal
   int first_optimal_episode = -1;  // 1st*
   double seconds = 0.0;            // wall time of the training
+  bool finished = false;           // ran to its end (not cut by the time limit, not skipped)
 };
 
 // Mean and standard deviation of one figure over the runs of a policy.
@@ -40,7 +41,8 @@ struct PolicySummary {
 // Runs `runs` trainings per policy with seeds 1..runs on `threads` threads (0 = all cores);
 // Policy::kSearch runs the blocker-guided planner instead of a training. `make_oracle` gives
 // each run a fresh oracle; results do not depend on `threads`. A run is optimal when its
-// sequence reaches the target in `optimal_level` relocations.
+// sequence reaches the target in `optimal_level` relocations. Once the time limit passes
+// (SetTimeLimit), the runs not finished stay `finished = false` and the rest are skipped.
 std::vector<BenchRun> RunBench(const std::function<std::unique_ptr<FeasibilityOracle>()>& make_oracle,
                                const std::vector<Policy>& policies, int runs,
                                const QTreeOptions& base, int optimal_level, int threads);

@@ -6,6 +6,7 @@
 #include <unordered_map>
 
 #include "common/error.h"
+#include "common/interrupt.h"
 #include "taskplan/blocker_knowledge.h"
 
 namespace qtree::taskplan {
@@ -95,7 +96,13 @@ class Planner {
     }
     std::vector<Question> batch;
     for (const auto& [p, x] : fresh) batch.push_back(Question{NamesOf(p), names_[x]});
-    const std::vector<Answer> answers = oracle_->AskMany(batch);
+    std::vector<Answer> answers;
+    try {
+      answers = oracle_->AskMany(batch);
+    } catch (const TimeLimitReached& e) {
+      result_.certificate.stopped = e.what();  // a partial result: what was verified so far
+      return false;
+    }
     for (size_t i = 0; i < fresh.size(); ++i) Record(fresh[i].first, fresh[i].second, answers[i]);
     ++result_.rounds;
     return true;
@@ -243,7 +250,7 @@ class Planner {
       for (const Prefix& p : frontier) {
         if (!(pruning && StillRefused(p, target_))) questions.push_back({p, target_});
       }
-      if (!AskAll(questions)) return;
+      if (!AskAll(questions)) return KeepVerified(best);
       for (const Prefix& p : frontier) {
         const Asked* a = Find(p, target_);
         if (a != nullptr && a->feasible) {
@@ -265,7 +272,7 @@ class Planner {
           if (!in.Contains(x) && !(pruning && StillRefused(p, x))) questions.push_back({p, x});
         }
       }
-      if (!AskAll(questions)) return;
+      if (!AskAll(questions)) return KeepVerified(best);
       std::vector<Prefix> next;
       for (const auto& [p, x] : questions) {
         const Asked* a = Find(p, x);
@@ -284,6 +291,11 @@ class Planner {
     std::string out;
     for (int x : p) out += (out.empty() ? "" : " -> ") + names_[x];
     return out;
+  }
+
+  // A budget ended the re-proof: `best` (every step answered feasible) stays the answer, unproven.
+  void KeepVerified(const Prefix& best) {
+    if (!best.empty()) Found(best);
   }
 
   void Found(const Prefix& plan) {

@@ -4,6 +4,8 @@
 #include <algorithm>
 #include <functional>
 
+#include "common/interrupt.h"
+
 namespace qtree::taskplan {
 
 double TotalSequences(int n) {
@@ -74,7 +76,12 @@ ScenarioAnalysis AnalyzeExhaustive(FeasibilityOracle* oracle, int64_t limit,
       used[i] = false;
     }
   };
-  visit();
+  try {
+    visit();
+  } catch (const TimeLimitReached& e) {
+    a.truncated = true;
+    a.stopped = e.what();
+  }
   if (a.solvable) a.optimal_count = by_level[a.optimal_level];
   a.oracle_calls = oracle->distinct_queries() - before;
   return a;

@@ -3,6 +3,7 @@
 
 #include <cstdint>
 #include <functional>
+#include <string>
 
 #include "taskplan/oracle.h"
 
@@ -16,7 +17,8 @@ struct ScenarioAnalysis {
   int64_t optimal_count = 0;     // xi*: feasible sequences of that length
   int64_t feasible_count = 0;    // xi: every feasible sequence ending with the target
   double total_sequences = 0.0;  // xi_t, Eq. 7
-  bool truncated = false;        // stopped at the sequence limit
+  bool truncated = false;        // stopped at the sequence limit or the time limit
+  std::string stopped;           // the time limit's message when it stopped the search, or ""
   int oracle_calls = 0;          // distinct questions asked
 
   double OptimalRatio() const { return optimal_count / total_sequences; }    // xi*/xi_t
@@ -36,7 +38,8 @@ struct AnalysisProgress {
 
 // Depth-first over every feasible prefix, asking the oracle for the target and each remaining
 // obstacle. Stops after `limit` feasible sequences (truncated = true). `progress`, when given,
-// is called after every question that reached the oracle (not its cache).
+// is called after every question that reached the oracle (not its cache). At the time limit
+// (SetTimeLimit) it returns what it found so far, truncated, with `stopped` set.
 ScenarioAnalysis AnalyzeExhaustive(FeasibilityOracle* oracle, int64_t limit = 10000000,
                                    const std::function<void(const AnalysisProgress&)>& progress = {});
 

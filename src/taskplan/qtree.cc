@@ -345,30 +345,38 @@ TrainingResult QTree::Train(const std::function<void(const Progress&)>& progress
   int steady = 0;
   int rnd_target = -1;  // RND: the node where a walk relocated the target
   double previous = QBar();
-  for (int k = 1; k <= options_.max_episodes; ++k) {
-    ThrowIfInterrupted();
-    result.episodes = k;
-    const bool greedy_policy = options_.policy == Policy::kHeg || options_.policy == Policy::kBheg;
-    result.final_epsilon = greedy_policy ? Epsilon(options_, k) : 0.0;
-    if (options_.policy == Policy::kRnd) {
-      rnd_target = RandomWalk(&result);
-      result.qbar.push_back(QBar());
-      if (rnd_target >= 0) break;
-      continue;
+  try {
+    for (int k = 1; k <= options_.max_episodes; ++k) {
+      ThrowIfInterrupted();
+      result.episodes = k;
+      const bool greedy_policy =
+          options_.policy == Policy::kHeg || options_.policy == Policy::kBheg;
+      result.final_epsilon = greedy_policy ? Epsilon(options_, k) : 0.0;
+      if (options_.policy == Policy::kRnd) {
+        rnd_target = RandomWalk(&result);
+        result.qbar.push_back(QBar());
+        if (rnd_target >= 0) break;
+        continue;
+      }
+      const bool added = Episode(k, &result);
+      const double qbar = QBar();
+      result.qbar.push_back(qbar);
+      // steady state (Eq. 11): no node added and Qbar barely moved
+      steady = (!added && std::abs(qbar - previous) <= options_.beta) ? steady + 1 : 0;
+      previous = qbar;
+      if (progress && k % 100 == 0) {
+        progress(Progress{k, oracle_calls_, result.final_epsilon, qbar});
+      }
+      if (steady >= options_.steady_episodes) {
+        result.converged = true;
+        break;
+      }
     }
-    const bool added = Episode(k, &result);
-    const double qbar = QBar();
-    result.qbar.push_back(qbar);
-    // steady state (Eq. 11): no node added and Qbar barely moved
-    steady = (!added && std::abs(qbar - previous) <= options_.beta) ? steady + 1 : 0;
-    previous = qbar;
-    if (progress && k % 100 == 0) {
-      progress(Progress{k, oracle_calls_, result.final_epsilon, qbar});
-    }
-    if (steady >= options_.steady_episodes) {
-      result.converged = true;
-      break;
-    }
+  } catch (const TimeLimitReached& e) {
+    // a partial result: the tree as the finished episodes left it (an answer is added to the
+    // tree only once the oracle gave it, so the tree is whole)
+    result.stopped = e.what();
+    --result.episodes;
   }
   result.oracle_calls = oracle_calls_;
   result.tree_nodes = static_cast<int>(nodes_.size());

@@ -65,6 +65,7 @@ struct TrainingResult {
   int episodes = 0;             // episodes run
   int oracle_calls = 0;         // distinct (sequence, object) pairs asked: the paper's MP_call
   bool converged = false;       // stopped at steady state (not at Ep_max)
+  std::string stopped;          // the time limit that ended the training early (partial), or ""
   int tree_nodes = 0;           // including the root
   double final_epsilon = 0.0;   // epsilon of the last episode (kHeg)
   // Each episode that first relocated the target along a new branch, with that branch's length.

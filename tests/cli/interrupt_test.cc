@@ -6,6 +6,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cstdlib>
 #include <filesystem>
@@ -96,9 +97,42 @@ TEST(Cli, LimitATimeLimitStopsAPlanAndKeepsItsCache) {
   const double took = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   EXPECT_EQ(r.exit_code, 3) << r.err;
   EXPECT_LT(took, 10.0);
-  EXPECT_NE(r.err.find("time limit of 2"), std::string::npos) << r.err;
-  EXPECT_FALSE(std::filesystem::exists(dir + "/plan.json"));
+  EXPECT_NE(r.err.find("partial"), std::string::npos) << r.err;
   EXPECT_GT(nlohmann::json::parse(ReadFile(dir + "/cache.json")).at("answers").size(), 5u);
+  // the partial result: the tree as the finished episodes left it, said to be cut short
+  const nlohmann::json plan = nlohmann::json::parse(ReadFile(dir + "/plan.json"));
+  EXPECT_EQ(plan.at("stopped").get<std::string>(), "the time limit of 2 s was reached");
+  EXPECT_GT(plan.at("episodes").get<int>(), 0);
+  EXPECT_LT(plan.at("episodes").get<int>(), 100000000);
+  EXPECT_FALSE(plan.at("converged").get<bool>());
+  EXPECT_GT(plan.at("oracle_calls").get<int>(), 5);
+}
+
+TEST(Cli, LimitATimeLimitGivesTheAnalysisSoFar) {
+  const auto r = qtree::testing::RunQtree(
+      "scene analyze " + DataPath("scenes/scenario3.yaml") + " --no-physics --time-limit 0.3 --json", "limit_analyze");
+  EXPECT_EQ(r.exit_code, 3) << r.err;
+  const nlohmann::json j = nlohmann::json::parse(r.out);
+  EXPECT_TRUE(j.at("truncated").get<bool>());
+  EXPECT_EQ(j.at("stopped").get<std::string>(), "the time limit of 0.3 s was reached");
+  EXPECT_GT(j.at("oracle_calls").get<int>(), 0);
+  // scenario 3's shortest sequence needs more than 0.3 s of questions: solvability not known yet
+  EXPECT_TRUE(j.at("solvable").is_null());
+}
+
+TEST(Cli, LimitATimeLimitCountsTheBenchRunsThatFinished) {
+  const std::string dir = TempDir("limit_bench");
+  const auto r = qtree::testing::RunQtree("bench --synthetic " + DataPath("scenes/synthetic/gen_n40_l10.yaml") +
+                                              " --runs 100000 --policies heg --threads 2 --time-limit 2 --csv " + dir +
+                                              "/runs.csv",
+                                          "limit_bench");
+  EXPECT_EQ(r.exit_code, 3) << r.err;
+  EXPECT_NE(r.err.find("the time limit was reached after"), std::string::npos) << r.err;
+  // the CSV holds the finished runs only: each with its episodes, none cut at episode 0
+  const std::string csv = ReadFile(dir + "/runs.csv");
+  const size_t rows = static_cast<size_t>(std::count(csv.begin(), csv.end(), '\n')) - 1;
+  EXPECT_LT(rows, 100000u);
+  EXPECT_EQ(csv.find("heg,1,0,"), std::string::npos) << csv.substr(0, 400);
 }
 
 TEST(Cli, LimitAMemoryLimitStopsARunThatNeedsMore) {
