@@ -44,6 +44,7 @@ add_library(qtree_common STATIC
   src/common/files.cc
   src/common/format.cc
   src/common/interrupt.cc
+  src/common/json_position.cc
   src/common/rng.cc
   src/common/yaml_reader.cc)
 target_link_libraries(qtree_common PUBLIC yaml-cpp)
@@ -125,6 +126,7 @@ function(qtree_test name)
   target_include_directories(${name} PRIVATE ${CMAKE_SOURCE_DIR}/tests)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES ENVIRONMENT "QTREE_BIN=$<TARGET_FILE:qtree>")
 endfunction()
+qtree_test(common_tests tests/common/json_position_test.cc)
 qtree_test(mjcf_tests tests/mjcf/j2s7s300_test.cc)
 qtree_test(scene_tests tests/scene/scene_loader_test.cc tests/scene/scene_generator_test.cc)
 qtree_test(sim_tests tests/sim/world_test.cc)

@@ -16,6 +16,7 @@
 #include "scene/mjcf_composer.h"
 #include "common/error.h"
 #include "common/interrupt.h"
+#include "common/json_position.h"
 #include "scene/scene_loader.h"
 #include "taskplan/bench.h"
 #include "taskplan/exact_solver.h"
@@ -170,6 +171,24 @@ bool Emit(const PlanArgs& a, taskplan::FeasibilityOracle* oracle, const taskplan
   return a.json;
 }
 
+// Where a cache file holds the answer to (prefix, object): its "feasible" value (line 1 when
+// the file no longer says).
+TextPosition PlaceOfCachedAnswer(const std::string& cache, const taskplan::Sequence& prefix, const std::string& object) {
+  const std::string text = ReadFile(cache);
+  try {
+    const nlohmann::json j = nlohmann::json::parse(text);
+    const nlohmann::json& answers = j.at("answers");
+    for (size_t i = 0; i < answers.size(); ++i) {
+      if (answers[i].at("sequence") == prefix && answers[i].at("object") == object) {
+        const TextPosition p = PositionOfPointer(text, "/answers/" + std::to_string(i) + "/feasible");
+        if (p.line > 0) return p;
+      }
+    }
+  } catch (const std::exception&) {
+  }
+  return {1, 1};
+}
+
 // With a cache, the sequence about to be reported is asked again of a fresh oracle (no cache)
 // on a synthetic problem (a scene's plan is replayed in physics by StepsOf anyway): an edited or
 // stale cache cannot make a wrong plan look right.
@@ -179,7 +198,8 @@ void CheckWithoutCache(const PlanArgs& a, const taskplan::Sequence& sequence) {
   for (size_t k = 0; k < sequence.size(); ++k) {
     const taskplan::Sequence prefix(sequence.begin(), sequence.begin() + k);
     if (!live->Ask(prefix, sequence[k]).feasible) {
-      throw InputError({InputProblem{a.cache, 0, 0,
+      const TextPosition at = PlaceOfCachedAnswer(a.cache, prefix, sequence[k]);
+      throw InputError({InputProblem{a.cache, at.line, at.column,
                                      "its answers contradict the oracle (" + sequence[k] + " after " +
                                          (prefix.empty() ? std::string("nothing") : Joined(prefix, ", ")) +
                                          " is refused): the cache is stale or was edited; remove it"}});

@@ -122,9 +122,9 @@ int Relocate(const std::string& path, const std::string& object, const taskplan:
              bool json, bool no_physics) {
   const scene::SceneSpec s = scene::LoadScene(path);
   for (const std::string& name : prefix) {
-    if (s.Find(name) == nullptr) throw InputError("--after: no object named '" + name + "' in " + path);
+    if (s.Find(name) == nullptr) throw InputError("--after: no object named '" + name.substr(0, 64) + "' in " + path);
   }
-  if (s.Find(object) == nullptr) throw InputError("--object: no object named '" + object + "' in " + path);
+  if (s.Find(object) == nullptr) throw InputError("--object: no object named '" + object.substr(0, 64) + "' in " + path);
   PhysicsOracle oracle(s, RelocationOptionsOf(no_physics), 1);
   const taskplan::Answer a = oracle.Ask(prefix, object);
   const motion::Relocation& r = oracle.last();

@@ -9,12 +9,32 @@
 #include <sstream>
 
 #include "common/error.h"
+#include "common/format.h"
 
 namespace qtree {
 
 namespace fs = std::filesystem;
 
-std::string ReadFile(const std::string& path) {
+void CheckInputFile(const std::string& path, uintmax_t max_bytes) {
+  if (path.empty()) throw InputError("an input path is empty");
+  std::error_code ec;
+  const fs::file_status st = fs::status(path, ec);
+  if (ec || !fs::exists(st)) {
+    throw InputError({InputProblem{path, 0, 0, "cannot open file for reading (" +
+                                                    (ec ? ec.message() : std::string("no such file")) + ")"}});
+  }
+  if (!fs::is_regular_file(st)) {
+    throw InputError({InputProblem{path, 0, 0, "expected a regular file (a folder, a device or a FIFO is not read)"}});
+  }
+  const uintmax_t size = fs::file_size(path, ec);
+  if (ec || size > max_bytes) {
+    throw InputError({InputProblem{path, 0, 0, ec ? "cannot read its size (" + ec.message() + ")"
+                                                  : Format("%ju bytes; expected at most %ju", size, max_bytes)}});
+  }
+}
+
+std::string ReadFile(const std::string& path, uintmax_t max_bytes) {
+  CheckInputFile(path, max_bytes);
   std::ifstream in(path, std::ios::binary);
   if (!in) throw InputError({InputProblem{path, 0, 0, "cannot open file for reading"}});
   std::stringstream bytes;

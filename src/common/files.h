@@ -7,8 +7,17 @@
 
 namespace qtree {
 
-// The bytes of a file; InputError naming it when it cannot be read.
-std::string ReadFile(const std::string& path);
+// The largest input file read (scenes, synthetic problems, plans, caches).
+constexpr uintmax_t kMaxInputBytes = 256ull << 20;
+
+// The bytes of a regular file of at most `max_bytes`; InputError naming it when it cannot be
+// read, is not a regular file (a folder, a device or a FIFO is never opened: it could block)
+// or is larger.
+std::string ReadFile(const std::string& path, uintmax_t max_bytes = kMaxInputBytes);
+
+// The same checks without reading: InputError unless `path` is a readable regular file of at
+// most `max_bytes`.
+void CheckInputFile(const std::string& path, uintmax_t max_bytes = kMaxInputBytes);
 
 // Refuses (InputError) an output path whose folder does not exist, or that names something
 // other than a regular file (a device, a FIFO, a folder is never replaced), before any work.

@@ -23,7 +23,11 @@ MapReader::MapReader(const YAML::Node& node, std::string what, ProblemList* prob
     : node_(node), what_(std::move(what)), problems_(problems) {
   if (!node_.IsMap()) {
     ok_ = false;
-    ProblemAt(node_, what_ + ": expected a map of keys");
+    if (node_.Mark().is_null()) {
+      problems_->Add(0, 0, what_ + ": expected a map of keys");  // an empty document: its first line
+    } else {
+      ProblemAt(node_, what_ + ": expected a map of keys");
+    }
     return;
   }
   // YAML forbids a key twice in one map; yaml-cpp would take one of them silently

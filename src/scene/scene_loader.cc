@@ -52,6 +52,11 @@ void InRange(MapReader& r, const std::string& key, double value, double lo, doub
 
 // The largest mesh file read (bytes).
 constexpr uintmax_t kMaxMeshBytes = 64ull << 20;
+// The most obstacles, relocation slots and cameras a scene may have: a table in the arm's
+// reach holds far fewer, and every count bounds the work before MuJoCo sees the model.
+constexpr size_t kMaxObstacles = 60;
+constexpr size_t kMaxSlots = 400;
+constexpr size_t kMaxCameras = 16;
 
 // A mesh object's file, scale and bound: imported (closed, outward, sized) into `o`.
 void ReadMesh(MapReader& r, const fs::path& scene_dir, ObjectSpec* o_ptr) {
@@ -379,6 +384,8 @@ void ReadObstacles(MapReader& r, ProblemList* problems, const fs::path& dir, Sce
   if (YAML::Node n = r.Child("obstacles", true); n.IsDefined()) {
     if (!n.IsSequence() || n.size() == 0) {
       r.ProblemAt(n, "obstacles: expected a non-empty list of objects");
+    } else if (n.size() > kMaxObstacles) {
+      r.ProblemAt(n, Format("obstacles: %zu objects; expected at most %zu", n.size(), kMaxObstacles));
     } else {
       for (size_t i = 0; i < n.size(); ++i) {
         ObjectSpec o = ReadObject(n[i], "obstacles[" + std::to_string(i) + "]", false, dir,
@@ -406,6 +413,8 @@ void ReadZone(MapReader& r, ProblemList* problems, SceneSpec* s) {
       YAML::Node slots = z.Child("slots", true);
       if (!slots.IsSequence()) {
         z.ProblemAt(slots, "relocation_zone.slots: expected a list of [x, y]");
+      } else if (slots.size() > kMaxSlots) {
+        z.ProblemAt(slots, Format("relocation_zone.slots: %zu slots; expected at most %zu", slots.size(), kMaxSlots));
       } else {
         for (const YAML::Node& p : slots) {
           double x, y;
@@ -422,17 +431,32 @@ void ReadZone(MapReader& r, ProblemList* problems, SceneSpec* s) {
       MapReader g(z.Child("region", true), "relocation_zone.region", problems);
       std::vector<double> lo = g.Numbers("min", 2), hi = g.Numbers("max", 2);
       const double pitch = g.Number("pitch", 0.1, true);
-      Positive(g, "pitch", pitch);
+      InRange(g, "pitch", pitch, 0.01, 1.0);
+      bool bounded = g.ok() && pitch >= 0.01 && pitch <= 1.0;
+      for (const auto& [key, corner] : {std::pair{"min", lo}, std::pair{"max", hi}}) {
+        if (g.ok() && !(std::abs(corner[0]) <= 10.0 && std::abs(corner[1]) <= 10.0)) {
+          g.Problem(key, "expected a corner within 10 m of the origin");
+          bounded = false;
+        }
+      }
+      // the grid's size before it is made
+      const double columns = bounded ? std::floor((hi[0] - lo[0]) / pitch + 1e-9) + 1.0 : 0.0;
+      const double rows = bounded ? std::floor((hi[1] - lo[1]) / pitch + 1e-9) + 1.0 : 0.0;
+      if (columns * rows > static_cast<double>(kMaxSlots)) {
+        g.Problem("pitch", Format("the region makes %.0f slots; expected at most %zu (a larger pitch or a smaller region)",
+                                  columns * rows, kMaxSlots));
+        bounded = false;
+      }
       g.Finish();
-      if (g.ok() && pitch > 0.0 && hi[0] >= lo[0] && hi[1] >= lo[1]) {
+      if (bounded && hi[0] >= lo[0] && hi[1] >= lo[1]) {
         for (double x = lo[0]; x <= hi[0] + 1e-9; x += pitch) {
           for (double y = lo[1]; y <= hi[1] + 1e-9; y += pitch) {
             s->zone.slots.push_back({x, y});
             s->zone.slot_lines.push_back(s->zone.line);
           }
         }
-      } else if (g.ok()) {
-        z.Problem("region", "expected min <= max and a positive pitch");
+      } else if (bounded) {
+        z.Problem("region", "expected min <= max");
       }
     } else {
       z.Problem("slots", "missing: give 'slots' (a list of [x, y]) or 'region'");
@@ -446,6 +470,8 @@ void ReadCameras(MapReader& r, ProblemList* problems, SceneSpec* s) {
   if (YAML::Node n = r.Child("cameras", false); n.IsDefined()) {
     if (!n.IsSequence()) {
       r.ProblemAt(n, "cameras: expected a list of cameras");
+    } else if (n.size() > kMaxCameras) {
+      r.ProblemAt(n, Format("cameras: %zu cameras; expected at most %zu", n.size(), kMaxCameras));
     } else {
       std::set<std::string> camera_names;
       for (size_t i = 0; i < n.size(); ++i) {

@@ -93,6 +93,9 @@ void FeasibilityOracle::ResetCounts() {
 
 bool FeasibilityOracle::ReadCacheFile(const std::string& path, std::map<std::string, Entry>* loaded,
                                       bool warn, json* extra) const {
+  std::error_code ec;
+  if (!std::filesystem::exists(path, ec)) return false;
+  CheckInputFile(path);  // a regular file of a sane size, or InputError
   std::ifstream in(path);
   if (!in) return false;
   auto warning = [&](const std::string& what) {

@@ -213,10 +213,20 @@ TEST(Cli, RenderRefusesBadPlansWithNothingWritten) {
     return RunQtree("render " + scene + " --plan " + plan + " --fps 1 -o " + out, tag);
   };
   EXPECT_EQ(run(dir + "/missing.json", dir + "/o1", "r_missing").exit_code, 2);
-  const std::string unknown = qtree::testing::WriteFile(dir + "/u.json", "{\"sequence\": [\"Z\"]}");
+  // every problem named with the line and column of the value
+  const std::string unknown = qtree::testing::WriteFile(dir + "/u.json", "{\n  \"sequence\": [\"B\",\n    \"Z\"]\n}");
   const auto u = run(unknown, dir + "/o2", "r_unknown");
   EXPECT_EQ(u.exit_code, 2);
-  EXPECT_NE(u.err.find("\"Z\""), std::string::npos) << u.err;
+  EXPECT_NE(u.err.find("u.json:3:5: \"sequence\" names \"Z\""), std::string::npos) << u.err;
+  const std::string steps = qtree::testing::WriteFile(
+      dir + "/s.json", "{\"sequence\": [\"B\"],\n \"steps\": [{\"positions\": {\"B\": [1, 2]}}]}");
+  const auto st = run(steps, dir + "/o4", "r_steps");
+  EXPECT_EQ(st.exit_code, 2);
+  EXPECT_NE(st.err.find("s.json:2:32: \"steps\"[0].positions.B: expected [x, y, z]"), std::string::npos) << st.err;
+  const std::string broken = qtree::testing::WriteFile(dir + "/b.json", "{\"sequence\":\n [\"B\" \"C\"]}");
+  const auto br = run(broken, dir + "/o5", "r_broken");
+  EXPECT_EQ(br.exit_code, 2);
+  EXPECT_NE(br.err.find("b.json:2:"), std::string::npos) << br.err;
   // the target first is occluded in this scene
   const std::string infeasible = qtree::testing::WriteFile(dir + "/i.json", "{\"sequence\": [\"target\"]}");
   const auto i = run(infeasible, dir + "/o3", "r_infeasible");

@@ -154,6 +154,40 @@ TEST(SceneLoader, RefusesAnEmptyZoneAndBadSlotsWithTheirLines) {
                          21, "relocation slot 2 is out of the arm's reach"));
 }
 
+// Counts are bounded before any work: a list of 3000 obstacles, 20 000 slots or a region whose
+// grid would hold 12 million slots used to hang the loader or the simulation.
+TEST(SceneLoader, RefusesCountsBeyondWhatATableHolds) {
+  std::string many = "obstacles:\n";
+  for (int i = 0; i < 59; ++i) {
+    many += "  - {name: X" + std::to_string(i) + ", shape: cylinder, radius: 0.03, height: 0.12, position: [0.66, 0.0]}\n";
+  }
+  EXPECT_TRUE(HasProblem(LoadBad("obstacles:\n", many), 16, "61 objects; expected at most 60"));
+  std::string slots = "slots:\n";
+  for (int i = 0; i < 401; ++i) slots += "    - [0.4, 0.55]\n";
+  EXPECT_TRUE(HasProblem(LoadBad("slots: [[0.4, 0.55], [0.5, 0.45]]\n", slots), 20, "401 slots; expected at most 400"));
+  EXPECT_TRUE(HasProblem(LoadBad("slots: [[0.4, 0.55], [0.5, 0.45]]",
+                                 "region: {min: [0.0, 0.5], max: [0.4, 0.8], pitch: 0.0001}"),
+                         19, "pitch: expected a value in \\[0.01, 1\\]"));
+  EXPECT_TRUE(HasProblem(LoadBad("slots: [[0.4, 0.55], [0.5, 0.45]]",
+                                 "region: {min: [-5, -5], max: [5, 5], pitch: 0.01}"),
+                         19, "makes 1002001 slots; expected at most 400"));
+  EXPECT_TRUE(HasProblem(LoadBad("slots: [[0.4, 0.55], [0.5, 0.45]]",
+                                 "region: {min: [-1e300, 0], max: [0.4, 0.8], pitch: 0.1}"),
+                         19, "within 10 m"));
+}
+
+TEST(SceneLoader, RefusesAnEmptyDocumentOnItsFirstLine) {
+  const std::string path = WriteFile(TempDir("empty_scene") + "/empty.yaml", "");
+  try {
+    LoadScene(path);
+    ADD_FAILURE() << "an empty scene was accepted";
+  } catch (const InputError& e) {
+    ASSERT_EQ(e.problems().size(), 1u);
+    EXPECT_EQ(e.problems()[0].line, 1);
+    EXPECT_NE(e.problems()[0].message.find("expected a map of keys"), std::string::npos);
+  }
+}
+
 TEST(SceneLoader, RefusesACollidingFinalPlace) {
   EXPECT_TRUE(HasProblem(LoadBad("place: [0.5, -0.45]", "place: [0.66, 0.02]"), 14,
                          "p_t,f collides with obstacle 'A'"));
