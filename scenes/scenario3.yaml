@@ -11,6 +11,9 @@ table:
   size: [1.1, 1.8]
   center: [0.45, 0.0]
   height: 0.7
+# Held by a weld as well as the fingers: with friction alone the chain stops (see README).
+physics:
+  grasp: weld
 robot:
   base: [0.0, 0.0]
 target:

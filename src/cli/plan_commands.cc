@@ -393,6 +393,24 @@ void PlotBench(const std::string& csv_text, const std::string& png, const std::s
   if (rc != 0) throw InputError({InputProblem{png, 0, 0, "the plot could not be drawn (plot_bench.py exit " + std::to_string(rc) + ")"}});
 }
 
+// How the hand held what the feasible calls moved, on stderr.
+void PrintGrip(const PhysicsOracle& physics) {
+  int friction = 0, weld = 0;
+  double slip = 0.0, turn = 0.0, placed = 0.0;
+  for (const PhysicsOracle::CallRecord& c : physics.calls()) {
+    if (!c.feasible || !c.grip.measured) continue;
+    ++(c.grip.weld ? weld : friction);
+    slip = std::max(slip, c.grip.slip);
+    turn = std::max(turn, c.grip.tilt_deg);
+    placed = std::max(placed, c.grip.placed_tilt_deg);
+  }
+  if (friction + weld == 0) return;
+  std::fprintf(stderr,
+               "  grip: %d held by friction, %d by a weld; in the hand at most %.1f mm slip and %.1f deg turn; "
+               "placed at most %.1f deg from upright\n",
+               friction, weld, 1e3 * slip, turn, placed);
+}
+
 // Wall time per motion-layer call by how it ended, on stderr (timings are not part of the
 // deterministic answer).
 void PrintCallTimes(const PhysicsOracle& physics) {
@@ -405,6 +423,7 @@ void PrintCallTimes(const PhysicsOracle& physics) {
     std::fprintf(stderr, "  calls %-20s %4zu  median %7.3f s  max %7.3f s\n", outcome.c_str(), t.size(),
                  median, t.back());
   }
+  PrintGrip(physics);
 }
 
 // Analysis of a set-dependent oracle: counts by sets, the optimum by the certified search.
@@ -477,7 +496,7 @@ int Analyze(const PlanArgs& a) {
     const bool partial = j["truncated"].get<bool>();
     if (j.contains("stopped")) std::printf("stopped: %s\n", j["stopped"].get<std::string>().c_str());
     std::printf("%s: %s (level %d, %s%s)\n", partial ? "shortest found" : "optimum",
-                seq.empty() ? "none yet" : seq.c_str(),
+                seq.empty() ? (partial ? "none yet" : "none") : seq.c_str(),
                 j["optimal_level"].get<int>(), partial && !j["optimal_sequences"].is_null() ? "at least " : "",
                 such.c_str());
     if (j["feasible_sequences"].is_null()) {

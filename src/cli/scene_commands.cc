@@ -139,6 +139,12 @@ int Relocate(const std::string& path, const std::string& object, const taskplan:
   j["blockers"] = a.blockers;
   if (a.feasible) j["destination"] = r.destination;
   j["physics"] = !no_physics;
+  if (r.grip.measured) {
+    j["grip"] = {{"held_by", r.grip.weld ? "weld" : "friction"},
+                 {"slip_mm", std::round(r.grip.slip * 1e4) / 10.0},
+                 {"tilt_in_hand_deg", std::round(r.grip.tilt_deg * 10.0) / 10.0},
+                 {"placed_tilt_deg", std::round(r.grip.placed_tilt_deg * 10.0) / 10.0}};
+  }
   j["trajectory_steps"] = r.trajectory.size();
   j["timing"] = {{"grasps", r.timing.grasps},
                  {"planning", r.timing.planning},
@@ -152,6 +158,10 @@ int Relocate(const std::string& path, const std::string& object, const taskplan:
     std::printf("%s: %s%s%s (%s)\n", object.c_str(), a.feasible ? "feasible" : "infeasible",
                 a.reason.empty() ? "" : ", ", a.reason.c_str(), r.detail.c_str());
     if (a.feasible) std::printf("  put at (%.3f, %.3f)\n", r.destination[0], r.destination[1]);
+    if (a.feasible && r.grip.measured) {
+      std::printf("  held by %s: slipped %.1f mm and turned %.1f deg in the hand, placed %.1f deg from upright\n",
+                  r.grip.weld ? "a weld" : "friction", 1e3 * r.grip.slip, r.grip.tilt_deg, r.grip.placed_tilt_deg);
+    }
     for (const auto& set : a.blockers) std::printf("  blocked until relocated: %s\n", Joined(set, " + ").c_str());
   }
   return static_cast<int>(ExitCode::kOk);

@@ -236,6 +236,7 @@ std::optional<Refusal> PhysicalStages::Execute(const GraspCandidate& g, const Ch
   if (run.ok()) {
     *trajectory = std::move(run.trajectory);
     record_ = std::move(run.record);
+    grip_ = run.grip;
     return std::nullopt;
   }
   world_.SetWeld(object_.name, false);

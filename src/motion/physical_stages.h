@@ -37,6 +37,8 @@ class PhysicalStages : public RelocationStages {
   double SimulatedSeconds() const override { return simulated_; }
   // The successful execution's frames (RelocationOptions::record_fps).
   MotionRecord TakeRecord() { return std::move(record_); }
+  // How the hand held the object in the successful execution.
+  const GripFigures& grip() const { return grip_; }
 
  private:
   // The hand carrying the object taken by `grasp`.
@@ -69,6 +71,7 @@ class PhysicalStages : public RelocationStages {
   std::optional<sim::Snapshot> before_;        // the state before the first execution
   double simulated_ = 0.0;
   MotionRecord record_;
+  GripFigures grip_;
 };
 
 }  // namespace qtree::motion

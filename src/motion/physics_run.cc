@@ -5,6 +5,7 @@
 #include <cmath>
 #include <memory>
 
+#include "common/format.h"
 #include "control/geometry.h"
 #include "control/tracker.h"
 #include "motion/relocator.h"
@@ -91,6 +92,26 @@ void MoveFingers(sim::World& world, double from, double to, double seconds) {
   }
 }
 
+// After the fingers closed: steps until the object stops moving in the hand (the fingers
+// centre it between them on the table), 0.2 s at least and 2 s at most.
+void SettleGrip(sim::World& world, const std::string& object) {
+  const int hand = world.BodyId("j2s7s300_link_7"), body = world.BodyId(object);
+  const double dt = world.model()->opt.timestep;
+  auto offset = [&] {
+    const std::array<double, 3> h = world.BodyPosition(hand), b = world.BodyPosition(body);
+    return Eigen::Vector3d(b[0] - h[0], b[1] - h[1], b[2] - h[2]);
+  };
+  const int window = static_cast<int>(0.1 / dt);
+  Eigen::Vector3d last = offset();
+  for (int i = 1; i <= static_cast<int>(2.0 / dt); ++i) {
+    world.Step(1);
+    if (i % window != 0) continue;
+    const Eigen::Vector3d now = offset();
+    if (i * dt >= 0.2 - 1e-9 && (now - last).norm() < 0.0002) return;  // under 2 mm/s
+    last = now;
+  }
+}
+
 // Tracks a path in closed loop; on failure records the reason under `phase`. True when it held.
 bool Follow(control::Stpik& loop, sim::World& world, const control::CartesianPath& path,
             const std::vector<std::string>& allowed, const char* phase, PhysicsRun* run) {
@@ -123,6 +144,49 @@ void GoHome(sim::World& world, const sim::ArmVector& home, double speed, Physics
     }
   }
 }
+
+// How the object sits in the hand (link 7) from Start to Stop: the largest displacement of
+// its centre and the largest turn of its axis in the hand's frame.
+class GripMonitor {
+ public:
+  GripMonitor(const sim::World& world, const std::string& object)
+      : hand_(world.BodyId("j2s7s300_link_7")), object_(world.BodyId(object)) {}
+  void Start(const sim::World& w) {
+    Relative(w, &centre0_, &axis0_);
+    on_ = true;
+    figures_.measured = true;
+  }
+  void Stop() { on_ = false; }
+  void OnStep(const sim::World& w) {
+    if (!on_) return;
+    Eigen::Vector3d centre, axis;
+    Relative(w, &centre, &axis);
+    figures_.slip = std::max(figures_.slip, (centre - centre0_).norm());
+    const double turn = std::atan2(axis.cross(axis0_).norm(), axis.dot(axis0_)) * 180.0 / M_PI;
+    figures_.tilt_deg = std::max(figures_.tilt_deg, turn);
+  }
+  GripFigures figures() const {
+    GripFigures f = figures_;
+    f.weld = weld;
+    return f;
+  }
+  bool weld = false;  // a weld holds the object too
+
+ private:
+  // The object's centre and axis (its z) in the hand's frame.
+  void Relative(const sim::World& w, Eigen::Vector3d* centre, Eigen::Vector3d* axis) const {
+    const mjData* d = w.data();
+    const Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>> hand(d->xmat + 9 * hand_);
+    const Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>> object(d->xmat + 9 * object_);
+    const Eigen::Map<const Eigen::Vector3d> hand_pos(d->xpos + 3 * hand_), object_pos(d->xpos + 3 * object_);
+    *centre = hand.transpose() * (object_pos - hand_pos);
+    *axis = hand.transpose() * object.col(2);
+  }
+  int hand_, object_;
+  bool on_ = false;
+  Eigen::Vector3d centre0_ = Eigen::Vector3d::Zero(), axis0_ = Eigen::Vector3d::UnitZ();
+  GripFigures figures_;
+};
 
 // Keeps the frames of a run (RelocationOptions::record_fps) in the scene world's coordinates:
 // at the first step at or after each frame time k / fps, the coordinates the run's world has.
@@ -169,7 +233,7 @@ class Recorder {
 // home. `*top` tracks the object's highest point.
 void RunMove(sim::World& world, control::Stpik& loop, const sim::ArmVector& home,
              const std::vector<sim::ObstacleShape>& all, const MovePlan& plan, const RelocationOptions& o,
-             double* top, Phase* phase, PhysicsRun* run) {
+             double* top, Phase* phase, GripMonitor* grip, PhysicsRun* run) {
   const std::string& object = plan.object;
   *phase = Phase::kApproach;
   world.SetFingerTargets(0.0);
@@ -178,14 +242,19 @@ void RunMove(sim::World& world, control::Stpik& loop, const sim::ArmVector& home
   // close the fingers gently, then let the hand hold what they hold
   *phase = Phase::kGrasp;
   MoveFingers(world, 0.0, o.finger_close, o.close_time);
-  world.Step(100);
+  if (world.HasWeld(object)) {
+    world.Step(100);
+  } else {
+    SettleGrip(world, object);
+  }
   const std::set<std::string> fingers = FingersOn(world, object);
   if (fingers.size() < 2) {
     run->status = RelocationStatus::kGraspFailed;
     run->detail = std::to_string(fingers.size()) + " finger(s) touch the object";
     return;
   }
-  world.SetWeld(object, true);
+  grip->weld = world.SetWeld(object, true);
+  grip->Start(world);
   loop.SetObstacles(all, {object});
   *phase = Phase::kLift;
   const bool lifted = Follow(loop, world, plan.approach->phases[1].path, {object}, "carry", run);
@@ -198,6 +267,7 @@ void RunMove(sim::World& world, control::Stpik& loop, const sim::ArmVector& home
     return;
   }
   *phase = Phase::kPlace;
+  grip->Stop();
   world.SetWeld(object, false);
   MoveFingers(world, o.finger_close, 0.0, o.close_time);
   // the retreat starts with the open fingers around the object: it is left out of the
@@ -261,12 +331,27 @@ PhysicsRun ExecuteInPhysics(const scene::SceneSpec& scene, const RelocationOptio
   const double t_start = phys.data()->time;
   double top = plan.start_z;
   Recorder recorder(o.record_fps, world, phys);
-  if (recorder.on()) phys.set_step_observer([&recorder](const sim::World& p) { recorder.OnStep(p); });
+  GripMonitor grip(phys, plan.object);
+  phys.set_step_observer([&recorder, &grip](const sim::World& p) {
+    grip.OnStep(p);
+    if (recorder.on()) recorder.OnStep(p);
+  });
   try {
-    RunMove(phys, loop, kin_phys.home(), all, plan, o, &top, &recorder.phase, &run);
+    RunMove(phys, loop, kin_phys.home(), all, plan, o, &top, &recorder.phase, &grip, &run);
   } catch (const sim::SimError& e) {
     run.status = RelocationStatus::kUnstable;
     run.detail = e.what();
+  }
+  run.grip = grip.figures();
+  // the hand held it: no more than a little slip and turn in the hand from closing to opening
+  if (run.grip.weld) {
+    // a weld holds it: nothing to judge
+  } else if (run.ok() && run.grip.slip > o.max_slip) {
+    run.status = RelocationStatus::kGraspSlipped;
+    run.detail = Format("the object slipped %.1f mm in the hand (at most %.1f)", 1e3 * run.grip.slip, 1e3 * o.max_slip);
+  } else if (run.ok() && run.grip.tilt_deg > o.max_hand_tilt_deg) {
+    run.status = RelocationStatus::kGraspSlipped;
+    run.detail = Format("the object turned %.1f deg in the hand (at most %.1f)", run.grip.tilt_deg, o.max_hand_tilt_deg);
   }
   // contacts decide: nobody else moved, no unplanned contact, lifted, placed upright
   if (run.ok() || run.status == RelocationStatus::kCollision) {
@@ -278,6 +363,7 @@ PhysicsRun ExecuteInPhysics(const scene::SceneSpec& scene, const RelocationOptio
       run.detail = detail + (run.detail.empty() ? "" : " (" + run.detail + ")");
     }
   }
+  run.grip.placed_tilt_deg = phys.BodyTilt(phys.BodyId(plan.object)) * 180.0 / M_PI;
   phys.set_step_observer(nullptr);
   run.simulated = phys.data()->time - t_start;
   if (run.ok() && recorder.on()) run.record = recorder.Finish(phys);

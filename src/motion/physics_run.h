@@ -33,6 +33,7 @@ struct PhysicsRun {
   std::vector<sim::ArmVector> trajectory;
   double simulated = 0.0;  // seconds of simulated time
   MotionRecord record;     // with RelocationOptions::record_fps, when it held
+  GripFigures grip;        // how the hand held the object (measured when it got that far)
   bool ok() const { return status == RelocationStatus::kFeasible; }
 };
 

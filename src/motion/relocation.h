@@ -15,7 +15,7 @@ namespace qtree::motion {
 
 // Changes whenever the relocation logic changes its answers (persistent oracle caches made
 // before are then rebuilt).
-constexpr int kAnswersRevision = 3;
+constexpr int kAnswersRevision = 4;
 
 // Options of a relocation; defaults suit the bundled scenes.
 struct RelocationOptions {
@@ -42,6 +42,11 @@ struct RelocationOptions {
   double others_tolerance = 0.005;  // every other object must move less (m)
   double place_tolerance = 0.02;    // the object must end this close to its place (m)
   double max_tilt_deg = 10.0;       // and stand upright within this
+  // Held by friction alone (no weld): while the hand holds it (fingers closed to fingers
+  // opening), the object may shift this little in the hand's frame: its centre (m) and its
+  // axis (deg). Under a weld the figures are measured and reported, not judged.
+  double max_slip = 0.005;
+  double max_hand_tilt_deg = 3.0;
   int physics_attempts = 2;         // approaches tried in physics before giving up
   // Objects farther than this from every part of the arm, the fingers and the carried object
   // along the checked paths are held still in physics, their contacts with the table and
@@ -132,6 +137,16 @@ struct Refusal {
   std::vector<std::string> blockers;
 };
 
+// How the hand held the object in a successful execution (physics only), measured in the
+// hand's frame from the moment the fingers closed on it to the moment they opened.
+struct GripFigures {
+  bool measured = false;
+  bool weld = false;             // a weld held it too (physics.grasp: weld), not friction alone
+  double slip = 0.0;             // largest displacement of the object's centre in the hand (m)
+  double tilt_deg = 0.0;         // largest turn of its axis in the hand (deg)
+  double placed_tilt_deg = 0.0;  // its tilt from upright where it was put (deg)
+};
+
 // The answer for one relocation.
 struct Relocation {
   bool feasible = false;
@@ -145,6 +160,7 @@ struct Relocation {
   std::array<double, 2> destination = {0.0, 0.0};  // where the object was put
   Stage refused_at = Stage::kNone;                 // the stage whose refusal is reported
   MotionRecord record;                             // with RelocationOptions::record_fps
+  GripFigures grip;                                // when executed in physics
 };
 
 }  // namespace qtree::motion

@@ -129,6 +129,7 @@ Relocation Relocator::Relocate(sim::World& world, const std::string& object,
   Relocation r = SearchRelocation(stages, destinations, settled, {options_.physics, options_.physics_attempts});
   if (r.feasible) {
     r.record = stages.TakeRecord();
+    r.grip = stages.grip();
     r.record.destination = r.destination;
     r.record.control_steps = r.trajectory.size();
   }

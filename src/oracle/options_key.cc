@@ -14,7 +14,7 @@ static_assert(sizeof(motion::GraspOptions) == 40, "write the new GraspOptions fi
 static_assert(sizeof(motion::HandVolume) == 72, "write the new HandVolume field into the key");
 static_assert(sizeof(motion::PlannerOptions) == 88, "write the new PlannerOptions field into the key");
 static_assert(sizeof(control::StpikOptions) == 168, "write the new StpikOptions field into the key");
-static_assert(sizeof(motion::RelocationOptions) == 552, "write the new RelocationOptions field into the key");
+static_assert(sizeof(motion::RelocationOptions) == 568, "write the new RelocationOptions field into the key");
 
 ordered_json Of(const motion::GraspOptions& o) {
   return {{"headings", o.headings}, {"max_off_bearing", o.max_off_bearing}, {"standoff", o.standoff},
@@ -69,6 +69,8 @@ std::string SerializeOptions(const motion::RelocationOptions& o) {
   j["others_tolerance"] = o.others_tolerance;
   j["place_tolerance"] = o.place_tolerance;
   j["max_tilt_deg"] = o.max_tilt_deg;
+  j["max_slip"] = o.max_slip;
+  j["max_hand_tilt_deg"] = o.max_hand_tilt_deg;
   j["physics_attempts"] = o.physics_attempts;
   j["freeze_margin"] = o.freeze_margin;
   // record_fps is left out: recording frames changes no answer

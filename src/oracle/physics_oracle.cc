@@ -155,6 +155,7 @@ PhysicsOracle::Outcome PhysicsOracle::Compute(Worker& worker, const taskplan::Se
   out.record.seconds = r.timing.total;
   out.record.feasible = r.feasible;
   out.record.refused_at = r.refused_at;
+  out.record.grip = r.grip;
   out.answer.feasible = r.feasible;
   out.answer.reason = motion::StatusName(r.status);
   out.answer.blockers = r.blockers;

@@ -52,6 +52,7 @@ class PhysicsOracle : public taskplan::FeasibilityOracle {
     bool feasible = false;
     motion::Stage refused_at = motion::Stage::kNone;  // the stage that refused it
     double seconds = 0.0;
+    motion::GripFigures grip;  // how the hand held the object (feasible calls in physics)
     // "feasible", "refused_in_planning", "refused_in_check", "refused_in_physics"
     std::string OutcomeName() const;
   };

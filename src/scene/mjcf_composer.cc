@@ -240,7 +240,8 @@ std::string AddObjects(XMLElement* world, const SceneSpec& s) {
   return key_qpos;
 }
 
-// One inactive weld per object: the hand holds what the fingers hold (see World::SetWeld).
+// With physics.grasp = weld only: one inactive weld per object, so that the hand holds what the
+// fingers hold (see World::SetWeld).
 void AddWelds(XMLElement* root, const SceneSpec& s) {
   XMLElement* equality = Child(root, "equality");
   for (const ObjectSpec* o : s.Objects()) {
@@ -327,7 +328,7 @@ ComposedModel ComposeMjcf(const SceneSpec& s) {
   AddTable(doc, world, s);
   AddMarkers(world, s);
   const std::string objects_qpos = AddObjects(world, s);
-  AddWelds(root, s);
+  if (s.physics.weld_grasp) AddWelds(root, s);
   AddCameras(world, s);
   SetHomeKey(root, arm_path, objects_qpos, &out);
   tinyxml2::XMLPrinter printer;

@@ -516,6 +516,9 @@ void ReadPhysics(MapReader& r, ProblemList* problems, SceneSpec* s) {
     }
     s->physics.gravity = p.Number("gravity", s->physics.gravity, true);
     InRange(p, "gravity", s->physics.gravity, -20.0, 0.0);
+    const std::string grasp = p.String("grasp", "friction", true);
+    if (grasp != "friction" && grasp != "weld") p.Problem("grasp", "expected friction or weld");
+    s->physics.weld_grasp = grasp == "weld";
     p.Finish();
   }
 }

@@ -62,6 +62,10 @@ struct PhysicsSpec {
   double impratio = 10.0;
   int noslip_iterations = 3;
   double gravity = -9.81;        // m/s^2 along z
+  // How the hand holds what it grasps: by the fingers' contacts alone (friction, the default),
+  // or, as an explicit choice, also by a weld switched on once two fingers touch the object
+  // (the composed model has weld equalities only then).
+  bool weld_grasp = false;
 };
 
 // Where relocated obstacles are put down.

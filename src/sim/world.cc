@@ -305,6 +305,10 @@ void World::PlaceBody(const std::string& body, const std::array<double, 3>& posi
   mj_forward(m_, d_);
 }
 
+bool World::HasWeld(const std::string& object) const {
+  return mj_name2id(m_, mjOBJ_EQUALITY, ("hold_" + object).c_str()) >= 0;
+}
+
 bool World::SetWeld(const std::string& object, bool on) {
   const int eq = mj_name2id(m_, mjOBJ_EQUALITY, ("hold_" + object).c_str());
   if (eq < 0) return false;

@@ -119,6 +119,8 @@ class World {
   // Activates (with the current relative pose) or releases the weld `hold_<object>` between the
   // hand and an object. Returns false when the model has no such weld.
   bool SetWeld(const std::string& object, bool on);
+  // Whether the model has the weld that holds `object` (physics.grasp: weld).
+  bool HasWeld(const std::string& object) const;
 
   // Position gain and joint damping of each arm servo (N m/rad, N m s/rad).
   std::vector<double> ArmServoGains() const;

@@ -2,6 +2,7 @@
 #include "motion/relocator.h"
 
 #include <gtest/gtest.h>
+#include <mujoco/mujoco.h>
 
 #include <cmath>
 #include <set>
@@ -51,6 +52,47 @@ TEST_F(FreeTest, AFreeObstacleIsRelocatedInPhysics) {
       ASSERT_LE(qs[k], kin.limits().hi[k]);
     }
   }
+}
+
+// By default nothing but the fingers' contacts holds the object: the composed model has no
+// weld, and the object moves less than 5 mm and turns less than 3 deg in the hand from the
+// moment the fingers closed to the moment they opened.
+TEST_F(FreeTest, AFrictionGraspHoldsTheObjectThroughTheCarry) {
+  sim::World world(scene_);
+  int welds = 0;
+  for (int e = 0; e < world.model()->neq; ++e) welds += world.model()->eq_type[e] == mjEQ_WELD;
+  EXPECT_EQ(welds, 0);
+  EXPECT_FALSE(world.HasWeld("B"));
+  Relocator relocator(scene_, RelocationOptions{});
+  const Relocation r = relocator.Relocate(world, "B", scene_.zone.slots[0]);
+  ASSERT_TRUE(r.feasible) << StatusName(r.status) << ": " << r.detail;
+  ASSERT_TRUE(r.grip.measured);
+  EXPECT_FALSE(r.grip.weld);
+  EXPECT_GT(r.grip.slip, 0.0);  // measured, not assumed
+  EXPECT_LT(r.grip.slip, 0.005);
+  EXPECT_LT(r.grip.tilt_deg, 3.0);
+  EXPECT_LT(r.grip.placed_tilt_deg, 3.0);
+  EXPECT_NEAR(r.grip.placed_tilt_deg, world.BodyTilt(world.BodyId("B")) * 180.0 / M_PI, 0.5);
+  // the same move judged with a tighter hold is refused as a slip: the check can fail
+  sim::World again(scene_);
+  RelocationOptions strict;
+  strict.max_slip = 0.2 * r.grip.slip;
+  strict.physics_attempts = 1;
+  const Relocation tight = Relocator(scene_, strict).Relocate(again, "B", scene_.zone.slots[0]);
+  EXPECT_FALSE(tight.feasible);
+  EXPECT_EQ(tight.status, RelocationStatus::kGraspSlipped) << tight.detail;
+}
+
+// A weld only when the scene asks for it (physics.grasp: weld), and the answer says so.
+TEST_F(FreeTest, AWeldHoldsOnlyWhenTheSceneAsksForIt) {
+  scene::SceneSpec welded = scene_;
+  welded.physics.weld_grasp = true;
+  sim::World world(welded);
+  EXPECT_TRUE(world.HasWeld("B"));
+  const Relocation r = Relocator(welded, RelocationOptions{}).Relocate(world, "B", welded.zone.slots[0]);
+  ASSERT_TRUE(r.feasible) << StatusName(r.status) << ": " << r.detail;
+  EXPECT_TRUE(r.grip.weld);
+  EXPECT_LT(r.grip.slip, 0.005);
 }
 
 TEST_F(FreeTest, TheOccludedTargetBecomesFeasibleOnceItsBlockerIsMoved) {
