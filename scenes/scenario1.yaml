@@ -4,6 +4,8 @@
 # Measured with the motion layer, physics on (`qtree scene analyze scenes/scenario1.yaml`):
 #   unique optimum O3 -> O5 -> O4 -> target (tree level 4, as in the paper), 1 feasible
 #   sequence of xi_t = 325 (the paper: 10), 18 oracle calls.
+#   Every move held by friction alone (no weld); in the hand at most 3.0 mm, 0.5 deg (slip, turn);
+#   placed upright within 0.1 deg.
 name: scenario1
 table:
   size: [1.1, 1.8]

@@ -6,14 +6,13 @@
 # Measured with the motion layer, physics on (`qtree scene analyze scenes/scenario2.yaml`):
 #   unique optimum O6 -> O3 -> O5 -> O4 -> target (tree level 5, as in the paper), 4 feasible
 #   sequences of xi_t = 9864100 (the paper: 20), 136 oracle calls.
+#   Every move held by friction alone (no weld); in the hand at most 3.1 mm, 0.6 deg (slip, turn);
+#   placed upright within 0.1 deg.
 name: scenario2
 table:
   size: [1.1, 1.8]
   center: [0.45, 0.0]
   height: 0.7
-# Held by a weld as well as the fingers: with friction alone the chain stops (see README).
-physics:
-  grasp: weld
 robot:
   base: [0.0, 0.0]
 target:

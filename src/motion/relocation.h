@@ -41,7 +41,7 @@ struct RelocationOptions {
   double lift_min = 0.03;        // the object must rise at least this much (m)
   double others_tolerance = 0.005;  // every other object must move less (m)
   double place_tolerance = 0.02;    // the object must end this close to its place (m)
-  double max_tilt_deg = 10.0;       // and stand upright within this
+  double max_tilt_deg = 3.0;        // and stand upright within this
   // Held by friction alone (no weld): while the hand holds it (fingers closed to fingers
   // opening), the object may shift this little in the hand's frame: its centre (m) and its
   // axis (deg). Under a weld the figures are measured and reported, not judged.

@@ -232,8 +232,8 @@ std::string AddObjects(XMLElement* world, const SceneSpec& s) {
         break;
     }
     geom->SetAttribute("mass", Num(o->mass).c_str());
-    geom->SetAttribute("friction", Nums(o->friction, 0.005, 0.0001).c_str());
-    geom->SetAttribute("condim", 4);
+    geom->SetAttribute("friction", Nums(o->friction, 0.005, 0.001).c_str());
+    geom->SetAttribute("condim", 6);
     geom->SetAttribute("rgba", Rgba(o->rgba).c_str());
     if (!o->fixed) key_qpos += " " + Nums(c[0], c[1], c[2], q[0], q[1], q[2], q[3]);
   }

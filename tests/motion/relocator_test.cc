@@ -160,9 +160,12 @@ TEST_F(FreeTest, AKnockedOverNeighbourIsJudgedDisturbed) {
   sim::World world(scene_);
   const auto start = ObjectPositions(world, scene_);
   const int a = world.BodyId("A");
-  const int dof = world.model()->jnt_dofadr[world.model()->body_jntadr[a]];
-  world.mutable_data()->qvel[dof + 1] = 0.6;  // a sideways shove
-  world.mutable_data()->qvel[dof + 3] = 8.0;  // and a tip
+  // laid on its side, a little off its spot
+  const int adr = world.model()->jnt_qposadr[world.model()->body_jntadr[a]];
+  mjtNum* q = world.mutable_data()->qpos + adr;
+  q[0] += 0.04;
+  q[2] = scene_.table.height + 0.04;
+  q[3] = std::sqrt(0.5), q[4] = std::sqrt(0.5), q[5] = 0.0, q[6] = 0.0;
   world.Step(500);
   ASSERT_GT(world.BodyTilt(a), 0.3);  // it really fell
   std::string detail;
