@@ -1,0 +1,109 @@
+// Where the arm relocates a lone cylinder: a grid of radii and bearings around the base on a
+// table that surrounds the arm, each cell one relocation (physics on unless --no-physics) to a
+// free slot 60 deg away at the same radius, the target parked behind the arm. Prints the grid
+// (stdout) and the feasible share overall and on each side.
+// Usage: qtree_bench_workspace [--no-physics]
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <cstring>
+#include <string>
+#include <vector>
+
+#include "motion/relocator.h"
+#include "scene/scene_spec.h"
+#include "sim/world.h"
+
+namespace {
+
+using qtree::motion::Relocation;
+using qtree::motion::RelocationOptions;
+using qtree::motion::Relocator;
+using qtree::motion::Stage;
+using qtree::scene::ObjectSpec;
+using qtree::scene::SceneSpec;
+
+constexpr double kDeg = M_PI / 180.0;
+
+ObjectSpec Cylinder(const std::string& name, double x, double y) {
+  ObjectSpec o;
+  o.name = name;
+  o.radius = 0.03;  // a 6 cm cylinder
+  o.height = 0.14;
+  o.xy = {x, y};
+  return o;
+}
+
+// The lone cylinder at (r, bearing); slots 60 deg to either side; the target behind the arm.
+SceneSpec Cell(double r, double bearing) {
+  SceneSpec s;
+  s.name = "workspace";
+  s.table.size = {2.2, 2.2};
+  s.table.center = {0.0, 0.0};
+  s.table.height = 0.7;
+  s.target = Cylinder("target", -0.7, 0.0);
+  s.target.is_target = true;
+  s.target.rgba = {0.15, 0.75, 0.2, 1.0};
+  s.target_place = {-0.7, 0.2};
+  s.obstacles = {Cylinder("C", r * std::cos(bearing), r * std::sin(bearing))};
+  for (double side : {-60.0, 60.0}) {
+    const double b = bearing + side * kDeg;
+    s.zone.slots.push_back({r * std::cos(b), r * std::sin(b)});
+  }
+  return s;
+}
+
+// One letter per cell: "o" relocated; "p" refused in planning, "c" by the STPIK check, "x" in physics.
+char Letter(const Relocation& r) {
+  if (r.feasible) return 'o';
+  return r.refused_at == Stage::kPlanning ? 'p' : r.refused_at == Stage::kCheck ? 'c' : 'x';
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  const bool physics = !(argc > 1 && std::strcmp(argv[1], "--no-physics") == 0);
+  RelocationOptions options;
+  options.physics = physics;
+  std::vector<double> radii, bearings;
+  for (int k = 0; k <= 7; ++k) radii.push_back(0.55 + 0.05 * k);
+  for (int k = -5; k <= 5; ++k) bearings.push_back(30.0 * k);
+  const auto start = std::chrono::steady_clock::now();
+  int feasible = 0, cells = 0, left = 0, right = 0, left_cells = 0, right_cells = 0;
+  double slip = 0.0, turn = 0.0, placed = 0.0;
+  std::printf("lone 6 cm cylinder, %s; o relocated, p refused in planning, c by the STPIK check, x in physics\n",
+              physics ? "physics on" : "planning and STPIK check only");
+  std::printf("r (m) \\ bearing (deg)");
+  for (double b : bearings) std::printf(" %5.0f", b);
+  std::printf("\n");
+  for (double r : radii) {
+    std::printf("%20.2f ", r);
+    for (double b : bearings) {
+      const SceneSpec s = Cell(r, b * kDeg);
+      qtree::sim::World world(s);
+      const Relocation rel = Relocator(s, options).Relocate(world, "C", qtree::motion::FreeDestinations(world, s, "C"));
+      std::printf(" %5c", Letter(rel));
+      std::fflush(stdout);
+      ++cells;
+      feasible += rel.feasible;
+      if (b > 0) ++left_cells, left += rel.feasible;
+      if (b < 0) ++right_cells, right += rel.feasible;
+      if (rel.feasible && rel.grip.measured) {
+        slip = std::max(slip, rel.grip.slip);
+        turn = std::max(turn, rel.grip.tilt_deg);
+        placed = std::max(placed, rel.grip.placed_tilt_deg);
+      }
+    }
+    std::printf("\n");
+  }
+  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  std::printf("feasible %d of %d cells (%.0f %%); left (bearing > 0) %d of %d (%.0f %%), right %d of %d (%.0f %%)\n",
+              feasible, cells, 100.0 * feasible / cells, left, left_cells, 100.0 * left / left_cells, right,
+              right_cells, 100.0 * right / right_cells);
+  if (physics && feasible > 0) {
+    std::printf("held by friction: at most %.1f mm slip and %.1f deg turn in the hand, placed %.1f deg from upright\n",
+                1e3 * slip, turn, placed);
+  }
+  std::printf("%.1f s\n", seconds);
+  return 0;
+}
