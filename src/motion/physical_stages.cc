@@ -63,9 +63,33 @@ PhysicalStages::PhysicalStages(const scene::SceneSpec& scene, const RelocationOp
     }
   }
   kin_.SyncPositions(world);
+  // which way joint 1 turns the tool about the base axis
+  sim::ArmVector turned = kin_.home();
+  turned[0] += 0.1;
+  kin_.SetQ(turned);
+  const Eigen::Vector3d p_turned = kin_.ToolPosition();
   kin_.SetQ(kin_.home());
   p_home_ = kin_.ToolPosition();
   R_home_ = kin_.ToolRotation();
+  home_bearing_ = std::atan2(p_home_.y() - scene.robot_xy[1], p_home_.x() - scene.robot_xy[0]);
+  const double moved = std::atan2(p_turned.y() - scene.robot_xy[1], p_turned.x() - scene.robot_xy[0]);
+  turn_sign_ = std::remainder(moved - home_bearing_, 2.0 * M_PI) > 0.0 ? 1.0 : -1.0;
+}
+
+sim::ArmVector PhysicalStages::TurnedHome(double bearing) const {
+  // the shortest turn that keeps joint 1 inside its range (with the check's margin and room
+  // for the approach), else the other way round
+  const double turn = turn_sign_ * std::remainder(bearing - home_bearing_, 2.0 * M_PI);
+  const double lo = kin_.limits().lo[0] + 0.5, hi = kin_.limits().hi[0] - 0.5;
+  sim::ArmVector q = kin_.home();
+  for (const double t : {turn, turn - std::copysign(2.0 * M_PI, turn)}) {
+    if (q[0] + t >= lo && q[0] + t <= hi) {
+      q[0] += t;
+      return q;
+    }
+  }
+  q[0] += turn;
+  return q;
 }
 
 HandVolume PhysicalStages::Carrying(const GraspCandidate& g) const {
@@ -105,15 +129,24 @@ StageResult<ToolPaths> PhysicalStages::PlanApproach(const GraspCandidate& g) {
   // home -> above the pre-grasp -> pre-grasp -> grasp, then the lift
   const ToolState pre{g.pre_grasp, g.yaw};
   const ToolState above_pre{Eigen::Vector3d(pre.p.x(), pre.p.y(), SafeHeight()), g.yaw};
-  const PlanResult to_pre = with_object_.Plan(ToolState{p_home_, g.yaw}, above_pre, options_.hand);
+  // far from home's bearing: start from home turned to face the pre-grasp
+  ToolPaths paths;
+  paths.start_p = p_home_;
+  paths.start_R = R_home_;
+  const double bearing = std::atan2(pre.p.y() - scene_.robot_xy[1], pre.p.x() - scene_.robot_xy[0]);
+  if (std::abs(std::remainder(bearing - home_bearing_, 2.0 * M_PI)) > options_.turn_beyond) {
+    paths.transit_to = TurnedHome(bearing);
+    kin_.SetQ(*paths.transit_to);
+    paths.start_p = kin_.ToolPosition();
+    paths.start_R = kin_.ToolRotation();
+    kin_.SetQ(kin_.home());
+  }
+  const PlanResult to_pre = with_object_.Plan(ToolState{paths.start_p, g.yaw}, above_pre, options_.hand);
   if (to_pre.status != PlanStatus::kOk || !with_object_.SegmentValid(above_pre, pre, options_.hand)) {
     return StageResult<ToolPaths>::Refused(
         {RelocationStatus::kNoPath, Stage::kPlanning,
          std::string("no collision-free tool path to the pre-grasp (") + PlanStatusName(to_pre.status) + ")", {}});
   }
-  ToolPaths paths;
-  paths.start_p = p_home_;
-  paths.start_R = R_home_;
   std::vector<ToolState> approach(to_pre.waypoints.begin() + 1, to_pre.waypoints.end());
   approach.push_back(pre);
   approach.push_back({g.grasp, g.yaw});
@@ -190,7 +223,13 @@ Refusal PhysicalStages::RefusedByCheck(const char* phase, const control::TrackRe
 
 StageResult<CheckedMove> PhysicalStages::CheckApproach(const ToolPaths& paths) {
   stpik_.SetObstacles(all_, {object_.name});
-  return CheckPhases(kin_.home(), paths, {"approach", "lift"});
+  if (!paths.transit_to) return CheckPhases(kin_.home(), paths, {"approach", "lift"});
+  // the turn about the base, in joint space at the homing speed, then the approach from there
+  control::TrackResult transit = control::CheckJointLine(stpik_, kin_.home(), *paths.transit_to, options_.homing_speed);
+  if (!transit.ok()) return StageResult<CheckedMove>::Refused(RefusedByCheck("turn", transit));
+  StageResult<CheckedMove> move = CheckPhases(*paths.transit_to, paths, {"approach", "lift"});
+  if (move.ok()) move.value->transit = std::move(transit);
+  return move;
 }
 
 StageResult<CheckedMove> PhysicalStages::CheckTransfer(const CheckedMove& approach, const ToolPaths& paths,

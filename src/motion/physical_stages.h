@@ -67,6 +67,11 @@ class PhysicalStages : public RelocationStages {
   std::vector<CartesianPlanner> each_object_;  // one per other movable object
   Eigen::Vector3d p_home_;
   Eigen::Matrix3d R_home_;
+  double home_bearing_ = 0.0;   // of the tool at home, from the base axis (rad)
+  double turn_sign_ = 1.0;      // joint 1's turn per radian of the tool's bearing
+
+  // Home turned about the base axis so that the tool's bearing is `bearing`.
+  sim::ArmVector TurnedHome(double bearing) const;
   control::Stpik stpik_;                       // the check's controller
   std::optional<sim::Snapshot> before_;        // the state before the first execution
   double simulated_ = 0.0;

@@ -123,9 +123,9 @@ bool Follow(control::Stpik& loop, sim::World& world, const control::CartesianPat
   return false;
 }
 
-// Back to `home` in joint space, the servos interpolating at `speed` (as checked); any contact
-// of the arm with something else fails it.
-void GoHome(sim::World& world, const sim::ArmVector& home, double speed, PhysicsRun* run) {
+// To `home` (or any configuration) in joint space, the servos interpolating at `speed` (as
+// checked); any contact of the arm with something else fails it.
+void GoHome(sim::World& world, const sim::ArmVector& home, double speed, PhysicsRun* run, const char* what = "homing") {
   const std::vector<double> q0 = world.ArmQ();
   double span = 0.0;
   for (int k = 0; k < sim::kArmDof; ++k) span = std::max(span, std::abs(home[k] - q0[k]));
@@ -139,7 +139,7 @@ void GoHome(sim::World& world, const sim::ArmVector& home, double speed, Physics
     for (const sim::Contact& c : world.Contacts()) {
       if (sim::IsArmBody(c.body1) != sim::IsArmBody(c.body2)) {
         run->status = RelocationStatus::kCollision;
-        run->detail = "homing: the arm touched " + (sim::IsArmBody(c.body1) ? c.body2 : c.body1);
+        run->detail = std::string(what) + ": the arm touched " + (sim::IsArmBody(c.body1) ? c.body2 : c.body1);
       }
     }
   }
@@ -238,6 +238,10 @@ void RunMove(sim::World& world, control::Stpik& loop, const sim::ArmVector& home
   *phase = Phase::kApproach;
   world.SetFingerTargets(0.0);
   loop.SetObstacles(all, {object});
+  if (!plan.approach->transit.q.empty()) {
+    GoHome(world, plan.approach->transit.q.back(), o.homing_speed, run, "turn");
+    if (!run->ok()) return;
+  }
   if (!Follow(loop, world, plan.approach->phases[0].path, {object}, "approach", run)) return;
   // close the fingers gently, then let the hand hold what they hold
   *phase = Phase::kGrasp;
@@ -306,7 +310,7 @@ PhysicsRun ExecuteInPhysics(const scene::SceneSpec& scene, const RelocationOptio
   loop_options.position_tolerance = std::max(loop_options.position_tolerance, 0.004);
   loop_options.orientation_tolerance = std::max(loop_options.orientation_tolerance, 2.0);
   const scene::ObjectSpec& spec = *plan.spec;
-  std::vector<const control::TrackResult*> checked = {&plan.transfer->homing};
+  std::vector<const control::TrackResult*> checked = {&plan.transfer->homing, &plan.approach->transit};
   for (const CheckedMove* part : {plan.approach, plan.transfer}) {
     for (const CheckedPhase& phase : part->phases) checked.push_back(&phase.check);
   }

@@ -36,6 +36,10 @@ struct RelocationOptions {
   // about 2.5 mm at the tool, against 30 mm clearance thresholds.
   double check_rate = 250.0;
   double safe_height = 0.24;     // transfers run this high above the table (m)
+  // An object whose pre-grasp bearing (from the base axis) is farther than this from the
+  // tool's at home is approached from home turned about the base axis (joint 1, continuous)
+  // to face it, reached in joint space: the arm's reach is the same at every bearing (rad).
+  double turn_beyond = 0.8;
   double finger_close = 1.3;     // finger servo target when closed (rad)
   double close_time = 0.5;       // time to close (and to open) the fingers (s)
   double lift_min = 0.03;        // the object must rise at least this much (m)

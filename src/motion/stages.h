@@ -36,6 +36,9 @@ struct StageResult {
 // Tool paths of one part of a move, phase by phase. Each phase starts at rest where the one
 // before ended, the first at the full pose (start_p, start_R).
 struct ToolPaths {
+  // Where the arm goes in joint space before the first phase (the approach of an object at a
+  // bearing far from home's: home turned about the base axis); nullopt: it starts where it is.
+  std::optional<sim::ArmVector> transit_to;
   Eigen::Vector3d start_p = Eigen::Vector3d::Zero();
   Eigen::Matrix3d start_R = Eigen::Matrix3d::Identity();
   std::vector<std::vector<ToolState>> phases;
@@ -50,6 +53,7 @@ struct CheckedPhase {
 // Checked phases of one part of a move; the transfer also has its joint-space way home.
 struct CheckedMove {
   std::vector<CheckedPhase> phases;  // approach: {approach, lift}; transfer: {carry, retreat}
+  control::TrackResult transit;      // approach: the joint-space way to ToolPaths::transit_to (or empty)
   control::TrackResult homing;
 };
 

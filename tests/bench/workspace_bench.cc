@@ -2,7 +2,7 @@
 // table that surrounds the arm, each cell one relocation (physics on unless --no-physics) to a
 // free slot 60 deg away at the same radius, the target parked behind the arm. Prints the grid
 // (stdout) and the feasible share overall and on each side.
-// Usage: qtree_bench_workspace [--no-physics]
+// Usage: qtree_bench_workspace [--no-physics] [--why]   (--why: each refusal's reason on stderr)
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -62,7 +62,11 @@ char Letter(const Relocation& r) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  const bool physics = !(argc > 1 && std::strcmp(argv[1], "--no-physics") == 0);
+  bool physics = true, why = false;
+  for (int i = 1; i < argc; ++i) {
+    physics = physics && std::strcmp(argv[i], "--no-physics") != 0;
+    why = why || std::strcmp(argv[i], "--why") == 0;
+  }
   RelocationOptions options;
   options.physics = physics;
   std::vector<double> radii, bearings;
@@ -83,6 +87,7 @@ int main(int argc, char** argv) {
       qtree::sim::World world(s);
       const Relocation rel = Relocator(s, options).Relocate(world, "C", qtree::motion::FreeDestinations(world, s, "C"));
       std::printf(" %5c", Letter(rel));
+      if (why && !rel.feasible) std::fprintf(stderr, "r %.2f bearing %4.0f: %s\n", r, b, rel.detail.c_str());
       std::fflush(stdout);
       ++cells;
       feasible += rel.feasible;
