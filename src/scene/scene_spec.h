@@ -100,12 +100,11 @@ struct SceneSpec {
   std::array<double, 3> RestingCenter(const ObjectSpec& object) const;
 };
 
-// Horizontal reach of the arm for a side grasp, measured from the base axis (m).
-// The Jaco2 7-DoF reaches 0.90 m from the shoulder; the hand's standoff takes the rest.
-constexpr double kArmReach = 0.80;
-// Objects closer than this to the base axis cannot be side-grasped (m): the tool centre sits
-// 0.28 m beyond the wrist, so a low horizontal approach nearer the base folds the elbow past its
-// limit (measured with the STPIK check from home).
+// Horizontal reach of the arm for a side grasp, measured from the base axis (m): a lone 6 cm
+// cylinder is relocated in physics at every bearing from -150 to +150 deg from 0.65 to 0.90 m
+// (`qtree_bench_workspace`), at none at 0.55 and 0.60 m (the elbow runs into joint 4's or 6's
+// limit from home's configuration); scenario 2 sets objects down at 0.64 m.
+constexpr double kArmReach = 0.90;
 constexpr double kArmMinReach = 0.62;
 // Radius of the arm base on the table (m).
 constexpr double kBaseRadius = 0.06;

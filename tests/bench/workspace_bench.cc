@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "motion/relocator.h"
+#include "motion/workspace_scene.h"
 #include "scene/scene_spec.h"
 #include "sim/world.h"
 
@@ -20,38 +21,9 @@ using qtree::motion::Relocation;
 using qtree::motion::RelocationOptions;
 using qtree::motion::Relocator;
 using qtree::motion::Stage;
-using qtree::scene::ObjectSpec;
 using qtree::scene::SceneSpec;
 
 constexpr double kDeg = M_PI / 180.0;
-
-ObjectSpec Cylinder(const std::string& name, double x, double y) {
-  ObjectSpec o;
-  o.name = name;
-  o.radius = 0.03;  // a 6 cm cylinder
-  o.height = 0.14;
-  o.xy = {x, y};
-  return o;
-}
-
-// The lone cylinder at (r, bearing); slots 60 deg to either side; the target behind the arm.
-SceneSpec Cell(double r, double bearing) {
-  SceneSpec s;
-  s.name = "workspace";
-  s.table.size = {2.2, 2.2};
-  s.table.center = {0.0, 0.0};
-  s.table.height = 0.7;
-  s.target = Cylinder("target", -0.7, 0.0);
-  s.target.is_target = true;
-  s.target.rgba = {0.15, 0.75, 0.2, 1.0};
-  s.target_place = {-0.7, 0.2};
-  s.obstacles = {Cylinder("C", r * std::cos(bearing), r * std::sin(bearing))};
-  for (double side : {-60.0, 60.0}) {
-    const double b = bearing + side * kDeg;
-    s.zone.slots.push_back({r * std::cos(b), r * std::sin(b)});
-  }
-  return s;
-}
 
 // One letter per cell: "o" relocated; "p" refused in planning, "c" by the STPIK check, "x" in physics.
 char Letter(const Relocation& r) {
@@ -83,7 +55,7 @@ int main(int argc, char** argv) {
   for (double r : radii) {
     std::printf("%20.2f ", r);
     for (double b : bearings) {
-      const SceneSpec s = Cell(r, b * kDeg);
+      const SceneSpec s = qtree::testing::WorkspaceCell(r, b * kDeg);
       qtree::sim::World world(s);
       const Relocation rel = Relocator(s, options).Relocate(world, "C", qtree::motion::FreeDestinations(world, s, "C"));
       std::printf(" %5c", Letter(rel));

@@ -7,6 +7,7 @@
 #include <cmath>
 #include <set>
 
+#include "motion/workspace_scene.h"
 #include "scene/scene_loader.h"
 #include "test_util.h"
 
@@ -93,6 +94,31 @@ TEST_F(FreeTest, AWeldHoldsOnlyWhenTheSceneAsksForIt) {
   ASSERT_TRUE(r.feasible) << StatusName(r.status) << ": " << r.detail;
   EXPECT_TRUE(r.grip.weld);
   EXPECT_LT(r.grip.slip, 0.005);
+}
+
+// Beyond the old 0.62-0.80 m band and far to either side: the arm turns about its base to
+// face the object (joint 1, in joint space), and the grasp holds by friction to the slot.
+TEST(Workspace, ALeftAndARightGraspBeyondTheOldBand) {
+  for (const double bearing : {2.0944, -2.0944}) {  // +-120 deg
+    const scene::SceneSpec s = qtree::testing::WorkspaceCell(0.85, bearing);
+    sim::World world(s);
+    const Relocation r = Relocator(s, RelocationOptions{}).Relocate(world, "C", FreeDestinations(world, s, "C"));
+    ASSERT_TRUE(r.feasible) << bearing << ": " << StatusName(r.status) << ": " << r.detail;
+    EXPECT_FALSE(r.grip.weld);
+    EXPECT_LT(r.grip.slip, 0.005);
+    EXPECT_LT(r.grip.tilt_deg, 3.0);
+    const auto p = world.BodyPosition(world.BodyId("C"));
+    EXPECT_LT(std::hypot(p[0] - r.destination[0], p[1] - r.destination[1]), 0.02);
+    EXPECT_NEAR(std::hypot(p[0], p[1]), 0.85, 0.03);  // a slot 60 deg away on the same ring
+    EXPECT_LT(world.BodyTilt(world.BodyId("C")) * 180.0 / M_PI, 3.0);
+    // the tool went round: some executed configuration has joint 1 more than 90 deg from home's
+    const sim::ArmKinematics kin(world);
+    double turned = 0.0;
+    for (const sim::ArmVector& q : r.trajectory) turned = std::max(turned, std::abs(q[0] - kin.home()[0]));
+    EXPECT_GT(turned, M_PI / 2.0) << bearing;
+    const std::vector<double> q = world.ArmQ();
+    EXPECT_NEAR(q[0], kin.home()[0], 0.02);  // and came back home
+  }
 }
 
 TEST_F(FreeTest, TheOccludedTargetBecomesFeasibleOnceItsBlockerIsMoved) {
