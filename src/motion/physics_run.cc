@@ -92,10 +92,13 @@ void MoveFingers(sim::World& world, double from, double to, double seconds) {
   }
 }
 
+// The hand's body (the arm's last link), in whose frame the grip is measured.
+constexpr const char* kHandBody = "j2s7s300_link_7";
+
 // After the fingers closed: steps until the object stops moving in the hand (the fingers
 // centre it between them on the table), 0.2 s at least and 2 s at most.
 void SettleGrip(sim::World& world, const std::string& object) {
-  const int hand = world.BodyId("j2s7s300_link_7"), body = world.BodyId(object);
+  const int hand = world.BodyId(kHandBody), body = world.BodyId(object);
   const double dt = world.model()->opt.timestep;
   auto offset = [&] {
     const std::array<double, 3> h = world.BodyPosition(hand), b = world.BodyPosition(body);
@@ -150,11 +153,13 @@ void GoHome(sim::World& world, const sim::ArmVector& home, double speed, Physics
 class GripMonitor {
  public:
   GripMonitor(const sim::World& world, const std::string& object)
-      : hand_(world.BodyId("j2s7s300_link_7")), object_(world.BodyId(object)) {}
-  void Start(const sim::World& w) {
+      : hand_(world.BodyId(kHandBody)), object_(world.BodyId(object)) {}
+  // `weld`: a weld holds the object too.
+  void Start(const sim::World& w, bool weld) {
     Relative(w, &centre0_, &axis0_);
     on_ = true;
     figures_.measured = true;
+    figures_.weld = weld;
   }
   void Stop() { on_ = false; }
   void OnStep(const sim::World& w) {
@@ -165,12 +170,7 @@ class GripMonitor {
     const double turn = std::atan2(axis.cross(axis0_).norm(), axis.dot(axis0_)) * 180.0 / M_PI;
     figures_.tilt_deg = std::max(figures_.tilt_deg, turn);
   }
-  GripFigures figures() const {
-    GripFigures f = figures_;
-    f.weld = weld;
-    return f;
-  }
-  bool weld = false;  // a weld holds the object too
+  const GripFigures& figures() const { return figures_; }
 
  private:
   // The object's centre and axis (its z) in the hand's frame.
@@ -257,8 +257,7 @@ void RunMove(sim::World& world, control::Stpik& loop, const sim::ArmVector& home
     run->detail = std::to_string(fingers.size()) + " finger(s) touch the object";
     return;
   }
-  grip->weld = world.SetWeld(object, true);
-  grip->Start(world);
+  grip->Start(world, world.SetWeld(object, true));
   loop.SetObstacles(all, {object});
   *phase = Phase::kLift;
   const bool lifted = Follow(loop, world, plan.approach->phases[1].path, {object}, "carry", run);
@@ -347,15 +346,16 @@ PhysicsRun ExecuteInPhysics(const scene::SceneSpec& scene, const RelocationOptio
     run.detail = e.what();
   }
   run.grip = grip.figures();
-  // the hand held it: no more than a little slip and turn in the hand from closing to opening
-  if (run.grip.weld) {
-    // a weld holds it: nothing to judge
-  } else if (run.ok() && run.grip.slip > o.max_slip) {
-    run.status = RelocationStatus::kGraspSlipped;
-    run.detail = Format("the object slipped %.1f mm in the hand (at most %.1f)", 1e3 * run.grip.slip, 1e3 * o.max_slip);
-  } else if (run.ok() && run.grip.tilt_deg > o.max_hand_tilt_deg) {
-    run.status = RelocationStatus::kGraspSlipped;
-    run.detail = Format("the object turned %.1f deg in the hand (at most %.1f)", run.grip.tilt_deg, o.max_hand_tilt_deg);
+  // held by friction: no more than a little slip and turn in the hand from closing to opening
+  // (a weld's figures are reported, not judged)
+  if (run.ok() && !run.grip.weld) {
+    if (run.grip.slip > o.max_slip) {
+      run.status = RelocationStatus::kGraspSlipped;
+      run.detail = Format("the object slipped %.1f mm in the hand (at most %.1f)", 1e3 * run.grip.slip, 1e3 * o.max_slip);
+    } else if (run.grip.tilt_deg > o.max_hand_tilt_deg) {
+      run.status = RelocationStatus::kGraspSlipped;
+      run.detail = Format("the object turned %.1f deg in the hand (at most %.1f)", run.grip.tilt_deg, o.max_hand_tilt_deg);
+    }
   }
   // contacts decide: nobody else moved, no unplanned contact, lifted, placed upright
   if (run.ok() || run.status == RelocationStatus::kCollision) {
