@@ -105,6 +105,10 @@ add_library(qtree_oracle STATIC
   src/oracle/record_json.cc)
 target_link_libraries(qtree_oracle PUBLIC qtree_motion qtree_taskplan nlohmann_json::nlohmann_json)
 
+add_library(qtree_generate STATIC
+  src/generate/solvable_scene.cc)
+target_link_libraries(qtree_generate PUBLIC qtree_oracle)
+
 add_library(qtree_cli STATIC
   src/cli/commands.cc
   src/cli/cli_util.cc
@@ -112,7 +116,7 @@ add_library(qtree_cli STATIC
   src/cli/scene_commands.cc
   src/cli/render_commands.cc
   src/cli/plan_file.cc)
-target_link_libraries(qtree_cli PUBLIC qtree_oracle qtree_render CLI11::CLI11 nlohmann_json::nlohmann_json)
+target_link_libraries(qtree_cli PUBLIC qtree_generate qtree_oracle qtree_render CLI11::CLI11 nlohmann_json::nlohmann_json)
 
 add_executable(qtree src/cli/main.cc)
 target_link_libraries(qtree PRIVATE qtree_cli)
@@ -138,6 +142,7 @@ qtree_test(control_tests tests/control/geometry_test.cc tests/control/stpik_test
 qtree_test(motion_search_tests tests/motion/relocation_search_test.cc)
 qtree_test(motion_tests tests/motion/relocator_test.cc tests/motion/cartesian_planner_test.cc)
 qtree_test(render_tests tests/render/renderer_test.cc)
+qtree_test(generate_tests tests/generate/solvable_scene_test.cc)
 qtree_test(oracle_tests tests/oracle/physics_oracle_test.cc)
 qtree_test(cli_tests tests/cli/commands_test.cc tests/cli/render_records_test.cc tests/cli/interrupt_test.cc)
 

@@ -43,7 +43,8 @@ PhysicsOracle::PhysicsOracle(const scene::SceneSpec& scene, motion::RelocationOp
   after_[""] = workers_.front().world->Save();
   // everything the answers depend on: the scene file, the model composed from it (the arm
   // model, the scene's defaults, its meshes) and every option
-  uint64_t h = Fnv1a(ReadFile(scene.source_file));
+  // (a scene made in memory, the generator's, has only its model)
+  uint64_t h = Fnv1a(scene.source_file.empty() ? std::string() : ReadFile(scene.source_file));
   const scene::ComposedModel model = scene::ComposeMjcf(scene);
   h = Fnv1a(model.xml, h);
   for (const auto& [name, bytes] : model.files) h = Fnv1a(bytes, Fnv1a(name, h));

@@ -1,9 +1,12 @@
 // Random cluttered scenes.
 #include "scene/scene_generator.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <sstream>
+#include <string>
+#include <vector>
 
 #include "common/error.h"
 #include "common/format.h"
@@ -90,6 +93,119 @@ SceneSpec GenerateScene(int n, uint64_t seed) {
     }
   }
   s.zone.slots.resize(std::min<size_t>(n, s.zone.slots.size()));
+  CheckLayout(s);
+  return s;
+}
+
+namespace {
+
+// A cylinder (7 in 10) or a box of about the target's size at (r, bearing), boxes facing the base.
+ObjectSpec DrawObstacle(Rng& rng, double r, double bearing) {
+  ObjectSpec o;
+  const double height = rng.Uniform(0.12, 0.17);
+  if (rng.Uniform01() < 0.7) {
+    o.shape = Shape::kCylinder;
+    o.radius = rng.Uniform(0.027, 0.033);
+  } else {
+    o.shape = Shape::kBox;
+    const double side = rng.Uniform(0.045, 0.055);
+    o.box = {side, side, height};
+    o.yaw = bearing;
+  }
+  o.height = height;
+  o.xy = {r * std::cos(bearing), r * std::sin(bearing)};
+  o.mass = rng.Uniform(0.15, 0.3);
+  o.rgba = {rng.Uniform(0.6, 0.9), rng.Uniform(0.1, 0.3), rng.Uniform(0.1, 0.3), 1.0};
+  return o;
+}
+
+}  // namespace
+
+void CheckChainCounts(int n, int level) {
+  if (level < 1 || level > kMaxChainLevel) {
+    throw InputError("--level: expected 1 to " + std::to_string(kMaxChainLevel) + ", got " + std::to_string(level));
+  }
+  if (n < level - 1 || n > 16) {
+    throw InputError("--obstacles: expected " + std::to_string(std::max(level - 1, 1)) + " to 16 for level " +
+                     std::to_string(level) + ", got " + std::to_string(n));
+  }
+}
+
+SceneSpec GenerateChainScene(int n, int level, uint64_t seed) {
+  CheckChainCounts(n, level);
+  Rng rng(seed);
+  SceneSpec s;
+  s.name = "generated_n" + std::to_string(n) + "_l" + std::to_string(level) + "_s" + std::to_string(seed);
+  s.table.size = {2.0, 2.0};  // round the arm: slots at the sides and behind
+  s.table.center = {0.0, 0.0};
+  s.table.height = 0.7;
+  s.robot_xy = {0.0, 0.0};
+  // the ring: where a grid of single moves showed the arm's side grasps surest (0.70-0.745 m);
+  // neighbours 0.102-0.11 m apart block each other's approaches, an arc's end is free
+  const double ring = rng.Uniform(0.70, 0.745);
+  const double spacing = rng.Uniform(0.102, 0.11);
+  // the target's bearing: a long chain (to the right) starts left of the front, so that it ends
+  // where the arm still reaches without turning
+  const double b0 = rng.Uniform(-0.25, 0.25) + std::max(0, level - 4) * 0.5 * spacing / ring;
+  auto polar = [](double r, double b) { return std::array<double, 2>{r * std::cos(b), r * std::sin(b)}; };
+  s.target.name = "target";
+  s.target.is_target = true;
+  s.target.radius = 0.03;
+  s.target.height = 0.14;
+  s.target.xy = polar(ring, b0);
+  s.target.rgba = {0.15, 0.75, 0.2, 1.0};
+  const int chain = level - 1;
+  const int left = std::min(level, n - chain);
+  // the chain to the right (negative bearings: the side the arm's home elbow serves), its end a
+  // little apart and inside the ring so that it comes free
+  std::vector<ObjectSpec> placed;
+  for (int i = 1; i <= chain; ++i) {
+    const bool end = i == chain;
+    const double along = i * spacing + (end ? 0.015 : 0.0);
+    placed.push_back(DrawObstacle(rng, ring - (end ? 0.015 : 0.0), b0 - along / ring));
+  }
+  for (int i = 1; i <= left; ++i) placed.push_back(DrawObstacle(rng, ring, b0 + i * spacing / ring));
+  // the rest behind the left arc, then behind and past the chain's end, never behind the target
+  // or its neighbours (there they would close the target's side approaches)
+  const double row = ring + 0.11;
+  for (int k = 2; static_cast<int>(placed.size()) < n; ++k) {
+    const double along = k * spacing;
+    if (along / row > 1.2) {
+      throw InputError("--obstacles: " + std::to_string(n) + " do not fit a level-" + std::to_string(level) +
+                       " layout (at most " + std::to_string(placed.size()) + ")");
+    }
+    placed.push_back(DrawObstacle(rng, row, b0 + along / row));
+    if (static_cast<int>(placed.size()) < n && k > chain + 1) placed.push_back(DrawObstacle(rng, row, b0 - along / row));
+  }
+  // names shuffled, so that the optimum is not read off them
+  std::vector<int> names(n);
+  for (int i = 0; i < n; ++i) names[i] = i + 1;
+  for (int i = n - 1; i > 0; --i) std::swap(names[i], names[rng.UniformIndex(i + 1)]);
+  for (int i = 0; i < n; ++i) {
+    placed[i].name = "O" + std::to_string(names[i]);
+    s.obstacles.push_back(placed[i]);
+  }
+  std::sort(s.obstacles.begin(), s.obstacles.end(), [](const ObjectSpec& a, const ObjectSpec& b) {
+    return std::stoi(a.name.substr(1)) < std::stoi(b.name.substr(1));
+  });
+  s.target_place = polar(0.64, b0 - (chain + 1) * spacing / ring);
+  // slots at the sides and behind the arm, past everything placed, alternating right and left,
+  // as many as relocations can use (at least the optimum's)
+  double lowest = std::atan2(s.target_place[1], s.target_place[0]), highest = b0;
+  for (const ObjectSpec& o : s.obstacles) {
+    lowest = std::min(lowest, std::atan2(o.xy[1], o.xy[0]));
+    highest = std::max(highest, std::atan2(o.xy[1], o.xy[0]));
+  }
+  const double right_from = std::max(1.3, 0.3 - lowest), left_from = std::max(1.3, highest + 0.3);
+  const int slots = std::min(12, std::max(n, std::max(level, 4)));
+  for (int i = 0; i < slots; ++i) {
+    const double b = (i % 2 == 0 ? right_from : left_from) + 0.25 * (i / 2);
+    if (b > M_PI - 0.15) {
+      throw InputError("--obstacles: " + std::to_string(n) + " and --level " + std::to_string(level) +
+                       " leave no room for the relocation slots");
+    }
+    s.zone.slots.push_back(polar(0.74, i % 2 == 0 ? -b : b));
+  }
   CheckLayout(s);
   return s;
 }

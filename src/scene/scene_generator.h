@@ -12,6 +12,22 @@ namespace qtree::scene {
 // packed around it, a relocation slot for each up to 8. Throws InputError for N outside 1..16.
 SceneSpec GenerateScene(int obstacles, uint64_t seed);
 
+// The layout a level-L scene is drawn from (not checked with the motion layer: see
+// generate/solvable_scene.h): on one ring about the base, the target with a chain of L - 1
+// obstacles on its right (each blocks the next one in: an arc end is free), a longer arc on its
+// left (L objects, as many as `obstacles` allows), the rest in a second row behind the arcs;
+// a table round the arm, relocation slots at the sides and behind, p_t,f inside the ring past
+// the chain's end. Names are shuffled. Throws InputError for counts CheckChainCounts refuses or
+// a layout that does not fit.
+SceneSpec GenerateChainScene(int obstacles, int level, uint64_t seed);
+
+// The deepest chain the ring holds: a longer one runs past where the arm reaches unturned, and
+// leaves no room for the slots.
+constexpr int kMaxChainLevel = 7;
+
+// Throws InputError unless 1 <= level <= kMaxChainLevel and level - 1 <= obstacles <= 16.
+void CheckChainCounts(int obstacles, int level);
+
 // The scene as a YAML file that LoadScene reads back to the same spec (cylinders and boxes).
 std::string SceneToYaml(const SceneSpec& scene, const std::string& header_comment);
 

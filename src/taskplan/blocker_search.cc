@@ -44,8 +44,9 @@ class Planner {
       // without pruning (the answers so far are reused)
       while (!LevelPhase({})) {
       }
-    } else if (result_.found && result_.certificate.proven && options_.check_bound &&
-               !result_.certificate.assumptions_by_construction) {
+    } else if (result_.found && result_.certificate.proven &&
+               ((options_.check_bound && !result_.certificate.assumptions_by_construction) ||
+                options_.count_optimal)) {
       // an oracle that does not guarantee monotonicity: prove the bound again without it
       Prefix best;
       for (const std::string& name : result_.sequence) best.push_back(index_.at(name));
@@ -227,6 +228,7 @@ class Planner {
     result_.no_solution = false;
     result_.sequence.clear();
     result_.certificate.proven = false;
+    result_.optimal_count = 0;
     Search(pruning, best);
     if (pruning && SoundnessBroken()) return false;
     return true;
@@ -242,6 +244,7 @@ class Planner {
       result_.certificate.lower_bound = level;
       Report(level, true);
       if (level == static_cast<int>(best.size())) {
+        if (options_.count_optimal && !CountOptimal(frontier, pruning)) return KeepVerified(best);
         Found(best);
         Certify("level_bfs", assumed, level);
         return;
@@ -260,6 +263,7 @@ class Planner {
             result_.certificate.violations.push_back("monotonicity: " + Text(plan) +
                                                      " is shorter than the blockers allowed");
           }
+          if (options_.count_optimal) CountOptimal(frontier, pruning);  // all asked above
           Found(plan);
           Certify("level_bfs", assumed, level);
           return;
@@ -285,6 +289,22 @@ class Planner {
     }
     result_.no_solution = true;
     Certify("level_bfs", assumed, 0);
+  }
+
+  // Asks the target after every prefix of `frontier` (feasible prefixes of one length) and
+  // counts the feasible answers into optimal_count; false when a budget stopped it.
+  bool CountOptimal(const std::vector<Prefix>& frontier, bool pruning) {
+    std::vector<std::pair<Prefix, int>> questions;
+    for (const Prefix& p : frontier) {
+      if (!(pruning && StillRefused(p, target_))) questions.push_back({p, target_});
+    }
+    if (!AskAll(questions)) return false;
+    result_.optimal_count = 0;
+    for (const auto& q : questions) {
+      const Asked* a = Find(q.first, q.second);
+      if (a != nullptr && a->feasible) ++result_.optimal_count;
+    }
+    return true;
   }
 
   std::string Text(const Prefix& p) const {

@@ -24,6 +24,10 @@ struct SearchOptions {
   // sequence's level again by breadth-first search over real prefixes, which needs no
   // monotonicity (only sound blockers, for pruning): more questions, a weaker assumption.
   bool check_bound = true;
+  // Also count the optimum's sequences (SearchResult::optimal_count): the target is asked
+  // after every feasible prefix one shorter than the optimum (pruned only by sound blockers);
+  // runs the breadth-first re-proof on any oracle.
+  bool count_optimal = false;
 
   // Throws InputError naming the first bad field.
   void Validate() const;
@@ -58,6 +62,9 @@ struct SearchResult {
   int oracle_calls = 0;      // distinct questions asked (the paper's MP_call)
   int rounds = 0;            // batches of questions
   int named_objects = 0;     // distinct objects that the blockers of the answers named
+  // With SearchOptions::count_optimal and a proven optimum: the feasible sequences of its
+  // level (xi*, assuming sound blockers); 0 when not counted.
+  int64_t optimal_count = 0;
 };
 
 // Plans on `oracle` (not owned); deterministic: the same answers give the same questions.

@@ -108,6 +108,25 @@ TEST(BlockerSearch, WithoutTheGuaranteeTheBoundIsProvenBreadthFirst) {
   EXPECT_EQ(again.calls, 3);
 }
 
+TEST(BlockerSearch, CountsTheOptimalSequencesWhenAsked) {
+  // T waits for A or for B; both free: two optimal sequences, A -> T and B -> T
+  const std::map<std::string, Answer> script = {
+      {"|T", No({{"A"}, {"B"}})}, {"|A", Yes()}, {"|B", Yes()}, {"A|T", Yes()}, {"B|T", Yes()}};
+  for (bool guaranteed : {false, true}) {
+    ScriptedOracle o({"A", "B"}, script, guaranteed);
+    SearchOptions options;
+    options.count_optimal = true;
+    const SearchResult r = BlockerSearch(&o, options);
+    ASSERT_TRUE(r.found);
+    EXPECT_EQ(r.sequence.size(), 2u);
+    EXPECT_TRUE(r.certificate.proven);
+    EXPECT_EQ(r.optimal_count, 2) << "guaranteed " << guaranteed;
+    EXPECT_EQ(o.calls, 5);
+  }
+  ScriptedOracle uncounted({"A", "B"}, script, true);
+  EXPECT_EQ(BlockerSearch(&uncounted, SearchOptions{}).optimal_count, 0);
+}
+
 TEST(BlockerSearch, NoSolutionIsProvenWithoutAskingTheRest) {
   ScriptedOracle o({"A", "B"}, {{"|T", No({})}}, true);
   const SearchResult r = BlockerSearch(&o, SearchOptions{});
