@@ -1,5 +1,5 @@
 # Scenario 1 (after the paper's Sect. 4): 5 obstacles in an arc around a green target cylinder.
-# Side grasps only, every object inside the arm's side-grasp band (0.62 .. 0.90 m from the base).
+# Side grasps only, every object inside the arm's side-grasp band (0.50 .. 0.95 m from the base).
 # O4 and O5 flank the target's right side, O3 continues the arc; O1 and O2 on the left.
 # Measured with the motion layer, physics on (`qtree scene analyze scenes/scenario1.yaml`):
 #   unique optimum O3 -> O5 -> O4 -> target (tree level 4, as in the paper), 1 feasible

@@ -1,5 +1,5 @@
 # Scenario 2 (after the paper's Sect. 4): 10 obstacles around a green target cylinder.
-# Side grasps only, every object inside the arm's side-grasp band (0.62 .. 0.90 m from the base).
+# Side grasps only, every object inside the arm's side-grasp band (0.50 .. 0.95 m from the base).
 # A chain on the arm's right (negative bearings): O4 and O5 flank the target's right side, O3
 # and O6 continue the arc. O1, O2 and O7 .. O9 crowd the left and stay put; O10, at the left
 # end, can be moved at any time (the alternatives).

@@ -1,5 +1,5 @@
 # Scenario 3 (after the paper's Sect. 4): 15 obstacles around a green target cylinder.
-# Side grasps only, every object inside the arm's side-grasp band (0.62 .. 0.90 m from the base).
+# Side grasps only, every object inside the arm's side-grasp band (0.50 .. 0.95 m from the base).
 # A chain on the arm's right: O4, O5, O3, O6 and O7 in an arc from the target outwards; O1, O2
 # and eight more (O8 .. O15) crowd the left. Five slots on the 0.76 m ring: one per move of the
 # optimum (a zone can hold fewer objects than the scene has).

@@ -40,6 +40,12 @@ struct RelocationOptions {
   // tool's at home is approached from home turned about the base axis (joint 1, continuous)
   // to face it, reached in joint space: the arm's reach is the same at every bearing (rad).
   double turn_beyond = 0.8;
+  // A place closer to the base axis than `near_place` is set down with the hand's heading
+  // turned `near_place_turn` off the place's bearing (toward larger bearings): a radial set-down
+  // and retreat that close fold the elbow and the wrist into their limits (joints 4 and 6),
+  // measured on the workspace grid at 0.55 and 0.60 m (m, rad).
+  double near_place = 0.62;
+  double near_place_turn = 0.5;
   double finger_close = 1.3;     // finger servo target when closed (rad)
   double close_time = 0.5;       // time to close (and to open) the fingers (s)
   double lift_min = 0.03;        // the object must rise at least this much (m)

@@ -14,7 +14,7 @@ static_assert(sizeof(motion::GraspOptions) == 40, "write the new GraspOptions fi
 static_assert(sizeof(motion::HandVolume) == 72, "write the new HandVolume field into the key");
 static_assert(sizeof(motion::PlannerOptions) == 88, "write the new PlannerOptions field into the key");
 static_assert(sizeof(control::StpikOptions) == 168, "write the new StpikOptions field into the key");
-static_assert(sizeof(motion::RelocationOptions) == 576, "write the new RelocationOptions field into the key");
+static_assert(sizeof(motion::RelocationOptions) == 592, "write the new RelocationOptions field into the key");
 
 ordered_json Of(const motion::GraspOptions& o) {
   return {{"headings", o.headings}, {"max_off_bearing", o.max_off_bearing}, {"standoff", o.standoff},
@@ -64,6 +64,8 @@ std::string SerializeOptions(const motion::RelocationOptions& o) {
   j["check_rate"] = o.check_rate;
   j["safe_height"] = o.safe_height;
   j["turn_beyond"] = o.turn_beyond;
+  j["near_place"] = o.near_place;
+  j["near_place_turn"] = o.near_place_turn;
   j["finger_close"] = o.finger_close;
   j["close_time"] = o.close_time;
   j["lift_min"] = o.lift_min;

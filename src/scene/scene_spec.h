@@ -101,11 +101,10 @@ struct SceneSpec {
 };
 
 // Horizontal reach of the arm for a side grasp, measured from the base axis (m): a lone 6 cm
-// cylinder is relocated in physics at every bearing from -150 to +150 deg from 0.65 to 0.90 m
-// (`qtree_bench_workspace`), at none at 0.55 and 0.60 m (the elbow runs into joint 4's or 6's
-// limit from home's configuration); scenario 2 sets objects down at 0.64 m.
-constexpr double kArmReach = 0.90;
-constexpr double kArmMinReach = 0.62;
+// cylinder is relocated in physics at every bearing from -150 to +150 deg from 0.50 to 0.95 m
+// and at none at 0.45 or 1.00 m (`qtree_bench_workspace --wide`).
+constexpr double kArmReach = 0.95;
+constexpr double kArmMinReach = 0.50;
 // Radius of the arm base on the table (m).
 constexpr double kBaseRadius = 0.06;
 // Smallest gap allowed between footprints of objects at rest (m).

@@ -2,7 +2,8 @@
 // table that surrounds the arm, each cell one relocation (physics on unless --no-physics) to a
 // free slot 60 deg away at the same radius, the target parked behind the arm. Prints the grid
 // (stdout) and the feasible share overall and on each side.
-// Usage: qtree_bench_workspace [--no-physics] [--why]   (--why: each refusal's reason on stderr)
+// Usage: qtree_bench_workspace [--no-physics] [--why] [--wide]
+//   --why: each refusal's reason on stderr; --wide: radii 0.45 to 1.00 m (where the band ends)
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -34,15 +35,16 @@ char Letter(const Relocation& r) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  bool physics = true, why = false;
+  bool physics = true, why = false, wide = false;
   for (int i = 1; i < argc; ++i) {
     physics = physics && std::strcmp(argv[i], "--no-physics") != 0;
     why = why || std::strcmp(argv[i], "--why") == 0;
+    wide = wide || std::strcmp(argv[i], "--wide") == 0;
   }
   RelocationOptions options;
   options.physics = physics;
   std::vector<double> radii, bearings;
-  for (int k = 0; k <= 7; ++k) radii.push_back(0.55 + 0.05 * k);
+  for (int k = wide ? -2 : 0; k <= (wide ? 9 : 7); ++k) radii.push_back(0.55 + 0.05 * k);
   for (int k = -5; k <= 5; ++k) bearings.push_back(30.0 * k);
   const auto start = std::chrono::steady_clock::now();
   int feasible = 0, cells = 0, left = 0, right = 0, left_cells = 0, right_cells = 0;

@@ -121,6 +121,30 @@ TEST(Workspace, ALeftAndARightGraspBeyondTheOldBand) {
   }
 }
 
+// Inside the old band, near the base: the set-down there is made with the hand turned off the
+// place's bearing; straight in (no turn) the elbow or the wrist meets its limit.
+TEST(Workspace, ANearGraspSetsDownWithTheHandTurned) {
+  for (const double bearing : {1.0472, -1.0472}) {  // +-60 deg
+    const scene::SceneSpec s = qtree::testing::WorkspaceCell(0.55, bearing);
+    sim::World world(s);
+    const Relocation r = Relocator(s, RelocationOptions{}).Relocate(world, "C", FreeDestinations(world, s, "C"));
+    ASSERT_TRUE(r.feasible) << bearing << ": " << StatusName(r.status) << ": " << r.detail;
+    EXPECT_FALSE(r.grip.weld);
+    EXPECT_LT(r.grip.slip, 0.005);
+    const auto p = world.BodyPosition(world.BodyId("C"));
+    EXPECT_LT(std::hypot(p[0] - r.destination[0], p[1] - r.destination[1]), 0.02);
+    EXPECT_NEAR(std::hypot(p[0], p[1]), 0.55, 0.03);
+    EXPECT_LT(world.BodyTilt(world.BodyId("C")) * 180.0 / M_PI, 3.0);
+    RelocationOptions straight;
+    straight.physics = false;
+    straight.near_place_turn = 0.0;
+    sim::World again(s);
+    const Relocation in = Relocator(s, straight).Relocate(again, "C", FreeDestinations(again, s, "C"));
+    EXPECT_FALSE(in.feasible) << bearing;
+    EXPECT_EQ(in.refused_at, Stage::kCheck) << in.detail;
+  }
+}
+
 TEST_F(FreeTest, TheOccludedTargetBecomesFeasibleOnceItsBlockerIsMoved) {
   sim::World world(scene_);
   Relocator relocator(scene_, RelocationOptions{});

@@ -143,7 +143,7 @@ TEST(SceneLoader, RefusesOverlapsOffTableAndOutOfReach) {
                          "overlap"));
   EXPECT_TRUE(HasProblem(LoadBad("position: [0.74, 0.12]", "position: [0.6, 0.79]"), 17,
                          "off the table"));
-  EXPECT_TRUE(HasProblem(LoadBad("position: [0.74, 0.12]", "position: [0.5, 0.12]"), 17,
+  EXPECT_TRUE(HasProblem(LoadBad("position: [0.74, 0.12]", "position: [0.4, 0.12]"), 17,
                          "arm's side-grasp reach"));
 }
 
