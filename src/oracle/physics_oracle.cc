@@ -4,6 +4,7 @@
 #include "oracle/options_key.h"
 
 #include "common/files.h"
+#include "common/interrupt.h"
 #include "oracle/record_json.h"
 #include "scene/mjcf_composer.h"
 
@@ -40,7 +41,14 @@ taskplan::Sequence SequenceOfKey(const std::string& k) {
 PhysicsOracle::PhysicsOracle(const scene::SceneSpec& scene, motion::RelocationOptions options, int threads)
     : scene_(scene), options_(options), threads_(std::max(1, threads)) {
   workers_.push_back(MakeWorker());
-  after_[""] = workers_.front().world->Save();
+  after_[""] = Kept{workers_.front().world->Save(), 0};
+  // a snapshot is mjData's main buffer (1.6 MB for a 10-obstacle scene) and the state
+  // vectors; a quarter of the memory limit holds them (1 GB without a limit)
+  const mjModel* m = workers_.front().world->model();
+  snapshot_bytes_ = static_cast<size_t>(m->nbuffer) + sizeof(mjData) +
+                    sizeof(mjtNum) * static_cast<size_t>(3 * m->nv + m->nq + 6 * m->nbody + m->nu + m->na);
+  snapshot_budget_ = MemoryLimit() > 0.0 ? static_cast<size_t>(MemoryLimit() * 1024.0 * 1024.0 / 4.0)
+                                         : (size_t{1} << 30);
   // everything the answers depend on: the scene file, the model composed from it (the arm
   // model, the scene's defaults, its meshes) and every option
   // (a scene made in memory, the generator's, has only its model)
@@ -62,18 +70,27 @@ PhysicsOracle::Worker PhysicsOracle::MakeWorker() const {
   return Worker{std::make_unique<sim::World>(scene_), std::make_unique<motion::Relocator>(scene_, options_)};
 }
 
-bool PhysicsOracle::Cached(const std::string& key, sim::Snapshot* snapshot) const {
+bool PhysicsOracle::Cached(const std::string& key, sim::Snapshot* snapshot) {
   std::lock_guard<std::mutex> lock(snapshots_mutex_);
   auto it = after_.find(key);
   if (it == after_.end()) return false;
-  if (snapshot != nullptr) *snapshot = it->second;
+  it->second.used = ++uses_;
+  if (snapshot != nullptr) *snapshot = it->second.snapshot;
   return true;
 }
 
 void PhysicsOracle::Store(const std::string& key, sim::Snapshot snapshot, motion::MotionRecord record) {
   std::lock_guard<std::mutex> lock(snapshots_mutex_);
-  after_.emplace(key, std::move(snapshot));
+  after_.emplace(key, Kept{std::move(snapshot), ++uses_});
   if (!record.empty()) records_.emplace(key, std::move(record));
+  // past the budget: drop the least recently used (never the start's)
+  while (after_.size() > 2 && after_.size() * snapshot_bytes_ > snapshot_budget_) {
+    auto oldest = after_.end();
+    for (auto it = after_.begin(); it != after_.end(); ++it) {
+      if (!it->first.empty() && (oldest == after_.end() || it->second.used < oldest->second.used)) oldest = it;
+    }
+    after_.erase(oldest);
+  }
 }
 
 nlohmann::json PhysicsOracle::MergeExtra(const nlohmann::json& on_disk) const {

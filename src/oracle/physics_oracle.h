@@ -59,6 +59,9 @@ class PhysicsOracle : public taskplan::FeasibilityOracle {
   const std::vector<CallRecord>& calls() const { return calls_; }
   // Relocations run to reach a prefix that no snapshot held (not counted as calls).
   int prefix_relocations() const { return prefix_relocations_; }
+  // Bytes of prefix states kept (default: a quarter of the memory limit, 1 GB without one);
+  // fewer only costs relocations run again, never a different answer.
+  void set_snapshot_budget(size_t bytes) { snapshot_budget_ = bytes; }
 
  protected:
   // The motion records go into the cache file too (with the answers they belong to).
@@ -87,16 +90,28 @@ class PhysicsOracle : public taskplan::FeasibilityOracle {
   bool Reach(Worker& worker, const taskplan::Sequence& prefix, std::string* why);
   Outcome Compute(Worker& worker, const taskplan::Sequence& relocated, const std::string& object);
   void Keep(const Outcome& outcome);
-  bool Cached(const std::string& key, sim::Snapshot* snapshot) const;
+  bool Cached(const std::string& key, sim::Snapshot* snapshot);
   // Keeps the state after a feasible prefix, and the frames of the move that reached it.
   void Store(const std::string& key, sim::Snapshot snapshot, motion::MotionRecord record);
+  // A state kept, and when it was last used (a count of uses).
+  struct Kept {
+    sim::Snapshot snapshot;
+    uint64_t used = 0;
+  };
 
   scene::SceneSpec scene_;
   motion::RelocationOptions options_;
   int threads_ = 1;
   std::vector<Worker> workers_;  // the first is the one world() shows; the rest made on demand
   mutable std::mutex snapshots_mutex_;
-  std::map<std::string, sim::Snapshot> after_;  // state after each feasible prefix
+  // The state after feasible prefixes, at most snapshot_budget_ bytes of them (the start's is
+  // always kept): past it the least recently used is dropped, and reaching that prefix again
+  // relocates its last moves anew from the longest prefix kept (the same answers: every move
+  // starts from a restored full copy of the physics state either way).
+  std::map<std::string, Kept> after_;
+  uint64_t uses_ = 0;
+  size_t snapshot_bytes_ = 0;   // one snapshot's size (B)
+  size_t snapshot_budget_ = 0;  // B
   std::map<std::string, motion::MotionRecord> records_;  // the move that reached it
   std::atomic<int> prefix_relocations_{0};
   std::string hash_;

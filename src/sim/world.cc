@@ -5,8 +5,10 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstddef>
 #include <cstring>
 #include <mutex>
+#include <new>
 
 namespace qtree::sim {
 
@@ -16,7 +18,12 @@ std::mutex g_warning_mutex;
 std::string g_last_warning;
 int g_warning_count = 0;
 
-void OnMujocoError(const char* msg) { throw SimError(std::string("MuJoCo error: ") + msg); }
+// MuJoCo's allocation failure (its mju_malloc) is the process running out of memory, as a
+// failed new is: the memory limit's error, not a simulation's.
+void OnMujocoError(const char* msg) {
+  if (std::strstr(msg, "Could not allocate memory") != nullptr) throw std::bad_alloc();
+  throw SimError(std::string("MuJoCo error: ") + msg);
+}
 
 void OnMujocoWarning(const char* msg) {
   std::lock_guard<std::mutex> lock(g_warning_mutex);
@@ -145,8 +152,13 @@ void World::Step(int steps) {
 
 Snapshot World::Save() const {
   Snapshot s;
-  s.data = std::shared_ptr<const mjData>(mj_copyData(nullptr, m_, d_),
-                                         [](const mjData* d) { mj_deleteData(const_cast<mjData*>(d)); });
+  // the info header (sizes, statistics, time: everything before the buffer pointer), then the
+  // main buffer that all of mjData's arrays point into; the stack is scratch between steps
+  const size_t header = offsetof(mjData, buffer);
+  auto raw = std::make_shared<std::vector<unsigned char>>(header + static_cast<size_t>(d_->nbuffer));
+  std::memcpy(raw->data(), d_, header);
+  std::memcpy(raw->data() + header, d_->buffer, static_cast<size_t>(d_->nbuffer));
+  s.data = std::move(raw);
   s.time = d_->time;
   CopyOut(&s.qpos, d_->qpos, m_->nq);
   CopyOut(&s.qvel, d_->qvel, m_->nv);
@@ -167,7 +179,10 @@ void World::Restore(const Snapshot& s) {
     if (s.qpos.size() != static_cast<size_t>(m_->nq) || s.qvel.size() != static_cast<size_t>(m_->nv)) {
       throw SimError("snapshot does not fit this model");
     }
-    mj_copyData(d_, m_, s.data.get());
+    const size_t header = offsetof(mjData, buffer);
+    if (s.data->size() != header + static_cast<size_t>(d_->nbuffer)) throw SimError("snapshot does not fit this model");
+    std::memcpy(static_cast<void*>(d_), s.data->data(), header);
+    std::memcpy(d_->buffer, s.data->data() + header, static_cast<size_t>(d_->nbuffer));
     return;
   }
   d_->time = s.time;

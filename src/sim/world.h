@@ -36,11 +36,12 @@ struct Contact {
 };
 
 // A full copy of the physics state, restorable bit for bit. The vectors are the state proper
-// (for comparing and storing); `data` is a copy of the whole mjData, which Restore uses so that
+// (for comparing and storing); `data` is a copy of mjData's info header and main buffer (every
+// array of it, without the scratch stack: a tenth of the size), which Restore uses so that
 // every solver cache is the same too (with bias compensation on, restoring the state vectors
 // alone differs from an uninterrupted run in the last bits).
 struct Snapshot {
-  std::shared_ptr<const mjData> data;
+  std::shared_ptr<const std::vector<unsigned char>> data;
   double time = 0.0;
   std::vector<mjtNum> qpos, qvel, act, ctrl, qacc_warmstart, qfrc_applied, xfrc_applied;
   std::vector<mjtNum> mocap_pos, mocap_quat;

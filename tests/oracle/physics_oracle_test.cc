@@ -175,6 +175,27 @@ TEST(PhysicsOracle, PrefixStatesAreReused) {
   EXPECT_EQ(cold.computed_calls(), 3);
 }
 
+// With room for no prefix state but the start's, every prefix is relocated again when it is
+// needed, and every answer is the same as with the states kept.
+TEST(PhysicsOracle, ATightSnapshotBudgetReplaysPrefixesToTheSameAnswers) {
+  const scene::SceneSpec s = Scene("scenario1");
+  const std::vector<taskplan::Question> chain = {{{}, "O3"}, {{"O3"}, "O5"}, {{"O3", "O5"}, "O4"},
+                                                 {{"O3", "O5", "O4"}, "target"}, {{"O3"}, "target"}};
+  PhysicsOracle kept(s, cli::RelocationOptionsOf(false));
+  PhysicsOracle tight(s, cli::RelocationOptionsOf(false));
+  tight.set_snapshot_budget(0);
+  for (const taskplan::Question& q : chain) {
+    EXPECT_EQ(kept.Ask(q.relocated, q.object), tight.Ask(q.relocated, q.object)) << q.object;
+  }
+  EXPECT_EQ(kept.prefix_relocations(), 0);
+  EXPECT_GT(tight.prefix_relocations(), 0);
+  // the states reached agree to the last bit
+  std::string why;
+  ASSERT_TRUE(kept.ShowStateAfter({"O3", "O5", "O4", "target"}, &why)) << why;
+  ASSERT_TRUE(tight.ShowStateAfter({"O3", "O5", "O4", "target"}, &why)) << why;
+  EXPECT_EQ(kept.world().Save().qpos, tight.world().Save().qpos);
+}
+
 // Each computed call is recorded with the stage that refused it, from the typed result.
 TEST(PhysicsOracle, CallsAreRecordedByTheStageThatRefused) {
   const scene::SceneSpec s = Scene("scenario3");
