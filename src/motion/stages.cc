@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <optional>
 
 namespace qtree::motion {
 
@@ -20,13 +21,15 @@ auto Timed(double* total, F&& f) {
   return f();
 }
 
-// What the search has learnt so far: the last refusal and the blocker sets.
+// What the search has learnt so far: the last refusal, the first in physics, the blocker sets.
 struct Refusals {
   Refusal last{RelocationStatus::kOccluded, Stage::kPlanning, "", {}};
+  std::optional<Refusal> physics;  // a planned and checked move that the physics refused
   std::vector<std::vector<std::string>> blockers;
 
   void Add(const Refusal& r) {
     last = r;
+    if (r.stage == Stage::kPhysics && !physics) physics = r;
     if (!r.blockers.empty()) blockers.push_back(r.blockers);
   }
 };
@@ -42,9 +45,11 @@ Relocation Refused(const Refusals& seen, const std::set<std::string>& settled) {
     }
   }
   out.blockers = MinimalSets(open);
-  out.status = seen.last.status;
-  out.refused_at = seen.last.stage;
-  out.detail = !seen.last.detail.empty() ? seen.last.detail
+  // a move that got as far as the physics says most: why the physics refused it
+  const Refusal& telling = seen.physics ? *seen.physics : seen.last;
+  out.status = telling.status;
+  out.refused_at = telling.stage;
+  out.detail = !telling.detail.empty() ? telling.detail
                : seen.blockers.empty()   ? "no side grasp can reach the object"
                                          : "every approach is blocked";
   if (seen.blockers.empty() && out.status == RelocationStatus::kOccluded) out.status = RelocationStatus::kNoGrasp;

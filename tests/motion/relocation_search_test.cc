@@ -103,6 +103,21 @@ TEST(RelocationSearch, ExecutionsStopAtThePhysicsAttemptCap) {
   EXPECT_EQ(stages.Count("plan_approach"), 1);
 }
 
+// A move that passed planning and the check but failed in physics says why, even when later
+// approaches were refused earlier (their refusals come last).
+TEST(RelocationSearch, APhysicsRefusalIsReportedOverLaterEarlierStageOnes) {
+  ScriptedStages stages(2);
+  stages.execution[{0, 0}] = PhysicsRefusal("slipped 9 mm");
+  for (int d = 1; d < 3; ++d) stages.transfer_check[{0, d}] = {RelocationStatus::kCollision, Stage::kCheck, "hit", {}};
+  stages.approach_check[1] = {RelocationStatus::kNoIk, Stage::kCheck, "lost", {}};
+  const Relocation r = SearchRelocation(stages, kThreeSlots, {}, {true, 2});
+  EXPECT_FALSE(r.feasible);
+  EXPECT_EQ(stages.Count("execute"), 1);
+  EXPECT_EQ(r.status, RelocationStatus::kGraspSlipped);
+  EXPECT_EQ(r.refused_at, Stage::kPhysics);
+  EXPECT_EQ(r.detail, "slipped 9 mm");
+}
+
 TEST(RelocationSearch, DestinationsAreTriedInOrderForEachGraspThenTheNextGrasp) {
   ScriptedStages stages(2);
   stages.transfer_plan[{0, 0}] = {RelocationStatus::kNoPath, Stage::kPlanning, "no carry", {}};
