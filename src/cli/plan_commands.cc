@@ -220,7 +220,7 @@ int LimitedExit(bool limited, bool found) {
 // The plan of the blocker-guided planner as JSON and text.
 int PlanBySearch(const PlanArgs& a, taskplan::FeasibilityOracle* oracle) {
   const Stopwatch clock;
-  const taskplan::SearchResult r = Certified(oracle, a.lookahead, !a.quiet);
+  const taskplan::SearchResult r = Certified(oracle, a.lookahead, !a.quiet, a.count_optimal);
   const double seconds = clock.Seconds();
   const bool limited = TimeLimitPassed();
   CheckWithoutCache(a, r.sequence);
@@ -236,6 +236,9 @@ int PlanBySearch(const PlanArgs& a, taskplan::FeasibilityOracle* oracle) {
   j["oracle_calls"] = r.oracle_calls;
   j["rounds"] = r.rounds;
   j["named_objects"] = r.named_objects;
+  if (a.count_optimal) {
+    j["optimal_sequences"] = r.optimal_count > 0 ? ordered_json(r.optimal_count) : ordered_json(nullptr);
+  }
   if (!Emit(a, oracle, r.sequence, r.found && !limited, {{"search_seconds", seconds}}, &j)) {
     const std::string seq = Joined(r.sequence, " -> ");
     const char* verdict = !r.found ? (r.no_solution ? "  (no sequence reaches the target)" : "  (not found)")
@@ -246,6 +249,10 @@ int PlanBySearch(const PlanArgs& a, taskplan::FeasibilityOracle* oracle) {
                 r.certificate.proven ? r.certificate.method.c_str() : "none",
                 r.certificate.assumptions.empty() ? "" : " assuming ",
                 Joined(r.certificate.assumptions, " and ").c_str(), seconds);
+    if (a.count_optimal && r.optimal_count > 0) {
+      std::printf("optimal sequences: %lld (every feasible prefix one shorter asked for the target)\n",
+                  static_cast<long long>(r.optimal_count));
+    }
     for (const std::string& v : r.certificate.violations) std::printf("  assumption broken: %s\n", v.c_str());
     if (!r.certificate.stopped.empty()) std::printf("  stopped: %s\n", r.certificate.stopped.c_str());
   }
@@ -260,9 +267,11 @@ motion::RelocationOptions RelocationOptionsOf(bool no_physics) {
   return o;
 }
 
-taskplan::SearchResult Certified(taskplan::FeasibilityOracle* oracle, bool lookahead, bool show) {
+taskplan::SearchResult Certified(taskplan::FeasibilityOracle* oracle, bool lookahead, bool show,
+                                 bool count_optimal) {
   taskplan::SearchOptions options;
   options.lookahead = lookahead;
+  options.count_optimal = count_optimal;
   const Stopwatch clock;
   taskplan::SearchResult r = taskplan::BlockerSearch(oracle, options, [&](const taskplan::SearchProgress& p) {
     if (show) {
@@ -310,6 +319,9 @@ ordered_json StepsOf(PhysicsOracle* oracle, const taskplan::Sequence& sequence) 
 int Plan(const PlanArgs& a) {
   ApplyLimits(a);
   const taskplan::QTreeOptions options = OptionsOf(a);
+  if (a.count_optimal && options.policy != taskplan::Policy::kSearch) {
+    throw InputError("--count-optimal: only with --policy search");
+  }
   std::unique_ptr<taskplan::FeasibilityOracle> oracle = MakeOracle(a);
   if (!a.cache.empty()) CheckOutputFolder(a.cache), oracle->LoadCache(a.cache);
   const SaveCacheOnUnwind keep(oracle.get(), a.cache);
@@ -631,6 +643,8 @@ void AddPlanCommands(CLI::App& app, CLI::App* scene_cmd, int* code) {
   };
   CLI::App* plan = app.add_subcommand("plan", "train a Q-Tree and print the optimal sequence");
   add_plan_options(plan);
+  plan->add_flag("--count-optimal", pa->count_optimal,
+                 "search: also count the optimum's sequences (asks the target after every feasible prefix one shorter)");
   plan->add_option("--policy", pa->policy,
                    "rnd, lrnd, hlrnd, heg (the paper's), bheg (blocker-informed heg) or search "
                    "(the blocker-guided planner); default heg");

@@ -33,6 +33,7 @@ struct PlanArgs {
   bool quiet = false;
   bool no_physics = false;
   bool lookahead = false;  // search: ask the plan's unasked objects in the same batch
+  bool count_optimal = false;  // search: also count the optimum's sequences (xi*)
   int threads = 2;         // physics oracle: worlds answering a batch at once (both cores)
   double time_limit = 0.0;      // s; 0: none
   double memory_limit = 2048.0; // MB of data (heap); 0: none
@@ -44,8 +45,10 @@ constexpr int kRecordFps = 30;
 // The relocation options of the physics oracle (physics on or off).
 motion::RelocationOptions RelocationOptionsOf(bool no_physics);
 
-// The blocker-guided planner on `oracle`, with a progress line per round on stderr when `show`.
-taskplan::SearchResult Certified(taskplan::FeasibilityOracle* oracle, bool lookahead, bool show);
+// The blocker-guided planner on `oracle`, with a progress line per round on stderr when `show`;
+// `count_optimal`: SearchOptions::count_optimal.
+taskplan::SearchResult Certified(taskplan::FeasibilityOracle* oracle, bool lookahead, bool show,
+                                 bool count_optimal = false);
 
 // The certificate as JSON.
 nlohmann::ordered_json CertificateJson(const taskplan::Certificate& c);

@@ -49,12 +49,11 @@ PhysicsOracle::PhysicsOracle(const scene::SceneSpec& scene, motion::RelocationOp
                     sizeof(mjtNum) * static_cast<size_t>(3 * m->nv + m->nq + 6 * m->nbody + m->nu + m->na);
   snapshot_budget_ = MemoryLimit() > 0.0 ? static_cast<size_t>(MemoryLimit() * 1024.0 * 1024.0 / 4.0)
                                          : (size_t{1} << 30);
-  // everything the answers depend on: the scene file, the model composed from it (the arm
-  // model, the scene's defaults, its meshes) and every option
-  // (a scene made in memory, the generator's, has only its model)
-  uint64_t h = Fnv1a(scene.source_file.empty() ? std::string() : ReadFile(scene.source_file));
+  // everything the answers depend on: the model composed from the scene (every object, slot
+  // and p_t,f, the arm model, the scene's defaults, its meshes) and every option; not the
+  // scene file's bytes, so that editing its comments keeps its cache
   const scene::ComposedModel model = scene::ComposeMjcf(scene);
-  h = Fnv1a(model.xml, h);
+  uint64_t h = Fnv1a(model.xml);
   for (const auto& [name, bytes] : model.files) h = Fnv1a(bytes, Fnv1a(name, h));
   h = Fnv1a(SerializeOptions(options), h);
   hash_ = "scene:" + Hex(h);

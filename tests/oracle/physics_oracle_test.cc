@@ -5,7 +5,9 @@
 
 #include <algorithm>
 #include <filesystem>
+#include <fstream>
 #include <functional>
+#include <iterator>
 #include <set>
 
 #include "cli/plan_commands.h"
@@ -56,10 +58,11 @@ namespace {
 // What the blocker-guided search assumes of the motion layer, tested where the bundled scenes
 // reach (planning and STPIK check): monotonicity, one object at a time. At every feasible
 // prefix P, is an object feasible after P still feasible after P and any other object feasible
-// there? Scenario 2 is the one with a free object beside its chain (O10), and it is not: once
-// O5 is set down in its slot, the carry of O10 to the next free slot runs into it.
-TEST(PhysicsOracle, Scenario2BreaksMonotonicityWhereASetDownBlocksACarry) {
-  const scene::SceneSpec s = scene::LoadScene(DataPath("scenes/scenario2.yaml"));
+// there? The old arc layout of scenario 2 (arc_n10) has a free object beside its chain (O10),
+// and it is not: once O5 is set down in its slot, the carry of O10 to the next free slot runs
+// into it.
+TEST(PhysicsOracle, TheArcLayoutBreaksMonotonicityWhereASetDownBlocksACarry) {
+  const scene::SceneSpec s = scene::LoadScene(DataPath("scenes/arc_n10.yaml"));
   PhysicsOracle oracle(s, cli::RelocationOptionsOf(true), 2);
   std::vector<std::string> objects = oracle.Obstacles();
   objects.push_back(oracle.Target());
@@ -159,6 +162,25 @@ TEST(PhysicsOracle, ACacheKeyChangesWithTheSceneDefaults) {
   EXPECT_NE(PhysicsOracle(friction, o).ContentHash(), key);
 }
 
+// The key is the scene's content, not its file's bytes: a comment edited keeps it, an object
+// moved by a millimetre changes it.
+TEST(PhysicsOracle, ACacheKeyIgnoresTheScenesComments) {
+  const std::string dir = qtree::testing::TempDir("key");
+  std::ifstream in(DataPath("scenes/free_test.yaml"));
+  const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const motion::RelocationOptions o = cli::RelocationOptionsOf(true);
+  const auto key_of = [&](const std::string& name, const std::string& t) {
+    return PhysicsOracle(scene::LoadScene(qtree::testing::WriteFile(dir + "/" + name, t)), o).ContentHash();
+  };
+  const std::string key = key_of("a.yaml", text);
+  EXPECT_EQ(key_of("b.yaml", "# measured: a new figure\n" + text), key);
+  std::string moved = text;
+  const size_t at = moved.find("0.62, 0.38");
+  ASSERT_NE(at, std::string::npos);
+  moved.replace(at, 10, "0.621, 0.38");
+  EXPECT_NE(key_of("c.yaml", moved), key);
+}
+
 // A prefix is relocated once: its state is kept for every later question after it.
 TEST(PhysicsOracle, PrefixStatesAreReused) {
   const scene::SceneSpec s = Scene("scenario1");
@@ -198,7 +220,7 @@ TEST(PhysicsOracle, ATightSnapshotBudgetReplaysPrefixesToTheSameAnswers) {
 
 // Each computed call is recorded with the stage that refused it, from the typed result.
 TEST(PhysicsOracle, CallsAreRecordedByTheStageThatRefused) {
-  const scene::SceneSpec s = Scene("scenario3");
+  const scene::SceneSpec s = Scene("arc_n15");
   PhysicsOracle o(s, cli::RelocationOptionsOf(true));
   o.Ask({}, "O8");      // every approach blocked: planning
   o.Ask({}, "target");  // clear approaches held off in the check
