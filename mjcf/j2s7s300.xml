@@ -146,9 +146,9 @@
     <position name="act_joint_5" class="j2s7s300" joint="joint_5" kp="100" ctrlrange="-6.28318530718 6.28318530718" forcerange="-20 20"/>
     <position name="act_joint_6" class="j2s7s300" joint="joint_6" kp="100" ctrlrange="1.1345 5.1487" forcerange="-20 20"/>
     <position name="act_joint_7" class="j2s7s300" joint="joint_7" kp="100" ctrlrange="-6.28318530718 6.28318530718" forcerange="-20 20"/>
-    <position name="act_finger_1" class="j2s7s300" joint="finger_joint_1" kp="5" ctrlrange="0 1.51" forcerange="-1.5 1.5"/>
-    <position name="act_finger_2" class="j2s7s300" joint="finger_joint_2" kp="5" ctrlrange="0 1.51" forcerange="-1.5 1.5"/>
-    <position name="act_finger_3" class="j2s7s300" joint="finger_joint_3" kp="5" ctrlrange="0 1.51" forcerange="-1.5 1.5"/>
+    <position name="act_finger_1" class="j2s7s300" joint="finger_joint_1" kp="10" ctrlrange="0 1.51" forcerange="-2.4 2.4"/>
+    <position name="act_finger_2" class="j2s7s300" joint="finger_joint_2" kp="10" ctrlrange="0 1.51" forcerange="-2.4 2.4"/>
+    <position name="act_finger_3" class="j2s7s300" joint="finger_joint_3" kp="10" ctrlrange="0 1.51" forcerange="-2.4 2.4"/>
   </actuator>
 
   <keyframe>

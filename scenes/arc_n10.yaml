@@ -1,14 +1,15 @@
-# Scenario 2 (after the paper's Sect. 4): 10 obstacles around a green target cylinder.
+# The arc layout scenario 2 had before the scenarios became two-dimensional clutter, kept for
+# the tests and benchmarks that measure its structure: 10 obstacles around a green target cylinder.
 # Side grasps only, every object inside the arm's side-grasp band (0.50 .. 0.95 m from the base).
 # A chain on the arm's right (negative bearings): O4 and O5 flank the target's right side, O3
 # and O6 continue the arc. O1, O2 and O7 .. O9 crowd the left and stay put; O10, at the left
 # end, can be moved at any time (the alternatives).
-# Measured with the motion layer, physics on (`qtree scene analyze scenes/scenario2.yaml`):
+# Measured with the motion layer, physics on (`qtree scene analyze scenes/arc_n10.yaml`):
 #   unique optimum O6 -> O3 -> O5 -> O4 -> target (tree level 5, as in the paper), 4 feasible
 #   sequences of xi_t = 9864100 (the paper: 20), 136 oracle calls.
 #   Every move held by friction alone (no weld); in the hand at most 3.1 mm, 0.6 deg (slip, turn);
 #   placed upright within 0.1 deg.
-name: scenario2
+name: arc_n10
 table:
   size: [1.1, 1.8]
   center: [0.45, 0.0]

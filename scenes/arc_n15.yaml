@@ -1,14 +1,15 @@
-# Scenario 3 (after the paper's Sect. 4): 15 obstacles around a green target cylinder.
+# The arc layout scenario 3 had before the scenarios became two-dimensional clutter, kept for
+# the tests and benchmarks that measure its structure: 15 obstacles around a green target cylinder.
 # Side grasps only, every object inside the arm's side-grasp band (0.50 .. 0.95 m from the base).
 # A chain on the arm's right: O4, O5, O3, O6 and O7 in an arc from the target outwards; O1, O2
 # and eight more (O8 .. O15) crowd the left. Five slots on the 0.76 m ring: one per move of the
 # optimum (a zone can hold fewer objects than the scene has).
-# Measured with the motion layer, physics on (`qtree scene analyze scenes/scenario3.yaml`):
+# Measured with the motion layer, physics on (`qtree scene analyze scenes/arc_n15.yaml`):
 #   unique optimum O7 -> O6 -> O3 -> O5 -> O4 -> target (tree level 6, as in the paper),
 #   1 feasible sequence of xi_t = 3.55e12 (the paper: 20), 81 oracle calls.
 #   Every move held by friction alone (no weld); in the hand at most 3.6 mm, 0.7 deg (slip, turn);
 #   placed upright within 0.1 deg.
-name: scenario3
+name: arc_n15
 table:
   size: [1.1, 1.8]
   center: [0.45, 0.0]

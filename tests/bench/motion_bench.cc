@@ -14,7 +14,7 @@ std::string Scene(const char* name) { return std::string(QTREE_DATA_DIR) + "/sce
 // Scenario 3 at the start: O8 (in the crowd on the left) refused during planning, every
 // approach blocked; the target refused too, its clear headings failing the STPIK check.
 void Refused(benchmark::State& state, const char* object) {
-  const auto scene = qtree::scene::LoadScene(Scene("scenario3"));
+  const auto scene = qtree::scene::LoadScene(Scene("arc_n15"));
   qtree::sim::World world(scene);
   const Relocator relocator(scene, RelocationOptions{});
   bool feasible = true;
@@ -54,7 +54,7 @@ BENCHMARK(BM_FeasiblePlanningOnly)->Unit(benchmark::kMillisecond)->Iterations(5)
 // Scenario 3 at the start, as the oracle asks (free slots): O7 (the chain's free end) with
 // physics, and O6 (occluded by O7; its clear headings fail the STPIK check).
 void RelocateInScenario3(benchmark::State& state, const char* object, bool expect) {
-  const auto scene = qtree::scene::LoadScene(Scene("scenario3"));
+  const auto scene = qtree::scene::LoadScene(Scene("arc_n15"));
   const Relocator relocator(scene, RelocationOptions{});
   bool feasible = !expect;
   double simulated = 0.0;

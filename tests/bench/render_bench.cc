@@ -13,7 +13,7 @@
 namespace {
 
 void BM_RenderFrame(benchmark::State& state) {
-  const auto scene = qtree::scene::LoadScene(std::string(QTREE_DATA_DIR) + "/scenes/scenario3.yaml");
+  const auto scene = qtree::scene::LoadScene(std::string(QTREE_DATA_DIR) + "/scenes/arc_n15.yaml");
   qtree::sim::World world(scene);
   qtree::render::OffscreenRenderer renderer(world, static_cast<int>(state.range(0)), static_cast<int>(state.range(1)));
   renderer.set_shadows(state.range(2) != 0);
@@ -24,7 +24,7 @@ void BM_RenderFrame(benchmark::State& state) {
 BENCHMARK(BM_RenderFrame)->Args({640, 480, 1})->Args({480, 360, 1})->Args({480, 360, 0})->Unit(benchmark::kMillisecond)->MinTime(3.0)->UseRealTime();
 
 void BM_RenderAndEncode(benchmark::State& state) {
-  const auto scene = qtree::scene::LoadScene(std::string(QTREE_DATA_DIR) + "/scenes/scenario3.yaml");
+  const auto scene = qtree::scene::LoadScene(std::string(QTREE_DATA_DIR) + "/scenes/arc_n15.yaml");
   qtree::sim::World world(scene);
   qtree::render::OffscreenRenderer renderer(world, 480, 360);
   renderer.set_shadows(false);  // as render draws its frames

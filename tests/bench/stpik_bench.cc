@@ -7,7 +7,7 @@
 namespace {
 
 void BM_StpikSolve(benchmark::State& state) {
-  const auto scene = qtree::scene::LoadScene(std::string(QTREE_DATA_DIR) + "/scenes/scenario3.yaml");
+  const auto scene = qtree::scene::LoadScene(std::string(QTREE_DATA_DIR) + "/scenes/arc_n15.yaml");
   qtree::sim::World world(scene);
   qtree::sim::ArmKinematics kin(world);
   qtree::control::Stpik stpik(&kin, qtree::control::StpikOptions{});
@@ -28,7 +28,7 @@ BENCHMARK(BM_StpikSolve)->MinTime(2.0);
 
 // The worst case: 16 obstacles crowding the arm, each within reach of the clearance tasks.
 void BM_StpikSolveCrowded(benchmark::State& state) {
-  const auto scene = qtree::scene::LoadScene(std::string(QTREE_DATA_DIR) + "/scenes/scenario3.yaml");
+  const auto scene = qtree::scene::LoadScene(std::string(QTREE_DATA_DIR) + "/scenes/arc_n15.yaml");
   qtree::sim::World world(scene);
   qtree::sim::ArmKinematics kin(world);
   qtree::control::Stpik stpik(&kin, qtree::control::StpikOptions{});

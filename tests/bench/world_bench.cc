@@ -11,7 +11,7 @@ namespace {
 
 std::string ScenePath() {
   const char* env = std::getenv("QTREE_BENCH_SCENE");
-  return env ? env : std::string(QTREE_DATA_DIR) + "/scenes/scenario3.yaml";
+  return env ? env : std::string(QTREE_DATA_DIR) + "/scenes/arc_n15.yaml";
 }
 
 void BM_WorldStep(benchmark::State& state) {

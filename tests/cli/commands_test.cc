@@ -120,8 +120,9 @@ TEST(Cli, RelocateAnswersWithReasonAndBlockers) {
 }
 
 // The bundled scenarios have the structure their files claim: a unique optimum at the paper's
-// level, found by exhaustive search with the motion layer (planning and STPIK check, the same
-// answers as with physics for these scenes), with a known number of oracle calls.
+// level, found by exhaustive search with the motion layer (planning and STPIK check), with a
+// known number of oracle calls: scenario 1, and the arc layouts scenarios 2 and 3 had before
+// they became clutter (their exhaustive searches take minutes now: see the search below).
 TEST(Cli, SceneAnalyzeFindsTheBundledScenariosChains) {
   struct Expected {
     const char* scene;
@@ -130,8 +131,8 @@ TEST(Cli, SceneAnalyzeFindsTheBundledScenariosChains) {
   };
   const std::vector<Expected> all = {
       {"scenario1", {"O3", "O5", "O4", "target"}, 18},
-      {"scenario2", {"O6", "O3", "O5", "O4", "target"}, 136},
-      {"scenario3", {"O7", "O6", "O3", "O5", "O4", "target"}, 81}};
+      {"arc_n10", {"O6", "O3", "O5", "O4", "target"}, 136},
+      {"arc_n15", {"O7", "O6", "O3", "O5", "O4", "target"}, 81}};
   for (const Expected& e : all) {
     const auto r = RunQtree("scene analyze " + DataPath(std::string("scenes/") + e.scene + ".yaml") +
                                 " --no-physics --json",
@@ -276,34 +277,42 @@ TEST(Cli, SearchWithoutAFeasibleSequenceExitsOne) {
 }
 
 // The motion layer as the oracle (planning and STPIK check): the search finds each scenario's
-// optimum, as the exhaustive analysis does, in far fewer calls (18, 136, 81 there), and proves
-// it again breadth-first without assuming monotonicity, which scenario 2 breaks (O10 after O5):
-// the certificate says so.
+// optimum, as the exhaustive analysis does, in far fewer calls (18, 136 and 81 for scenario 1
+// and the arc layouts; the clutter of scenarios 2 and 3 has many routes, so its breadth-first
+// re-proof asks more), and proves it again breadth-first without assuming monotonicity, which
+// arc_n10 breaks (O10 after O5): the certificate says so.
 TEST(Cli, SearchOnTheBundledScenariosProvesTheirChains) {
-  const std::vector<std::pair<const char*, std::vector<std::string>>> all = {
-      {"scenario1", {"O3", "O5", "O4", "target"}},
-      {"scenario2", {"O6", "O3", "O5", "O4", "target"}},
-      {"scenario3", {"O7", "O6", "O3", "O5", "O4", "target"}}};
-  for (const auto& [scene, chain] : all) {
-    const auto r = RunQtree("plan " + DataPath(std::string("scenes/") + scene + ".yaml") +
+  struct Expected {
+    const char* scene;
+    std::vector<std::string> chain;
+    int max_calls;
+  };
+  const std::vector<Expected> all = {
+      {"scenario1", {"O3", "O5", "O4", "target"}, 30},
+      {"arc_n10", {"O6", "O3", "O5", "O4", "target"}, 30},
+      {"arc_n15", {"O7", "O6", "O3", "O5", "O4", "target"}, 30},
+      {"scenario2", {"O9", "O7", "O5", "O1", "target"}, 45},
+      {"scenario3", {"O2", "O5", "O11", "O7", "O14", "target"}, 102}};
+  for (const Expected& e : all) {
+    const auto r = RunQtree("plan " + DataPath(std::string("scenes/") + e.scene + ".yaml") +
                                 " --policy search --no-physics --json --quiet",
-                            std::string("search_") + scene);
-    ASSERT_EQ(r.exit_code, 0) << scene << ": " << r.err;
+                            std::string("search_") + e.scene);
+    ASSERT_EQ(r.exit_code, 0) << e.scene << ": " << r.err;
     const auto j = nlohmann::json::parse(r.out);
-    EXPECT_EQ(j["sequence"].get<std::vector<std::string>>(), chain) << scene;
-    EXPECT_TRUE(j["certificate"]["proven"].get<bool>()) << scene;
-    EXPECT_EQ(j["certificate"]["method"], "level_bfs") << scene;
-    EXPECT_EQ(j["certificate"]["assumptions"], nlohmann::json::array({"sound_blockers"})) << scene;
-    EXPECT_FALSE(j["certificate"]["assumptions_by_construction"].get<bool>()) << scene;
+    EXPECT_EQ(j["sequence"].get<std::vector<std::string>>(), e.chain) << e.scene;
+    EXPECT_TRUE(j["certificate"]["proven"].get<bool>()) << e.scene;
+    EXPECT_EQ(j["certificate"]["method"], "level_bfs") << e.scene;
+    EXPECT_EQ(j["certificate"]["assumptions"], nlohmann::json::array({"sound_blockers"})) << e.scene;
+    EXPECT_FALSE(j["certificate"]["assumptions_by_construction"].get<bool>()) << e.scene;
     const auto& violations = j["certificate"]["violations"];
-    if (std::string(scene) == "scenario2") {
+    if (std::string(e.scene) == "arc_n10") {
       ASSERT_EQ(violations.size(), 1u);
       EXPECT_EQ(violations[0].get<std::string>().rfind("O10: monotonicity", 0), 0u) << violations;
-    } else {
-      EXPECT_TRUE(violations.empty()) << scene << ": " << violations;
+    } else if (std::string(e.scene).rfind("arc_", 0) == 0 || std::string(e.scene) == "scenario1") {
+      EXPECT_TRUE(violations.empty()) << e.scene << ": " << violations;
     }
-    EXPECT_LE(j["oracle_calls"].get<int>(), 30) << scene;
-    EXPECT_EQ(j["steps"].size(), chain.size()) << scene;  // where every object stood after each
+    EXPECT_LE(j["oracle_calls"].get<int>(), e.max_calls) << e.scene;
+    EXPECT_EQ(j["steps"].size(), e.chain.size()) << e.scene;  // where every object stood after each
   }
 }
 

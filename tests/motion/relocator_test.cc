@@ -294,8 +294,8 @@ TEST_P(ScenarioChain, TargetIsOccludedUntilItsOptimalSequenceIsRelocated) {
 
 INSTANTIATE_TEST_SUITE_P(Bundled, ScenarioChain,
                          ::testing::Values(Chain{"scenario1", {"O3", "O5", "O4"}},
-                                           Chain{"scenario2", {"O6", "O3", "O5", "O4"}},
-                                           Chain{"scenario3", {"O7", "O6", "O3", "O5", "O4"}}),
+                                           Chain{"scenario2", {"O9", "O7", "O5", "O1"}},
+                                           Chain{"scenario3", {"O2", "O5", "O11", "O7", "O14"}}),
                          [](const auto& info) { return std::string(info.param.scene); });
 
 // Free slots: the target goes to p_t,f; a slot with an object on it is skipped; with every slot
