@@ -107,7 +107,7 @@ class PhysicsOracle : public taskplan::FeasibilityOracle {
   // The state after feasible prefixes, at most snapshot_budget_ bytes of them (the start's is
   // always kept): past it the least recently used is dropped, and reaching that prefix again
   // relocates its last moves anew from the longest prefix kept (the same answers: every move
-  // starts from a restored full copy of the physics state either way).
+  // starts from a restored copy of the physics state either way).
   std::map<std::string, Kept> after_;
   uint64_t uses_ = 0;
   size_t snapshot_bytes_ = 0;   // one snapshot's size (B)

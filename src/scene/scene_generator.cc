@@ -177,17 +177,15 @@ SceneSpec GenerateChainScene(int n, int level, uint64_t seed) {
     placed.push_back(DrawObstacle(rng, row, b0 + along / row));
     if (static_cast<int>(placed.size()) < n && k > chain + 1) placed.push_back(DrawObstacle(rng, row, b0 - along / row));
   }
-  // names shuffled, so that the optimum is not read off them
+  // names shuffled, so that the optimum is not read off them; listed by name
   std::vector<int> names(n);
   for (int i = 0; i < n; ++i) names[i] = i + 1;
   for (int i = n - 1; i > 0; --i) std::swap(names[i], names[rng.UniformIndex(i + 1)]);
+  s.obstacles.resize(n);
   for (int i = 0; i < n; ++i) {
     placed[i].name = "O" + std::to_string(names[i]);
-    s.obstacles.push_back(placed[i]);
+    s.obstacles[names[i] - 1] = placed[i];
   }
-  std::sort(s.obstacles.begin(), s.obstacles.end(), [](const ObjectSpec& a, const ObjectSpec& b) {
-    return std::stoi(a.name.substr(1)) < std::stoi(b.name.substr(1));
-  });
   s.target_place = polar(0.64, b0 - (chain + 1) * spacing / ring);
   // slots at the sides and behind the arm, past everything placed, alternating right and left,
   // as many as relocations can use (at least the optimum's)
