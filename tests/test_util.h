@@ -39,6 +39,11 @@ inline std::string WriteFile(const std::string& path, const std::string& text) {
   return path;
 }
 
+inline std::string ReadFile(const std::string& path) {
+  std::ifstream f(path);
+  return std::string((std::istreambuf_iterator<char>(f)), std::istreambuf_iterator<char>());
+}
+
 // Result of running the qtree executable.
 struct CommandResult {
   int exit_code = -1;

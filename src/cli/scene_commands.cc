@@ -45,9 +45,11 @@ int SceneCheck(const std::string& path, bool json) {
     j["settle_seconds"] = report.seconds;
     j["bodies"] = world.model()->nbody;
     j["dofs"] = world.model()->nv;
-    for (const sim::RestingObject& o : report.objects) {
+    for (size_t i = 0; i < report.objects.size(); ++i) {
+      const sim::RestingObject& o = report.objects[i];
       j["objects"].push_back({{"name", o.name},
                               {"target", o.name == s.target.name},
+                              {"fixture", s.Objects()[i]->is_fixture},
                               {"distance_from_base", o.distance_from_base},
                               {"moved", o.moved},
                               {"tilt_deg", o.tilt * kRadToDeg},
@@ -56,8 +58,8 @@ int SceneCheck(const std::string& path, bool json) {
     j["arm_contacts"] = report.arm_contacts.size();
     std::cout << j.dump(2) << "\n";
   } else {
-    std::printf("scene %s (%s): %zu obstacles, target '%s', %d bodies, %d dofs\n", s.name.c_str(),
-                path.c_str(), s.obstacles.size(), s.target.name.c_str(), world.model()->nbody,
+    std::printf("scene %s (%s): %zu obstacles, %zu fixtures, target '%s', %d bodies, %d dofs\n", s.name.c_str(),
+                path.c_str(), s.obstacles.size(), s.fixtures.size(), s.target.name.c_str(), world.model()->nbody,
                 world.model()->nv);
     std::printf("settled %.1f s with the arm holding home\n", report.seconds);
     std::printf("  %-10s %-8s %10s %10s %9s  %s\n", "object", "shape", "base [m]", "moved [mm]",
@@ -67,7 +69,7 @@ int SceneCheck(const std::string& path, bool json) {
       std::string touching;
       for (const std::string& t : o.touching) touching += (touching.empty() ? "" : ", ") + (t == "world" ? std::string("table") : t);
       std::printf("  %-10s %-8s %10.3f %10.2f %9.2f  %s\n", o.name.c_str(),
-                  scene::ShapeName(s.Objects()[i]->shape), o.distance_from_base, o.moved * 1e3,
+                  s.Objects()[i]->is_fixture ? "fixture" : scene::ShapeName(s.Objects()[i]->shape), o.distance_from_base, o.moved * 1e3,
                   o.tilt * kRadToDeg, touching.c_str());
     }
     std::printf("arm contacts with objects or table: %zu\n", report.arm_contacts.size());
@@ -161,10 +163,13 @@ int SceneGenerate(int obstacles, uint64_t seed, const std::string& out) {
 int Relocate(const std::string& path, const std::string& object, const taskplan::Sequence& prefix,
              bool json, bool no_physics) {
   const scene::SceneSpec s = scene::LoadScene(path);
-  for (const std::string& name : prefix) {
-    if (s.Find(name) == nullptr) throw InputError("--after: no object named '" + name.substr(0, 64) + "' in " + path);
-  }
-  if (s.Find(object) == nullptr) throw InputError("--object: no object named '" + object.substr(0, 64) + "' in " + path);
+  auto movable = [&](const char* option, const std::string& name) {
+    const scene::ObjectSpec* o = s.Find(name);
+    if (o == nullptr) throw InputError(std::string(option) + ": no object named '" + name.substr(0, 64) + "' in " + path);
+    if (o->is_fixture) throw InputError(std::string(option) + ": '" + name + "' is a fixture of " + path + "; it is never relocated");
+  };
+  for (const std::string& name : prefix) movable("--after", name);
+  movable("--object", object);
   PhysicsOracle oracle(s, RelocationOptionsOf(no_physics), 1);
   const taskplan::Answer a = oracle.Ask(prefix, object);
   const motion::Relocation& r = oracle.last();

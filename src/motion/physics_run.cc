@@ -70,9 +70,7 @@ std::vector<std::string> OutOfReach(const sim::World& world, sim::ArmKinematics&
 scene::SceneSpec WithFixed(const scene::SceneSpec& scene, const sim::World& world,
                            const std::vector<std::string>& names) {
   scene::SceneSpec out = scene;
-  std::vector<scene::ObjectSpec*> objects = {&out.target};
-  for (scene::ObjectSpec& o : out.obstacles) objects.push_back(&o);
-  for (scene::ObjectSpec* o : objects) {
+  for (scene::ObjectSpec* o : out.MutableObjects()) {
     if (std::find(names.begin(), names.end(), o->name) == names.end()) continue;
     const int b = world.BodyId(o->name);
     const std::array<double, 3> p = world.BodyPosition(b);

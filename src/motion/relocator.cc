@@ -121,12 +121,22 @@ Relocation Relocator::Relocate(sim::World& world, const std::string& object,
     unknown.detail = "no object named '" + object + "'";
     return unknown;
   }
+  if (spec->is_fixture) {
+    Relocation fixture;
+    fixture.status = RelocationStatus::kUnknownObject;
+    fixture.refused_at = Stage::kPlanning;
+    fixture.detail = "'" + object + "' is a fixture: it is never relocated";
+    return fixture;
+  }
+  // a fixture stays where it is: an approach it is in the way of never opens
+  std::set<std::string> fixed = settled;
+  for (const scene::ObjectSpec& f : scene_.fixtures) fixed.insert(f.name);
   if (kin_ == nullptr || kin_world_ != world.id()) {
     kin_ = std::make_shared<sim::ArmKinematics>(world);
     kin_world_ = world.id();
   }
   PhysicalStages stages(scene_, options_, world, *kin_, *spec);
-  Relocation r = SearchRelocation(stages, destinations, settled, {options_.physics, options_.physics_attempts});
+  Relocation r = SearchRelocation(stages, destinations, fixed, {options_.physics, options_.physics_attempts});
   if (r.feasible) {
     r.record = stages.TakeRecord();
     r.grip = stages.grip();

@@ -245,7 +245,7 @@ std::string AddObjects(XMLElement* world, const SceneSpec& s) {
 void AddWelds(XMLElement* root, const SceneSpec& s) {
   XMLElement* equality = Child(root, "equality");
   for (const ObjectSpec* o : s.Objects()) {
-    if (o->fixed) continue;
+    if (o->fixed || o->is_fixture) continue;
     XMLElement* weld = equality->InsertNewChildElement("weld");
     weld->SetAttribute("name", ("hold_" + o->name).c_str());
     weld->SetAttribute("body1", "j2s7s300_link_7");

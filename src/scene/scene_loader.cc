@@ -93,12 +93,16 @@ void ReadMesh(MapReader& r, const fs::path& scene_dir, ObjectSpec* o_ptr) {
   }
 }
 
-// Reads one object (target or obstacle) from its map.
+// What an object is in the scene.
+enum class Role { kTarget, kObstacle, kFixture };
 
-ObjectSpec ReadObject(const YAML::Node& node, const std::string& what, bool is_target,
+// Reads one object from its map.
+ObjectSpec ReadObject(const YAML::Node& node, const std::string& what, Role role,
                       const fs::path& scene_dir, ProblemList* problems) {
+  const bool is_target = role == Role::kTarget;
   ObjectSpec o;
   o.is_target = is_target;
+  o.is_fixture = role == Role::kFixture;
   o.line = node.Mark().line + 1;
   MapReader r(node, what, problems);
   if (!r.ok()) return o;
@@ -138,13 +142,15 @@ ObjectSpec ReadObject(const YAML::Node& node, const std::string& what, bool is_t
   std::vector<double> xy = r.Numbers("position", 2);
   o.xy = {xy[0], xy[1]};
   o.yaw = r.Number("yaw", 0.0, true);
-  o.mass = r.Number("mass", 0.2, true);
+  // a fixture's default: a heavy thing, as it should stand still when brushed
+  o.mass = r.Number("mass", o.is_fixture ? 2.0 : 0.2, true);
   Positive(r, "mass", o.mass);
   InRange(r, "mass", o.mass, 0.001, 5.0);
   o.friction = r.Number("friction", 1.0, true);
   InRange(r, "friction", o.friction, 0.05, 3.0);
   o.rgba = ReadColor(r, is_target ? std::array<double, 4>{0.15, 0.75, 0.2, 1.0}
-                                  : std::array<double, 4>{0.8, 0.15, 0.15, 1.0});
+                     : o.is_fixture ? std::array<double, 4>{0.55, 0.42, 0.3, 1.0}
+                                    : std::array<double, 4>{0.8, 0.15, 0.15, 1.0});
   if (!is_target) r.Finish();
   return o;
 }
@@ -261,11 +267,12 @@ void CheckLayout(const SceneSpec& s) {
 
   double largest_obstacle = 0.0;
   for (const ObjectSpec* o : objects) {
-    if (!o->is_target) largest_obstacle = std::max(largest_obstacle, o->FootprintRadius());
+    if (!o->is_target && !o->is_fixture) largest_obstacle = std::max(largest_obstacle, o->FootprintRadius());
     const Footprint f = FootprintOf(*o, o->xy[0], o->xy[1]);
     if (!OnTable(s.table, f, 0.0)) add(o->line, "object '" + o->name + "' is off the table top");
     const double reach = std::hypot(o->xy[0] - s.robot_xy[0], o->xy[1] - s.robot_xy[1]);
-    if (reach > kArmReach || reach < kArmMinReach) {
+    // a fixture is never grasped: it may stand anywhere on the table
+    if (!o->is_fixture && (reach > kArmReach || reach < kArmMinReach)) {
       add(o->line, "object '" + o->name + "' is " + Fmt(reach) +
                        " m from the arm base; expected " + Fmt(kArmMinReach) + " to " +
                        Fmt(kArmReach) + " m (the arm's side-grasp reach)");
@@ -317,9 +324,10 @@ void CheckLayout(const SceneSpec& s) {
   const double reach =
       std::hypot(s.target_place[0] - s.robot_xy[0], s.target_place[1] - s.robot_xy[1]);
   if (reach > kArmReach || reach < kArmMinReach) add(tl, "target place p_t,f is out of reach");
-  for (const ObjectSpec& o : s.obstacles) {
-    if (Gap(place, FootprintOf(o, o.xy[0], o.xy[1])) < kMinGap) {
-      add(tl, "target place p_t,f collides with obstacle '" + o.name + "'");
+  for (const ObjectSpec* o : objects) {
+    if (!o->is_target && Gap(place, FootprintOf(*o, o->xy[0], o->xy[1])) < kMinGap) {
+      add(tl, std::string("target place p_t,f collides with ") + (o->is_fixture ? "fixture" : "obstacle") +
+                  " '" + o->name + "'");
     }
   }
   for (size_t k = 0; k < slot_prints.size(); ++k) {
@@ -362,7 +370,7 @@ void ReadRobot(MapReader& r, ProblemList* problems, SceneSpec* s) {
 // The target and its final place.
 void ReadTarget(MapReader& r, ProblemList* problems, const fs::path& dir, SceneSpec* s) {
   if (YAML::Node n = r.Child("target", true); n.IsDefined()) {
-    s->target = ReadObject(n, "target", true, dir, problems);
+    s->target = ReadObject(n, "target", Role::kTarget, dir, problems);
     MapReader t(n, "target", problems);
     if (t.ok()) {
       for (const char* k : {"name", "shape", "radius", "height", "size", "mesh", "scale", "bound",
@@ -377,31 +385,38 @@ void ReadTarget(MapReader& r, ProblemList* problems, const fs::path& dir, SceneS
   }
 }
 
-// The obstacles, their names unique (the target's included).
-void ReadObstacles(MapReader& r, ProblemList* problems, const fs::path& dir, SceneSpec* s) {
-  std::map<std::string, int> names;
-  if (!s->target.name.empty()) names[s->target.name] = s->target.line;
-  if (YAML::Node n = r.Child("obstacles", true); n.IsDefined()) {
+// A list of objects (`key`: obstacles or fixtures), their names unique among all objects
+// (`names`: the ones read before, with their lines).
+void ReadObjectList(MapReader& r, const char* key, Role role, bool required, ProblemList* problems,
+                    const fs::path& dir, std::map<std::string, int>* names, std::vector<ObjectSpec>* out) {
+  if (YAML::Node n = r.Child(key, required); n.IsDefined()) {
     if (!n.IsSequence() || n.size() == 0) {
-      r.ProblemAt(n, "obstacles: expected a non-empty list of objects");
+      r.ProblemAt(n, std::string(key) + ": expected a non-empty list of objects");
     } else if (n.size() > kMaxObstacles) {
-      r.ProblemAt(n, Format("obstacles: %zu objects; expected at most %zu", n.size(), kMaxObstacles));
+      r.ProblemAt(n, Format("%s: %zu objects; expected at most %zu", key, n.size(), kMaxObstacles));
     } else {
       for (size_t i = 0; i < n.size(); ++i) {
-        ObjectSpec o = ReadObject(n[i], "obstacles[" + std::to_string(i) + "]", false, dir,
-                                  problems);
+        ObjectSpec o = ReadObject(n[i], std::string(key) + "[" + std::to_string(i) + "]", role, dir, problems);
         if (!o.name.empty()) {
-          auto [it, fresh] = names.emplace(o.name, o.line);
+          auto [it, fresh] = names->emplace(o.name, o.line);
           if (!fresh) {
             problems->Add(o.line - 1, -1, "duplicate object name '" + o.name +
                                              "' (first used on line " +
                                              std::to_string(it->second) + ")");
           }
         }
-        s->obstacles.push_back(std::move(o));
+        out->push_back(std::move(o));
       }
     }
   }
+}
+
+// The obstacles and the fixtures (optional), their names unique (the target's included).
+void ReadObstacles(MapReader& r, ProblemList* problems, const fs::path& dir, SceneSpec* s) {
+  std::map<std::string, int> names;
+  if (!s->target.name.empty()) names[s->target.name] = s->target.line;
+  ReadObjectList(r, "obstacles", Role::kObstacle, true, problems, dir, &names, &s->obstacles);
+  ReadObjectList(r, "fixtures", Role::kFixture, false, problems, dir, &names, &s->fixtures);
 }
 
 // The relocation zone: explicit slots, or a region filled with a grid of slots.

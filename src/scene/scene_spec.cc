@@ -23,6 +23,14 @@ double ObjectSpec::FootprintRadius() const {
 std::vector<const ObjectSpec*> SceneSpec::Objects() const {
   std::vector<const ObjectSpec*> all{&target};
   for (const ObjectSpec& o : obstacles) all.push_back(&o);
+  for (const ObjectSpec& o : fixtures) all.push_back(&o);
+  return all;
+}
+
+std::vector<ObjectSpec*> SceneSpec::MutableObjects() {
+  std::vector<ObjectSpec*> all{&target};
+  for (ObjectSpec& o : obstacles) all.push_back(&o);
+  for (ObjectSpec& o : fixtures) all.push_back(&o);
   return all;
 }
 

@@ -12,7 +12,7 @@ enum class Shape { kCylinder, kBox, kMesh };
 
 const char* ShapeName(Shape shape);
 
-// A movable object on the table (the target or an obstacle).
+// An object on the table: the target, an obstacle (movable), or a fixture (never relocated).
 struct ObjectSpec {
   std::string name;
   Shape shape = Shape::kCylinder;
@@ -30,6 +30,10 @@ struct ObjectSpec {
   double friction = 1.0;                // sliding friction coefficient
   std::array<double, 4> rgba = {0.8, 0.2, 0.2, 1.0};
   bool is_target = false;
+  // A fixture (a wall, a bolted stand, a crate too heavy to lift) is simulated and planned
+  // around like any object, but never relocated: no sequence moves it, and an approach it is in
+  // the way of stays closed.
+  bool is_fixture = false;
   int line = 0;                         // 1-based line in the scene file, for messages
   // Composed without a free joint, at `fixed_pose` (position x, y, z and quaternion w, x, y,
   // z of its body): for a physics world that simulates only what a move can touch.
@@ -86,14 +90,16 @@ struct SceneSpec {
   std::array<double, 2> target_place = {0, 0};  // final place p_t,f on the table (m)
   int target_place_line = 0;                    // 1-based line of p_t,f in the file
   std::vector<ObjectSpec> obstacles;
+  std::vector<ObjectSpec> fixtures;
   RelocationZoneSpec zone;
   std::vector<CameraSpec> cameras;
   PhysicsSpec physics;
   int render_width = 640;   // off-screen buffer size composed into the model (px)
   int render_height = 480;
 
-  // Target then obstacles, in file order.
+  // Target, obstacles, then fixtures, in file order.
   std::vector<const ObjectSpec*> Objects() const;
+  std::vector<ObjectSpec*> MutableObjects();
   // The object of that name, or nullptr.
   const ObjectSpec* Find(const std::string& name) const;
   // World position of an object's centre when resting on the table.

@@ -4,7 +4,9 @@
 #include <gtest/gtest.h>
 #include <mujoco/mujoco.h>
 
+#include <algorithm>
 #include <cmath>
+#include <string>
 #include <set>
 
 #include "motion/workspace_scene.h"
@@ -161,6 +163,44 @@ TEST_F(FreeTest, TheOccludedTargetBecomesFeasibleOnceItsBlockerIsMoved) {
   EXPECT_TRUE(after.feasible) << StatusName(after.status) << ": " << after.detail;
   const auto p = world.BodyPosition(world.BodyId("target"));
   EXPECT_LT(std::hypot(p[0] - scene_.target_place[0], p[1] - scene_.target_place[1]), 0.02);
+}
+
+// The same scene with B, in front of the target, made a fixture: it is never relocated, and
+// no blocker set names it (an approach it is in the way of stays closed).
+TEST(Fixtures, AFixtureIsNeverRelocatedNorNamedAsABlocker) {
+  std::string text = qtree::testing::ReadFile(DataPath("scenes/free_test.yaml"));
+  const std::string b = "  - {name: B, shape: box, size: [0.05, 0.05, 0.15], position: [0.67, 0.0], mass: 0.3}\n";
+  const size_t at = text.find(b);
+  ASSERT_NE(at, std::string::npos);
+  text.erase(at, b.size());
+  text.replace(text.find("relocation_zone:"), 16, "fixtures:\n" + b + "relocation_zone:");
+  const scene::SceneSpec fixed = scene::LoadScene(qtree::testing::WriteFile(
+      qtree::testing::TempDir("fixture") + "/free_test.yaml", text));
+  ASSERT_EQ(fixed.obstacles.size(), 1u);
+  ASSERT_EQ(fixed.fixtures.size(), 1u);
+  const scene::SceneSpec movable = scene::LoadScene(DataPath("scenes/free_test.yaml"));
+  RelocationOptions planning;
+  planning.physics = false;
+  // with B an obstacle, moving B alone opens an approach to the target
+  {
+    sim::World world(movable);
+    const Relocation r = Relocator(movable, planning).Relocate(world, "target", movable.target_place);
+    ASSERT_FALSE(r.feasible);
+    EXPECT_NE(std::find(r.blockers.begin(), r.blockers.end(), std::vector<std::string>{"B"}), r.blockers.end());
+  }
+  sim::World world(fixed);
+  const auto start = ObjectPositions(world, fixed);
+  Relocator relocator(fixed, planning);
+  const Relocation r = relocator.Relocate(world, "target", fixed.target_place);
+  for (const auto& set : r.blockers) EXPECT_EQ(std::count(set.begin(), set.end(), "B"), 0);
+  const Relocation take_b = relocator.Relocate(world, "B", fixed.zone.slots[0]);
+  EXPECT_FALSE(take_b.feasible);
+  EXPECT_EQ(take_b.status, RelocationStatus::kUnknownObject);
+  EXPECT_NE(take_b.detail.find("fixture"), std::string::npos) << take_b.detail;
+  // in physics, B is a body like any other (it could be pushed), and it stood still
+  EXPECT_GE(world.model()->body_jntadr[world.BodyId("B")], 0);
+  const auto p = world.BodyPosition(world.BodyId("B"));
+  EXPECT_LT(std::hypot(p[0] - start.at("B")[0], p[1] - start.at("B")[1]), 1e-6);
 }
 
 TEST_F(FreeTest, BlockersAreSound) {

@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <regex>
 
 #include "common/error.h"
@@ -145,6 +146,39 @@ TEST(SceneLoader, RefusesOverlapsOffTableAndOutOfReach) {
                          "off the table"));
   EXPECT_TRUE(HasProblem(LoadBad("position: [0.74, 0.12]", "position: [0.4, 0.12]"), 17,
                          "arm's side-grasp reach"));
+}
+
+// Fixtures: planned around and simulated, never relocated; they may stand anywhere on the table
+// (no reach band), but not on an object, a slot or the target's place.
+TEST(SceneLoader, ReadsFixturesAndChecksTheirPlaces) {
+  const std::string wall = "relocation_zone:";
+  const std::string with =
+      "fixtures:\n  - {name: wall, shape: box, size: [0.05, 0.3, 0.2], position: [0.25, -0.3]}\n"
+      "relocation_zone:";  // 19
+  std::string text = kGood;
+  text.replace(text.find(wall), wall.size(), with);
+  const SceneSpec s = LoadScene(WriteFile(TempDir("fixture") + "/fixture.yaml", text));
+  ASSERT_EQ(s.fixtures.size(), 1u);
+  EXPECT_TRUE(s.fixtures[0].is_fixture);
+  EXPECT_FALSE(s.obstacles[0].is_fixture);
+  EXPECT_EQ(s.fixtures[0].line, 19);
+  EXPECT_DOUBLE_EQ(s.fixtures[0].mass, 2.0);  // heavy unless told
+  EXPECT_EQ(s.Objects().size(), 4u);
+  EXPECT_EQ(s.Find("wall"), &s.fixtures[0]);
+  // 0.39 m from the base: out of the grasp band, which a fixture does not need
+  EXPECT_NEAR(std::hypot(s.fixtures[0].xy[0], s.fixtures[0].xy[1]), 0.39, 0.001);
+
+  EXPECT_TRUE(HasProblem(LoadBad(wall, "fixtures:\n  - {name: A, shape: box, size: [0.05, 0.3, 0.2], position: [0.25, -0.3]}\n" + wall),
+                         19, "duplicate object name 'A'"));
+  EXPECT_TRUE(HasProblem(LoadBad(wall, "fixtures:\n  - {name: W, shape: box, size: [0.05, 0.3, 0.2], position: [0.66, 0.05]}\n" + wall),
+                         19, "objects 'A' and 'W' overlap"));
+  EXPECT_TRUE(HasProblem(LoadBad(wall, "fixtures:\n  - {name: W, shape: box, size: [0.1, 0.1, 0.2], position: [0.5, -0.45]}\n" + wall),
+                         14, "p_t,f collides with fixture 'W'"));
+  EXPECT_TRUE(HasProblem(LoadBad(wall, "fixtures:\n  - {name: W, shape: box, size: [0.1, 0.1, 0.2], position: [0.4, 0.55]}\n" + wall),
+                         21, "relocation slot 1 overlaps object 'W'"));
+  EXPECT_TRUE(HasProblem(LoadBad(wall, "fixtures: []\n" + wall), 18, "fixtures: expected a non-empty list"));
+  EXPECT_TRUE(HasProblem(LoadBad(wall, "fixtures:\n  - {name: W, shape: box, size: [0.1, 0.1, 0.2], position: [0.25, -0.3], grip: 1}\n" + wall),
+                         19, "grip"));
 }
 
 TEST(SceneLoader, RefusesAnEmptyZoneAndBadSlotsWithTheirLines) {
