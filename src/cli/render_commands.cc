@@ -294,8 +294,22 @@ render::Image Overview(const scene::SceneSpec& s, const taskplan::Sequence& sequ
     d.lines.push_back(std::move(line));
   }
   d.caption = "plan overview: " + Joined(sequence, " -> ");
+  // framed on what the plan concerns: the base, every object where it stood, the paths and
+  // their ends, with room for the labels (not the whole table, which may surround the arm)
+  std::array<double, 2> lo = s.robot_xy, hi = s.robot_xy;
+  auto take = [&](double x, double y) {
+    lo = {std::min(lo[0], x), std::min(lo[1], y)};
+    hi = {std::max(hi[0], x), std::max(hi[1], y)};
+  };
+  for (const scene::ObjectSpec* o : s.Objects()) take(o->xy[0], o->xy[1]);
+  for (const render::Decorations::Polyline& line : d.lines) {
+    for (const auto& p : line.points) take(p[0], p[1]);
+  }
+  const double half = 0.5 * std::max(hi[0] - lo[0], hi[1] - lo[1]) + 0.15;
+  const double fovy = w.model()->vis.global.fovy * M_PI / 180.0;
+  const double distance = half / std::tan(0.5 * fovy);
   return render::OffscreenRenderer(w, size, size)
-      .RenderFromAbove(w, {{s.table.center[0], s.table.center[1], s.table.height}, 2.2}, d);
+      .RenderFromAbove(w, {{0.5 * (lo[0] + hi[0]), 0.5 * (lo[1] + hi[1]), s.table.height}, distance}, d);
 }
 
 }  // namespace

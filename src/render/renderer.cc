@@ -150,7 +150,7 @@ Image OffscreenRenderer::RenderFromAbove(const sim::World& world, const TopView&
   for (int k = 0; k < 3; ++k) cam.lookat[k] = view.center[k];
   cam.distance = view.height;
   cam.elevation = -90.0;
-  cam.azimuth = 90.0;  // +x up in the picture, +y to the left
+  cam.azimuth = 90.0;  // +x to the right in the picture, +y up
   return Draw(world, &cam, decorations);
 }
 

@@ -121,18 +121,21 @@ TEST(Cli, RelocateAnswersWithReasonAndBlockers) {
 
 // The bundled scenarios have the structure their files claim: a unique optimum at the paper's
 // level, found by exhaustive search with the motion layer (planning and STPIK check), with a
-// known number of oracle calls: scenario 1, and the arc layouts scenarios 2 and 3 had before
-// they became clutter (their exhaustive searches take minutes now: see the search below).
+// known number of oracle calls and of feasible sequences: scenario 1 (15, where the paper's has
+// 10: its two objects apart from the chain can be moved at any time, the second after the
+// first), and the arc layouts scenarios 2 and 3 had before they became clutter (the clutter's
+// exhaustive searches take minutes: see the search below).
 TEST(Cli, SceneAnalyzeFindsTheBundledScenariosChains) {
   struct Expected {
     const char* scene;
     std::vector<std::string> optimal;
     int calls;
+    int feasible;
   };
   const std::vector<Expected> all = {
-      {"scenario1", {"O3", "O5", "O4", "target"}, 18},
-      {"arc_n10", {"O6", "O3", "O5", "O4", "target"}, 136},
-      {"arc_n15", {"O7", "O6", "O3", "O5", "O4", "target"}, 81}};
+      {"scenario1", {"O3", "O5", "O4", "target"}, 83, 15},
+      {"arc_n10", {"O6", "O3", "O5", "O4", "target"}, 136, 4},
+      {"arc_n15", {"O7", "O6", "O3", "O5", "O4", "target"}, 81, 1}};
   for (const Expected& e : all) {
     const auto r = RunQtree("scene analyze " + DataPath(std::string("scenes/") + e.scene + ".yaml") +
                                 " --no-physics --json",
@@ -143,6 +146,7 @@ TEST(Cli, SceneAnalyzeFindsTheBundledScenariosChains) {
     EXPECT_EQ(j["optimal_level"].get<int>(), static_cast<int>(e.optimal.size())) << e.scene;
     EXPECT_EQ(j["optimal_sequences"].get<int>(), 1) << e.scene;
     EXPECT_EQ(j["oracle_calls"].get<int>(), e.calls) << e.scene;
+    EXPECT_EQ(j["feasible_sequences"].get<int>(), e.feasible) << e.scene;
     EXPECT_FALSE(j["truncated"].get<bool>());
     EXPECT_NE(r.err.find("analyze: done"), std::string::npos) << r.err;  // progress on stderr
     EXPECT_NE(r.err.find("calls feasible"), std::string::npos) << r.err;  // wall time by outcome
@@ -277,7 +281,7 @@ TEST(Cli, SearchWithoutAFeasibleSequenceExitsOne) {
 }
 
 // The motion layer as the oracle (planning and STPIK check): the search finds each scenario's
-// optimum, as the exhaustive analysis does, in far fewer calls (18, 136 and 81 for scenario 1
+// optimum, as the exhaustive analysis does, in far fewer calls (83, 136 and 81 for scenario 1
 // and the arc layouts; the clutter of scenarios 2 and 3 has many routes, so its breadth-first
 // re-proof asks more), and proves it again breadth-first without assuming monotonicity, which
 // arc_n10 breaks (O10 after O5): the certificate says so.

@@ -67,8 +67,8 @@ TEST_F(RenderScene, TheTargetShowsInItsColourWhereItProjects) {
   const uint8_t* px = image.At(u, v);
   EXPECT_GT(px[1], px[0] + 40) << "rgb " << int(px[0]) << " " << int(px[1]) << " " << int(px[2]);
   EXPECT_GT(px[1], px[2] + 40);
-  // and an obstacle (red) where O1 projects
-  const auto o1 = scene_.RestingCenter(*scene_.Find("O1"));
+  // and an obstacle (red) where O4, beside the target on the camera's side, projects
+  const auto o1 = scene_.RestingCenter(*scene_.Find("O4"));
   const auto [u1, v1] = Project(world_, "front", 320, 240, {o1[0], o1[1], o1[2] + 0.03});
   const uint8_t* red = image.At(u1, v1);
   EXPECT_GT(red[0], red[1] + 40);

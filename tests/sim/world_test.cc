@@ -21,7 +21,7 @@ TEST_P(BundledScene, SettlesUprightAndStill) {
   const scene::SceneSpec s = scene::LoadScene(DataPath(std::string("scenes/") + GetParam() + ".yaml"));
   World world(s);
   const SettleReport report = Settle(world, s, 1.0);
-  ASSERT_EQ(report.objects.size(), s.obstacles.size() + 1);
+  ASSERT_EQ(report.objects.size(), s.obstacles.size() + s.fixtures.size() + 1);  // fixtures too
   for (const RestingObject& o : report.objects) {
     EXPECT_LT(o.tilt * 180.0 / M_PI, 2.0) << o.name;
     EXPECT_LT(o.moved, 0.002) << o.name;
