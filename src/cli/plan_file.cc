@@ -58,6 +58,9 @@ taskplan::Sequence ReadPlanFile(const std::string& path, const scene::SceneSpec&
     if (!x.is_string() || s.Find(x.get<std::string>()) == nullptr) {
       const std::string what = x.is_string() ? "\"" + x.get<std::string>().substr(0, 64) + "\"" : std::string("a ") + x.type_name();
       problems.push_back(at(here, "\"sequence\" names " + what + ", not an object of " + scene_label));
+    } else if (s.Find(x.get<std::string>())->is_fixture) {
+      problems.push_back(at(here, "\"sequence\" names " + x.get<std::string>() + ", a fixture of " + scene_label +
+                                      " (fixtures are never relocated)"));
     } else if (std::find(sequence.begin(), sequence.end(), x.get<std::string>()) != sequence.end()) {
       problems.push_back(at(here, "\"sequence\" names " + x.get<std::string>() + " twice"));
     } else {

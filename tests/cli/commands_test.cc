@@ -232,6 +232,18 @@ TEST(Cli, RenderRefusesBadPlansWithNothingWritten) {
   const auto br = run(broken, dir + "/o5", "r_broken");
   EXPECT_EQ(br.exit_code, 2);
   EXPECT_NE(br.err.find("b.json:2:"), std::string::npos) << br.err;
+  // a fixture is never relocated: not in a plan, nor asked of the motion layer
+  const std::string s1 = DataPath("scenes/scenario1.yaml");
+  const std::string crate = qtree::testing::WriteFile(dir + "/f.json", "{\"sequence\": [\"crate\", \"target\"]}");
+  const auto f = RunQtree("render " + s1 + " --plan " + crate + " --fps 1 -o " + dir + "/o6", "r_fixture");
+  EXPECT_EQ(f.exit_code, 2);
+  EXPECT_NE(f.err.find("f.json:1:15: \"sequence\" names crate, a fixture of"), std::string::npos) << f.err;
+  EXPECT_FALSE(std::filesystem::exists(dir + "/o6"));
+  for (const std::string& args : {std::string("--object crate"), std::string("--object target --after crate")}) {
+    const auto r = RunQtree("relocate " + s1 + " --no-physics " + args, "r_fixture_relocate");
+    EXPECT_EQ(r.exit_code, 2) << args;
+    EXPECT_NE(r.err.find("'crate' is a fixture of"), std::string::npos) << r.err;
+  }
   // the target first is occluded in this scene
   const std::string infeasible = qtree::testing::WriteFile(dir + "/i.json", "{\"sequence\": [\"target\"]}");
   const auto i = run(infeasible, dir + "/o3", "r_infeasible");
