@@ -70,8 +70,15 @@ taskplan::Sequence ReadPlanFile(const std::string& path, const scene::SceneSpec&
   // the recorded steps, when given: one per relocation, each with positions of 3 numbers
   if (plan.contains("steps")) {
     const ordered_json& steps = plan["steps"];
+    const bool summary = steps.is_array() && !steps.empty() && steps[0].is_object() &&
+                         !steps[0].contains("positions") && steps[0].contains("control_steps");
     if (!steps.is_array() || steps.size() > plan["sequence"].size()) {
       problems.push_back(at("/steps", "\"steps\": expected a list with one entry per relocation"));
+    } else if (summary) {
+      // what a render writes beside its frames: it has no positions to check a replay against
+      problems.push_back(at("/steps", "this is a render's summary (plan.json beside the frames), not a plan; give "
+                                      "the plan itself: `qtree plan --out FILE`, or plan_trained.json, which the "
+                                      "main job writes beside it"));
     } else {
       for (size_t k = 0; k < steps.size(); ++k) {
         const std::string label = "\"steps\"[" + std::to_string(k) + "].positions";

@@ -232,6 +232,13 @@ TEST(Cli, RenderRefusesBadPlansWithNothingWritten) {
   const auto br = run(broken, dir + "/o5", "r_broken");
   EXPECT_EQ(br.exit_code, 2);
   EXPECT_NE(br.err.find("b.json:2:"), std::string::npos) << br.err;
+  // a render's summary is not a plan: said so, with the file to give instead
+  const std::string summary = qtree::testing::WriteFile(
+      dir + "/summary.json", "{\"sequence\": [\"B\", \"target\"],\n \"steps\": [{\"object\": \"B\", \"control_steps\": 9860, \"frames\": 256}]}");
+  const auto sm = run(summary, dir + "/o7", "r_summary");
+  EXPECT_EQ(sm.exit_code, 2);
+  EXPECT_NE(sm.err.find("summary.json:2:11: this is a render's summary"), std::string::npos) << sm.err;
+  EXPECT_NE(sm.err.find("plan_trained.json"), std::string::npos) << sm.err;
   // a fixture is never relocated: not in a plan, nor asked of the motion layer
   const std::string s1 = DataPath("scenes/scenario1.yaml");
   const std::string crate = qtree::testing::WriteFile(dir + "/f.json", "{\"sequence\": [\"crate\", \"target\"]}");
