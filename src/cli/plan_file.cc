@@ -55,10 +55,11 @@ taskplan::Sequence ReadPlanFile(const std::string& path, const scene::SceneSpec&
   for (size_t k = 0; k < plan["sequence"].size(); ++k) {
     const auto& x = plan["sequence"][k];
     const std::string here = "/sequence/" + std::to_string(k);
-    if (!x.is_string() || s.Find(x.get<std::string>()) == nullptr) {
+    const scene::ObjectSpec* object = x.is_string() ? s.Find(x.get<std::string>()) : nullptr;
+    if (object == nullptr) {
       const std::string what = x.is_string() ? "\"" + x.get<std::string>().substr(0, 64) + "\"" : std::string("a ") + x.type_name();
       problems.push_back(at(here, "\"sequence\" names " + what + ", not an object of " + scene_label));
-    } else if (s.Find(x.get<std::string>())->is_fixture) {
+    } else if (object->is_fixture) {
       problems.push_back(at(here, "\"sequence\" names " + x.get<std::string>() + ", a fixture of " + scene_label +
                                       " (fixtures are never relocated)"));
     } else if (std::find(sequence.begin(), sequence.end(), x.get<std::string>()) != sequence.end()) {

@@ -38,6 +38,7 @@ int SceneCheck(const std::string& path, bool json) {
   const scene::SceneSpec s = scene::LoadScene(path);
   sim::World world(s);
   const sim::SettleReport report = sim::Settle(world, s, 1.0);
+  const std::vector<const scene::ObjectSpec*> objects = s.Objects();  // as the report lists them
   if (json) {
     ordered_json j;
     j["scene"] = s.name;
@@ -49,7 +50,7 @@ int SceneCheck(const std::string& path, bool json) {
       const sim::RestingObject& o = report.objects[i];
       j["objects"].push_back({{"name", o.name},
                               {"target", o.name == s.target.name},
-                              {"fixture", s.Objects()[i]->is_fixture},
+                              {"fixture", objects[i]->is_fixture},
                               {"distance_from_base", o.distance_from_base},
                               {"moved", o.moved},
                               {"tilt_deg", o.tilt * kRadToDeg},
@@ -69,7 +70,7 @@ int SceneCheck(const std::string& path, bool json) {
       std::string touching;
       for (const std::string& t : o.touching) touching += (touching.empty() ? "" : ", ") + (t == "world" ? std::string("table") : t);
       std::printf("  %-10s %-8s %10.3f %10.2f %9.2f  %s\n", o.name.c_str(),
-                  s.Objects()[i]->is_fixture ? "fixture" : scene::ShapeName(s.Objects()[i]->shape), o.distance_from_base, o.moved * 1e3,
+                  objects[i]->is_fixture ? "fixture" : scene::ShapeName(objects[i]->shape), o.distance_from_base, o.moved * 1e3,
                   o.tilt * kRadToDeg, touching.c_str());
     }
     std::printf("arm contacts with objects or table: %zu\n", report.arm_contacts.size());

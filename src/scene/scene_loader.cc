@@ -412,7 +412,7 @@ void ReadObjectList(MapReader& r, const char* key, Role role, bool required, Pro
 }
 
 // The obstacles and the fixtures (optional), their names unique (the target's included).
-void ReadObstacles(MapReader& r, ProblemList* problems, const fs::path& dir, SceneSpec* s) {
+void ReadObstaclesAndFixtures(MapReader& r, ProblemList* problems, const fs::path& dir, SceneSpec* s) {
   std::map<std::string, int> names;
   if (!s->target.name.empty()) names[s->target.name] = s->target.line;
   ReadObjectList(r, "obstacles", Role::kObstacle, true, problems, dir, &names, &s->obstacles);
@@ -572,7 +572,7 @@ SceneSpec LoadScene(const std::string& path) {
   ReadTable(r, &problems, &s);
   ReadRobot(r, &problems, &s);
   ReadTarget(r, &problems, dir, &s);
-  ReadObstacles(r, &problems, dir, &s);
+  ReadObstaclesAndFixtures(r, &problems, dir, &s);
   ReadZone(r, &problems, &s);
   ReadCameras(r, &problems, &s);
   ReadPhysics(r, &problems, &s);
