@@ -127,7 +127,8 @@ add_library(qtree_api STATIC
   src/api/relocate.cc
   src/api/plan.cc
   src/api/plan_file.cc
-  src/api/render.cc)
+  src/api/render.cc
+  src/api/framing.cc)
 target_link_libraries(qtree_api PUBLIC qtree_generate qtree_oracle qtree_render nlohmann_json::nlohmann_json ${CMAKE_DL_LIBS})
 
 # libqtree.so: every module in one shared library, the one a program links (qtree::qtree)

@@ -14,6 +14,7 @@
 #include <mutex>
 #include <thread>
 
+#include "api/framing.h"
 #include "api/plan.h"
 #include "api/internal.h"
 #include "api/plan_file.h"
@@ -186,7 +187,7 @@ void Pose(sim::World& w, const std::vector<std::vector<float>>& before, const st
 render::Decorations Highlights(const scene::SceneSpec& s, const std::string& moving) {
   render::Decorations d;
   if (!moving.empty() && moving != s.target.name) d.highlights.push_back({moving, {1.0f, 0.55f, 0.1f, 1}, 0.35f, moving});
-  d.highlights.push_back({s.target.name, {0.2f, 0.85f, 0.3f, 1}, 0.3f, "target"});
+  d.highlights.push_back({s.target.name, {0.2f, 0.85f, 0.3f, 1}, 0.3f, s.target.name});
   return d;
 }
 
@@ -204,7 +205,8 @@ namespace {
 // (at least one): frame i goes to frame_%05d.png whoever encoded it.
 void DrawFrames(const scene::SceneSpec& s, const taskplan::Sequence& sequence,
                 const std::vector<motion::MotionRecord>& moves, const std::vector<std::vector<float>>& before,
-                const RenderArgs& args, const std::string& camera, const Scratch& scratch, int* frames) {
+                const RenderArgs& args, const std::string& camera, const Framing* framing, const Scratch& scratch,
+                int* frames) {
   std::vector<FrameJob> jobs = {{0, nullptr}};
   for (size_t k = 0; k < moves.size(); ++k) {
     for (const motion::RecordedFrame& f : moves[k].frames) jobs.push_back({k, &f});
@@ -253,6 +255,7 @@ void DrawFrames(const scene::SceneSpec& s, const taskplan::Sequence& sequence,
     sim::World w(s);
     render::OffscreenRenderer renderer(w, args.width, args.height);
     renderer.set_shadows(false);  // half the cost of a frame; the keyframes have them
+    render::FreeView start;
     for (size_t i = 0; i < jobs.size(); ++i) {
       ThrowIfInterrupted();
       Pose(w, before, moves, jobs[i]);
@@ -260,7 +263,18 @@ void DrawFrames(const scene::SceneSpec& s, const taskplan::Sequence& sequence,
       render::Decorations d = Highlights(s, k < sequence.size() ? sequence[k] : "");
       d.caption = RenderCaption(k, sequence.size(), k < sequence.size() ? sequence[k] : "",
                                 jobs[i].frame != nullptr ? motion::PhaseName(jobs[i].frame->phase) : "start");
-      render::Image image = renderer.Render(w, camera, d);
+      render::Image image;
+      if (framing == nullptr) {
+        image = renderer.Render(w, camera, d);
+      } else if (jobs[i].frame == nullptr) {
+        const render::FreeView v = framing->OfScene(w);
+        if (i == 0) start = v;
+        image = renderer.Render(w, v, d);
+      } else {
+        const std::vector<motion::RecordedFrame>& fr = moves[k].frames;
+        const size_t index = static_cast<size_t>(jobs[i].frame - fr.data());
+        image = renderer.Render(w, framing->OfMoveFrame(k, index, fr.size(), start), d);
+      }
       std::unique_lock<std::mutex> lock(mutex);
       changed.wait(lock, [&] { return queue.size() < kMaxQueued || done; });
       if (done) break;
@@ -337,9 +351,17 @@ RenderResult RenderPlan(scene::SceneSpec s, const taskplan::Sequence& sequence, 
     Pose(w, before, moves, {k + 1, nullptr});
     CheckReplayMatches(plan, k, w, s, args.plan);
   }
-  const std::string camera = !args.camera.empty() ? args.camera : (s.cameras.empty() ? "" : s.cameras.front().name);
+  // a camera named on the command line stays where it is; else the view follows each move
+  const std::string camera = args.camera;
+  std::unique_ptr<Framing> framing;
+  if (camera.empty()) {
+    framing = std::make_unique<Framing>(FrameMoves(s, w, moves, sequence, args.width, args.height,
+                                                   [&](size_t k, const motion::RecordedFrame* f) {
+                                                     Pose(w, before, moves, {k, f});
+                                                   }));
+  }
   int frames = 0;
-  DrawFrames(s, sequence, moves, before, args, camera, scratch, &frames);
+  DrawFrames(s, sequence, moves, before, args, camera, framing.get(), scratch, &frames);
   // keyframes: the start and the end of every step, at full size
   render::OffscreenRenderer renderer(w, args.width, args.height);
   std::vector<render::Image> keyframes;
@@ -348,7 +370,7 @@ RenderResult RenderPlan(scene::SceneSpec s, const taskplan::Sequence& sequence, 
     Pose(w, before, moves, {k, nullptr});
     render::Decorations d = Highlights(s, k > 0 ? sequence[k - 1] : "");
     d.caption = k == 0 ? "start" : "after step " + std::to_string(k) + ": " + sequence[k - 1];
-    keyframes.push_back(renderer.Render(w, camera, d));
+    keyframes.push_back(framing ? renderer.Render(w, framing->OfScene(w), d) : renderer.Render(w, camera, d));
     if (k > 0) {
       const motion::MotionRecord& m = moves[k - 1];
       steps.push_back({{"object", sequence[k - 1]}, {"feasible", true}, {"detail", "relocated"},

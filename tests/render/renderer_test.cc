@@ -93,6 +93,40 @@ TEST_F(RenderScene, TheTargetShowsInItsColourWhereItProjects) {
   EXPECT_LT(blueness(232, 240), 5.0);
 }
 
+// A free view framed on points holds them inside the picture with the margin, and the picture
+// agrees: the target, moved to the far side of the table, is drawn where Project puts it.
+TEST_F(RenderScene, AFramedViewHoldsItsPointsAndDrawsThemWhereProjectSays) {
+  const double fovy = world_.model()->vis.global.fovy, aspect = 320.0 / 240.0;
+  const std::vector<std::array<double, 3>> points = {{0.0, 0.0, 0.8}, {0.3, 0.6, 0.75}, {0.74, -0.4, 0.9},
+                                                     {0.2, -0.7, 1.2}};
+  for (double azimuth : {-40.0, 30.0, 150.0}) {
+    const FreeView v = FrameView(points, azimuth, -35.0, fovy, aspect, 0.2);
+    double widest = 0.0;
+    for (const auto& p : points) {
+      bool in_front = false;
+      const std::array<double, 2> s = Project(v, p, fovy, aspect, &in_front);
+      EXPECT_TRUE(in_front);
+      EXPECT_LE(std::abs(s[0]), 0.8 + 1e-6) << azimuth;
+      EXPECT_LE(std::abs(s[1]), 0.8 + 1e-6) << azimuth;
+      widest = std::max({widest, std::abs(s[0]), std::abs(s[1])});
+    }
+    EXPECT_GT(widest, 0.7) << "framed, not merely far away";
+  }
+  // the target placed far to the left, out of the scene camera's picture
+  const auto c = scene_.RestingCenter(scene_.target);
+  world_.PlaceBody(scene_.target.name, {0.35, 0.62, c[2]});
+  const std::array<double, 3> at = {0.35, 0.62, c[2] + 0.03};
+  const FreeView v = FrameView({at, {0.0, 0.0, 0.9}}, -40.0, -30.0, fovy, aspect, 0.2, 0.08);
+  OffscreenRenderer renderer(world_, 320, 240);
+  const Image image = renderer.Render(world_, v);
+  const std::array<double, 2> s = Project(v, at, fovy, aspect);
+  const int u = static_cast<int>((0.5 + 0.5 * s[0]) * 320), y = static_cast<int>((0.5 - 0.5 * s[1]) * 240);
+  ASSERT_TRUE(u >= 0 && u < 320 && y >= 0 && y < 240);
+  const uint8_t* px = image.At(u, y);
+  EXPECT_GT(px[1], px[0] + 40) << "rgb " << int(px[0]) << " " << int(px[1]) << " " << int(px[2]);
+  EXPECT_GT(px[1], px[2] + 40);
+}
+
 TEST_F(RenderScene, SameStateGivesIdenticalPngBytes) {
   const std::string dir = TempDir("png");
   {
