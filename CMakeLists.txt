@@ -71,10 +71,13 @@ target_link_libraries(qtree_sim PUBLIC qtree_scene mujoco::mujoco Eigen3::Eigen)
 
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(OSMESA REQUIRED osmesa)
+# render without GL (images, PNG, framed cameras): shared by the off-screen renderer and the viewer
+add_library(qtree_render_core STATIC src/render/image.cc src/render/camera.cc src/render/framing.cc)
+target_link_libraries(qtree_render_core PUBLIC qtree_sim qtree_motion PNG::PNG)
 add_library(qtree_render STATIC
   src/render/renderer.cc)
 target_include_directories(qtree_render PUBLIC ${OSMESA_INCLUDE_DIRS})
-target_link_libraries(qtree_render PUBLIC qtree_sim ${OSMESA_LIBRARIES} PNG::PNG)
+target_link_libraries(qtree_render PUBLIC qtree_sim qtree_render_core ${OSMESA_LIBRARIES})
 
 add_library(qtree_control STATIC
   src/control/geometry.cc
@@ -111,7 +114,8 @@ target_link_libraries(qtree_taskplan PUBLIC qtree_common nlohmann_json::nlohmann
 add_library(qtree_oracle STATIC
   src/oracle/options_key.cc
   src/oracle/physics_oracle.cc
-  src/oracle/record_json.cc)
+  src/oracle/record_json.cc
+  src/oracle/plan_records.cc)
 target_link_libraries(qtree_oracle PUBLIC qtree_motion qtree_taskplan nlohmann_json::nlohmann_json)
 
 add_library(qtree_generate STATIC
@@ -119,6 +123,10 @@ add_library(qtree_generate STATIC
 target_link_libraries(qtree_generate PUBLIC qtree_oracle)
 
 # the public API (src/api): what the executable and the Python module call
+# the plan file format (read by the API and by the viewer)
+add_library(qtree_plan_file STATIC src/api/plan_file.cc)
+target_link_libraries(qtree_plan_file PUBLIC qtree_scene qtree_taskplan nlohmann_json::nlohmann_json)
+
 add_library(qtree_api STATIC
   src/api/options.cc
   src/api/util.cc
@@ -126,14 +134,12 @@ add_library(qtree_api STATIC
   src/api/problem.cc
   src/api/relocate.cc
   src/api/plan.cc
-  src/api/plan_file.cc
-  src/api/render.cc
-  src/api/framing.cc)
-target_link_libraries(qtree_api PUBLIC qtree_generate qtree_oracle qtree_render nlohmann_json::nlohmann_json ${CMAKE_DL_LIBS})
+  src/api/render.cc)
+target_link_libraries(qtree_api PUBLIC qtree_generate qtree_oracle qtree_plan_file qtree_render nlohmann_json::nlohmann_json ${CMAKE_DL_LIBS})
 
 # libqtree.so: every module in one shared library, the one a program links (qtree::qtree)
-set(QTREE_MODULES qtree_common qtree_scene qtree_sim qtree_render qtree_control qtree_motion
-  qtree_taskplan qtree_oracle qtree_generate qtree_api)
+set(QTREE_MODULES qtree_common qtree_scene qtree_sim qtree_render_core qtree_render qtree_control qtree_motion
+  qtree_taskplan qtree_oracle qtree_generate qtree_plan_file qtree_api)
 add_library(qtree_shared SHARED src/api/version.cc)
 set_target_properties(qtree_shared PROPERTIES OUTPUT_NAME qtree VERSION ${PROJECT_VERSION} SOVERSION 0
   EXPORT_NAME qtree)
@@ -161,6 +167,17 @@ target_include_directories(qtree_cli PUBLIC ${OSMESA_INCLUDE_DIRS})
 add_executable(qtree src/cli/main.cc)
 target_link_libraries(qtree PRIVATE qtree_cli)
 set_target_properties(qtree PROPERTIES INSTALL_RPATH "$ORIGIN/../${CMAKE_INSTALL_LIBDIR}")
+
+# the interactive viewer (src/view): a process of its own, GLFW's OpenGL and never OSMesa
+pkg_check_modules(GLFW glfw3)
+if(GLFW_FOUND)
+  add_executable(qtree-view src/view/main.cc src/view/viewer.cc)
+  target_include_directories(qtree-view PRIVATE ${GLFW_INCLUDE_DIRS})
+  target_link_libraries(qtree-view PRIVATE qtree_oracle qtree_plan_file qtree_render_core ${GLFW_LIBRARIES})
+  install(TARGETS qtree-view RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+else()
+  message(STATUS "GLFW (libglfw3-dev) not found: qtree view is not built")
+endif()
 
 # the Python module (src/python): build/python/qtree, importable with PYTHONPATH=build/python
 option(QTREE_PYTHON "build the Python module (pybind11)" ON)

@@ -194,6 +194,15 @@ ordered_json CountJson(long double x) {
 }
 ordered_json CountJson(const std::optional<long double>& x) { return x ? CountJson(*x) : ordered_json(nullptr); }
 
+// The refusals among an oracle's answers, in the order they were asked.
+std::vector<PlanResult::Refusal> RefusedOf(const std::vector<std::pair<taskplan::Question, taskplan::Answer>>& answered) {
+  std::vector<PlanResult::Refusal> out;
+  for (const auto& [q, a] : answered) {
+    if (!a.feasible) out.push_back({q.relocated, q.object, a.reason, a.blockers});
+  }
+  return out;
+}
+
 // The search of a plan on a scene or a synthetic problem: its result and the steps replayed.
 void Finish(const Problem& problem, taskplan::FeasibilityOracle* oracle, PlanResult* r) {
   r->source = problem.source();
@@ -243,6 +252,7 @@ PlanResult PlanBySearch(const Problem& problem, const PlanOptions& o, taskplan::
   if (!o.cache.empty()) oracle->SaveCache(o.cache);
   TakeSearch(s, o, &r);
   if (r.no_solution) r.explanation = taskplan::ExplainNoSolution(oracle->Answered(), oracle->Obstacles(), oracle->Target());
+  r.refused = RefusedOf(oracle->Answered());
   Finish(problem, oracle, &r);
   return r;
 }
@@ -583,6 +593,8 @@ PlanResult PlanLazily(const Problem& problem, const PlanOptions& o, taskplan::Fe
   r.verifications = l.verifications;
   r.physics_refusals = RefusalsOf(l.refusals);
   for (const taskplan::LazyRefusal& x : l.contradictions) r.contradictions.push_back({x.prefix, x.object, "", {}});
+  r.refused = RefusedOf(kinematic->Answered());
+  for (const PlanResult::Refusal& x : r.physics_refusals) r.refused.push_back(x);
   if (r.no_solution) {
     std::vector<std::pair<taskplan::Question, taskplan::Answer>> answered = kinematic->Answered();
     for (const taskplan::LazyRefusal& x : l.refusals) answered.push_back({{x.prefix, x.object}, x.answer});
@@ -647,6 +659,7 @@ std::string PlanResult::ToJson() const {
       j["optimal_sequences"] = optimal_sequences > 0 ? ordered_json(optimal_sequences) : ordered_json(nullptr);
     }
     if (explanation.found) j["no_solution_explanation"] = ExplanationJson(explanation);
+    j["refused"] = RefusalsJson(refused);
     if (lazy) {
       j["proof"] = "lazy";
       j["physics_calls"] = physics_calls;

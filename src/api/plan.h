@@ -77,6 +77,7 @@ struct PlanResult {
   };
   std::vector<Refusal> physics_refusals;  // kinematically allowed moves physics refused
   std::vector<Refusal> contradictions;    // the target, refused kinematically, allowed in physics
+  std::vector<Refusal> refused;           // search: every refusal its oracle answered (the kinematic one when lazy)
   // a proven "no": the requirements that close the target off and the objects to move by hand
   taskplan::NoSolutionExplanation explanation;
   std::vector<PlanStep> steps;     // on a scene, when found: the objects after each step

@@ -8,13 +8,13 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <map>
 #include <memory>
 #include <condition_variable>
 #include <deque>
 #include <mutex>
 #include <thread>
 
-#include "api/framing.h"
 #include "api/plan.h"
 #include "api/internal.h"
 #include "api/plan_file.h"
@@ -24,6 +24,8 @@
 #include "common/format.h"
 #include "common/interrupt.h"
 #include "oracle/physics_oracle.h"
+#include "oracle/plan_records.h"
+#include "render/framing.h"
 #include "render/renderer.h"
 #include "scene/mjcf_composer.h"
 #include "scene/scene_loader.h"
@@ -124,49 +126,13 @@ void EncodeVideo(const fs::path& dir, int fps, const std::string& video) {
   if (rc != 0) throw InputError({InputProblem{video, 0, 0, "ffmpeg failed (exit " + std::to_string(rc) + ")"}});
 }
 
-// The frames of every move of the plan: the oracle's records when it simulated them at this
-// frame rate, else a simulation of the plan from the start (which must succeed step by step).
+// The frames of every move of the plan (see oracle::PlanRecords).
 std::vector<motion::MotionRecord> RecordsOf(const scene::SceneSpec& s, const taskplan::Sequence& sequence,
                                             const RenderArgs& args, const PhysicsOracle* oracle, int* simulated) {
-  std::vector<motion::MotionRecord> out;
-  *simulated = 0;
-  for (size_t k = 0; oracle != nullptr && k < sequence.size(); ++k) {
-    const motion::MotionRecord* r = oracle->RecordOf(taskplan::Sequence(sequence.begin(), sequence.begin() + k + 1));
-    if (r == nullptr || r->fps != args.fps) break;
-    out.push_back(*r);
-  }
-  if (out.size() == sequence.size()) return out;
-  out.clear();
-  motion::RelocationOptions options;
-  options.record_fps = args.fps;
-  const motion::Relocator relocator(s, options);
-  sim::World world(s);
-  for (size_t k = 0; k < sequence.size(); ++k) {
-    ThrowIfInterrupted();
-    const std::string& object = sequence[k];
-    motion::Relocation r = relocator.Relocate(world, object, motion::FreeDestinations(world, s, object));
-    if (!r.feasible) {
-      throw InputError({InputProblem{args.plan, 0, 0, "the plan is infeasible in " + args.scene + ": step " +
-                                                          std::to_string(k + 1) + " (" + object + ") " +
-                                                          motion::StatusName(r.status) + ": " + r.detail}});
-    }
-    std::fprintf(stderr, "render: step %zu/%zu %s simulated\n", k + 1, sequence.size(), object.c_str());
-    out.push_back(std::move(r.record));
-    ++*simulated;
-  }
-  return out;
+  return oracle::PlanRecords(s, sequence, args.fps, oracle, args.plan, args.scene, simulated);
 }
 
-// The scene's joint coordinates before each step (and after the last), from the moves' ends.
-std::vector<std::vector<float>> StatesBefore(const sim::World& initial, const std::vector<motion::MotionRecord>& moves) {
-  std::vector<std::vector<float>> out(1);
-  for (int i = 0; i < initial.model()->nq; ++i) out[0].push_back(static_cast<float>(initial.data()->qpos[i]));
-  for (const motion::MotionRecord& m : moves) {
-    out.push_back(out.back());
-    for (size_t i = 0; i < m.qpos_index.size() && i < m.end.size(); ++i) out.back()[m.qpos_index[i]] = m.end[i];
-  }
-  return out;
-}
+using oracle::StatesBefore;
 
 // One frame to draw: the step it belongs to (sequence.size() for none) and its recorded state.
 struct FrameJob {
@@ -205,7 +171,7 @@ namespace {
 // (at least one): frame i goes to frame_%05d.png whoever encoded it.
 void DrawFrames(const scene::SceneSpec& s, const taskplan::Sequence& sequence,
                 const std::vector<motion::MotionRecord>& moves, const std::vector<std::vector<float>>& before,
-                const RenderArgs& args, const std::string& camera, const Framing* framing, const Scratch& scratch,
+                const RenderArgs& args, const std::string& camera, const render::Framing* framing, const Scratch& scratch,
                 int* frames) {
   std::vector<FrameJob> jobs = {{0, nullptr}};
   for (size_t k = 0; k < moves.size(); ++k) {
@@ -353,9 +319,9 @@ RenderResult RenderPlan(scene::SceneSpec s, const taskplan::Sequence& sequence, 
   }
   // a camera named on the command line stays where it is; else the view follows each move
   const std::string camera = args.camera;
-  std::unique_ptr<Framing> framing;
+  std::unique_ptr<render::Framing> framing;
   if (camera.empty()) {
-    framing = std::make_unique<Framing>(FrameMoves(s, w, moves, sequence, args.width, args.height,
+    framing = std::make_unique<render::Framing>(render::FrameMoves(s, w, moves, sequence, args.width, args.height,
                                                    [&](size_t k, const motion::RecordedFrame* f) {
                                                      Pose(w, before, moves, {k, f});
                                                    }));
@@ -470,6 +436,43 @@ std::string Html(const std::string& s) {
   return out;
 }
 
+// The report's timing: planning, the motion layer's calls by outcome, the drawing.
+std::string ReportTiming(const RunResult& r, const PhysicsOracle& oracle) {
+  std::map<std::string, std::pair<int, double>> by;
+  for (const PhysicsOracle::CallRecord& c : oracle.calls()) {
+    by[c.OutcomeName()].first += 1;
+    by[c.OutcomeName()].second += c.seconds;
+  }
+  std::string h = "<h2>Timing</h2>\n<table><tr><th>stage</th><th>calls</th><th>wall time [s]</th><th>per call [s]</th></tr>\n";
+  h += Format("<tr><td>planning (search and proof)</td><td>%d</td><td>%.2f</td><td></td></tr>\n",
+              r.plan.kinematic_calls + r.plan.physics_calls, r.plan.seconds);
+  for (const auto& [name, n] : by) {
+    h += Format("<tr><td>physics oracle: %s</td><td>%d</td><td>%.2f</td><td>%.3f</td></tr>\n", Html(name).c_str(),
+                n.first, n.second, n.second / std::max(1, n.first));
+  }
+  h += Format("<tr><td>drawing (%d frames, %.0f frames/s)</td><td></td><td>%.2f</td><td></td></tr>\n</table>\n",
+              r.render.frames, r.render.frames / std::max(1e-9, r.render.seconds), r.render.seconds);
+  return h;
+}
+
+// The refusals the search met: what was refused after what, why, and what would open it.
+std::string ReportRefused(const PlanResult& p) {
+  if (p.refused.empty()) return "";
+  std::string h = "<h2>Refused moves</h2>\n<table><tr><th>object</th><th>after</th><th>reason</th><th>blocked until relocated</th></tr>\n";
+  const size_t shown = std::min<size_t>(p.refused.size(), 200);
+  for (size_t i = 0; i < shown; ++i) {
+    const PlanResult::Refusal& x = p.refused[i];
+    std::vector<std::string> sets;
+    for (const auto& set : x.blockers) sets.push_back(Html(Joined(set, " + ")));
+    h += "<tr><td>" + Html(x.object) + "</td><td>" + Html(x.prefix.empty() ? "(start)" : Joined(x.prefix, ", ")) +
+         "</td><td>" + Html(x.reason) + "</td><td>" + (sets.empty() ? "nothing helps" : Joined(sets, " or ")) +
+         "</td></tr>\n";
+  }
+  h += "</table>\n";
+  if (shown < p.refused.size()) h += Format("<p>and %zu more in the plan JSON.</p>\n", p.refused.size() - shown);
+  return h;
+}
+
 // The report page of a main job: static, no script, no server; the pictures beside it.
 std::string ReportPage(const RunResult& r, const PhysicsOracle& oracle) {
   const PlanResult& p = r.plan;
@@ -504,7 +507,10 @@ std::string ReportPage(const RunResult& r, const PhysicsOracle& oracle) {
                                   c.grip.placed_tilt_deg)
                          : std::string("<td></td><td></td><td></td></tr>\n");
   }
-  h += "</table>\n" + Format("<p>Rendered %d frames in %.1f s.</p>\n", r.render.frames, r.render.seconds);
+  h += "</table>\n";
+  h += ReportTiming(r, oracle) + ReportRefused(p);
+  h += "<p>Play it in the viewer: <code>qtree view " + Html(r.check.file) + " --plan " +
+       Html((fs::path(r.out_dir) / "plan_result.json").string()) + "</code></p>\n";
   return h + "</body></html>\n";
 }
 

@@ -1,11 +1,15 @@
 // The render commands: arguments in, the API's results out.
 #include "cli/render_commands.h"
 
+#include <unistd.h>
+
 #include <cstdio>
+#include <filesystem>
 #include <iostream>
 #include <memory>
 
 #include "api/render.h"
+#include "api/util.h"
 #include "cli/flags.h"
 #include "common/error.h"
 
@@ -25,6 +29,25 @@ void AddRenderCommands(CLI::App& app, int* code) {
     const api::RenderOptions options = flags->Get();
     api::Render(api::Scene::Load(a->scene), a->plan, a->out, options);
     *code = static_cast<int>(ExitCode::kOk);
+  });
+
+  // the viewer is a program of its own (qtree-view, built beside qtree): its window's OpenGL
+  // must not meet the off-screen renderer's OSMesa in one process
+  CLI::App* view = app.add_subcommand("view", "the interactive viewer: qtree view SCENE [--plan P] [--cache C] (see qtree view --help)");
+  view->prefix_command();
+  view->set_help_flag();
+  view->callback([view] {
+    std::string viewer = (std::filesystem::read_symlink("/proc/self/exe").parent_path() / "qtree-view").string();
+    if (access(viewer.c_str(), X_OK) != 0) viewer = api::FindProgram("qtree-view");
+    if (viewer.empty()) throw InputError("qtree view: the viewer was not built (tools/setup installs libglfw3-dev; build again)");
+    std::vector<std::string> args = {viewer};
+    for (const std::string& x : view->remaining()) args.push_back(x);
+    std::vector<char*> argv;
+    for (std::string& x : args) argv.push_back(x.data());
+    argv.push_back(nullptr);
+    std::fflush(stdout);
+    execv(viewer.c_str(), argv.data());
+    throw InputError("qtree view: cannot start " + viewer);
   });
 
   auto r = std::make_shared<Args>();

@@ -1,9 +1,11 @@
-#include "api/framing.h"
+#include "render/framing.h"
+
+#include <algorithm>
 
 #include <cmath>
 #include <cstring>
 
-namespace qtree::api {
+namespace qtree::render {
 namespace {
 
 using Point = std::array<double, 3>;
@@ -43,17 +45,17 @@ constexpr double kMargin = 0.2, kPad = 0.08;
 
 }  // namespace
 
-render::FreeView Framing::OfScene(const sim::World& w) const {
+FreeView Framing::OfScene(const sim::World& w) const {
   std::vector<Point> points;
   AddArm(w, &points);
   AddObjects(w, &points);
-  return render::FrameView(points, azimuth, elevation, fovy, aspect, kMargin, kPad);
+  return FrameView(points, azimuth, elevation, fovy, aspect, kMargin, kPad);
 }
 
-render::FreeView Framing::OfMoveFrame(size_t k, size_t index, size_t count, const render::FreeView& start) const {
-  const render::FreeView& from = k == 0 ? start : moves[k - 1];
+FreeView Framing::OfMoveFrame(size_t k, size_t index, size_t count, const FreeView& start) const {
+  const FreeView& from = k == 0 ? start : moves[k - 1];
   const double ease = std::max<double>(1.0, std::min<double>(30.0, 0.2 * static_cast<double>(count)));
-  return render::BlendViews(from, moves[k], static_cast<double>(index) / ease);
+  return BlendViews(from, moves[k], static_cast<double>(index) / ease);
 }
 
 Framing FrameMoves(const scene::SceneSpec& s, sim::World& w, const std::vector<motion::MotionRecord>& moves,
@@ -84,9 +86,9 @@ Framing FrameMoves(const scene::SceneSpec& s, sim::World& w, const std::vector<m
     }
     pose(k + 1, nullptr);
     AddBody(w, sequence[k], &points);
-    f.moves.push_back(render::FrameView(points, f.azimuth, f.elevation, f.fovy, f.aspect, kMargin, kPad));
+    f.moves.push_back(FrameView(points, f.azimuth, f.elevation, f.fovy, f.aspect, kMargin, kPad));
   }
   return f;
 }
 
-}  // namespace qtree::api
+}  // namespace qtree::render
