@@ -625,7 +625,10 @@ ordered_json RefusalsJson(const std::vector<PlanResult::Refusal>& list) {
 ordered_json ExplanationJson(const taskplan::NoSolutionExplanation& e) {
   ordered_json reqs = ordered_json::array();
   for (const taskplan::Requirement& q : e.requirements) {
-    reqs.push_back({{"object", q.object}, {"waits_for_one_of", q.alternatives}});
+    ordered_json r = {{"object", q.object}};
+    if (!q.after.empty()) r["after"] = q.after;
+    r["waits_for_one_of"] = q.alternatives;
+    reqs.push_back(r);
   }
   return {{"requirements", reqs}, {"move_by_hand", e.by_hand}};
 }

@@ -17,6 +17,32 @@ std::string Set(const std::vector<std::string>& names) {
 
 }  // namespace
 
+namespace {
+
+// The refusals that tie the target off, with their prefixes: the target's, then those of the
+// objects their alternatives name, breadth-first.
+NoSolutionExplanation WithPrefixes(const std::vector<std::pair<Question, Answer>>& answered, const std::string& target) {
+  NoSolutionExplanation e;
+  std::vector<std::string> queue = {target};
+  std::set<std::string> seen = {target};
+  constexpr size_t kMost = 12;
+  for (size_t k = 0; k < queue.size() && e.requirements.size() < kMost; ++k) {
+    for (const auto& [q, a] : answered) {
+      if (a.feasible || q.object != queue[k] || e.requirements.size() >= kMost) continue;
+      e.requirements.push_back({q.object, q.relocated, a.blockers});
+      for (const auto& alternative : a.blockers) {
+        for (const std::string& n : alternative) {
+          if (seen.insert(n).second) queue.push_back(n);
+        }
+      }
+    }
+  }
+  e.found = !e.requirements.empty();
+  return e;
+}
+
+}  // namespace
+
 NoSolutionExplanation ExplainNoSolution(const std::vector<std::pair<Question, Answer>>& answered,
                                         const std::vector<std::string>& obstacles, const std::string& target) {
   // what the refusals at the start require; an object answered feasible there requires nothing
@@ -51,14 +77,14 @@ NoSolutionExplanation ExplainNoSolution(const std::vector<std::pair<Question, An
   }
   NoSolutionExplanation e;
   auto it = needs.find(target);
-  if (it == needs.end()) return e;
+  if (it == needs.end()) return WithPrefixes(answered, target);
   for (const auto& alternative : it->second) {
     if (std::all_of(alternative.begin(), alternative.end(), [&](const std::string& n) { return can.count(n) > 0; })) {
-      return e;  // the answers at the start do not close the target off
+      return WithPrefixes(answered, target);  // the answers at the start do not close the target off
     }
   }
   e.found = true;
-  e.requirements.push_back({target, it->second});
+  e.requirements.push_back({target, {}, it->second});
   // the stuck objects the target waits for, and what they wait for, breadth-first
   std::vector<std::string> queue;
   std::set<std::string> seen = {target};
@@ -69,7 +95,7 @@ NoSolutionExplanation ExplainNoSolution(const std::vector<std::pair<Question, An
   }
   for (size_t k = 0; k < queue.size(); ++k) {
     auto need = needs.find(queue[k]);
-    e.requirements.push_back({queue[k], need == needs.end() ? std::vector<std::vector<std::string>>{} : need->second});
+    e.requirements.push_back({queue[k], {}, need == needs.end() ? std::vector<std::vector<std::string>>{} : need->second});
     if (need == needs.end()) continue;
     for (const auto& alternative : need->second) {
       for (const std::string& n : alternative) {
@@ -97,7 +123,9 @@ std::string NoSolutionExplanation::ToText() const {
   if (!found) return "";
   std::string t;
   for (const Requirement& r : requirements) {
-    t += "  " + r.object + " waits for ";
+    std::string after;
+    for (const std::string& n : r.after) after += (after.empty() ? "" : ", ") + n;
+    t += "  " + r.object + (after.empty() ? "" : " (after " + after + ")") + " waits for ";
     if (r.alternatives.empty()) {
       t += "nothing that can be moved: no relocation of others opens it\n";
       continue;

@@ -1,5 +1,6 @@
 // Tests for blocker_search.
 #include "taskplan/blocker_search.h"
+#include "taskplan/explain.h"
 
 #include <gtest/gtest.h>
 
@@ -226,6 +227,33 @@ TEST(BlockerSearch, StopsAtTheCallBudgetWithoutAProof) {
   EXPECT_FALSE(r.found);
   EXPECT_LE(r.oracle_calls, 5);
   EXPECT_NE(r.certificate.stopped.find("call budget"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace qtree::taskplan
+
+namespace qtree::taskplan {
+namespace {
+
+// A "no" whose cycle closes only after a relocation: T waits for B or C; C is free; after C,
+// T waits for B and B waits for T. The start alone does not close T off, so the explanation
+// lists the refusals with their prefixes and claims nothing to move by hand.
+TEST(ExplainNoSolution, ACycleAfterAPrefixIsShownWithItsPrefix) {
+  const std::vector<std::pair<Question, Answer>> answered = {
+      {{{}, "T"}, No({{"B"}, {"C"}})}, {{{}, "C"}, Yes()}, {{{"C"}, "T"}, No({{"B"}})},
+      {{{}, "B"}, No({{"C"}, {"T"}})}, {{{"C"}, "B"}, No({{"T"}})}};
+  const NoSolutionExplanation e = ExplainNoSolution(answered, {"B", "C"}, "T");
+  ASSERT_TRUE(e.found);
+  const std::string text = e.ToText();
+  EXPECT_NE(text.find("T (after C) waits for B\n"), std::string::npos) << text;
+  EXPECT_NE(text.find("B (after C) waits for T\n"), std::string::npos) << text;
+  EXPECT_TRUE(e.by_hand.empty());
+  // closed at the start: T waits for B, B for T; moving B by hand breaks it
+  const NoSolutionExplanation closed =
+      ExplainNoSolution({{{{}, "T"}, No({{"B"}})}, {{{}, "B"}, No({{"T"}})}}, {"B"}, "T");
+  ASSERT_TRUE(closed.found);
+  EXPECT_EQ(closed.by_hand, std::vector<std::string>{"B"});
+  EXPECT_EQ(closed.ToText(), "  T waits for B\n  B waits for T\n  move by hand to break it: B\n");
 }
 
 }  // namespace
