@@ -17,6 +17,8 @@ struct PlanOptions {
   int max_episodes = 5000;      // Ep_max
   double beta = 1e-3;           // steady-state threshold on |Qbar(k) - Qbar(k-1)| (Eq. 11)
   int steady_episodes = 100;    // consecutive steady episodes that stop a training
+  std::string steady_test = "nodes";  // a steady episode: "nodes" (no node added and Eq. 11) or "qbar" (Eq. 11 alone)
+  std::string update_order = "backward";  // Eq. 5 on an episode's known edges: at its end, last edge first; or "forward", as visited
   bool lookahead = false;       // search: ask the plan's unasked objects in the same batch
   bool count_optimal = false;   // search: also count the optimum's sequences (xi*)
   bool no_physics = false;      // scene oracle: plan and STPIK-check only, no MuJoCo run
@@ -41,6 +43,10 @@ struct PlanOptions {
     v("max_episodes", &PlanOptions::max_episodes, "Ep_max");
     v("beta", &PlanOptions::beta, "steady-state threshold on Qbar");
     v("steady_episodes", &PlanOptions::steady_episodes, "consecutive steady episodes that stop training");
+    v("steady_test", &PlanOptions::steady_test,
+      "a steady episode: nodes (adds no node and moves Qbar by at most beta) or qbar (Eq. 11 alone)");
+    v("update_order", &PlanOptions::update_order,
+      "Eq. 5 on an episode's known edges: backward (at its end, from the last edge) or forward (as visited)");
     v("lookahead", &PlanOptions::lookahead,
       "search: ask the plan's unasked objects in the same batch (more calls, fewer rounds)");
     v("count_optimal", &PlanOptions::count_optimal,

@@ -106,6 +106,8 @@ taskplan::QTreeOptions TrainingOptionsOf(const PlanOptions& a) {
   o.max_episodes = a.max_episodes;
   o.beta = a.beta;
   o.steady_episodes = a.steady_episodes;
+  o.steady_needs_no_new_node = a.steady_test != "qbar";
+  o.update_order = a.update_order == "forward" ? taskplan::UpdateOrder::kForward : taskplan::UpdateOrder::kBackward;
   return o;
 }
 
@@ -952,6 +954,7 @@ BenchResult Bench(const Problem& problem, const BenchOptions& options) {
   }
   r.runs = std::move(runs);
   r.summary = taskplan::Summarize(r.runs);
+  r.published = problem.published();
   r.seconds = clock.Seconds();
   if (!options.quiet) std::fprintf(stderr, "bench: %zu runs in %.3f s\n", r.runs.size(), r.seconds);
   if (!options.csv.empty()) WriteText(options.csv, r.Csv());
@@ -962,7 +965,7 @@ BenchResult Bench(const Problem& problem, const BenchOptions& options) {
   return r;
 }
 
-std::string BenchResult::Table() const { return taskplan::FormatTable(summary); }
+std::string BenchResult::Table() const { return taskplan::FormatTable(summary, published); }
 std::string BenchResult::Csv() const { return taskplan::FormatCsv(runs); }
 
 SyntheticText GenerateSynthetic(int objects, int level, uint64_t seed) {

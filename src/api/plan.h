@@ -160,6 +160,7 @@ struct BenchResult {
   int optimal_level = 0;                 // of the certified optimum
   bool optimum_proven = false;
   double seconds = 0.0;
+  std::map<std::string, std::array<double, 3>> published;  // the paper's figures, when a paper fit
 
   std::string Table() const;  // the paper's table, as `qtree bench` prints it
   std::string Csv() const;    // every run

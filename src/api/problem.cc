@@ -29,6 +29,10 @@ Problem Problem::OfOracle(std::shared_ptr<taskplan::FeasibilityOracle> oracle, s
   return p;
 }
 
+std::map<std::string, std::array<double, 3>> Problem::published() const {
+  return synthetic_ ? synthetic_->published() : std::map<std::string, std::array<double, 3>>{};
+}
+
 std::string Problem::Kind(const PlanOptions& options) const {
   if (scene_) return options.no_physics ? "kinematic" : "physics";
   if (synthetic_) return "synthetic";

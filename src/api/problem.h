@@ -2,6 +2,8 @@
 // oracle a user writes (taskplan::FeasibilityOracle).
 #pragma once
 
+#include <array>
+#include <map>
 #include <memory>
 #include <optional>
 #include <string>
@@ -37,6 +39,8 @@ class Problem {
   // The scene, when the problem is one (else nullptr).
   const Scene* scene() const { return scene_ ? &*scene_ : nullptr; }
   bool synthetic() const { return !synthetic_path_.empty(); }
+  // A synthetic problem's published figures (its `paper` key), by policy; empty otherwise.
+  std::map<std::string, std::array<double, 3>> published() const;
   // The scene file, the synthetic file or the label.
   std::string source() const;
   // An oracle for one run: a fresh motion-layer oracle of the scene (recording its moves'

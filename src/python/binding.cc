@@ -339,15 +339,20 @@ void BindOracles(py::module_& m) {
       py::call_guard<py::gil_scoped_release>());
   m.def(
       "bench_table",
-      [](const std::string& csv) { return taskplan::FormatTable(taskplan::Summarize(taskplan::ParseCsv(csv))); },
-      py::arg("csv"), "the table qtree bench prints, from runs as its CSV (every policy's runs)");
+      [](const std::string& csv, const std::map<std::string, std::array<double, 3>>& published) {
+        return taskplan::FormatTable(taskplan::Summarize(taskplan::ParseCsv(csv)), published);
+      },
+      py::arg("csv"), py::arg("published") = std::map<std::string, std::array<double, 3>>{},
+      "the table qtree bench prints, from runs as its CSV (every policy's runs) and the paper's figures");
   py::class_<api::Problem>(m, "Problem", "what a plan is made on")
       .def_static("of_scene", &api::Problem::OfScene)
       .def_static("load_synthetic", &api::Problem::LoadSynthetic, py::arg("path"))
       .def_static("of_oracle", &api::Problem::OfOracle, py::arg("oracle"), py::arg("label") = "custom",
                   py::arg("kind") = "custom")
       .def_property_readonly("source", &api::Problem::source)
-      .def_property_readonly("synthetic", &api::Problem::synthetic);
+      .def_property_readonly("synthetic", &api::Problem::synthetic)
+      .def_property_readonly("published", &api::Problem::published,
+                             "a paper fit's published figures by policy (episodes, MP calls, 1st*)");
 }
 
 // Plans, analyses and benches.

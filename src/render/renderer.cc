@@ -156,14 +156,8 @@ Image OffscreenRenderer::Render(const sim::World& world, const FreeView& view, c
 }
 
 Image OffscreenRenderer::RenderFromAbove(const sim::World& world, const TopView& view, const Decorations& decorations) {
-  mjvCamera cam;
-  mjv_defaultCamera(&cam);
-  cam.type = mjCAMERA_FREE;
-  for (int k = 0; k < 3; ++k) cam.lookat[k] = view.center[k];
-  cam.distance = view.height;
-  cam.elevation = -90.0;
-  cam.azimuth = 90.0;  // +x to the right in the picture, +y up
-  return Draw(world, &cam, decorations);
+  // straight down, +x to the right in the picture, +y up
+  return Render(world, FreeView{view.center, view.height, 90.0, -90.0}, decorations);
 }
 
 }  // namespace qtree::render

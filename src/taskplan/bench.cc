@@ -129,7 +129,8 @@ std::vector<PolicySummary> Summarize(const std::vector<BenchRun>& runs) {
   return out;
 }
 
-std::string FormatTable(const std::vector<PolicySummary>& summary) {
+std::string FormatTable(const std::vector<PolicySummary>& summary,
+                        const std::map<std::string, std::array<double, 3>>& published) {
   std::ostringstream t;
   char line[256];
   std::snprintf(line, sizeof line, "%-8s %18s %18s %18s %9s %10s\n", "policy", "episodes",
@@ -146,6 +147,17 @@ std::string FormatTable(const std::vector<PolicySummary>& summary) {
                   cell(s.episodes).c_str(), cell(s.oracle_calls).c_str(),
                   cell(s.first_optimal).c_str(), 100.0 * s.optimal_share,
                   100.0 * s.converged_share);
+    t << line;
+    const auto paper = published.find(PolicyName(s.policy));
+    if (paper == published.end()) continue;
+    auto versus = [](const Stat& ours, double theirs) {
+      char buf[64];
+      if (ours.count == 0 || theirs <= 0) return std::string("-");
+      std::snprintf(buf, sizeof buf, "%.0f (%+.0f%%)", theirs, 100.0 * (ours.mean - theirs) / theirs);
+      return std::string(buf);
+    };
+    std::snprintf(line, sizeof line, "%-8s %18s %18s %18s\n", "  paper", versus(s.episodes, paper->second[0]).c_str(),
+                  versus(s.oracle_calls, paper->second[1]).c_str(), versus(s.first_optimal, paper->second[2]).c_str());
     t << line;
   }
   return t.str();

@@ -1,8 +1,12 @@
 // Repeated trainings from scratch, per policy: the paper's Tables 1-3.
 #pragma once
 
+#include <array>
 #include <functional>
+#include <map>
 #include <memory>
+#include <array>
+#include <map>
 #include <string>
 #include <vector>
 
@@ -54,7 +58,10 @@ std::vector<BenchRun> ParseCsv(const std::string& csv);
 std::vector<PolicySummary> Summarize(const std::vector<BenchRun>& runs);
 
 // The summary as the paper's table (text), and every run as CSV.
-std::string FormatTable(const std::vector<PolicySummary>& summary);
+// With `published` (per policy: episodes, MP calls, 1st* of the paper's table), each such
+// policy's row is followed by the paper's figures and our means' relative difference.
+std::string FormatTable(const std::vector<PolicySummary>& summary,
+                        const std::map<std::string, std::array<double, 3>>& published = {});
 std::string FormatCsv(const std::vector<BenchRun>& runs);
 
 }  // namespace qtree::taskplan

@@ -362,7 +362,8 @@ TrainingResult QTree::Train(const std::function<void(const Progress&)>& progress
       const double qbar = QBar();
       result.qbar.push_back(qbar);
       // steady state (Eq. 11): no node added and Qbar barely moved
-      steady = (!added && std::abs(qbar - previous) <= options_.beta) ? steady + 1 : 0;
+      const bool still = !added || !options_.steady_needs_no_new_node;
+      steady = (still && std::abs(qbar - previous) <= options_.beta) ? steady + 1 : 0;
       previous = qbar;
       if (progress && k % 100 == 0) {
         progress(Progress{k, oracle_calls_, result.final_epsilon, qbar});

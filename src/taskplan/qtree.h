@@ -51,6 +51,9 @@ struct QTreeOptions {
   double eps_min = 1e-4;
   double beta = 1e-3;            // steady-state threshold on |Qbar(k) - Qbar(k-1)| (Eq. 11)
   int steady_episodes = 100;     // consecutive steady episodes (Eq. 11, no node added) to stop
+  // whether a steady episode must also add no node (the text's "no nodes are added"); false:
+  // Eq. 11 alone, so an episode that adds an edge of reward 0 (Qbar unchanged) counts as steady
+  bool steady_needs_no_new_node = true;
   UpdateOrder update_order = UpdateOrder::kBackward;
   uint64_t seed = 1;
 

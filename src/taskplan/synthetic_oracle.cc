@@ -2,6 +2,7 @@
 #include "taskplan/synthetic_oracle.h"
 
 #include <algorithm>
+#include <cmath>
 #include <fstream>
 #include <functional>
 #include <sstream>
@@ -9,6 +10,7 @@
 #include "common/error.h"
 #include "common/files.h"
 #include "common/yaml_reader.h"
+#include "taskplan/qtree.h"
 
 namespace qtree::taskplan {
 
@@ -118,10 +120,46 @@ SyntheticOracle SyntheticOracle::FromFile(const std::string& path) {
       }
     }
   }
+  Published published;
+  if (YAML::Node n = r.Child("paper", false); n.IsDefined()) {
+    // the published figures: {policy: [episodes, MP calls, 1st*]}
+    if (!n.IsMap()) {
+      r.ProblemAt(n, "paper: expected a map from policy to [episodes, MP calls, 1st*]");
+    } else {
+      for (const auto& entry : n) {
+        const std::string policy = entry.first.as<std::string>("");
+        bool known_policy = true;
+        try {
+          ParsePolicy(policy);
+        } catch (const InputError&) {
+          known_policy = false;
+        }
+        std::array<double, 3> v = {0, 0, 0};
+        bool numbers = entry.second.IsSequence() && entry.second.size() == 3;
+        for (size_t i = 0; numbers && i < 3; ++i) {
+          try {
+            v[i] = entry.second[i].as<double>();
+            numbers = std::isfinite(v[i]) && v[i] >= 0;
+          } catch (const YAML::Exception&) {
+            numbers = false;
+          }
+        }
+        if (!known_policy) {
+          r.ProblemAt(entry.first, "paper: unknown policy '" + policy + "' (expected rnd, lrnd, hlrnd, heg or bheg)");
+        } else if (!numbers) {
+          r.ProblemAt(entry.second, "paper." + policy + ": expected [episodes, MP calls, 1st*], three non-negative numbers");
+        } else {
+          published[policy] = v;
+        }
+      }
+    }
+  }
   r.Finish();
   problems.ThrowIfAny();
   // the content hash: the file's bytes (FNV-1a)
-  return SyntheticOracle(target, objects, access, "synthetic:" + Hex(Fnv1a(ReadFile(path))));
+  SyntheticOracle o(target, objects, access, "synthetic:" + Hex(Fnv1a(ReadFile(path))));
+  o.set_published(std::move(published));
+  return o;
 }
 
 Answer SyntheticOracle::DoAsk(const Sequence& relocated, const std::string& object) {

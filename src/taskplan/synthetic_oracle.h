@@ -1,6 +1,7 @@
 // A scripted oracle read from YAML, for tests and benchmarks of the task layer.
 #pragma once
 
+#include <array>
 #include <map>
 #include <set>
 #include <string>
@@ -30,7 +31,14 @@ class SyntheticOracle : public FeasibilityOracle {
         obstacles_(other.obstacles_),
         access_(other.access_),
         hash_(other.hash_),
-        masks_(other.masks_) {}
+        masks_(other.masks_),
+        published_(other.published_) {}
+
+  // The published figures the problem was fitted to (the file's optional `paper` key): per
+  // policy name, the mean episodes, MP calls and 1st* of the paper's table. Empty when none.
+  using Published = std::map<std::string, std::array<double, 3>>;
+  const Published& published() const { return published_; }
+  void set_published(Published p) { published_ = std::move(p); }
 
   std::vector<std::string> Obstacles() const override { return obstacles_; }
   std::string Target() const override { return target_; }
@@ -49,6 +57,7 @@ class SyntheticOracle : public FeasibilityOracle {
   std::string hash_;
   // per object index (obstacles, then the target): its access sets as object sets
   std::vector<std::vector<ObjectSet>> masks_;
+  Published published_;
 };
 
 }  // namespace qtree::taskplan

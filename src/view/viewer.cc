@@ -255,7 +255,7 @@ std::string Viewer::RefusedList() const {
     const Refusal& f = playback_.refused[selected_];
     t += "\n" + f.object + " after {";
     for (size_t i = 0; i < f.after.size(); ++i) t += (i ? ", " : "") + f.after[i];
-    t += "}\nblocked until relocated:";
+    t += "}\n(its checked arm path is not recorded yet)\nblocked until relocated:";
     if (f.blockers.empty()) t += " (nothing helps)";
     for (const auto& set : f.blockers) {
       t += "\n  ";

@@ -183,7 +183,10 @@ def run(spec, client, out, progress=sys.stderr):
             continue
         rows.sort(key=lambda r: (order.get(r.split(",")[0], 99), int(r.split(",")[1])))
         csv = "\n".join([header] + rows) + "\n"
-        table = _qtree.bench_table(csv)
+        published = {}
+        if problem.get("kind") == "synthetic":
+            published = qtree.load_synthetic(problem["path"]).published
+        table = _qtree.bench_table(csv, published)
         tables[problem["name"]] = (table, csv)
         with open(os.path.join(out, problem["name"] + ".csv"), "w") as f:
             f.write(csv)
