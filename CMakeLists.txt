@@ -66,7 +66,8 @@ target_link_libraries(qtree_scene PUBLIC qtree_common yaml-cpp tinyxml2::tinyxml
 add_library(qtree_sim STATIC
   src/sim/world.cc
   src/sim/settle.cc
-  src/sim/arm_kinematics.cc)
+  src/sim/arm_kinematics.cc
+  src/sim/width_profile.cc)
 target_link_libraries(qtree_sim PUBLIC qtree_scene mujoco::mujoco Eigen3::Eigen)
 
 find_package(PkgConfig REQUIRED)

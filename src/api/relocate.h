@@ -14,7 +14,7 @@ namespace qtree::api {
 // How a relocation ended (the JSON's "reason": StatusName).
 enum class Status {
   kFeasible, kOccluded, kNoGrasp, kNoPath, kNoIk, kJointLimit, kSelfCollision, kCollision, kGraspFailed,
-  kGraspSlipped, kDisturbedOthers, kMisplaced, kUnstable, kNoPlace, kUnknownObject,
+  kGraspSlipped, kDisturbedOthers, kMisplaced, kUnstable, kNoPlace, kNoGraspWidth, kUnknownObject,
 };
 // "" for kFeasible, else "occluded", "no_grasp", ...
 const char* StatusName(Status status);

@@ -4,6 +4,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "sim/width_profile.h"
+
 namespace qtree::motion {
 
 Eigen::Matrix3d SideGraspRotation(double yaw) {
@@ -17,11 +19,42 @@ Eigen::Matrix3d SideGraspRotation(double yaw) {
   return R;
 }
 
+namespace {
+
+// The grasp height above the table for a heading: the default when the object's width there
+// fits the hand, else the nearest band's centre whose width fits (fingers at least 2 cm below
+// the top and min_height above the table, as far as the object allows); negative when none.
+double HeightByShape(const sim::World& world, const scene::SceneSpec& scene, const scene::ObjectSpec& object,
+                     double yaw, double fallback, const GraspOptions& o, std::array<double, 2>* widths) {
+  const Eigen::Vector2d across(-std::sin(yaw), std::cos(yaw));
+  const std::vector<sim::WidthBand> bands = sim::WidthProfile(world, object.name, across);
+  const double top = object.height - 0.02, bottom = std::min(o.min_height, top);
+  double best = -1.0, best_distance = 1e9;
+  for (const sim::WidthBand& b : bands) {
+    if (widths != nullptr) {
+      (*widths)[0] = std::min((*widths)[0], b.width);
+      (*widths)[1] = std::max((*widths)[1], b.width);
+    }
+    const double z = 0.5 * (b.z0 + b.z1) - scene.table.height;
+    if (z < bottom - 1e-9 || z > top + 1e-9 || b.width < o.min_width || b.width > o.max_width) continue;
+    // the band holding the default height wins outright
+    const double distance = (b.z0 - scene.table.height <= fallback && fallback <= b.z1 - scene.table.height)
+                                ? -1.0
+                                : std::abs(z - fallback);
+    if (distance < best_distance) best = distance < 0 ? fallback : z, best_distance = distance;
+  }
+  return best;
+}
+
+}  // namespace
+
 std::vector<GraspCandidate> SideGrasps(const scene::SceneSpec& scene, const scene::ObjectSpec& object,
-                                       const std::array<double, 2>& xy, const GraspOptions& o) {
+                                       const std::array<double, 2>& xy, const GraspOptions& o, const sim::World* world,
+                                       std::array<double, 2>* widths) {
   const double bearing = std::atan2(xy[1] - scene.robot_xy[1], xy[0] - scene.robot_xy[0]);
-  const double height =
+  const double fallback =
       std::clamp(0.5 * object.height, std::min(o.min_height, object.height - 0.02), object.height - 0.02);
+  if (widths != nullptr) *widths = {1e9, 0.0};
   std::vector<std::pair<double, GraspCandidate>> ranked;
   for (int k = 0; k < o.headings; ++k) {
     // headings symmetric about the bearing: 0, +step, -step, +2 step, ...
@@ -31,6 +64,8 @@ std::vector<GraspCandidate> SideGrasps(const scene::SceneSpec& scene, const scen
     if (std::abs(off) > o.max_off_bearing + 1e-9) continue;
     GraspCandidate g;
     g.yaw = bearing + off;
+    const double height = world != nullptr ? HeightByShape(*world, scene, object, g.yaw, fallback, o, widths) : fallback;
+    if (height < 0.0) continue;  // no height of the object fits the hand across this heading
     g.grasp_height = height;
     const Eigen::Vector3d dir(std::cos(g.yaw), std::sin(g.yaw), 0.0);
     g.grasp = Eigen::Vector3d(xy[0], xy[1], scene.table.height + height);

@@ -3,9 +3,11 @@
 
 #include <Eigen/Dense>
 
+#include <array>
 #include <vector>
 
 #include "scene/scene_spec.h"
+#include "sim/world.h"
 
 namespace qtree::motion {
 
@@ -29,11 +31,21 @@ struct GraspOptions {
   double standoff = 0.12;         // pre-grasp distance back along the approach (m)
   double lift = 0.08;             // lift height (m)
   double min_height = 0.07;       // lowest grasp height above the table (m)
+  // widths across the fingers the hand takes (m): the fingers open about 15 cm; a grip holds
+  // by friction from 1.5 to 10 cm (wider, the pads meet the object with their tips)
+  double min_width = 0.015;
+  double max_width = 0.10;
 };
 
 // Candidates for an object at (x, y): headings that the arm can come from (within
-// max_off_bearing of the bearing from the base), nearest to the bearing first.
+// max_off_bearing of the bearing from the base), nearest to the bearing first. A cylinder or box
+// is taken at half its height (at least min_height); with `world` given, the object's shape
+// there decides: for each heading, the heights where its width across the fingers is within
+// the hand's range, the one nearest that default taken (a bottle by its body, not its neck),
+// and a heading that no height fits is dropped. *widths (when given) gets the narrowest and
+// widest width met, for the refusal when no heading is left.
 std::vector<GraspCandidate> SideGrasps(const scene::SceneSpec& scene, const scene::ObjectSpec& object,
-                                       const std::array<double, 2>& xy, const GraspOptions& options);
+                                       const std::array<double, 2>& xy, const GraspOptions& options,
+                                       const sim::World* world = nullptr, std::array<double, 2>* widths = nullptr);
 
 }  // namespace qtree::motion

@@ -106,7 +106,20 @@ double PhysicalStages::SafeHeight() const {
 }
 
 std::vector<GraspCandidate> PhysicalStages::Grasps() {
-  return SideGrasps(scene_, object_, {start_[0], start_[1]}, options_.grasp);
+  std::array<double, 2> widths = {0.0, 0.0};
+  std::vector<GraspCandidate> out = SideGrasps(scene_, object_, {start_[0], start_[1]}, options_.grasp, &world_, &widths);
+  grasp_refusal_.reset();
+  const GraspOptions& g = options_.grasp;
+  if (out.empty() && widths[1] > 0.0) {
+    // every heading was dropped for its widths: the hand cannot close on the object anywhere
+    grasp_refusal_ = Refusal{RelocationStatus::kNoGraspWidth, Stage::kPlanning,
+                             Format("no height of %s fits the hand's opening from the side: it is %.1f to %.1f cm across "
+                                    "(the hand takes %.1f to %.1f cm, %.0f cm above the table and 2 cm below the top)",
+                                    object_.name.c_str(), 100 * widths[0], 100 * widths[1], 100 * g.min_width,
+                                    100 * g.max_width, 100 * g.min_height),
+                             {}};
+  }
+  return out;
 }
 
 std::optional<std::vector<std::string>> PhysicalStages::Corridor(const GraspCandidate& g) {

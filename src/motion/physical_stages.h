@@ -24,6 +24,7 @@ class PhysicalStages : public RelocationStages {
                  sim::ArmKinematics& kin, const scene::ObjectSpec& object);
 
   std::vector<GraspCandidate> Grasps() override;
+  std::optional<Refusal> GraspRefusal() const override { return grasp_refusal_; }
   std::optional<std::vector<std::string>> Corridor(const GraspCandidate& grasp) override;
   StageResult<ToolPaths> PlanApproach(const GraspCandidate& grasp) override;
   StageResult<ToolPaths> PlanTransfer(const GraspCandidate& grasp, const Destination& destination) override;
@@ -57,6 +58,7 @@ class PhysicalStages : public RelocationStages {
   const scene::SceneSpec& scene_;
   const RelocationOptions& options_;
   sim::World& world_;
+  std::optional<Refusal> grasp_refusal_;
   sim::ArmKinematics& kin_;
   const scene::ObjectSpec& object_;
   std::array<double, 3> start_;                // where the object stands

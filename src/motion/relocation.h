@@ -89,6 +89,7 @@ enum class RelocationStatus {
   kMisplaced,        // "misplaced": off its place, or tilted there
   kUnstable,         // "unstable": MuJoCo diverged
   kNoPlace,          // "no_place": no free relocation slot
+  kNoGraspWidth,     // "no_grasp_width": no height of the object fits the hand's opening
   kUnknownObject,    // "unknown_object"
 };
 // The name in JSON and messages ("" for kFeasible).

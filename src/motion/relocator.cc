@@ -78,6 +78,7 @@ const char* StatusName(RelocationStatus status) {
     case RelocationStatus::kMisplaced: return "misplaced";
     case RelocationStatus::kUnstable: return "unstable";
     case RelocationStatus::kNoPlace: return "no_place";
+    case RelocationStatus::kNoGraspWidth: return "no_grasp_width";
     case RelocationStatus::kUnknownObject: return "unknown_object";
   }
   return "?";

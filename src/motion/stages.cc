@@ -81,6 +81,16 @@ Relocation SearchRelocation(RelocationStages& stages, const std::vector<Destinat
   Refusals seen;
   int executions = 0;
   const std::vector<GraspCandidate> grasps = Timed(&timing.grasps, [&] { return stages.Grasps(); });
+  if (grasps.empty()) {
+    if (const std::optional<Refusal> r = stages.GraspRefusal()) {
+      Relocation none;
+      none.status = r->status;
+      none.refused_at = r->stage;
+      none.detail = r->detail;
+      none.blockers = {};  // no relocation of others makes the object narrower
+      return answer(none);
+    }
+  }
   for (const GraspCandidate& g : grasps) {
     const auto in_way = Timed(&timing.grasps, [&] { return stages.Corridor(g); });
     if (!in_way) continue;  // the table itself is in the way

@@ -63,6 +63,9 @@ class RelocationStages {
   virtual ~RelocationStages() = default;
   // Side grasps of the object, in the order to try them.
   virtual std::vector<GraspCandidate> Grasps() = 0;
+  // After Grasps() returned none: why, when the object's shape refused them (no height fits the
+  // hand); nullopt when the headings simply left none.
+  virtual std::optional<Refusal> GraspRefusal() const { return std::nullopt; }
   // The grasp's approach corridor: nullopt when the table itself is in the way (no relocation
   // helps), else the objects in the way (empty: clear).
   virtual std::optional<std::vector<std::string>> Corridor(const GraspCandidate& grasp) = 0;

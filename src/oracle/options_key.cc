@@ -10,15 +10,15 @@ namespace {
 using nlohmann::ordered_json;
 
 // A new field changes a struct's size: these fail until it is written below too.
-static_assert(sizeof(motion::GraspOptions) == 40, "write the new GraspOptions field into the key");
+static_assert(sizeof(motion::GraspOptions) == 56, "write the new GraspOptions field into the key");
 static_assert(sizeof(motion::HandVolume) == 72, "write the new HandVolume field into the key");
 static_assert(sizeof(motion::PlannerOptions) == 88, "write the new PlannerOptions field into the key");
 static_assert(sizeof(control::StpikOptions) == 168, "write the new StpikOptions field into the key");
-static_assert(sizeof(motion::RelocationOptions) == 608, "write the new RelocationOptions field into the key");
+static_assert(sizeof(motion::RelocationOptions) == 624, "write the new RelocationOptions field into the key");
 
 ordered_json Of(const motion::GraspOptions& o) {
   return {{"headings", o.headings}, {"max_off_bearing", o.max_off_bearing}, {"standoff", o.standoff},
-          {"lift", o.lift}, {"min_height", o.min_height}};
+          {"lift", o.lift}, {"min_height", o.min_height}, {"min_width", o.min_width}, {"max_width", o.max_width}};
 }
 
 ordered_json Of(const motion::HandVolume& o) {

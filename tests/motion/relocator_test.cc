@@ -9,7 +9,9 @@
 #include <string>
 #include <set>
 
+#include "motion/grasp.h"
 #include "motion/workspace_scene.h"
+#include "sim/width_profile.h"
 #include "scene/scene_loader.h"
 #include "test_util.h"
 
@@ -437,4 +439,76 @@ TEST(Relocator, AMeshBesideTheTargetIsPlannedAroundByItsShape) {
   EXPECT_LT(std::hypot(after.at("can")[0] - s.target_place[0], after.at("can")[1] - s.target_place[1]), 0.02);
 }
 
+namespace {
+
+// A table with a bottle (a wide body, a thin neck), a cylinder 14 cm across and a box.
+scene::SceneSpec ShapesScene() {
+  const std::string text =
+      "name: shapes\ntable: {size: [1.1, 1.8], center: [0.45, 0.0], height: 0.7}\nrobot: {base: [0.0, 0.0]}\n"
+      "target: {name: can, shape: cylinder, radius: 0.03, height: 0.14, position: [0.74, 0.0], place: [0.55, -0.4]}\n"
+      "obstacles:\n  - {name: bottle, shape: mesh, mesh: " + qtree::testing::DataPath("assets/bottle.obj") +
+      ", position: [0.70, 0.30], mass: 0.3}\n"
+      "  - {name: drum, shape: cylinder, radius: 0.07, height: 0.15, position: [0.66, -0.32]}\n"
+      "  - {name: brick, shape: box, size: [0.04, 0.08, 0.12], position: [0.85, 0.0]}\n"
+      "relocation_zone:\n  slots: [[0.35, 0.6], [0.35, -0.62]]\n";
+  return scene::LoadSceneText(text, "shapes.yaml", ".");
+}
+
+}  // namespace
+
+// The width profile follows the shape: a bottle's neck is narrower than its body, a cylinder is
+// its diameter all the way up, a box its side square-on and its diagonal at 45 degrees.
+TEST(WidthProfile, FollowsTheShapeBandByBand) {
+  const scene::SceneSpec s = ShapesScene();
+  sim::World world(s);
+  const std::vector<sim::WidthBand> bottle = sim::WidthProfile(world, "bottle", {0.0, 1.0});
+  ASSERT_EQ(bottle.size(), 12u);
+  EXPECT_NEAR(bottle[3].width, 0.064, 0.004);                   // the body: 3.2 cm radius
+  EXPECT_LT(bottle.back().width, 0.6 * bottle[3].width);       // the neck (1.3 cm radius, a lip at the top)
+  EXPECT_NEAR(bottle.front().z0, s.table.height, 0.005);        // standing on the table
+  EXPECT_NEAR(bottle.back().z1 - bottle.front().z0, 0.20, 0.005);
+  for (const sim::WidthBand& b : sim::WidthProfile(world, "drum", {1.0, 0.0})) EXPECT_NEAR(b.width, 0.14, 0.001);
+  const double square = sim::WidthProfile(world, "brick", {1.0, 0.0})[5].width;
+  const double diagonal = sim::WidthProfile(world, "brick", {std::sqrt(0.5), std::sqrt(0.5)})[5].width;
+  EXPECT_NEAR(square, 0.04, 1e-6);
+  EXPECT_NEAR(diagonal, std::sqrt(0.5) * (0.04 + 0.08), 1e-6);
+  EXPECT_TRUE(sim::WidthProfile(world, "nobody", {1.0, 0.0}).empty());
+}
+
+// Grasps by the shape: the bottle is taken by its body; the box only from headings where it is
+// narrow enough; the drum from none, and its relocation is refused no_grasp_width with no
+// blockers (moving others cannot make it narrower).
+TEST(SideGrasps, HeightsAndHeadingsComeFromTheShape) {
+  const scene::SceneSpec s = ShapesScene();
+  sim::World world(s);
+  GraspOptions o;
+  const std::vector<GraspCandidate> bottle = SideGrasps(s, *s.Find("bottle"), {0.70, 0.30}, o, &world);
+  ASSERT_FALSE(bottle.empty());
+  for (const GraspCandidate& g : bottle) {
+    EXPECT_GE(g.grasp_height, o.min_height - 1e-9);
+    EXPECT_LE(g.grasp_height, 0.12);  // the body ends below 13 cm; the shoulder and neck above
+  }
+  o.max_width = 0.06;  // a hand that takes the brick (4 cm) square-on but not its 8 cm side
+  std::array<double, 2> widths = {0, 0};
+  const std::vector<GraspCandidate> brick = SideGrasps(s, *s.Find("brick"), {0.85, 0.0}, o, &world, &widths);
+  ASSERT_FALSE(brick.empty());
+  for (const GraspCandidate& g : brick) {
+    const double across = std::abs(std::sin(g.yaw)) * 0.04 + std::abs(std::cos(g.yaw)) * 0.08;
+    EXPECT_LE(across, 0.06 + 1e-6) << g.yaw;  // the fingers close along (-sin yaw, cos yaw)
+  }
+  EXPECT_LT(widths[0], 0.0401);
+  EXPECT_GT(widths[1], 0.06);
+  o = GraspOptions{};
+  EXPECT_TRUE(SideGrasps(s, *s.Find("drum"), {0.66, -0.32}, o, &world, &widths).empty());
+  RelocationOptions planning_only;
+  planning_only.physics = false;
+  const Relocation r = Relocator(s, planning_only).Relocate(world, "drum", s.zone.slots[1]);
+  EXPECT_FALSE(r.feasible);
+  EXPECT_EQ(r.status, RelocationStatus::kNoGraspWidth);
+  EXPECT_STREQ(StatusName(r.status), "no_grasp_width");
+  EXPECT_TRUE(r.blockers.empty());
+  EXPECT_NE(r.detail.find("14.0 cm across"), std::string::npos) << r.detail;
+}
+
 }  // namespace qtree::motion
+

@@ -98,6 +98,30 @@ TEST(SceneLoader, MeshObjectsGetABoundingCylinder) {
   EXPECT_NEAR(mug->radius, 0.04, 0.001);
 }
 
+// The household set in assets/ (tools/make_meshes.py): each loads, the can written as a scan
+// (an open, noisy STL soup with non-manifold edges) gets the can's bound within a millimetre,
+// and the handle widens the mug's.
+TEST(SceneLoader, TheBundledHouseholdMeshesLoad) {
+  auto bound = [](const std::string& asset) {
+    const std::string text =
+        "table: {size: [1.1, 1.8], center: [0.45, 0.0], height: 0.7}\nrobot: {base: [0.0, 0.0]}\n"
+        "target: {name: cup, shape: cylinder, radius: 0.03, height: 0.12, position: [0.80, 0.0], place: [0.58, -0.42]}\n"
+        "obstacles:\n  - {name: thing, shape: mesh, mesh: " + DataPath("assets/" + asset) +
+        ", position: [0.66, 0.30]}\nrelocation_zone:\n  slots: [[0.36, 0.62]]\n";
+    const SceneSpec s = LoadSceneText(text, asset + ".yaml", ".");
+    return std::make_pair(s.Find("thing")->radius, s.Find("thing")->height);
+  };
+  const auto can = bound("can.obj"), scan = bound("scan_can.stl");
+  EXPECT_NEAR(can.first, 0.033, 0.001);
+  EXPECT_NEAR(can.second, 0.12, 0.001);
+  EXPECT_NEAR(scan.first, can.first, 0.001);
+  EXPECT_NEAR(scan.second, can.second, 0.001);
+  const auto box = bound("cereal_box.obj");
+  EXPECT_NEAR(box.first, 0.5 * std::hypot(0.04, 0.09), 0.002);  // the footprint's circle
+  EXPECT_NEAR(box.second, 0.14, 0.001);
+  EXPECT_GT(bound("mug_handle.obj").first, bound("mug.obj").first + 0.01);
+}
+
 TEST(SceneLoader, RefusesYamlSyntaxWithItsLine) {
   InputError e = LoadBad("  height: 0.7\n", "  height: [0.7\n");
   ASSERT_EQ(e.problems().size(), 1u);
