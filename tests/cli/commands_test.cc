@@ -315,7 +315,8 @@ TEST(Cli, SearchOnTheBundledScenariosProvesTheirChains) {
       {"arc_n10", {"O6", "O3", "O5", "O4", "target"}, 30},
       {"arc_n15", {"O7", "O6", "O3", "O5", "O4", "target"}, 30},
       {"scenario2", {"O9", "O7", "O5", "O1", "target"}, 47},
-      {"scenario3", {"O2", "O5", "O11", "O7", "O14", "target"}, 249}};  // meshes by their shape: more routes to rule out
+      {"scenario3", {"O2", "O5", "O11", "O7", "O14", "target"}, 249},  // meshes by their shape: more routes to rule out
+      {"kitchen", {"beans", "jam", "salt", "glass"}, 30}};  // household meshes: two cans, a scanned can, a bottle
   for (const Expected& e : all) {
     const auto r = RunQtree("plan " + DataPath(std::string("scenes/") + e.scene + ".yaml") +
                                 " --policy search --no-physics --json --quiet",
