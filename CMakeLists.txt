@@ -279,7 +279,7 @@ target_link_libraries(qtree_bench_taskplan PRIVATE qtree_taskplan benchmark::ben
 
 # fuzz targets (QTREE_FUZZ, clang): each reads one input as its kind of file
 if(QTREE_FUZZ)
-  foreach(target scene_loader synthetic_loader plan_reader oracle_cache)
+  foreach(target scene_loader synthetic_loader plan_reader oracle_cache mesh_import)
     add_executable(fuzz_${target} tests/fuzz/${target}_fuzz.cc)
     target_link_libraries(fuzz_${target} PRIVATE qtree_api)
     target_link_options(fuzz_${target} PRIVATE -fsanitize=fuzzer)

@@ -93,6 +93,7 @@ struct GenerateOptions {
   bool physics = false;  // also run every move in MuJoCo (else planning and the STPIK check)
   int max_draws = 20;    // layouts tried before giving up
   int threads = 2;       // oracle worlds answering a batch at once
+  bool meshes = false;   // about half the cylinders made household meshes from assets/ (a can, a scanned can, a bottle)
 };
 
 // One drawn layout's fate.

@@ -22,6 +22,7 @@ struct SceneArgs {
   bool json = false;
   int width = 640, height = 480, obstacles = 5, level = 0, max_draws = 20, threads = 2;
   bool physics = false;
+  bool meshes = false;
   double settle = 0.0;
   uint64_t seed = 1;
   std::vector<std::string> after;
@@ -53,6 +54,7 @@ int Generate(const SceneArgs& a) {
   o.level = a.level;
   o.seed = a.seed;
   o.physics = a.physics;
+  o.meshes = a.meshes;
   o.max_draws = a.max_draws;
   o.threads = a.threads;
   const api::GeneratedScene g = api::GenerateSolvable(o, [](const api::GenerateDraw& d) {
@@ -115,6 +117,9 @@ CLI::App* AddSceneCommands(CLI::App& app, int* code) {
   CLI::Option* level = gen->add_option(
       "--level", a->level, "a scene whose unique optimum has this level, checked with the motion layer (1..7)");
   gen->add_flag("--physics", a->physics, "with --level: check every move in MuJoCo too")->needs(level);
+  gen->add_flag("--meshes", a->meshes,
+                "with --level: about half the cylinders made household meshes from assets/ (a can, a scanned can, a bottle)")
+      ->needs(level);
   gen->add_option("--max-draws", a->max_draws, "with --level: layouts tried before giving up (default 20)")
       ->needs(level);
   gen->add_option("--oracle-threads", a->threads, "with --level: worlds answering a batch at once (default 2)")

@@ -58,7 +58,8 @@ SolvableScene GenerateSolvableScene(const SolvableOptions& options,
     report.draw = draw;
     report.layout_seed = options.seed + 1000003ULL * static_cast<uint64_t>(draw - 1);
     const auto at = std::chrono::steady_clock::now();
-    const scene::SceneSpec layout = scene::GenerateChainScene(options.obstacles, options.level, report.layout_seed);
+    scene::SceneSpec layout = scene::GenerateChainScene(options.obstacles, options.level, report.layout_seed);
+    if (!options.meshes.empty()) layout = scene::WithMeshes(layout, options.meshes, report.layout_seed);
     oracle::PhysicsOracle oracle(layout, relocation, options.threads);
     const taskplan::SearchResult r = taskplan::BlockerSearch(&oracle, search);
     ThrowIfInterrupted();  // a search the time limit stopped: no verdict on this layout

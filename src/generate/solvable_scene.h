@@ -21,6 +21,7 @@ struct SolvableOptions {
   bool physics = false;  // also run every move in MuJoCo (else planning and the STPIK check)
   int max_draws = 20;    // layouts tried before giving up
   int threads = 2;       // oracle worlds answering a batch at once
+  std::string meshes;    // a folder of household meshes (assets/): cylinders of the layouts made meshes ("": none)
 
   // Throws InputError naming the first bad field.
   void Validate() const;

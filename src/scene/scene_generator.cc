@@ -28,6 +28,9 @@ void WriteObject(std::ostringstream& y, const ObjectSpec& o, const std::string& 
   y << indent << "shape: " << ShapeName(o.shape) << "\n";
   if (o.shape == Shape::kBox) {
     y << indent << "size: [" << F(o.box[0]) << ", " << F(o.box[1]) << ", " << F(o.box[2]) << "]\n";
+  } else if (o.shape == Shape::kMesh) {
+    y << indent << "mesh: " << o.mesh_file << "\n";
+    if (o.mesh_scale != 1.0) y << indent << "scale: " << F(o.mesh_scale) << "\n";
   } else {
     y << indent << "radius: " << F(o.radius) << "\n" << indent << "height: " << F(o.height) << "\n";
   }
@@ -233,4 +236,28 @@ std::string SceneToYaml(const SceneSpec& s, const std::string& header_comment) {
   return y.str();
 }
 
+SceneSpec WithMeshes(const SceneSpec& layout, const std::string& assets, uint64_t seed) {
+  // the household set's upright ones that stand where a drawn cylinder stood (3.2-3.3 cm radius)
+  static const char* kMeshes[] = {"can.obj", "scan_can.stl", "bottle.obj"};
+  Rng rng(seed ^ 0x6d657368ULL);
+  SceneSpec s = layout;
+  bool changed = false;
+  for (ObjectSpec& o : s.obstacles) {
+    if (o.shape != Shape::kCylinder || rng.Uniform01() >= 0.5) continue;
+    o.shape = Shape::kMesh;
+    o.mesh_file = assets + "/" + kMeshes[rng.UniformIndex(3)];
+    o.mesh_scale = 1.0;
+    changed = true;
+  }
+  if (!changed) return layout;
+  // the loader imports the meshes and checks the layout again (a mesh a little wider than the
+  // cylinder it replaces may stand too close to a neighbour: then the layout stays as drawn)
+  try {
+    return LoadSceneText(SceneToYaml(s, ""), s.name + ".yaml", assets);
+  } catch (const InputError&) {
+    return layout;
+  }
+}
+
 }  // namespace qtree::scene
+

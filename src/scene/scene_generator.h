@@ -31,4 +31,9 @@ void CheckChainCounts(int obstacles, int level);
 // The scene as a YAML file that LoadScene reads back to the same spec (cylinders and boxes).
 std::string SceneToYaml(const SceneSpec& scene, const std::string& header_comment);
 
+// The layout with about half its cylinders made household meshes from the folder `assets` (a
+// can, a can written as a scan, a bottle: tools/make_meshes.py), loaded and checked as a scene
+// file would be; the layout unchanged when none was drawn or the meshes do not fit it.
+SceneSpec WithMeshes(const SceneSpec& layout, const std::string& assets, uint64_t seed);
+
 }  // namespace qtree::scene

@@ -70,5 +70,38 @@ TEST(SolvableScene, AGeneratedSceneHasItsUniqueOptimumLevel) {
   EXPECT_EQ(a.optimal, g.optimum);
 }
 
+// With the household meshes: some cylinders of the layout are cans, scanned cans or bottles,
+// loaded as a scene file would be, and the kept scene's optimum is still unique at its level
+// (checked exhaustively on the kinematic layer); the YAML written loads back with its meshes.
+TEST(SolvableScene, MeshesFromTheAssetsTakeCylindersPlaces) {
+  SolvableOptions o;
+  o.obstacles = 5;
+  o.level = 3;
+  o.seed = 2;
+  o.meshes = qtree::testing::DataPath("assets");
+  const SolvableScene g = GenerateSolvableScene(o);
+  ASSERT_TRUE(g.found);
+  int meshes = 0;
+  for (const scene::ObjectSpec& x : g.scene.obstacles) {
+    if (x.shape != scene::Shape::kMesh) continue;
+    ++meshes;
+    EXPECT_FALSE(x.mesh_stl.empty()) << x.name;
+    EXPECT_NEAR(x.radius, 0.0325, 0.002) << x.name;  // a can (3.3 cm) or a bottle (3.2 cm)
+  }
+  EXPECT_GE(meshes, 1);
+  motion::RelocationOptions planning;
+  planning.physics = false;
+  oracle::PhysicsOracle oracle(g.scene, planning, 2);
+  const taskplan::ScenarioAnalysis a = taskplan::AnalyzeExhaustive(&oracle);
+  ASSERT_TRUE(a.solvable);
+  EXPECT_EQ(a.optimal_level, 3);
+  EXPECT_EQ(a.optimal_count, 1);
+  EXPECT_EQ(a.optimal, g.optimum);
+  const scene::SceneSpec back = scene::LoadSceneText(scene::SceneToYaml(g.scene, "again"), "again.yaml", ".");
+  EXPECT_EQ(std::count_if(back.obstacles.begin(), back.obstacles.end(),
+                          [](const scene::ObjectSpec& x) { return x.shape == scene::Shape::kMesh; }),
+            meshes);
+}
+
 }  // namespace
 }  // namespace qtree::generate
