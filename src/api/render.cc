@@ -166,6 +166,22 @@ std::string RenderCaption(size_t step, size_t steps, const std::string& object, 
 
 namespace {
 
+// One frame from the named camera, or (framing given) from the view that follows the plan: the
+// scene's at the start and the end (*start keeps the first), the move's eased view otherwise.
+render::Image DrawFrame(render::OffscreenRenderer& renderer, const sim::World& w, const std::string& camera,
+                        const render::Framing* framing, const std::vector<motion::MotionRecord>& moves,
+                        const FrameJob& job, bool first, render::FreeView* start, const render::Decorations& d) {
+  if (framing == nullptr) return renderer.Render(w, camera, d);
+  if (job.frame == nullptr) {
+    const render::FreeView v = framing->OfScene(w);
+    if (first) *start = v;
+    return renderer.Render(w, v, d);
+  }
+  const std::vector<motion::RecordedFrame>& fr = moves[job.step].frames;
+  const size_t index = static_cast<size_t>(job.frame - fr.data());
+  return renderer.Render(w, framing->OfMoveFrame(job.step, index, fr.size(), *start), d);
+}
+
 // Draws the frames on one OSMesa context (llvmpipe spreads each frame over the cores itself;
 // two contexts drawing at once crash Mesa's OSMesa) while `threads` - 1 others encode them
 // (at least one): frame i goes to frame_%05d.png whoever encoded it.
@@ -229,18 +245,7 @@ void DrawFrames(const scene::SceneSpec& s, const taskplan::Sequence& sequence,
       render::Decorations d = Highlights(s, k < sequence.size() ? sequence[k] : "");
       d.caption = RenderCaption(k, sequence.size(), k < sequence.size() ? sequence[k] : "",
                                 jobs[i].frame != nullptr ? motion::PhaseName(jobs[i].frame->phase) : "start");
-      render::Image image;
-      if (framing == nullptr) {
-        image = renderer.Render(w, camera, d);
-      } else if (jobs[i].frame == nullptr) {
-        const render::FreeView v = framing->OfScene(w);
-        if (i == 0) start = v;
-        image = renderer.Render(w, v, d);
-      } else {
-        const std::vector<motion::RecordedFrame>& fr = moves[k].frames;
-        const size_t index = static_cast<size_t>(jobs[i].frame - fr.data());
-        image = renderer.Render(w, framing->OfMoveFrame(k, index, fr.size(), start), d);
-      }
+      render::Image image = DrawFrame(renderer, w, camera, framing, moves, jobs[i], i == 0, &start, d);
       std::unique_lock<std::mutex> lock(mutex);
       changed.wait(lock, [&] { return queue.size() < kMaxQueued || done; });
       if (done) break;

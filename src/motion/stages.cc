@@ -59,6 +59,16 @@ Relocation Refused(const Refusals& seen, const std::set<std::string>& settled) {
   return out;
 }
 
+// The answer when the object's shape left no grasp: no blockers, since no relocation of others
+// makes the object narrower.
+Relocation RefusedByShape(const Refusal& r) {
+  Relocation none;
+  none.status = r.status;
+  none.refused_at = r.stage;
+  none.detail = r.detail;
+  return none;
+}
+
 }  // namespace
 
 Relocation SearchRelocation(RelocationStages& stages, const std::vector<Destination>& destinations,
@@ -82,14 +92,7 @@ Relocation SearchRelocation(RelocationStages& stages, const std::vector<Destinat
   int executions = 0;
   const std::vector<GraspCandidate> grasps = Timed(&timing.grasps, [&] { return stages.Grasps(); });
   if (grasps.empty()) {
-    if (const std::optional<Refusal> r = stages.GraspRefusal()) {
-      Relocation none;
-      none.status = r->status;
-      none.refused_at = r->stage;
-      none.detail = r->detail;
-      none.blockers = {};  // no relocation of others makes the object narrower
-      return answer(none);
-    }
+    if (const std::optional<Refusal> r = stages.GraspRefusal()) return answer(RefusedByShape(*r));
   }
   for (const GraspCandidate& g : grasps) {
     const auto in_way = Timed(&timing.grasps, [&] { return stages.Corridor(g); });

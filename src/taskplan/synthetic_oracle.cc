@@ -47,6 +47,49 @@ bool SyntheticOracle::FeasibleForSet(const ObjectSet& relocated, int object) con
   return false;
 }
 
+namespace {
+
+// The optional `paper` key: the published figures by policy.
+SyntheticOracle::Published ReadPublished(MapReader& r) {
+  SyntheticOracle::Published published;
+  if (YAML::Node n = r.Child("paper", false); n.IsDefined()) {
+    // the published figures: {policy: [episodes, MP calls, 1st*]}
+    if (!n.IsMap()) {
+      r.ProblemAt(n, "paper: expected a map from policy to [episodes, MP calls, 1st*]");
+    } else {
+      for (const auto& entry : n) {
+        const std::string policy = entry.first.as<std::string>("");
+        bool known_policy = true;
+        try {
+          ParsePolicy(policy);
+        } catch (const InputError&) {
+          known_policy = false;
+        }
+        std::array<double, 3> v = {0, 0, 0};
+        bool numbers = entry.second.IsSequence() && entry.second.size() == 3;
+        for (size_t i = 0; numbers && i < 3; ++i) {
+          try {
+            v[i] = entry.second[i].as<double>();
+            numbers = std::isfinite(v[i]) && v[i] >= 0;
+          } catch (const YAML::Exception&) {
+            numbers = false;
+          }
+        }
+        if (!known_policy) {
+          r.ProblemAt(entry.first, "paper: unknown policy '" + policy + "' (expected rnd, lrnd, hlrnd, heg or bheg)");
+        } else if (!numbers) {
+          r.ProblemAt(entry.second, "paper." + policy + ": expected [episodes, MP calls, 1st*], three non-negative numbers");
+        } else {
+          published[policy] = v;
+        }
+      }
+    }
+  }
+  return published;
+}
+
+}  // namespace
+
 SyntheticOracle SyntheticOracle::FromFile(const std::string& path) {
   const YAML::Node root = LoadYamlFile(path);
   ProblemList problems(path);
@@ -120,40 +163,7 @@ SyntheticOracle SyntheticOracle::FromFile(const std::string& path) {
       }
     }
   }
-  Published published;
-  if (YAML::Node n = r.Child("paper", false); n.IsDefined()) {
-    // the published figures: {policy: [episodes, MP calls, 1st*]}
-    if (!n.IsMap()) {
-      r.ProblemAt(n, "paper: expected a map from policy to [episodes, MP calls, 1st*]");
-    } else {
-      for (const auto& entry : n) {
-        const std::string policy = entry.first.as<std::string>("");
-        bool known_policy = true;
-        try {
-          ParsePolicy(policy);
-        } catch (const InputError&) {
-          known_policy = false;
-        }
-        std::array<double, 3> v = {0, 0, 0};
-        bool numbers = entry.second.IsSequence() && entry.second.size() == 3;
-        for (size_t i = 0; numbers && i < 3; ++i) {
-          try {
-            v[i] = entry.second[i].as<double>();
-            numbers = std::isfinite(v[i]) && v[i] >= 0;
-          } catch (const YAML::Exception&) {
-            numbers = false;
-          }
-        }
-        if (!known_policy) {
-          r.ProblemAt(entry.first, "paper: unknown policy '" + policy + "' (expected rnd, lrnd, hlrnd, heg or bheg)");
-        } else if (!numbers) {
-          r.ProblemAt(entry.second, "paper." + policy + ": expected [episodes, MP calls, 1st*], three non-negative numbers");
-        } else {
-          published[policy] = v;
-        }
-      }
-    }
-  }
+  Published published = ReadPublished(r);
   r.Finish();
   problems.ThrowIfAny();
   // the content hash: the file's bytes (FNV-1a)
