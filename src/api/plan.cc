@@ -421,6 +421,8 @@ AnalysisResult AnalyzeByEnumeration(taskplan::FeasibilityOracle* oracle, bool sh
   r.oracle_calls = x.oracle_calls;
   r.truncated = x.truncated;
   r.stopped = x.stopped;
+  r.monotonicity_violations = x.monotonicity_violations;
+  r.violation_examples = x.violation_examples;
   return r;
 }
 
@@ -803,6 +805,10 @@ std::string AnalysisResult::ToJson() const {
   if (method == "enumeration" && !stopped.empty()) j["stopped"] = stopped;
   if (certificate) j["certificate"] = CertificateJson(*certificate);
   if (method == "sets" && limited) j["stopped"] = stopped;
+  if (monotonicity_violations) {
+    j["monotonicity_violations"] = *monotonicity_violations;
+    j["violation_examples"] = violation_examples;
+  }
   return j.dump(2);
 }
 
@@ -821,6 +827,10 @@ std::string AnalysisResult::ToText() const {
     t += Format("feasible sequences xi = %s%s of xi_t = %.6g; xi*/xi_t = %.3g%%, xi/xi_t = %.3g%%\n",
                 truncated ? "at least " : "", CountJson(feasible_sequences).dump().c_str(), xi_t,
                 100.0 * RatioJson(optimal_sequences).get<double>(), 100.0 * RatioJson(feasible_sequences).get<double>());
+  }
+  if (monotonicity_violations) {
+    t += Format("monotonicity violations: %lld%s\n", static_cast<long long>(*monotonicity_violations),
+                violation_examples.empty() ? "" : (" (e.g. " + violation_examples.front() + ")").c_str());
   }
   return t;
 }

@@ -114,6 +114,10 @@ struct AnalysisResult {
   bool truncated = false;
   std::string count_out_of_reach;    // sets: why the count is out of reach
   std::optional<Certificate> certificate;  // sets: the certified search's
+  // enumeration: answers that broke monotonicity (refused after a prefix extending one where
+  // it was feasible), and the first few
+  std::optional<int64_t> monotonicity_violations;
+  std::vector<std::string> violation_examples;
   std::string stopped;               // the limit that cut it, or ""
   bool limited = false;
 

@@ -58,11 +58,14 @@ std::string BlockerKnowledge::AddFeasible(const ObjectSet& after, int object) {
   std::string violation;
   for (const Requirement& r : facts_[object].requirements) {
     if (Meets(r, after)) continue;
+    // a smaller set: monotonicity broken; a larger one: the refusal's blockers were not all
+    // it waited for (soundness broken); neither: the two together
     violation = names_[object] +
-                (after.SubsetOf(r.after)
-                     ? ": monotonicity: relocated after " + Text(after) + " but refused after " + Text(r.after)
-                     : ": relocated after " + Text(after) + " without any alternative of its refusal after " +
-                           Text(r.after));
+                (after.SubsetOf(r.after)   ? ": monotonicity: relocated after " + Text(after) + " but refused after " + Text(r.after)
+                 : r.after.SubsetOf(after) ? ": sound blockers: relocated after " + Text(after) +
+                                                 " without any alternative of its refusal after " + Text(r.after)
+                                           : ": relocated after " + Text(after) + " without any alternative of its refusal after " +
+                                                 Text(r.after));
     break;
   }
   facts_[object].feasible_after.push_back(after);
@@ -71,27 +74,33 @@ std::string BlockerKnowledge::AddFeasible(const ObjectSet& after, int object) {
 
 std::string BlockerKnowledge::AddRefusal(const ObjectSet& after, int object,
                                          const std::vector<ObjectSet>& alternatives) {
+  // the requirement is kept even when it contradicts an answer (the reading under soundness
+  // alone still needs it); the first contradiction is returned
+  std::string violation;
   Requirement r{after, {}};
   for (const ObjectSet& a : alternatives) {
     if (a.Contains(target())) continue;  // the target ends every sequence: never before another
     const ObjectSet rest = a.Minus(after);
     if (rest.Empty()) {
-      return names_[object] + ": sound blockers: refused after " + Text(after) + " although its alternative " + Text(a) +
-             " was relocated";
+      if (violation.empty()) {
+        violation = names_[object] + ": sound blockers: refused after " + Text(after) + " although its alternative " +
+                    Text(a) + " was relocated";
+      }
+      continue;
     }
     r.alternatives.push_back(rest);
   }
   for (const ObjectSet& f : facts_[object].feasible_after) {
+    if (!violation.empty()) break;
     if (f.SubsetOf(after)) {
-      return names_[object] + ": monotonicity: refused after " + Text(after) + " but relocated after its subset " + Text(f);
-    }
-    if (!Meets(r, f)) {
-      return names_[object] + ": refused after " + Text(after) + " with alternatives that " + Text(f) +
-             ", where it was relocated, does not hold";
+      violation = names_[object] + ": monotonicity: refused after " + Text(after) + " but relocated after its subset " + Text(f);
+    } else if (!Meets(r, f)) {
+      violation = names_[object] + ": refused after " + Text(after) + " with alternatives that " + Text(f) +
+                  ", where it was relocated, does not hold";
     }
   }
   facts_[object].requirements.push_back(r);
-  return "";
+  return violation;
 }
 
 ObjectSet BlockerKnowledge::Orderable(const ObjectSet& set, const ObjectSet& given) const {
@@ -168,6 +177,105 @@ std::vector<ObjectSet> BlockerKnowledge::ShortestSets(const ObjectSet& given, in
     }
   }
   return found;
+}
+
+bool BlockerKnowledge::AllowedSound(const ObjectSet& before, int object) const {
+  for (const Requirement& r : facts_[object].requirements) {
+    if (r.after.SubsetOf(before) && !Meets(r, before)) return false;
+  }
+  return true;
+}
+
+std::vector<int> BlockerKnowledge::SoundOrder(
+    const ObjectSet& set, const std::function<int(const std::vector<int>&, const ObjectSet&, int)>& prefer) const {
+  ObjectSet rest = set;
+  rest.Erase(target());
+  const std::vector<int> members = rest.Members();
+  const int k = static_cast<int>(members.size());
+  auto set_of = [&](uint32_t mask) {
+    ObjectSet s = EmptySet();
+    for (int i = 0; i < k; ++i) {
+      if ((mask >> i) & 1) s.Insert(members[i]);
+    }
+    return s;
+  };
+  // completes[mask]: the members outside `mask` can follow it in some order, then the target
+  const uint32_t full = (uint32_t{1} << k) - 1;
+  std::vector<char> completes(size_t{full} + 1, 0);
+  for (uint32_t mask = full + 1; mask-- > 0;) {
+    const ObjectSet before = set_of(mask);
+    if (mask == full) {
+      completes[mask] = AllowedSound(before, target());
+      continue;
+    }
+    for (int i = 0; i < k && !completes[mask]; ++i) {
+      if (((mask >> i) & 1) == 0 && completes[mask | (uint32_t{1} << i)] && AllowedSound(before, members[i])) completes[mask] = 1;
+    }
+  }
+  if (!completes[0]) return {};
+  std::vector<int> order;
+  uint32_t mask = 0;
+  while (mask != full) {
+    const ObjectSet before = set_of(mask);
+    int best = -1, best_score = 0;
+    for (int i = 0; i < k; ++i) {
+      const uint32_t next = mask | (uint32_t{1} << i);
+      if (next == mask || !completes[next] || !AllowedSound(before, members[i])) continue;
+      const int score = prefer(order, before, members[i]);
+      if (best < 0 || score > best_score) {
+        best = i;
+        best_score = score;
+      }
+    }
+    order.push_back(members[best]);
+    mask |= uint32_t{1} << best;
+  }
+  order.push_back(target());
+  return order;
+}
+
+std::vector<int> BlockerKnowledge::ShortestSoundPlan(
+    int64_t max_states, bool* exhausted,
+    const std::function<int(const std::vector<int>&, const ObjectSet&, int)>& prefer) const {
+  *exhausted = false;
+  // uniform cost over sets grown backward from the target: a set with no sound order grows by
+  // an alternative (not in it yet) of a refusal of a member learnt after a subset of the rest;
+  // the smallest set that orders is a lower bound, since any feasible sequence's set contains
+  // a set reached this way (its order met every such refusal)
+  using Entry = std::tuple<int, int, int64_t, ObjectSet>;  // size, unknowns, order, set
+  std::priority_queue<Entry, std::vector<Entry>, std::greater<Entry>> open;
+  std::unordered_set<ObjectSet, ObjectSetHash> seen;
+  int64_t counter = 0;
+  auto push = [&](const ObjectSet& s) {
+    if (seen.insert(s).second) open.emplace(s.Count(), Unknowns(s), counter++, s);
+  };
+  ObjectSet start = EmptySet();
+  start.Insert(target());
+  push(start);
+  for (int64_t popped = 0; !open.empty();) {
+    const ObjectSet set = std::get<3>(open.top());
+    open.pop();
+    if (++popped > max_states || set.Count() > kMaxSoundSet + 1) {
+      *exhausted = true;
+      return {};
+    }
+    std::vector<int> order = SoundOrder(set, prefer);
+    if (!order.empty()) return order;
+    for (int x : set.Members()) {
+      ObjectSet before = set;
+      before.Erase(x);
+      for (const Requirement& r : facts_[x].requirements) {
+        if (!r.after.SubsetOf(before)) continue;
+        for (const ObjectSet& a : r.alternatives) {
+          if (a.SubsetOf(set)) continue;
+          ObjectSet child = set;
+          child |= a;
+          push(child);
+        }
+      }
+    }
+  }
+  return {};
 }
 
 }  // namespace qtree::taskplan

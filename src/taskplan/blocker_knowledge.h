@@ -3,6 +3,7 @@
 #pragma once
 
 #include <cstdint>
+#include <functional>
 #include <string>
 #include <unordered_map>
 #include <vector>
@@ -57,6 +58,20 @@ class BlockerKnowledge {
   std::vector<ObjectSet> ShortestSets(const ObjectSet& given, int max_sets, int64_t max_states,
                                       bool* exhausted) const;
 
+  // Soundness alone (no monotonicity): whether `object` may follow the set `before`, i.e. every
+  // refusal learnt after a subset of `before` has an alternative in `before` (a refusal after
+  // a set that `before` does not hold says nothing here).
+  bool AllowedSound(const ObjectSet& before, int object) const;
+
+  // The smallest set holding the target whose members (at most kMaxSoundSet) can be ordered so
+  // that each is AllowedSound after the ones before it and the target last, in such an order
+  // (the target last), preferring at each step the highest `prefer(order so far, set so far,
+  // object)`; empty when no set is left (no sequence reaches the target under soundness
+  // alone), or with `*exhausted` set when `max_states` search states did not suffice.
+  std::vector<int> ShortestSoundPlan(int64_t max_states, bool* exhausted,
+                                     const std::function<int(const std::vector<int>&, const ObjectSet&, int)>& prefer) const;
+  static constexpr int kMaxSoundSet = 20;
+
   // The members of `set` not in `given` (and not the target) in an order that meets every
   // requirement after `given`, preferring at each step the highest `prefer(order so far, the
   // set relocated so far, object)`, then the lower index.
@@ -73,6 +88,10 @@ class BlockerKnowledge {
     std::vector<Requirement> requirements;
   };
   bool Meets(const Requirement& r, const ObjectSet& before) const;
+  // An order of `set` (the target last) under AllowedSound, preferred as ShortestSoundPlan
+  // says; empty when none.
+  std::vector<int> SoundOrder(const ObjectSet& set,
+                              const std::function<int(const std::vector<int>&, const ObjectSet&, int)>& prefer) const;
   // Members of `set` with no feasible answer after a subset of the rest of `set`.
   int Unknowns(const ObjectSet& set) const;
   // The members' names, e.g. "{O3, O5}".

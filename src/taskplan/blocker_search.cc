@@ -39,18 +39,22 @@ class Planner {
   }
 
   SearchResult Run() {
+    // the first proof assumes monotonicity too; on an oracle that does not guarantee it, the
+    // answer is proven again without it: under soundness alone (a few more questions), else
+    // breadth-first over real prefixes (many more, pruned only while soundness holds)
+    const bool recheck = (options_.check_bound && !result_.certificate.assumptions_by_construction) ||
+                         options_.count_optimal;
     if (!BlockerPhase()) {
-      // a pruned search is void if an answer met during it contradicted the blockers: again
-      // without pruning (the answers so far are reused)
-      while (!LevelPhase({})) {
+      if (options_.count_optimal || !SoundPhase({})) {
+        while (!LevelPhase({})) {
+        }
       }
-    } else if (result_.found && result_.certificate.proven &&
-               ((options_.check_bound && !result_.certificate.assumptions_by_construction) ||
-                options_.count_optimal)) {
-      // an oracle that does not guarantee monotonicity: prove the bound again without it
+    } else if (recheck && result_.certificate.proven && (result_.found || result_.no_solution)) {
       Prefix best;
       for (const std::string& name : result_.sequence) best.push_back(index_.at(name));
-      while (!LevelPhase(best)) {
+      if (options_.count_optimal || !SoundPhase(best)) {
+        while (!LevelPhase(best)) {
+        }
       }
     }
     result_.oracle_calls = static_cast<int>(asked_.size());
@@ -137,11 +141,7 @@ class Planner {
     const std::vector<ObjectSet> sets = knowledge_.ShortestSets(none, 1, options_.max_states, exhausted);
     if (sets.empty()) return {};
     Prefix plan = knowledge_.Order(sets.front(), none, [&](const std::vector<int>& order, const ObjectSet& placed, int x) {
-      const Asked* a = Find(order, x);
-      if (a != nullptr && a->feasible) return 4;  // verified after exactly this prefix
-      // never asked: the riskiest step goes first, where a refusal wastes no verification
-      if (!knowledge_.Constrained(x) && !knowledge_.KnownFeasible(placed, x)) return 3;
-      return knowledge_.KnownFeasible(placed, x) ? 2 : 1;  // relocated after a subset
+      return Preference(order, placed, x);
     });
     plan.push_back(target_);
     return plan;
@@ -208,6 +208,67 @@ class Planner {
       bool met = false;
       for (const ObjectSet& alt : a->alternatives) met = met || alt.SubsetOf(since);
       if (!met) return true;
+    }
+    return false;
+  }
+
+  // Step preference when ordering a plan: reuse verified steps, else ask the riskiest first.
+  int Preference(const std::vector<int>& order, const ObjectSet& placed, int x) const {
+    const Asked* a = Find(order, x);
+    if (a != nullptr && a->feasible) return 4;  // verified after exactly this prefix
+    // never asked: the riskiest step goes first, where a refusal wastes no verification
+    if (!knowledge_.Constrained(x) && !knowledge_.KnownFeasible(placed, x)) return 3;
+    return knowledge_.KnownFeasible(placed, x) ? 2 : 1;  // relocated after a subset
+  }
+
+  // The blocker reasoning again under soundness alone (a refusal after S holds after every
+  // superset of S until an alternative is relocated; nothing is read for smaller sets): the
+  // shortest plan it allows is verified step by step until one holds (its level is then
+  // proven) or none is left (no sequence). `best`: a sequence verified already (or empty).
+  // True when it ended (proven, or a budget: then `best` stays, unproven); false when an
+  // answer broke soundness or the offline search ran out of states.
+  bool SoundPhase(const Prefix& best) {
+    result_.certificate.proven = false;
+    result_.no_solution = false;
+    const auto prefer = [&](const std::vector<int>& order, const ObjectSet& placed, int x) {
+      return Preference(order, placed, x);
+    };
+    while (!SoundnessBroken()) {
+      bool exhausted = false;
+      const Prefix plan = knowledge_.ShortestSoundPlan(options_.max_states, &exhausted, prefer);
+      if (exhausted) return false;
+      if (plan.empty()) {
+        result_.found = false;
+        result_.sequence.clear();
+        result_.no_solution = true;
+        Certify("sound_bound", {"sound_blockers"}, 0);
+        return true;
+      }
+      const int level = static_cast<int>(plan.size());
+      result_.certificate.lower_bound = level;
+      Report(level, false);
+      if (!best.empty() && level >= static_cast<int>(best.size())) {
+        Found(best);
+        Certify("sound_bound", {"sound_blockers"}, static_cast<int>(best.size()));
+        return true;
+      }
+      size_t verified = 0;
+      while (verified < plan.size()) {
+        const Asked* a = Find(Prefix(plan.begin(), plan.begin() + verified), plan[verified]);
+        if (a == nullptr || !a->feasible) break;
+        ++verified;
+      }
+      if (verified == plan.size()) {
+        Found(plan);
+        Certify("sound_bound", {"sound_blockers"}, level);
+        return true;
+      }
+      const std::pair<Prefix, int> next{Prefix(plan.begin(), plan.begin() + verified), plan[verified]};
+      if (Find(next.first, next.second) != nullptr) return false;  // answered, refused, yet allowed: never with soundness
+      if (!AskAll({next})) {
+        KeepVerified(best);
+        return true;
+      }
     }
     return false;
   }

@@ -49,6 +49,20 @@ ScenarioAnalysis AnalyzeExhaustive(FeasibilityOracle* oracle, int64_t limit,
     }
     return feasible;
   };
+  // per object: at how many prefixes on the current path it was answered feasible
+  std::vector<int> feasible_before(obstacles.size() + 1, 0);
+  auto check_monotone = [&](const std::vector<bool>& feasible) {
+    for (size_t i = 0; i <= obstacles.size(); ++i) {
+      if ((i < obstacles.size() && used[i]) || feasible[i] || feasible_before[i] == 0) continue;
+      if (a.violation_examples.size() < 5) {
+        std::string after;
+        for (const std::string& x : prefix) after += (after.empty() ? "" : ", ") + x;
+        a.violation_examples.push_back((i < obstacles.size() ? obstacles[i] : target) + " refused after {" + after +
+                                       "} but relocated after a prefix of it");
+      }
+      ++a.monotonicity_violations;
+    }
+  };
   std::function<void()> visit = [&] {
     ++at.prefixes;
     if (a.feasible_count >= limit) {
@@ -56,6 +70,8 @@ ScenarioAnalysis AnalyzeExhaustive(FeasibilityOracle* oracle, int64_t limit,
       return;
     }
     const std::vector<bool> feasible = ask_all();
+    check_monotone(feasible);
+    for (size_t i = 0; i <= obstacles.size(); ++i) feasible_before[i] += feasible[i] ? 1 : 0;
     if (feasible[obstacles.size()]) {
       ++a.feasible_count;
       const int level = static_cast<int>(prefix.size()) + 1;
@@ -75,6 +91,7 @@ ScenarioAnalysis AnalyzeExhaustive(FeasibilityOracle* oracle, int64_t limit,
       prefix.pop_back();
       used[i] = false;
     }
+    for (size_t i = 0; i <= obstacles.size(); ++i) feasible_before[i] -= feasible[i] ? 1 : 0;
   };
   try {
     visit();

@@ -4,6 +4,7 @@
 #include <cstdint>
 #include <functional>
 #include <string>
+#include <vector>
 
 #include "taskplan/oracle.h"
 
@@ -20,6 +21,11 @@ struct ScenarioAnalysis {
   bool truncated = false;        // stopped at the sequence limit or the time limit
   std::string stopped;           // the time limit's message when it stopped the search, or ""
   int oracle_calls = 0;          // distinct questions asked
+  // Monotonicity broken: an object (or the target) feasible after a prefix and refused after a
+  // longer one that starts with it (relocating more made it harder), counted once per longer
+  // prefix and object; the first few as sentences.
+  int64_t monotonicity_violations = 0;
+  std::vector<std::string> violation_examples;
 
   double OptimalRatio() const { return optimal_count / total_sequences; }    // xi*/xi_t
   double FeasibleRatio() const { return feasible_count / total_sequences; }  // xi/xi_t

@@ -42,7 +42,9 @@ TEST(Plan, TheSearchProvesTheOptimumOnAUserOracle) {
   ASSERT_TRUE(r.optimal.has_value());
   EXPECT_TRUE(*r.optimal);
   EXPECT_EQ(r.oracle_calls, oracle->asked);
-  EXPECT_EQ(r.oracle_calls, 8);  // the blockers lead to A, B, T; the proof asks the rest of level 1 and 2
+  // the blockers lead to A, B, T (T after nothing, B, B after nothing, A, then B after A and T
+  // after both): proven under sound blockers alone with no other question
+  EXPECT_EQ(r.oracle_calls, 5);
   EXPECT_EQ(r.source, "chain");
   EXPECT_EQ(r.outcome(), Outcome::kFound);
 }

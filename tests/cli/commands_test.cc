@@ -124,18 +124,21 @@ TEST(Cli, RelocateAnswersWithReasonAndBlockers) {
 // known number of oracle calls and of feasible sequences: scenario 1 (15, where the paper's has
 // 10: its two objects apart from the chain can be moved at any time, the second after the
 // first), and the arc layouts scenarios 2 and 3 had before they became clutter (the clutter's
-// exhaustive searches take minutes: see the search below).
+// exhaustive searches take minutes: see the search below). It also counts the answers that
+// break monotonicity: none on scenario 1 and arc_n15; on arc_n10 two, where O10's carry is
+// closed by O5's set-down (O10 after O6, O3, O5, and after those and O4).
 TEST(Cli, SceneAnalyzeFindsTheBundledScenariosChains) {
   struct Expected {
     const char* scene;
     std::vector<std::string> optimal;
     int calls;
     int feasible;
+    int violations;
   };
   const std::vector<Expected> all = {
-      {"scenario1", {"O3", "O5", "O4", "target"}, 83, 15},
-      {"arc_n10", {"O6", "O3", "O5", "O4", "target"}, 136, 4},
-      {"arc_n15", {"O7", "O6", "O3", "O5", "O4", "target"}, 81, 1}};
+      {"scenario1", {"O3", "O5", "O4", "target"}, 83, 15, 0},
+      {"arc_n10", {"O6", "O3", "O5", "O4", "target"}, 136, 4, 2},
+      {"arc_n15", {"O7", "O6", "O3", "O5", "O4", "target"}, 81, 1, 0}};
   for (const Expected& e : all) {
     const auto r = RunQtree("scene analyze " + DataPath(std::string("scenes/") + e.scene + ".yaml") +
                                 " --no-physics --json",
@@ -148,6 +151,12 @@ TEST(Cli, SceneAnalyzeFindsTheBundledScenariosChains) {
     EXPECT_EQ(j["oracle_calls"].get<int>(), e.calls) << e.scene;
     EXPECT_EQ(j["feasible_sequences"].get<int>(), e.feasible) << e.scene;
     EXPECT_FALSE(j["truncated"].get<bool>());
+    EXPECT_EQ(j["monotonicity_violations"].get<int>(), e.violations) << e.scene;
+    EXPECT_EQ(j["violation_examples"].size(), static_cast<size_t>(e.violations)) << e.scene;
+    if (e.violations > 0) {
+      EXPECT_EQ(j["violation_examples"][0].get<std::string>().rfind("O10 refused after {O6, O3, O5}", 0), 0u)
+          << j["violation_examples"];
+    }
     EXPECT_NE(r.err.find("analyze: done"), std::string::npos) << r.err;  // progress on stderr
     EXPECT_NE(r.err.find("calls feasible"), std::string::npos) << r.err;  // wall time by outcome
     EXPECT_NE(r.err.find("calls refused_in_check"), std::string::npos) << r.err;
@@ -300,10 +309,10 @@ TEST(Cli, SearchWithoutAFeasibleSequenceExitsOne) {
 }
 
 // The motion layer as the oracle (planning and STPIK check): the search finds each scenario's
-// optimum, as the exhaustive analysis does, in far fewer calls (83, 136 and 81 for scenario 1
-// and the arc layouts; the clutter of scenarios 2 and 3 has many routes, so its breadth-first
-// re-proof asks more), and proves it again breadth-first without assuming monotonicity, which
-// arc_n10 breaks (O10 after O5): the certificate says so.
+// optimum, as the exhaustive analysis does, in far fewer calls (the exhaustive analysis asks 83,
+// 136, 81, 701 and 1749 on scenario 1, the arc layouts and scenarios 2 and 3), and proves it
+// again under sound blockers alone (no monotonicity, which the motion layer does not
+// guarantee): 7, 16, 14, 14 and 18 calls.
 TEST(Cli, SearchOnTheBundledScenariosProvesTheirChains) {
   struct Expected {
     const char* scene;
@@ -311,12 +320,12 @@ TEST(Cli, SearchOnTheBundledScenariosProvesTheirChains) {
     int max_calls;
   };
   const std::vector<Expected> all = {
-      {"scenario1", {"O3", "O5", "O4", "target"}, 30},
-      {"arc_n10", {"O6", "O3", "O5", "O4", "target"}, 30},
-      {"arc_n15", {"O7", "O6", "O3", "O5", "O4", "target"}, 30},
-      {"scenario2", {"O9", "O7", "O5", "O1", "target"}, 47},
-      {"scenario3", {"O2", "O5", "O11", "O7", "O14", "target"}, 249},  // meshes by their shape: more routes to rule out
-      {"kitchen", {"beans", "jam", "salt", "glass"}, 30}};  // household meshes: two cans, a scanned can, a bottle
+      {"scenario1", {"O3", "O5", "O4", "target"}, 10},
+      {"arc_n10", {"O6", "O3", "O5", "O4", "target"}, 20},
+      {"arc_n15", {"O7", "O6", "O3", "O5", "O4", "target"}, 20},
+      {"scenario2", {"O9", "O7", "O5", "O1", "target"}, 20},
+      {"scenario3", {"O2", "O5", "O11", "O7", "O14", "target"}, 25},  // meshes by their shape
+      {"kitchen", {"beans", "jam", "salt", "glass"}, 15}};  // household meshes: two cans, a scanned can, a bottle
   for (const Expected& e : all) {
     const auto r = RunQtree("plan " + DataPath(std::string("scenes/") + e.scene + ".yaml") +
                                 " --policy search --no-physics --json --quiet",
@@ -325,16 +334,13 @@ TEST(Cli, SearchOnTheBundledScenariosProvesTheirChains) {
     const auto j = nlohmann::json::parse(r.out);
     EXPECT_EQ(j["sequence"].get<std::vector<std::string>>(), e.chain) << e.scene;
     EXPECT_TRUE(j["certificate"]["proven"].get<bool>()) << e.scene;
-    EXPECT_EQ(j["certificate"]["method"], "level_bfs") << e.scene;
+    EXPECT_EQ(j["certificate"]["method"], "sound_bound") << e.scene;
     EXPECT_EQ(j["certificate"]["assumptions"], nlohmann::json::array({"sound_blockers"})) << e.scene;
     EXPECT_FALSE(j["certificate"]["assumptions_by_construction"].get<bool>()) << e.scene;
     const auto& violations = j["certificate"]["violations"];
-    if (std::string(e.scene) == "arc_n10") {
-      ASSERT_EQ(violations.size(), 1u);
-      EXPECT_EQ(violations[0].get<std::string>().rfind("O10: monotonicity", 0), 0u) << violations;
-    } else if (std::string(e.scene).rfind("arc_", 0) == 0 || std::string(e.scene) == "scenario1") {
-      EXPECT_TRUE(violations.empty()) << e.scene << ": " << violations;
-    }
+    // none met: the breadth-first re-proof met arc_n10's one break (O10 after O5), this proof
+    // never asks there
+    EXPECT_TRUE(violations.empty()) << e.scene << ": " << violations;
     EXPECT_LE(j["oracle_calls"].get<int>(), e.max_calls) << e.scene;
     EXPECT_EQ(j["steps"].size(), e.chain.size()) << e.scene;  // where every object stood after each
   }

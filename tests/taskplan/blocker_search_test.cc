@@ -7,6 +7,7 @@
 #include <functional>
 #include <map>
 
+#include "taskplan/blocker_knowledge.h"
 #include "taskplan/set_count.h"
 #include "taskplan/synthetic_generator.h"
 #include "taskplan/synthetic_oracle.h"
@@ -91,22 +92,66 @@ TEST(BlockerSearch, TinyProblemAsksEachQuestionOnce) {
   EXPECT_EQ(r.oracle_calls, 3);
 }
 
-// Without the guarantee (as with the motion layer) the bound is proven again breadth-first:
-// every object after the empty prefix, then the level of the sequence found is reached.
-TEST(BlockerSearch, WithoutTheGuaranteeTheBoundIsProvenBreadthFirst) {
-  ScriptedOracle o({"A", "B"}, {{"|T", No({{"A"}})}, {"|A", Yes()}, {"A|T", Yes()}, {"|B", No({{"A"}})}});
+// Without the guarantee (as with the motion layer) the bound must not rest on monotonicity: it
+// is proven again under soundness alone, where a refusal after S says nothing of smaller sets.
+TEST(BlockerSearch, WithoutTheGuaranteeTheBoundIsProvenUnderSoundnessAlone) {
+  ScriptedOracle o({"A", "B"}, {{"|T", No({{"A"}})}, {"|A", Yes()}, {"A|T", Yes()}});
   const SearchResult r = BlockerSearch(&o, SearchOptions{});
   EXPECT_EQ(r.sequence, (Sequence{"A", "T"}));
   EXPECT_TRUE(r.certificate.proven);
-  EXPECT_EQ(r.certificate.method, "level_bfs");
+  EXPECT_EQ(r.certificate.method, "sound_bound");
   EXPECT_EQ(r.certificate.assumptions, (std::vector<std::string>{"sound_blockers"}));
-  EXPECT_EQ(o.calls, 4);
-  // and without the check, the blockers' bound alone
+  EXPECT_EQ(o.calls, 3);
+  // and without the check, the blockers' bound under both assumptions
   ScriptedOracle again({"A", "B"}, {{"|T", No({{"A"}})}, {"|A", Yes()}, {"A|T", Yes()}});
   SearchOptions options;
   options.check_bound = false;
-  EXPECT_EQ(BlockerSearch(&again, options).certificate.method, "blocker_bound");
+  const SearchResult unchecked = BlockerSearch(&again, options);
+  EXPECT_EQ(unchecked.certificate.method, "blocker_bound");
+  EXPECT_EQ(unchecked.certificate.assumptions, (std::vector<std::string>{"monotone", "sound_blockers"}));
   EXPECT_EQ(again.calls, 3);
+}
+
+// T waits for A at the start and, once A moved, for B: the refusal after {A} holds for every
+// set holding A, so A -> B -> T is proven with no question beyond its own.
+TEST(BlockerSearch, ARefusalAfterAPrefixBoundsTheSetsHoldingIt) {
+  ScriptedOracle o({"A", "B"}, {{"|T", No({{"A"}})}, {"|A", Yes()}, {"A|T", No({{"B"}})}, {"A|B", Yes()},
+                                {"A B|T", Yes()}});
+  const SearchResult r = BlockerSearch(&o, SearchOptions{});
+  EXPECT_EQ(r.sequence, (Sequence{"A", "B", "T"}));
+  EXPECT_TRUE(r.certificate.proven);
+  EXPECT_EQ(r.certificate.method, "sound_bound");
+  EXPECT_EQ(o.calls, 5);  // the script's every question, each once
+}
+
+// An answer that breaks soundness (T refused after A although its alternative is A) voids
+// every blocker bound: the level is proven breadth-first over real prefixes, pruning nothing,
+// on no assumption.
+TEST(BlockerSearch, BrokenSoundnessIsProvenBreadthFirstWithoutPruning) {
+  ScriptedOracle o({"A", "B"}, {{"|T", No({{"A"}})}, {"|A", Yes()}, {"A|T", No({{"A"}})}, {"|B", Yes()},
+                                {"B|T", Yes()}});
+  const SearchResult r = BlockerSearch(&o, SearchOptions{});
+  EXPECT_EQ(r.sequence, (Sequence{"B", "T"}));
+  EXPECT_TRUE(r.certificate.proven);
+  EXPECT_EQ(r.certificate.method, "level_bfs");
+  EXPECT_TRUE(r.certificate.assumptions.empty());
+  ASSERT_FALSE(r.certificate.violations.empty());
+  EXPECT_EQ(r.certificate.violations[0].rfind("T: sound blockers: refused after {A}", 0), 0u) << r.certificate.violations[0];
+  EXPECT_EQ(o.calls, 5);
+}
+
+// An answer against a refusal names the assumption it breaks: relocated after a subset of
+// where it was refused breaks monotonicity; after a superset without any alternative, soundness
+// (then the breadth-first proof prunes nothing).
+TEST(BlockerKnowledge, AContradictionNamesTheAssumptionItBreaks) {
+  BlockerKnowledge k({"A", "B", "T"});
+  ObjectSet none = k.EmptySet(), a = k.EmptySet();
+  a.Insert(0);
+  EXPECT_EQ(k.AddRefusal(a, 1, {}), "");
+  EXPECT_EQ(k.AddFeasible(none, 1), "B: monotonicity: relocated after {} but refused after {A}");
+  BlockerKnowledge sound({"A", "B", "T"});
+  EXPECT_EQ(sound.AddRefusal(none, 1, {}), "");
+  EXPECT_EQ(sound.AddFeasible(a, 1), "B: sound blockers: relocated after {A} without any alternative of its refusal after {}");
 }
 
 TEST(BlockerSearch, CountsTheOptimalSequencesWhenAsked) {
@@ -175,7 +220,7 @@ TEST(BlockerSearch, AMonotonicityBreakFallsBackAndGivesNoFalseCertificate) {
   ASSERT_TRUE(r.found);
   EXPECT_EQ(r.sequence, (Sequence{"B", "A", "T"}));
   EXPECT_FALSE(r.certificate.violations.empty());
-  EXPECT_EQ(r.certificate.method, "level_bfs");
+  EXPECT_EQ(r.certificate.method, "sound_bound");
   for (const std::string& a : r.certificate.assumptions) EXPECT_NE(a, "monotone");
   // no shorter sequence is feasible by the script: T alone, or one object and T
   EXPECT_FALSE(script.at("|T").feasible);
