@@ -111,7 +111,7 @@ CLI::App* AddSceneCommands(CLI::App& app, int* code) {
     *code = static_cast<int>(ExitCode::kOk);
   });
   CLI::App* gen = scene_cmd->add_subcommand("generate", "write a random valid cluttered scene");
-  gen->add_option("--obstacles", a->obstacles, "number of obstacles (1..16)")->required();
+  gen->add_option("--obstacles", a->obstacles, "number of obstacles (1..60)")->required();
   gen->add_option("--seed", a->seed, "random seed")->required();
   gen->add_option("-o,--out", a->out, "output YAML file (default stdout)");
   CLI::Option* level = gen->add_option(

@@ -58,7 +58,16 @@ SolvableScene GenerateSolvableScene(const SolvableOptions& options,
     report.draw = draw;
     report.layout_seed = options.seed + 1000003ULL * static_cast<uint64_t>(draw - 1);
     const auto at = std::chrono::steady_clock::now();
-    scene::SceneSpec layout = scene::GenerateChainScene(options.obstacles, options.level, report.layout_seed);
+    scene::SceneSpec layout;
+    try {
+      layout = scene::GenerateChainScene(options.obstacles, options.level, report.layout_seed);
+    } catch (const InputError& e) {  // this draw's ring and spacing hold fewer: the next one
+      report.verdict = std::string("layout does not fit: ") + e.what();
+      report.seconds = Since(at);
+      out.draws.push_back(report);
+      if (progress) progress(report);
+      continue;
+    }
     if (!options.meshes.empty()) layout = scene::WithMeshes(layout, options.meshes, report.layout_seed);
     oracle::PhysicsOracle oracle(layout, relocation, options.threads);
     const taskplan::SearchResult r = taskplan::BlockerSearch(&oracle, search);

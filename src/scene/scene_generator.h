@@ -15,7 +15,8 @@ SceneSpec GenerateScene(int obstacles, uint64_t seed);
 // The layout a level-L scene is drawn from (not checked with the motion layer: see
 // generate/solvable_scene.h): on one ring about the base, the target with a chain of L - 1
 // obstacles on its right (each blocks the next one in: an arc end is free), a longer arc on its
-// left (L objects, as many as `obstacles` allows), the rest in a second row behind the arcs;
+// left (L objects, as many as `obstacles` allows), the rest in two rows behind and one in front
+// of the left arc (at most 60);
 // a table round the arm, relocation slots at the sides and behind, p_t,f inside the ring past
 // the chain's end. Names are shuffled. Throws InputError for counts CheckChainCounts refuses or
 // a layout that does not fit.
@@ -24,8 +25,15 @@ SceneSpec GenerateChainScene(int obstacles, int level, uint64_t seed);
 // The deepest chain the ring holds: a longer one runs past where the arm reaches unturned, and
 // leaves no room for the slots.
 constexpr int kMaxChainLevel = 7;
+// The most obstacles a chain layout takes (the scene loader's limit).
+constexpr int kMaxChainObstacles = 60;
+// How far round the packed rows go (bearing from the arm's front, rad), on the left and on the
+// chain's side: the slots start past them, and the chain's objects reach only the slots within
+// about 95 deg of their own bearing (on the right the slots must start at 1.3 rad).
+constexpr double kMaxRowBearing = 1.45;
+constexpr double kMaxRightRowBearing = 1.1;
 
-// Throws InputError unless 1 <= level <= kMaxChainLevel and level - 1 <= obstacles <= 16.
+// Throws InputError unless 1 <= level <= kMaxChainLevel and level - 1 <= obstacles <= 60.
 void CheckChainCounts(int obstacles, int level);
 
 // The scene as a YAML file that LoadScene reads back to the same spec (cylinders and boxes).

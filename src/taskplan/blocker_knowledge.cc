@@ -164,9 +164,17 @@ std::vector<ObjectSet> BlockerKnowledge::ShortestSets(const ObjectSet& given, in
       if (static_cast<int>(found.size()) >= max_sets) break;
       continue;
     }
+    // a requirement no alternative of which lies in the set must be met by one from outside:
+    // growing by its alternatives alone misses no smallest set (and branches far less)
+    const Requirement* forced = nullptr;
     for (int x : set.Minus(placed).Members()) {
       for (const Requirement& r : facts_[x].requirements) {
-        if (Meets(r, placed)) continue;
+        if (forced == nullptr && !Meets(r, set)) forced = &r;
+      }
+    }
+    for (int x : set.Minus(placed).Members()) {
+      for (const Requirement& r : facts_[x].requirements) {
+        if (Meets(r, placed) || (forced != nullptr && &r != forced)) continue;
         for (const ObjectSet& a : r.alternatives) {
           if (a.SubsetOf(set)) continue;
           ObjectSet child = set;
@@ -261,11 +269,22 @@ std::vector<int> BlockerKnowledge::ShortestSoundPlan(
     }
     std::vector<int> order = SoundOrder(set, prefer);
     if (!order.empty()) return order;
+    // a requirement that holds in every order (learnt at the start, or the target's: it comes
+    // last) with no alternative in the set must be met from outside: grow by it alone
+    const Requirement* forced = nullptr;
     for (int x : set.Members()) {
       ObjectSet before = set;
       before.Erase(x);
       for (const Requirement& r : facts_[x].requirements) {
-        if (!r.after.SubsetOf(before)) continue;
+        const bool always = r.after.Empty() || (x == target() && r.after.SubsetOf(before));
+        if (forced == nullptr && always && !Meets(r, set)) forced = &r;
+      }
+    }
+    for (int x : set.Members()) {
+      ObjectSet before = set;
+      before.Erase(x);
+      for (const Requirement& r : facts_[x].requirements) {
+        if (!r.after.SubsetOf(before) || (forced != nullptr && &r != forced)) continue;
         for (const ObjectSet& a : r.alternatives) {
           if (a.SubsetOf(set)) continue;
           ObjectSet child = set;

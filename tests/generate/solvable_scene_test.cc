@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
 #include <set>
 
 #include "common/error.h"
@@ -11,6 +12,7 @@
 #include "oracle/physics_oracle.h"
 #include "scene/scene_generator.h"
 #include "scene/scene_loader.h"
+#include "taskplan/blocker_search.h"
 #include "taskplan/exact_solver.h"
 #include "test_util.h"
 
@@ -39,7 +41,7 @@ TEST(ChainLayout, RefusesLevelsAndCountsItCannotLayOut) {
   EXPECT_THROW(scene::GenerateChainScene(5, 0, 1), InputError);
   EXPECT_THROW(scene::GenerateChainScene(9, 8, 1), InputError);   // deeper than the ring holds
   EXPECT_THROW(scene::GenerateChainScene(3, 6, 1), InputError);   // a chain of 5 needs 5
-  EXPECT_THROW(scene::GenerateChainScene(17, 4, 1), InputError);
+  EXPECT_THROW(scene::GenerateChainScene(61, 4, 1), InputError);  // the loader's limit
   SolvableOptions o;
   o.max_draws = 0;
   EXPECT_THROW(o.Validate(), InputError);
@@ -47,6 +49,38 @@ TEST(ChainLayout, RefusesLevelsAndCountsItCannotLayOut) {
 
 // The generator's claim checked by an independent count: every feasible prefix visited
 // (planning and STPIK check), the optimum's level and its uniqueness.
+// Past what one row behind holds, three packed rows take the rest, up to the loader's 60: every
+// layout loads back (the loader's rules), keeps the right side's slots within reach of the chain
+// (from 1.3 rad round) and the chain's end clear of the rows; a ring too small for 60 says so.
+TEST(ChainLayout, PackedRowsHoldUpToSixtyObstacles) {
+  const std::string dir = qtree::testing::TempDir("chain_packed");
+  int fitted = 0;
+  for (uint64_t seed = 1; seed <= 4; ++seed) {
+    for (int n : {25, 40, 60}) {
+      scene::SceneSpec s;
+      try {
+        s = scene::GenerateChainScene(n, 6, seed);
+      } catch (const InputError& e) {
+        EXPECT_EQ(n, 60) << e.what();
+        EXPECT_NE(std::string(e.what()).find("do not fit a level-6 layout"), std::string::npos) << e.what();
+        continue;
+      }
+      ++fitted;
+      const scene::SceneSpec back =
+          scene::LoadScene(qtree::testing::WriteFile(dir + "/c.yaml", scene::SceneToYaml(s, "t")));
+      ASSERT_EQ(back.obstacles.size(), static_cast<size_t>(n));
+      ASSERT_GE(back.zone.slots.size(), 6u);
+      double first_right = 10.0;
+      for (const auto& p : back.zone.slots) {
+        const double b = std::atan2(p[1], p[0]);
+        if (b < 0) first_right = std::min(first_right, -b);
+      }
+      EXPECT_LE(first_right, 1.3 + 1e-4) << n << " seed " << seed;  // as written: 6 digits
+    }
+  }
+  EXPECT_GE(fitted, 8);  // 25 and 40 always
+}
+
 TEST(SolvableScene, AGeneratedSceneHasItsUniqueOptimumLevel) {
   SolvableOptions o;
   o.obstacles = 5;
@@ -68,6 +102,29 @@ TEST(SolvableScene, AGeneratedSceneHasItsUniqueOptimumLevel) {
   EXPECT_EQ(a.optimal_level, 3);
   EXPECT_EQ(a.optimal_count, 1);
   EXPECT_EQ(a.optimal, g.optimum);
+}
+
+// A 25-obstacle table (packed rows) gets its unique level-6 optimum by the second draw, and the
+// blocker-guided search proves it again under sound blockers alone in a few calls per level.
+TEST(SolvableScene, APackedTableOfTwentyFiveHasItsUniqueOptimum) {
+  SolvableOptions o;
+  o.obstacles = 25;
+  o.level = 6;
+  o.seed = 1;
+  const SolvableScene g = GenerateSolvableScene(o);
+  ASSERT_TRUE(g.found);
+  EXPECT_LE(g.draws.size(), 2u);  // the first draw: no sequence reaches its target
+  ASSERT_EQ(g.optimum.size(), 6u);
+  EXPECT_EQ(g.scene.obstacles.size(), 25u);
+  motion::RelocationOptions planning;
+  planning.physics = false;
+  oracle::PhysicsOracle oracle(g.scene, planning, 2);
+  const taskplan::SearchResult r = taskplan::BlockerSearch(&oracle, taskplan::SearchOptions{});
+  ASSERT_TRUE(r.found);
+  EXPECT_EQ(r.sequence, g.optimum);
+  EXPECT_TRUE(r.certificate.proven);
+  EXPECT_EQ(r.certificate.method, "sound_bound");
+  EXPECT_LE(r.oracle_calls, 30);
 }
 
 // With the household meshes: some cylinders of the layout are cans, scanned cans or bottles,
