@@ -1,9 +1,9 @@
-#!/usr/bin/env python3
+#!/usr/bin/python3
 """The planner at scale: generates tables of N obstacles whose unique optimum is at a given level
 (`qtree scene generate --obstacles N --level L --seed S`, checked on the kinematic layer), then
 plans each with the blocker-guided search, on the kinematic layer and (with --physics) with the
 lazy proof, and prints per table and per size the oracle calls, wall time and peak memory of
-the plan. With --csv and --plot, writes the rows and a plot of calls, seconds and MB by size.
+the plan ("found": a sequence; "proven": its level, or that none exists, certified). With --csv and --plot, writes the rows and a plot of calls, seconds and MB by size.
 
 Usage: bench_scale.py [--sizes 15,25,40,60] [--seeds 1,2,3] [--level 6] [--physics]
                       [--qtree build/qtree] [--dir DIR] [--csv FILE] [--plot FILE.png]
@@ -88,7 +88,7 @@ def main():
                 rows.append(row)
                 print(f"bench_scale: n={n} seed={seed} {mode}: level {row['level']}, {row['calls']} calls, "
                       f"{wall:.1f} s, {mb:.0f} MB, {row['method'] or 'unproven'}", file=sys.stderr)
-    print(f"{'obstacles':>9} {'mode':>9} {'tables':>6} {'proven':>6} {'calls':>12} {'seconds':>14} {'peak MB':>14}")
+    print(f"{'obstacles':>9} {'mode':>9} {'tables':>6} {'found':>5} {'proven':>6} {'calls':>12} {'seconds':>14} {'peak MB':>14}")
     for n in sizes:
         for mode in modes:
             rs = [r for r in rows if r["obstacles"] == n and r["mode"] == mode]
@@ -97,7 +97,7 @@ def main():
             def span(key):
                 v = [r[key] for r in rs]
                 return f"{statistics.mean(v):.1f} ({min(v):g}-{max(v):g})"
-            print(f"{n:>9} {mode:>9} {len(rs):>6} {sum(r['proven'] for r in rs):>6} {span('calls'):>12} "
+            print(f"{n:>9} {mode:>9} {len(rs):>6} {sum(r['level'] > 0 for r in rs):>5} {sum(r['proven'] for r in rs):>6} {span('calls'):>12} "
                   f"{span('seconds'):>14} {span('peak_mb'):>14}")
     if a.csv:
         with open(a.csv, "w", newline="") as f:
