@@ -122,6 +122,75 @@ ObjectSpec DrawObstacle(Rng& rng, double r, double bearing) {
   return o;
 }
 
+// The obstacles past the arcs, appended to *placed until it holds n (fewer when they do not
+// fit): true when one row at the ring's spacing held them, false when packed rows were needed.
+bool PlaceRest(Rng& rng, int n, int chain, double ring, double spacing, double b0, std::vector<ObjectSpec>* out) {
+  std::vector<ObjectSpec>& placed = *out;
+  // the rest behind the left arc, then behind and past the chain's end, never behind the target
+  // or its neighbours (there they would close the target's side approaches): one row 0.11 m
+  // behind at the ring's spacing while it holds them (within 1.2 rad of the target)
+  const size_t arcs = placed.size();
+  const double row = ring + 0.11;
+  bool one_row = true;
+  for (int k = 2; static_cast<int>(placed.size()) < n && one_row; ++k) {
+    const double along = k * spacing;
+    one_row = along / row <= 1.2;
+    if (!one_row) break;
+    placed.push_back(DrawObstacle(rng, row, b0 + along / row));
+    if (static_cast<int>(placed.size()) < n && k > chain + 1) placed.push_back(DrawObstacle(rng, row, b0 - along / row));
+  }
+  // more: rows packed closer, the first as above, the second at the back of the arm's reach
+  // behind everything but the target and its neighbours, the third in front of the left arc
+  // past the target's neighbour (it closes no move the optimum needs and makes the left way
+  // longer), all within kMaxRowBearing of the front
+  struct Row {
+    double radius, spacing;
+    int left_from;         // the first step on the left
+    double right_below;    // bearings on the right only below this one
+  };
+  // as far past the chain's end as the row above sits (0.13 rad), so that the end comes free
+  const double past_end = b0 - (chain * spacing + 0.015) / ring - 0.13;
+  const Row rows[] = {{row, 0.09, 2, past_end},
+                      {std::min(ring + 0.205, kArmReach - 0.015), 0.078, 2, b0 - 0.01},
+                      {ring - 0.115, 0.078, 3, -10.0}};
+  if (!one_row) placed.resize(arcs);
+  for (const Row& r : rows) {
+    for (int k = 2; !one_row && static_cast<int>(placed.size()) < n; ++k) {
+      const double left_b = b0 + k * r.spacing / r.radius, right_b = b0 - k * r.spacing / r.radius;
+      if (left_b > kMaxRowBearing && right_b < -kMaxRightRowBearing) break;
+      if (k >= r.left_from && left_b <= kMaxRowBearing) placed.push_back(DrawObstacle(rng, r.radius, left_b));
+      if (static_cast<int>(placed.size()) < n && right_b <= r.right_below && right_b >= -kMaxRightRowBearing) {
+        placed.push_back(DrawObstacle(rng, r.radius, right_b));
+      }
+    }
+  }
+  return one_row;
+}
+
+// The relocation slots at the sides and behind the arm, past everything in *s (`margin` rad),
+// alternating right and left; InputError when fewer than the optimum's level fit.
+void AddSlots(int n, int level, double margin, SceneSpec* out) {
+  SceneSpec& s = *out;
+  auto polar = [](double r, double b) { return std::array<double, 2>{r * std::cos(b), r * std::sin(b)}; };
+  // slots at the sides and behind the arm, past everything placed, alternating right and left,
+  // as many as relocations can use (at least the optimum's)
+  double lowest = std::atan2(s.target_place[1], s.target_place[0]), highest = std::atan2(s.target.xy[1], s.target.xy[0]);
+  for (const ObjectSpec& o : s.obstacles) {
+    lowest = std::min(lowest, std::atan2(o.xy[1], o.xy[0]));
+    highest = std::max(highest, std::atan2(o.xy[1], o.xy[0]));
+  }
+  const double right_from = std::max(1.3, margin - lowest), left_from = std::max(1.3, highest + margin);
+  const int wanted = std::min(12, std::max(n, std::max(level, 4)));
+  for (int i = 0; static_cast<int>(s.zone.slots.size()) < wanted && i < 2 * wanted; ++i) {
+    const double b = (i % 2 == 0 ? right_from : left_from) + 0.25 * (i / 2);
+    if (b <= M_PI - 0.15) s.zone.slots.push_back(polar(0.74, i % 2 == 0 ? -b : b));
+  }
+  if (static_cast<int>(s.zone.slots.size()) < std::max(level, 4)) {
+    throw InputError("--obstacles: " + std::to_string(n) + " and --level " + std::to_string(level) +
+                     " leave no room for the relocation slots");
+  }
+}
+
 }  // namespace
 
 void CheckChainCounts(int n, int level) {
@@ -169,44 +238,7 @@ SceneSpec GenerateChainScene(int n, int level, uint64_t seed) {
     placed.push_back(DrawObstacle(rng, ring - (end ? 0.015 : 0.0), b0 - along / ring));
   }
   for (int i = 1; i <= left; ++i) placed.push_back(DrawObstacle(rng, ring, b0 + i * spacing / ring));
-  // the rest behind the left arc, then behind and past the chain's end, never behind the target
-  // or its neighbours (there they would close the target's side approaches): one row 0.11 m
-  // behind at the ring's spacing while it holds them (within 1.2 rad of the target)
-  const size_t arcs = placed.size();
-  const double row = ring + 0.11;
-  bool one_row = true;
-  for (int k = 2; static_cast<int>(placed.size()) < n && one_row; ++k) {
-    const double along = k * spacing;
-    one_row = along / row <= 1.2;
-    if (!one_row) break;
-    placed.push_back(DrawObstacle(rng, row, b0 + along / row));
-    if (static_cast<int>(placed.size()) < n && k > chain + 1) placed.push_back(DrawObstacle(rng, row, b0 - along / row));
-  }
-  // more: rows packed closer, the first as above, the second at the back of the arm's reach
-  // behind everything but the target and its neighbours, the third in front of the left arc
-  // past the target's neighbour (it closes no move the optimum needs and makes the left way
-  // longer), all within kMaxRowBearing of the front
-  struct Row {
-    double radius, spacing;
-    int left_from;         // the first step on the left
-    double right_below;    // bearings on the right only below this one
-  };
-  // as far past the chain's end as the row above sits (0.13 rad), so that the end comes free
-  const double past_end = b0 - (chain * spacing + 0.015) / ring - 0.13;
-  const Row rows[] = {{row, 0.09, 2, past_end},
-                      {std::min(ring + 0.205, kArmReach - 0.015), 0.078, 2, b0 - 0.01},
-                      {ring - 0.115, 0.078, 3, -10.0}};
-  if (!one_row) placed.resize(arcs);
-  for (const Row& r : rows) {
-    for (int k = 2; !one_row && static_cast<int>(placed.size()) < n; ++k) {
-      const double left_b = b0 + k * r.spacing / r.radius, right_b = b0 - k * r.spacing / r.radius;
-      if (left_b > kMaxRowBearing && right_b < -kMaxRightRowBearing) break;
-      if (k >= r.left_from && left_b <= kMaxRowBearing) placed.push_back(DrawObstacle(rng, r.radius, left_b));
-      if (static_cast<int>(placed.size()) < n && right_b <= r.right_below && right_b >= -kMaxRightRowBearing) {
-        placed.push_back(DrawObstacle(rng, r.radius, right_b));
-      }
-    }
-  }
+  const bool one_row = PlaceRest(rng, n, chain, ring, spacing, b0, &placed);
   if (static_cast<int>(placed.size()) < n) {
     throw InputError("--obstacles: " + std::to_string(n) + " do not fit a level-" + std::to_string(level) +
                      " layout (at most " + std::to_string(placed.size()) + ")");
@@ -221,24 +253,7 @@ SceneSpec GenerateChainScene(int n, int level, uint64_t seed) {
     s.obstacles[names[i] - 1] = placed[i];
   }
   s.target_place = polar(0.64, b0 - (chain + 1) * spacing / ring);
-  // slots at the sides and behind the arm, past everything placed, alternating right and left,
-  // as many as relocations can use (at least the optimum's)
-  double lowest = std::atan2(s.target_place[1], s.target_place[0]), highest = b0;
-  for (const ObjectSpec& o : s.obstacles) {
-    lowest = std::min(lowest, std::atan2(o.xy[1], o.xy[0]));
-    highest = std::max(highest, std::atan2(o.xy[1], o.xy[0]));
-  }
-  const double margin = one_row ? 0.3 : 0.2;  // packed rows reach further round: slots closer
-  const double right_from = std::max(1.3, margin - lowest), left_from = std::max(1.3, highest + margin);
-  const int wanted = std::min(12, std::max(n, std::max(level, 4)));
-  for (int i = 0; static_cast<int>(s.zone.slots.size()) < wanted && i < 2 * wanted; ++i) {
-    const double b = (i % 2 == 0 ? right_from : left_from) + 0.25 * (i / 2);
-    if (b <= M_PI - 0.15) s.zone.slots.push_back(polar(0.74, i % 2 == 0 ? -b : b));
-  }
-  if (static_cast<int>(s.zone.slots.size()) < std::max(level, 4)) {
-    throw InputError("--obstacles: " + std::to_string(n) + " and --level " + std::to_string(level) +
-                     " leave no room for the relocation slots");
-  }
+  AddSlots(n, level, one_row ? 0.3 : 0.2, &s);  // packed rows reach further round: slots closer
   CheckLayout(s);
   return s;
 }

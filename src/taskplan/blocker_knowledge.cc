@@ -7,6 +7,30 @@
 
 namespace qtree::taskplan {
 
+namespace {
+
+// The open sets of a uniform-cost search over sets: smallest first, then fewest members not
+// known feasible, then the order of discovery; each set once.
+class SetQueue {
+ public:
+  using Entry = std::tuple<int, int, int64_t, ObjectSet>;  // size, unknowns, order, set
+  explicit SetQueue(std::function<int(const ObjectSet&)> unknowns) : unknowns_(std::move(unknowns)) {}
+  void Push(const ObjectSet& s) {
+    if (seen_.insert(s).second) open_.emplace(s.Count(), unknowns_(s), counter_++, s);
+  }
+  bool empty() const { return open_.empty(); }
+  const Entry& top() const { return open_.top(); }
+  void pop() { open_.pop(); }
+
+ private:
+  std::function<int(const ObjectSet&)> unknowns_;
+  std::priority_queue<Entry, std::vector<Entry>, std::greater<Entry>> open_;
+  std::unordered_set<ObjectSet, ObjectSetHash> seen_;
+  int64_t counter_ = 0;
+};
+
+}  // namespace
+
 BlockerKnowledge::BlockerKnowledge(std::vector<std::string> names)
     : names_(std::move(names)), facts_(names_.size()) {
   for (size_t i = 0; i < names_.size(); ++i) index_[names_[i]] = static_cast<int>(i);
@@ -133,13 +157,8 @@ std::vector<ObjectSet> BlockerKnowledge::ShortestSets(const ObjectSet& given, in
   *exhausted = false;
   // uniform cost over sets grown backward from the target: a set whose members cannot all be
   // ordered grows by an alternative of an unmet requirement of a member left over
-  using Entry = std::tuple<int, int, int64_t, ObjectSet>;  // size, unknowns, order, set
-  std::priority_queue<Entry, std::vector<Entry>, std::greater<Entry>> open;
-  std::unordered_set<ObjectSet, ObjectSetHash> seen;
-  int64_t counter = 0;
-  auto push = [&](const ObjectSet& s) {
-    if (seen.insert(s).second) open.emplace(s.Count(), Unknowns(s), counter++, s);
-  };
+  SetQueue open([this](const ObjectSet& s) { return Unknowns(s); });
+  auto push = [&](const ObjectSet& s) { open.Push(s); };
   ObjectSet start = given;
   start.Insert(target());
   push(start);
@@ -250,13 +269,8 @@ std::vector<int> BlockerKnowledge::ShortestSoundPlan(
   // an alternative (not in it yet) of a refusal of a member learnt after a subset of the rest;
   // the smallest set that orders is a lower bound, since any feasible sequence's set contains
   // a set reached this way (its order met every such refusal)
-  using Entry = std::tuple<int, int, int64_t, ObjectSet>;  // size, unknowns, order, set
-  std::priority_queue<Entry, std::vector<Entry>, std::greater<Entry>> open;
-  std::unordered_set<ObjectSet, ObjectSetHash> seen;
-  int64_t counter = 0;
-  auto push = [&](const ObjectSet& s) {
-    if (seen.insert(s).second) open.emplace(s.Count(), Unknowns(s), counter++, s);
-  };
+  SetQueue open([this](const ObjectSet& s) { return Unknowns(s); });
+  auto push = [&](const ObjectSet& s) { open.Push(s); };
   ObjectSet start = EmptySet();
   start.Insert(target());
   push(start);

@@ -172,13 +172,7 @@ class Planner {
       const int level = static_cast<int>(plan.size());
       result_.certificate.lower_bound = level;
       Report(level, false);
-      // the longest prefix of the plan whose steps were answered feasible exactly there
-      size_t verified = 0;
-      while (verified < plan.size()) {
-        const Asked* a = Find(Prefix(plan.begin(), plan.begin() + verified), plan[verified]);
-        if (a == nullptr || !a->feasible) break;
-        ++verified;
-      }
+      const size_t verified = VerifiedSteps(plan);
       if (verified == plan.size()) {
         Found(plan);
         Certify("blocker_bound", {"monotone", "sound_blockers"}, level);
@@ -210,6 +204,17 @@ class Planner {
       if (!met) return true;
     }
     return false;
+  }
+
+  // The length of the longest prefix of `plan` whose steps were answered feasible exactly there.
+  size_t VerifiedSteps(const Prefix& plan) const {
+    size_t verified = 0;
+    while (verified < plan.size()) {
+      const Asked* a = Find(Prefix(plan.begin(), plan.begin() + verified), plan[verified]);
+      if (a == nullptr || !a->feasible) break;
+      ++verified;
+    }
+    return verified;
   }
 
   // Step preference when ordering a plan: reuse verified steps, else ask the riskiest first.
@@ -252,12 +257,7 @@ class Planner {
         Certify("sound_bound", {"sound_blockers"}, static_cast<int>(best.size()));
         return true;
       }
-      size_t verified = 0;
-      while (verified < plan.size()) {
-        const Asked* a = Find(Prefix(plan.begin(), plan.begin() + verified), plan[verified]);
-        if (a == nullptr || !a->feasible) break;
-        ++verified;
-      }
+      const size_t verified = VerifiedSteps(plan);
       if (verified == plan.size()) {
         Found(plan);
         Certify("sound_bound", {"sound_blockers"}, level);
