@@ -17,6 +17,45 @@ double TotalSequences(int n) {
   return total;
 }
 
+namespace {
+
+// Answers that break monotonicity along the depth-first path: an object (or the target) refused
+// after a prefix that extends one where it was answered feasible, counted into *a (the first few
+// as sentences).
+class MonotonicityCheck {
+ public:
+  MonotonicityCheck(const std::vector<std::string>& obstacles, const std::string& target, ScenarioAnalysis* a)
+      : obstacles_(obstacles), target_(target), a_(a), feasible_before_(obstacles.size() + 1, 0) {}
+
+  // The answers after `prefix` (obstacles, then the target); `used`: the obstacles in it.
+  void Enter(const Sequence& prefix, const std::vector<bool>& used, const std::vector<bool>& feasible) {
+    const size_t n = obstacles_.size();
+    for (size_t i = 0; i <= n; ++i) {
+      if ((i < n && used[i]) || feasible[i] || feasible_before_[i] == 0) continue;
+      if (a_->violation_examples.size() < 5) {
+        std::string after;
+        for (const std::string& x : prefix) after += (after.empty() ? "" : ", ") + x;
+        a_->violation_examples.push_back((i < n ? obstacles_[i] : target_) + " refused after {" + after +
+                                         "} but relocated after a prefix of it");
+      }
+      ++a_->monotonicity_violations;
+    }
+    for (size_t i = 0; i <= n; ++i) feasible_before_[i] += feasible[i] ? 1 : 0;
+  }
+  // Back from the prefix whose answers Enter was given.
+  void Leave(const std::vector<bool>& feasible) {
+    for (size_t i = 0; i < feasible_before_.size(); ++i) feasible_before_[i] -= feasible[i] ? 1 : 0;
+  }
+
+ private:
+  const std::vector<std::string>& obstacles_;
+  const std::string& target_;
+  ScenarioAnalysis* a_;
+  std::vector<int> feasible_before_;  // per object: prefixes on the path where it was feasible
+};
+
+}  // namespace
+
 ScenarioAnalysis AnalyzeExhaustive(FeasibilityOracle* oracle, int64_t limit,
                                    const std::function<void(const AnalysisProgress&)>& progress) {
   ScenarioAnalysis a;
@@ -49,20 +88,7 @@ ScenarioAnalysis AnalyzeExhaustive(FeasibilityOracle* oracle, int64_t limit,
     }
     return feasible;
   };
-  // per object: at how many prefixes on the current path it was answered feasible
-  std::vector<int> feasible_before(obstacles.size() + 1, 0);
-  auto check_monotone = [&](const std::vector<bool>& feasible) {
-    for (size_t i = 0; i <= obstacles.size(); ++i) {
-      if ((i < obstacles.size() && used[i]) || feasible[i] || feasible_before[i] == 0) continue;
-      if (a.violation_examples.size() < 5) {
-        std::string after;
-        for (const std::string& x : prefix) after += (after.empty() ? "" : ", ") + x;
-        a.violation_examples.push_back((i < obstacles.size() ? obstacles[i] : target) + " refused after {" + after +
-                                       "} but relocated after a prefix of it");
-      }
-      ++a.monotonicity_violations;
-    }
-  };
+  MonotonicityCheck monotone(obstacles, target, &a);
   std::function<void()> visit = [&] {
     ++at.prefixes;
     if (a.feasible_count >= limit) {
@@ -70,8 +96,7 @@ ScenarioAnalysis AnalyzeExhaustive(FeasibilityOracle* oracle, int64_t limit,
       return;
     }
     const std::vector<bool> feasible = ask_all();
-    check_monotone(feasible);
-    for (size_t i = 0; i <= obstacles.size(); ++i) feasible_before[i] += feasible[i] ? 1 : 0;
+    monotone.Enter(prefix, used, feasible);
     if (feasible[obstacles.size()]) {
       ++a.feasible_count;
       const int level = static_cast<int>(prefix.size()) + 1;
@@ -91,7 +116,7 @@ ScenarioAnalysis AnalyzeExhaustive(FeasibilityOracle* oracle, int64_t limit,
       prefix.pop_back();
       used[i] = false;
     }
-    for (size_t i = 0; i <= obstacles.size(); ++i) feasible_before[i] -= feasible[i] ? 1 : 0;
+    monotone.Leave(feasible);
   };
   try {
     visit();

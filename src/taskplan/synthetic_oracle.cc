@@ -88,17 +88,11 @@ SyntheticOracle::Published ReadPublished(MapReader& r) {
   return published;
 }
 
-}  // namespace
-
-SyntheticOracle SyntheticOracle::FromFile(const std::string& path) {
-  const YAML::Node root = LoadYamlFile(path);
-  ProblemList problems(path);
-  MapReader r(root, "synthetic oracle", &problems);
-  if (!r.ok()) problems.ThrowIfAny();
-  const std::string target = r.String("target");
-  if (r.Has("target") && !IsValidName(target)) r.Problem("target", std::string("expected ") + kNameRule);
+// The file's `objects`: valid, distinct names other than the target's, at most
+// kMaxSyntheticObjects; each also put in *known.
+std::vector<std::string> ReadObjects(MapReader& r, const std::string& target, std::set<std::string>* known_out) {
+  std::set<std::string>& known = *known_out;
   std::vector<std::string> objects;
-  std::set<std::string> known;
   if (YAML::Node n = r.Child("objects", true); n.IsDefined()) {
     if (!n.IsSequence()) {
       r.ProblemAt(n, "objects: expected a list of names");
@@ -119,6 +113,20 @@ SyntheticOracle SyntheticOracle::FromFile(const std::string& path) {
       }
     }
   }
+  return objects;
+}
+
+}  // namespace
+
+SyntheticOracle SyntheticOracle::FromFile(const std::string& path) {
+  const YAML::Node root = LoadYamlFile(path);
+  ProblemList problems(path);
+  MapReader r(root, "synthetic oracle", &problems);
+  if (!r.ok()) problems.ThrowIfAny();
+  const std::string target = r.String("target");
+  if (r.Has("target") && !IsValidName(target)) r.Problem("target", std::string("expected ") + kNameRule);
+  std::set<std::string> known;
+  const std::vector<std::string> objects = ReadObjects(r, target, &known);
   if (!target.empty()) known.insert(target);
   std::map<std::string, std::vector<std::set<std::string>>> access;
   if (YAML::Node n = r.Child("access", true); n.IsDefined()) {
