@@ -42,11 +42,13 @@ PhysicsOracle::PhysicsOracle(const scene::SceneSpec& scene, motion::RelocationOp
     : scene_(scene), options_(options), threads_(std::max(1, threads)) {
   workers_.push_back(MakeWorker());
   after_[""] = Kept{workers_.front().world->Save(), 0};
-  // a snapshot is mjData's main buffer (1.6 MB for a 10-obstacle scene) and the state
-  // vectors; a quarter of the memory limit holds them (1 GB without a limit)
+  // a snapshot is mjData's main buffer (1.6 MB for a 10-obstacle scene, more where the
+  // scene's contacts need larger buffers) and the state vectors, only the vectors on the
+  // kinematic layer (nothing steps the physics after a prefix there); a quarter of the memory
+  // limit holds them (1 GB without a limit)
   const mjModel* m = workers_.front().world->model();
-  snapshot_bytes_ = static_cast<size_t>(m->nbuffer) + sizeof(mjData) +
-                    sizeof(mjtNum) * static_cast<size_t>(3 * m->nv + m->nq + 6 * m->nbody + m->nu + m->na);
+  snapshot_bytes_ = sizeof(mjtNum) * static_cast<size_t>(3 * m->nv + m->nq + 6 * m->nbody + m->nu + m->na + 7 * m->nmocap);
+  if (options_.physics) snapshot_bytes_ += static_cast<size_t>(m->nbuffer) + sizeof(mjData);
   snapshot_budget_ = MemoryLimit() > 0.0 ? static_cast<size_t>(MemoryLimit() * 1024.0 * 1024.0 / 4.0)
                                          : (size_t{1} << 30);
   // everything the answers depend on: the model composed from the scene (every object, slot
@@ -76,6 +78,10 @@ bool PhysicsOracle::Cached(const std::string& key, sim::Snapshot* snapshot) {
   it->second.used = ++uses_;
   if (snapshot != nullptr) *snapshot = it->second.snapshot;
   return true;
+}
+
+sim::Snapshot PhysicsOracle::SaveAfter(const sim::World& world) const {
+  return options_.physics ? world.Save() : world.SaveState();
 }
 
 void PhysicsOracle::Store(const std::string& key, sim::Snapshot snapshot, motion::MotionRecord record) {
@@ -149,7 +155,7 @@ bool PhysicsOracle::Reach(Worker& worker, const taskplan::Sequence& prefix, std:
       *why = prefix[i] + " cannot be relocated after the ones before it (" + motion::StatusName(r.status) + ")";
       return false;
     }
-    Store(PrefixKey(taskplan::Sequence(prefix.begin(), prefix.begin() + i + 1)), world.Save(), std::move(r.record));
+    Store(PrefixKey(taskplan::Sequence(prefix.begin(), prefix.begin() + i + 1)), SaveAfter(world), std::move(r.record));
   }
   return true;
 }
@@ -179,7 +185,7 @@ PhysicsOracle::Outcome PhysicsOracle::Compute(Worker& worker, const taskplan::Se
   if (r.feasible) {
     taskplan::Sequence next = relocated;
     next.push_back(object);
-    Store(PrefixKey(next), world.Save(), out.relocation.record);
+    Store(PrefixKey(next), SaveAfter(world), out.relocation.record);
   }
   return out;
 }

@@ -93,6 +93,8 @@ class PhysicsOracle : public taskplan::FeasibilityOracle {
   bool Cached(const std::string& key, sim::Snapshot* snapshot);
   // Keeps the state after a feasible prefix, and the frames of the move that reached it.
   void Store(const std::string& key, sim::Snapshot snapshot, motion::MotionRecord record);
+  // The state to keep after a move: whole with physics, the state vectors on the kinematic layer.
+  sim::Snapshot SaveAfter(const sim::World& world) const;
   // A state kept, and when it was last used (a count of uses).
   struct Kept {
     sim::Snapshot snapshot;

@@ -151,7 +151,7 @@ void World::Step(int steps) {
 }
 
 Snapshot World::Save() const {
-  Snapshot s;
+  Snapshot s = SaveState();
   // the info header (sizes, statistics, time: everything before the buffer pointer), then the
   // main buffer that all of mjData's arrays point into; the stack is scratch between steps
   const size_t header = offsetof(mjData, buffer);
@@ -159,6 +159,11 @@ Snapshot World::Save() const {
   std::memcpy(raw->data(), d_, header);
   std::memcpy(raw->data() + header, d_->buffer, static_cast<size_t>(d_->nbuffer));
   s.data = std::move(raw);
+  return s;
+}
+
+Snapshot World::SaveState() const {
+  Snapshot s;
   s.time = d_->time;
   CopyOut(&s.qpos, d_->qpos, m_->nq);
   CopyOut(&s.qvel, d_->qvel, m_->nv);

@@ -83,7 +83,12 @@ class World {
   // Whether the arm's dofs get bias compensation at each step (default on).
   void set_gravity_compensation(bool on) { gravity_compensation_ = on; }
 
+  // The whole state, mjData's buffer included, so that a restored world steps on exactly as
+  // the saved one would.
   Snapshot Save() const;
+  // The state vectors alone (a few kB): restored, the world is recomputed from them
+  // (mj_forward). Enough where nothing steps the physics after it (the kinematic layer).
+  Snapshot SaveState() const;
   void Restore(const Snapshot& snapshot);
 
   // Every active contact, named by body and geom.

@@ -61,6 +61,32 @@ TEST(World, SnapshotRestoreIsBitIdentical) {
   EXPECT_GT(std::abs(a.qpos[1] - start.qpos[1]), 0.05);
 }
 
+// The kinematic layer's snapshot (the state vectors alone) restores the positions an object
+// was set down at and the contacts they make, as the whole snapshot does, in a tiny fraction
+// of its bytes.
+TEST(World, AStateSnapshotRestoresWhatTheKinematicLayerSees) {
+  const scene::SceneSpec s = scene::LoadScene(DataPath("scenes/scenario1.yaml"));
+  World world(s);
+  const Snapshot start = world.Save();
+  const std::string moved = s.obstacles.front().name;
+  world.PlaceBody(moved, {0.3, 0.6, s.table.height + 0.5 * s.obstacles.front().height});
+  const Snapshot whole = world.Save(), light = world.SaveState();
+  EXPECT_EQ(light.data, nullptr);
+  ASSERT_NE(whole.data, nullptr);
+  EXPECT_LT(sizeof(mjtNum) * (light.qpos.size() + light.qvel.size() + light.xfrc_applied.size()) * 20,
+            whole.data->size());
+  const int b = world.BodyId(moved);
+  const std::vector<mjtNum> expected(world.data()->xpos + 3 * b, world.data()->xpos + 3 * b + 3);
+  const size_t contacts = world.Contacts().size();
+  for (const Snapshot* snap : {&whole, &light}) {
+    world.Restore(start);
+    EXPECT_GT(std::hypot(world.data()->xpos[3 * b] - 0.3, world.data()->xpos[3 * b + 1] - 0.6), 0.1);
+    world.Restore(*snap);
+    for (int k = 0; k < 3; ++k) EXPECT_EQ(world.data()->xpos[3 * b + k], expected[k]) << k;
+    EXPECT_EQ(world.Contacts().size(), contacts);
+  }
+}
+
 TEST(World, ReportsContactsByBodyName) {
   const scene::SceneSpec s = scene::LoadScene(DataPath("scenes/scenario1.yaml"));
   World world(s);
