@@ -236,7 +236,10 @@ void DrawFrames(const scene::SceneSpec& s, const taskplan::Sequence& sequence,
   try {
     sim::World w(s);
     render::OffscreenRenderer renderer(w, args.width, args.height);
-    renderer.set_shadows(false);  // half the cost of a frame; the keyframes have them
+    // shadows cost half a frame, the floor's reflection draws the scene again: the keyframes
+    // have both
+    renderer.set_shadows(false);
+    renderer.set_reflections(false);
     render::FreeView start;
     for (size_t i = 0; i < jobs.size(); ++i) {
       ThrowIfInterrupted();

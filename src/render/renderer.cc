@@ -23,6 +23,7 @@ struct OffscreenRenderer::Impl {
   bool scene_made = false, context_made = false;
   int width = 0, height = 0;
   bool shadows = true;
+  bool reflections = true;
 };
 
 OffscreenRenderer::OffscreenRenderer(const sim::World& world, int width, int height)
@@ -108,6 +109,7 @@ Image OffscreenRenderer::Draw(const sim::World& world, mjvCamera* cam, const Dec
                   &impl_->scene);
   Decorate(m, &impl_->scene, decorations);
   impl_->scene.flags[mjRND_SHADOW] = impl_->shadows ? 1 : 0;
+  impl_->scene.flags[mjRND_REFLECTION] = impl_->reflections ? 1 : 0;
   const mjrRect viewport = {0, 0, impl_->width, impl_->height};
   mjr_render(viewport, &impl_->scene, &impl_->context);
   if (!decorations.caption.empty()) {
@@ -129,6 +131,7 @@ Image OffscreenRenderer::Draw(const sim::World& world, mjvCamera* cam, const Dec
 }
 
 void OffscreenRenderer::set_shadows(bool on) { impl_->shadows = on; }
+void OffscreenRenderer::set_reflections(bool on) { impl_->reflections = on; }
 
 Image OffscreenRenderer::Render(const sim::World& world, const std::string& camera, const Decorations& decorations) {
   const mjModel* m = world.model();

@@ -62,6 +62,8 @@ class OffscreenRenderer {
   Image Render(const sim::World& world, const std::string& camera, const Decorations& decorations = {});
   // Shadows on (the default) or off: a frame without them costs about half as much.
   void set_shadows(bool on);
+  // The floor's reflection on (the default) or off (it draws the scene a second time).
+  void set_reflections(bool on);
 
   // Renders the world's current state from a free camera.
   Image Render(const sim::World& world, const FreeView& view, const Decorations& decorations = {});
