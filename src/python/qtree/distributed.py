@@ -17,6 +17,7 @@ same path on every worker (a shared folder, or the same checkout).
 """
 
 import os
+import time
 
 import qtree
 from qtree import _qtree
@@ -62,6 +63,8 @@ class Oracle:
         local = _qtree.scene_oracle(scene._native, self.no_physics, 1)
         self._holder = {}  # prefix (tuple) -> the worker that answered the move reaching it
         self.tasks = 0
+        # every batch asked: (questions, tasks, seconds from submitting to the last answer)
+        self.batches = []
         self.native = _qtree.PythonOracle(self._ask, scene.obstacles, scene.target, "dask", self._ask_many,
                                           local.content_hash())
 
@@ -83,6 +86,7 @@ class Oracle:
 
     def _ask_many(self, questions):
         questions = [(obj, list(prefix)) for obj, prefix in questions]
+        start = time.monotonic()
         futures = []
         groups = self._groups(questions)
         for prefix, indices in groups:
@@ -101,6 +105,7 @@ class Oracle:
                 answers[i] = {"feasible": feasible, "reason": reason, "blockers": blockers}
                 if feasible and worker:
                     self._holder[prefix + (questions[i][0],)] = worker
+        self.batches.append((len(questions), len(futures), time.monotonic() - start))
         return answers
 
     def _worker_of(self, future):
