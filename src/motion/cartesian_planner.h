@@ -23,6 +23,12 @@ struct ToolState {
 struct HandVolume {
   double hand_radius = 0.045;   // fingers and palm (m)
   double hand_front = 0.02;     // from the tool centre forward (m)
+  // Near the object (the last straight approach, and the hand closed on it) the volume reaches
+  // only this far ahead of the tool centre, its rounded front included (m): the open fingertips
+  // stay 0.6 cm behind the tool centre, closed on an object they reach 2.6 cm ahead, off its
+  // sides. An object just beyond the one grasped is then left to the STPIK check, which sees
+  // the fingers as they are.
+  double grasp_reach = 0.02;
   double hand_back = 0.16;      // to the wrist (m)
   double wrist_radius = 0.045;
   double wrist_back = 0.30;

@@ -42,6 +42,13 @@ control::StpikOptions CheckOptions(const RelocationOptions& o) {
 // Samples along the pre-grasp to grasp segment where the corridor is screened.
 constexpr int kCorridorSamples = 24;
 
+// The hand's volume at the object (going in, and closed on it): its front no farther ahead
+// than the fingers reach there.
+HandVolume AtTheObject(HandVolume v) {
+  v.hand_front = std::min(v.hand_front, v.grasp_reach - v.hand_radius);
+  return v;
+}
+
 }  // namespace
 
 PhysicalStages::PhysicalStages(const scene::SceneSpec& scene, const RelocationOptions& options, sim::World& world,
@@ -127,12 +134,13 @@ std::optional<std::vector<std::string>> PhysicalStages::Corridor(const GraspCand
   if (!table_only_.SegmentValid(pre, grasp, options_.hand) || !table_only_.SegmentValid(grasp, lift, Carrying(g))) {
     return std::nullopt;
   }
+  const HandVolume going_in = AtTheObject(options_.hand);
   std::set<std::string> in_way;
   for (int i = 0; i <= kCorridorSamples; ++i) {
     const double u = static_cast<double>(i) / kCorridorSamples;
     const ToolState s{pre.p + u * (grasp.p - pre.p), g.yaw};
     for (const CartesianPlanner& single : each_object_) {
-      if (const std::optional<std::string> hit = single.Collides(s, options_.hand)) in_way.insert(*hit);
+      if (const std::optional<std::string> hit = single.Collides(s, going_in)) in_way.insert(*hit);
     }
   }
   return std::vector<std::string>(in_way.begin(), in_way.end());
@@ -181,7 +189,19 @@ StageResult<ToolPaths> PhysicalStages::PlanTransfer(const GraspCandidate& g, con
   const ToolState retreat{place_p - options_.grasp.standoff * back_dir, place_yaw};
   const ToolState above_retreat{Eigen::Vector3d(retreat.p.x(), retreat.p.y(), safe), place_yaw};
   const HandVolume carrying = Carrying(g);
-  const PlanResult carry = without_object_.Plan(ToolState{g.lift, g.yaw}, above_place, carrying);
+  // Lifted with something just ahead that the hand's full volume would reach: back out along
+  // the approach first, the hand closed on the object reaching no farther than at the grasp.
+  ToolState start{g.lift, g.yaw};
+  std::vector<ToolState> to_place;
+  if (without_object_.Collides(start, carrying)) {
+    const Eigen::Vector3d back(std::cos(g.yaw), std::sin(g.yaw), 0.0);
+    const ToolState backed{g.lift - options_.grasp.standoff * back, g.yaw};
+    if (without_object_.SegmentValid(start, backed, AtTheObject(carrying)) && !without_object_.Collides(backed, carrying)) {
+      to_place.push_back(backed);
+      start = backed;
+    }
+  }
+  const PlanResult carry = without_object_.Plan(start, above_place, carrying);
   if (carry.status != PlanStatus::kOk || !without_object_.SegmentValid(above_place, place, carrying)) {
     Refusal r{RelocationStatus::kNoPath, Stage::kPlanning,
               std::string("no collision-free carry (") + PlanStatusName(carry.status) + ")", {}};
@@ -191,7 +211,7 @@ StageResult<ToolPaths> PhysicalStages::PlanTransfer(const GraspCandidate& g, con
   ToolPaths paths;
   paths.start_p = g.lift;
   paths.start_R = SideGraspRotation(g.yaw);
-  std::vector<ToolState> to_place(carry.waypoints.begin() + 1, carry.waypoints.end());
+  to_place.insert(to_place.end(), carry.waypoints.begin() + 1, carry.waypoints.end());
   to_place.push_back(place);
   paths.phases = {to_place, {retreat, above_retreat}};
   return StageResult<ToolPaths>::Ok(std::move(paths));

@@ -11,10 +11,10 @@ using nlohmann::ordered_json;
 
 // A new field changes a struct's size: these fail until it is written below too.
 static_assert(sizeof(motion::GraspOptions) == 56, "write the new GraspOptions field into the key");
-static_assert(sizeof(motion::HandVolume) == 72, "write the new HandVolume field into the key");
+static_assert(sizeof(motion::HandVolume) == 80, "write the new HandVolume field into the key");
 static_assert(sizeof(motion::PlannerOptions) == 88, "write the new PlannerOptions field into the key");
 static_assert(sizeof(control::StpikOptions) == 168, "write the new StpikOptions field into the key");
-static_assert(sizeof(motion::RelocationOptions) == 624, "write the new RelocationOptions field into the key");
+static_assert(sizeof(motion::RelocationOptions) == 632, "write the new RelocationOptions field into the key");
 
 ordered_json Of(const motion::GraspOptions& o) {
   return {{"headings", o.headings}, {"max_off_bearing", o.max_off_bearing}, {"standoff", o.standoff},
@@ -22,7 +22,7 @@ ordered_json Of(const motion::GraspOptions& o) {
 }
 
 ordered_json Of(const motion::HandVolume& o) {
-  return {{"hand_radius", o.hand_radius}, {"hand_front", o.hand_front}, {"hand_back", o.hand_back},
+  return {{"hand_radius", o.hand_radius}, {"hand_front", o.hand_front}, {"grasp_reach", o.grasp_reach}, {"hand_back", o.hand_back},
           {"wrist_radius", o.wrist_radius}, {"wrist_back", o.wrist_back}, {"carrying", o.carrying},
           {"object_radius", o.object_radius}, {"object_below", o.object_below},
           {"object_above", o.object_above}};

@@ -125,8 +125,10 @@ TEST(Cli, RelocateAnswersWithReasonAndBlockers) {
 // 10: its two objects apart from the chain can be moved at any time, the second after the
 // first), and the arc layouts scenarios 2 and 3 had before they became clutter (the clutter's
 // exhaustive searches take minutes: see the search below). It also counts the answers that
-// break monotonicity: none on scenario 1 and arc_n15; on arc_n10 two, where O10's carry is
-// closed by O5's set-down (O10 after O6, O3, O5, and after those and O4).
+// break monotonicity: none on scenario 1; on arc_n10 23, where the carries of its free objects
+// O9 and O10 are closed by the set-downs of O5 and of each other (the first: O10 after O6, O3,
+// O5); on arc_n15 three, O15's carry closed once O3 is set down (O15 after O7, O6, O3, then
+// after O5 and O4 too). The examples are the first five.
 TEST(Cli, SceneAnalyzeFindsTheBundledScenariosChains) {
   struct Expected {
     const char* scene;
@@ -137,8 +139,8 @@ TEST(Cli, SceneAnalyzeFindsTheBundledScenariosChains) {
   };
   const std::vector<Expected> all = {
       {"scenario1", {"O3", "O5", "O4", "target"}, 83, 15, 0},
-      {"arc_n10", {"O6", "O3", "O5", "O4", "target"}, 136, 4, 2},
-      {"arc_n15", {"O7", "O6", "O3", "O5", "O4", "target"}, 81, 1, 0}};
+      {"arc_n10", {"O6", "O3", "O5", "O4", "target"}, 357, 9, 23},
+      {"arc_n15", {"O7", "O6", "O3", "O5", "O4", "target"}, 199, 1, 3}};
   for (const Expected& e : all) {
     const auto r = RunQtree("scene analyze " + DataPath(std::string("scenes/") + e.scene + ".yaml") +
                                 " --no-physics --json",
@@ -152,10 +154,11 @@ TEST(Cli, SceneAnalyzeFindsTheBundledScenariosChains) {
     EXPECT_EQ(j["feasible_sequences"].get<int>(), e.feasible) << e.scene;
     EXPECT_FALSE(j["truncated"].get<bool>());
     EXPECT_EQ(j["monotonicity_violations"].get<int>(), e.violations) << e.scene;
-    EXPECT_EQ(j["violation_examples"].size(), static_cast<size_t>(e.violations)) << e.scene;
+    EXPECT_EQ(j["violation_examples"].size(), static_cast<size_t>(std::min(e.violations, 5))) << e.scene;
     if (e.violations > 0) {
-      EXPECT_EQ(j["violation_examples"][0].get<std::string>().rfind("O10 refused after {O6, O3, O5}", 0), 0u)
-          << j["violation_examples"];
+      const std::string first = e.scene == std::string("arc_n10") ? "O10 refused after {O6, O3, O5}"
+                                                                   : "O15 refused after {O7, O6, O3}";
+      EXPECT_EQ(j["violation_examples"][0].get<std::string>().rfind(first, 0), 0u) << j["violation_examples"];
     }
     EXPECT_NE(r.err.find("analyze: done"), std::string::npos) << r.err;  // progress on stderr
     EXPECT_NE(r.err.find("calls feasible"), std::string::npos) << r.err;  // wall time by outcome
@@ -310,9 +313,9 @@ TEST(Cli, SearchWithoutAFeasibleSequenceExitsOne) {
 
 // The motion layer as the oracle (planning and STPIK check): the search finds each scenario's
 // optimum, as the exhaustive analysis does, in far fewer calls (the exhaustive analysis asks 83,
-// 136, 81, 701 and 1749 on scenario 1, the arc layouts and scenarios 2 and 3), and proves it
-// again under sound blockers alone (no monotonicity, which the motion layer does not
-// guarantee): 7, 16, 14, 14 and 18 calls.
+// 357, 199 and 5818 on scenario 1, the arc layouts and scenario 3), and proves it again under
+// sound blockers alone (no monotonicity, which the motion layer does not guarantee): 7, 22, 19,
+// 14, 18 and 10 calls (scenario 1, the arc layouts, scenarios 2 and 3, the kitchen).
 TEST(Cli, SearchOnTheBundledScenariosProvesTheirChains) {
   struct Expected {
     const char* scene;
@@ -321,8 +324,8 @@ TEST(Cli, SearchOnTheBundledScenariosProvesTheirChains) {
   };
   const std::vector<Expected> all = {
       {"scenario1", {"O3", "O5", "O4", "target"}, 10},
-      {"arc_n10", {"O6", "O3", "O5", "O4", "target"}, 20},
-      {"arc_n15", {"O7", "O6", "O3", "O5", "O4", "target"}, 20},
+      {"arc_n10", {"O6", "O3", "O5", "O4", "target"}, 25},
+      {"arc_n15", {"O7", "O6", "O3", "O5", "O4", "target"}, 25},
       {"scenario2", {"O9", "O7", "O5", "O1", "target"}, 20},
       {"scenario3", {"O2", "O5", "O11", "O7", "O14", "target"}, 25},  // meshes by their shape
       {"kitchen", {"beans", "jam", "salt", "glass"}, 15}};  // household meshes: two cans, a scanned can, a bottle
@@ -338,9 +341,12 @@ TEST(Cli, SearchOnTheBundledScenariosProvesTheirChains) {
     EXPECT_EQ(j["certificate"]["assumptions"], nlohmann::json::array({"sound_blockers"})) << e.scene;
     EXPECT_FALSE(j["certificate"]["assumptions_by_construction"].get<bool>()) << e.scene;
     const auto& violations = j["certificate"]["violations"];
-    // none met: the breadth-first re-proof met arc_n10's one break (O10 after O5), this proof
-    // never asks there
-    EXPECT_TRUE(violations.empty()) << e.scene << ": " << violations;
+    // only monotonicity may break (arc_n10: O10 relocated first, refused after O9), which this
+    // proof does not assume
+    for (const auto& v : violations) {
+      EXPECT_NE(v.get<std::string>().find(": monotonicity: "), std::string::npos) << e.scene << ": " << v;
+    }
+    EXPECT_EQ(violations.empty(), e.scene != std::string("arc_n10")) << e.scene << ": " << violations;
     EXPECT_LE(j["oracle_calls"].get<int>(), e.max_calls) << e.scene;
     EXPECT_EQ(j["steps"].size(), e.chain.size()) << e.scene;  // where every object stood after each
   }

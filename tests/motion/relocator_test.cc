@@ -439,6 +439,54 @@ TEST(Relocator, AMeshBesideTheTargetIsPlannedAroundByItsShape) {
   EXPECT_LT(std::hypot(after.at("can")[0] - s.target_place[0], after.at("can")[1] - s.target_place[1]), 0.02);
 }
 
+// A mesh close beside the target, on any side: its axis 8 cm (the bottle, its body 1.8 cm from
+// the can) or 9 cm (the mug, its handle toward the can) from the can's, behind it, to the side
+// or across. MuJoCo's bounding sphere of the mesh reaches into the can, so that bound refused
+// every grasp; by its shape, and with the hand as far ahead of the tool centre as its fingers
+// reach near an object, the can is planned, checked and executed in physics, held by friction,
+// and the mesh is not moved.
+struct NearMesh {
+  const char* mesh;
+  double distance, bearing_deg;  // of the mesh's axis from the can's, 0: straight behind it
+};
+
+void PrintTo(const NearMesh& n, std::ostream* os) { *os << n.mesh << " at " << n.distance << " m, " << n.bearing_deg << " deg"; }
+
+class MeshBesideTheTarget : public ::testing::TestWithParam<NearMesh> {};
+
+TEST_P(MeshBesideTheTarget, IsPlannedAroundByItsShape) {
+  const NearMesh n = GetParam();
+  const double a = n.bearing_deg * M_PI / 180.0;
+  const double x = 0.74 + n.distance * std::cos(a), y = n.distance * std::sin(a);
+  const std::string text =
+      "name: near\ntable: {size: [1.1, 1.8], center: [0.45, 0.0], height: 0.7}\nrobot: {base: [0.0, 0.0]}\n"
+      "target: {name: can, shape: cylinder, radius: 0.03, height: 0.14, position: [0.74, 0.0], place: [0.55, -0.4], "
+      "mass: 0.2}\nobstacles:\n  - {name: near, shape: mesh, mesh: " + DataPath(std::string("assets/") + n.mesh) +
+      ", position: [" + std::to_string(x) + ", " + std::to_string(y) + "], mass: 0.3}\n"
+      "relocation_zone:\n  slots: [[0.45, 0.5], [0.35, 0.6]]\n";
+  const scene::SceneSpec s = scene::LoadSceneText(text, "near.yaml", ".");
+  sim::World world(s);
+  const int g = mj_name2id(world.model(), mjOBJ_GEOM, "near");
+  ASSERT_GE(g, 0);
+  EXPECT_GT(world.model()->geom_rbound[g], n.distance - 0.03 + 0.01);  // the sphere reaches into the can
+  const auto before = ObjectPositions(world, s);
+  const Relocation r = Relocator(s, RelocationOptions{}).Relocate(world, "can", {s.target_place});
+  ASSERT_TRUE(r.feasible) << r.detail;
+  ASSERT_TRUE(r.grip.measured);
+  EXPECT_FALSE(r.grip.weld);
+  const auto after = ObjectPositions(world, s);
+  EXPECT_LT(std::hypot(after.at("near")[0] - before.at("near")[0], after.at("near")[1] - before.at("near")[1]), 0.005);
+  EXPECT_LT(std::hypot(after.at("can")[0] - s.target_place[0], after.at("can")[1] - s.target_place[1]), 0.02);
+}
+
+INSTANTIATE_TEST_SUITE_P(Assets, MeshBesideTheTarget,
+                         ::testing::Values(NearMesh{"bottle.obj", 0.08, 0.0}, NearMesh{"bottle.obj", 0.08, 60.0},
+                                           NearMesh{"bottle.obj", 0.08, 90.0}, NearMesh{"mug_handle.obj", 0.09, 0.0}),
+                         [](const auto& info) {
+                           return std::string(info.param.mesh[0] == 'b' ? "bottle" : "mug") + "_at_" +
+                                  std::to_string(static_cast<int>(info.param.bearing_deg)) + "_deg";
+                         });
+
 namespace {
 
 // A table with a bottle (a wide body, a thin neck), a cylinder 14 cm across and a box.

@@ -65,9 +65,9 @@ namespace {
 // What the blocker-guided search assumes of the motion layer, tested where the bundled scenes
 // reach (planning and STPIK check): monotonicity, one object at a time. At every feasible
 // prefix P, is an object feasible after P still feasible after P and any other object feasible
-// there? The old arc layout of scenario 2 (arc_n10) has a free object beside its chain (O10),
-// and it is not: once O5 is set down in its slot, the carry of O10 to the next free slot runs
-// into it.
+// there? The old arc layout of scenario 2 (arc_n10) has two free objects beside its chain (O9
+// and O10), and it is not: once O5 or O9 is set down in its slot, the carry of O10 to the next
+// free slot runs into it, and O9's once O10 and O5 are.
 TEST(PhysicsOracle, TheArcLayoutBreaksMonotonicityWhereASetDownBlocksACarry) {
   const scene::SceneSpec s = scene::LoadScene(DataPath("scenes/arc_n10.yaml"));
   PhysicsOracle oracle(s, OptionsOf(/*no_physics=*/true), 2);
@@ -99,7 +99,9 @@ TEST(PhysicsOracle, TheArcLayoutBreaksMonotonicityWhereASetDownBlocksACarry) {
   };
   visit({});
   EXPECT_GT(checked, 5);
-  EXPECT_EQ(broken, (std::vector<std::string>{"O10 after O6 O3 O5 "}));
+  EXPECT_EQ(broken, (std::vector<std::string>{"O10 after O6 O3 O5 ", "O10 after O6 O3 O9 ", "O9 after O6 O3 O10 O5 ",
+                                              "O10 after O6 O9 ", "O9 after O6 O10 O3 O5 ", "O10 after O9 ",
+                                              "O9 after O10 O6 O3 O5 "}));
 }
 
 }  // namespace
