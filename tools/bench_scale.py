@@ -18,20 +18,7 @@ import subprocess
 import sys
 import time
 
-
-def fail(message):
-    print(f"error: {message}", file=sys.stderr)
-    sys.exit(2)
-
-
-def numbers(text, what):
-    try:
-        values = [int(x) for x in text.split(",") if x.strip()]
-    except ValueError:
-        fail(f"--{what}: expected integers separated by commas, got '{text}'")
-    if not values:
-        fail(f"--{what}: expected at least one value")
-    return values
+from tool_args import fail, numbers
 
 
 def run_child(command):

@@ -25,23 +25,10 @@ import os
 import sys
 import time
 
+from tool_args import fail, numbers
+
 TOP = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 BINS = [(1, 1), (2, 3), (4, 7), (8, 15), (16, 31), (32, 63), (64, 10**9)]
-
-
-def fail(message):
-    print(f"error: {message}", file=sys.stderr)
-    sys.exit(2)
-
-
-def numbers(text, what):
-    try:
-        values = [int(x) for x in text.split(",") if x.strip()]
-    except ValueError:
-        fail(f"--{what}: expected integers separated by commas, got '{text}'")
-    if not values or min(values) < 1:
-        fail(f"--{what}: expected positive integers, got '{text}'")
-    return values
 
 
 def histogram(batches):
@@ -121,7 +108,7 @@ def main():
     ap.add_argument("--build", default=os.path.join(TOP, "build"), help="the build tree (its python/ holds qtree)")
     ap.add_argument("--json", action="store_true", help="print the measurements and predictions as JSON")
     a = ap.parse_args()
-    ws = numbers(a.predict, "predict")
+    ws = numbers(a.predict, "predict", positive=True)
     if a.tasks < 1:
         fail(f"--tasks: expected a positive integer, got {a.tasks}")
     TASKS[0] = a.tasks
