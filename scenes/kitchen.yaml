@@ -2,7 +2,8 @@
 # (tools/make_meshes.py): two cans, a can written as a scan would be (scan_can.stl: an open,
 # noisy triangle soup) and a bottle. Laid out by `qtree scene generate --obstacles 9 --level 4
 # --seed 3`, its cylinders O1, O3, O4 and O8 then made those meshes and every object renamed.
-# `qtree scene analyze scenes/kitchen.yaml`: see scenes/README.md for the counts.
+# Coloured as their labels would be. `qtree scene analyze scenes/kitchen.yaml`: see scenes/README.md
+# for the counts.
 name: kitchen
 table:
   size: [2, 2]
@@ -24,11 +25,13 @@ obstacles:
   shape: mesh
   mesh: ../assets/can.obj
   position: [0.685838, 0.235502]
+  color: [0.75, 0.12, 0.1, 1]
   mass: 0.24596
 - name: coffee
   shape: box
   size: [0.0495507, 0.0495507, 0.124887]
   position: [0.799518, 0.241323]
+  color: [0.4, 0.25, 0.12, 1]
   yaw: 0.29314
   mass: 0.165089
   friction: 1
@@ -36,16 +39,19 @@ obstacles:
   shape: mesh
   mesh: ../assets/scan_can.stl
   position: [0.645334, 0.330723]
+  color: [0.95, 0.78, 0.1, 1]
   mass: 0.245726
 - name: tea
   shape: mesh
   mesh: ../assets/bottle.obj
   position: [0.712375, 0.135484]
+  color: [0.3, 0.48, 0.55, 1]
   mass: 0.204637
 - name: oats
   shape: box
   size: [0.0539903, 0.0539903, 0.141595]
   position: [0.763529, 0.338364]
+  color: [0.85, 0.7, 0.45, 1]
   yaw: 0.41715
   mass: 0.265389
   friction: 1
@@ -53,6 +59,7 @@ obstacles:
   shape: box
   size: [0.0499356, 0.0499356, 0.159625]
   position: [0.652967, -0.279176]
+  color: [0.55, 0.3, 0.6, 1]
   yaw: -0.404029
   mass: 0.207097
   friction: 1
@@ -60,6 +67,7 @@ obstacles:
   shape: box
   size: [0.0511023, 0.0511023, 0.149144]
   position: [0.59169, 0.419211]
+  color: [0.93, 0.88, 0.62, 1]
   yaw: 0.616406
   mass: 0.267489
   friction: 1
@@ -67,12 +75,14 @@ obstacles:
   shape: mesh
   mesh: ../assets/can.obj
   position: [0.721686, -0.0707345]
+  color: [0.25, 0.45, 0.85, 1]
   mass: 0.260587
 - name: jam
   shape: cylinder
   radius: 0.0304087
   height: 0.125629
   position: [0.70427, -0.172736]
+  color: [0.6, 0.1, 0.3, 1]
   mass: 0.286961
   friction: 1
 relocation_zone:
