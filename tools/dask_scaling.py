@@ -3,8 +3,9 @@
 batches the exhaustive analysis and the blocker-guided proof ask, Dask's per-task overhead on a
 loopback deployment, and the speedup those predict for more workers.
 
-It runs the analysis and the proof of SCENE through `qtree.distributed.Oracle` on a LocalCluster
-(worker processes on 127.0.0.1, one thread each) of 1 and of 2 workers, records every batch
+It runs the analysis of SCENE (a batch per prefix, then a batch per level) and its proof through
+`qtree.distributed.Oracle` on LocalClusters (worker processes on 127.0.0.1, one thread each) of
+1 and of 2 workers, records every batch
 (questions, tasks, seconds), times no-op tasks on the same cluster (one at a time: the round
 trip; 400 at once: the cost per task), and predicts for W workers, batch by batch:
 
@@ -51,31 +52,36 @@ def overhead(client, tasks):
     return latency, (time.monotonic() - start) / tasks
 
 
+JOBS = ("analysis_by_prefix", "analysis_by_level", "proof")
+
+
 def measure(qtree, scene, workers, physics, policy):
-    """The analysis and the proof through the distributed oracle on `workers` worker processes:
-    their batches, wall times and results."""
+    """The analysis (a batch per prefix, then per level) and the proof through the distributed
+    oracle on `workers` worker processes, each on a fresh cluster (a worker keeps the answers it
+    computed): their batches, wall times and results."""
     from distributed import Client, LocalCluster
     import qtree.distributed
-    cluster = LocalCluster(n_workers=workers, threads_per_worker=1, processes=True, dashboard_address=None)
-    client = Client(cluster)
     out = {"workers": workers}
-    try:
-        for job in ("analysis", "proof"):
+    for job in JOBS:
+        cluster = LocalCluster(n_workers=workers, threads_per_worker=1, processes=True, dashboard_address=None)
+        client = Client(cluster)
+        try:
             oracle = qtree.distributed.Oracle(scene, client, no_physics=not physics)
             start = time.monotonic()
-            if job == "analysis":
-                result = json.loads(qtree.analyze(oracle.problem(), quiet=True).to_json())
-            else:
+            if job == "proof":
                 result = json.loads(qtree.plan(oracle.problem(), policy=policy, quiet=True).to_json())
+            else:
+                batches = "prefix" if job == "analysis_by_prefix" else "level"
+                result = json.loads(qtree.analyze(oracle.problem(), quiet=True, analysis_batches=batches).to_json())
             out[job] = {"seconds": time.monotonic() - start, "batches": oracle.batches,
                         "oracle_calls": result.get("oracle_calls")}
             print(f"dask_scaling: {workers} worker(s), {job}: {len(oracle.batches)} batches, "
                   f"{out[job]['seconds']:.1f} s", file=sys.stderr)
-        if workers == 1:
-            out["latency"], out["per_task"] = overhead(client, TASKS[0])
-    finally:
-        client.close()
-        cluster.close()
+            if workers == 1 and "latency" not in out:
+                out["latency"], out["per_task"] = overhead(client, TASKS[0])
+        finally:
+            client.close()
+            cluster.close()
     return out
 
 
@@ -129,7 +135,7 @@ def main():
     two = measure(qtree, scene, 2, a.physics, a.policy)
     report = {"scene": a.scene, "oracle": "physics" if a.physics else "kinematic",
               "latency_s": one["latency"], "per_task_s": one["per_task"], "bins": [list(b) for b in BINS], "jobs": {}}
-    for job in ("analysis", "proof"):
+    for job in JOBS:
         replay, rows = predict(one[job], two[job], one["latency"], ws)
         b1 = one[job]["batches"]
         report["jobs"][job] = {

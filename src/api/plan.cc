@@ -362,8 +362,9 @@ PlanResult PlanByTraining(const Problem& problem, const PlanOptions& o, taskplan
 
 // Exhaustive search (an oracle whose answers depend on the order); with `show`, a progress line
 // on stderr at most every second and one at the end.
-taskplan::ScenarioAnalysis Exhaustive(taskplan::FeasibilityOracle* oracle, int64_t limit, bool show) {
-  if (!show) return taskplan::AnalyzeExhaustive(oracle, limit);
+taskplan::ScenarioAnalysis Exhaustive(taskplan::FeasibilityOracle* oracle, int64_t limit, bool show,
+                                      bool level_batches) {
+  if (!show) return taskplan::AnalyzeExhaustive(oracle, limit, {}, level_batches);
   const Stopwatch clock;
   double printed = -1.0;
   const taskplan::ScenarioAnalysis x =
@@ -374,7 +375,7 @@ taskplan::ScenarioAnalysis Exhaustive(taskplan::FeasibilityOracle* oracle, int64
         std::fprintf(stderr, "  analyze: oracle calls %5d  prefixes %6lld  feasible sequences %6lld  best level %d  %.1f s\n",
                      p.oracle_calls, static_cast<long long>(p.prefixes), static_cast<long long>(p.feasible_count),
                      p.best_level, t);
-      });
+      }, level_batches);
   std::fprintf(stderr, "  analyze: done, %d oracle calls, %.1f s\n", x.oracle_calls, clock.Seconds());
   return x;
 }
@@ -407,8 +408,8 @@ AnalysisResult AnalyzeBySets(taskplan::FeasibilityOracle* oracle, bool show) {
 }
 
 // Analysis of an oracle whose answers depend on the order: bounded enumeration.
-AnalysisResult AnalyzeByEnumeration(taskplan::FeasibilityOracle* oracle, bool show) {
-  const taskplan::ScenarioAnalysis x = Exhaustive(oracle, kUnbounded, show);
+AnalysisResult AnalyzeByEnumeration(taskplan::FeasibilityOracle* oracle, bool show, bool level_batches = false) {
+  const taskplan::ScenarioAnalysis x = Exhaustive(oracle, kUnbounded, show, level_batches);
   AnalysisResult r;
   r.method = "enumeration";
   // cut short before any sequence reached the target: not known
@@ -764,8 +765,10 @@ AnalysisResult Analyze(const Problem& problem, const PlanOptions& options) {
   ApplyLimits(o);
   std::shared_ptr<taskplan::FeasibilityOracle> oracle = OracleOf(problem, o);
   const SaveCacheOnUnwind keep(oracle.get(), o.cache);
+  const bool physics = problem.scene() != nullptr && !o.no_physics;
+  const bool by_level = o.analysis_batches == "level" || (o.analysis_batches == "auto" && !physics);
   AnalysisResult r = oracle->SetDependent() ? AnalyzeBySets(oracle.get(), !o.quiet)
-                                            : AnalyzeByEnumeration(oracle.get(), !o.quiet);
+                                            : AnalyzeByEnumeration(oracle.get(), !o.quiet, by_level);
   r.source = problem.source();
   r.oracle = problem.Kind(o);
   r.obstacles = oracle->Obstacles().size();

@@ -54,10 +54,37 @@ class MonotonicityCheck {
   std::vector<int> feasible_before_;  // per object: prefixes on the path where it was feasible
 };
 
+// Asks every question the depth-first pass will, level by level: the target and each remaining
+// obstacle after every feasible prefix of a length, in one batch; the feasible obstacles make
+// the next level's prefixes. Stops growing past `max_prefixes` prefixes in a level (the
+// depth-first pass asks the rest).
+void AskByLevel(FeasibilityOracle* oracle, const std::vector<std::string>& obstacles, const std::string& target,
+                const std::function<void(int)>& asked, size_t max_prefixes = 100000) {
+  std::vector<Sequence> level = {Sequence{}};
+  while (!level.empty() && level.size() <= max_prefixes) {
+    std::vector<Question> batch;
+    for (const Sequence& prefix : level) {
+      batch.push_back(Question{prefix, target});
+      for (const std::string& o : obstacles) {
+        if (std::find(prefix.begin(), prefix.end(), o) == prefix.end()) batch.push_back(Question{prefix, o});
+      }
+    }
+    const std::vector<Answer> answers = oracle->AskMany(batch);
+    asked(static_cast<int>(level.size()));
+    std::vector<Sequence> next;
+    for (size_t k = 0; k < batch.size(); ++k) {
+      if (batch[k].object == target || !answers[k].feasible) continue;
+      next.push_back(batch[k].relocated);
+      next.back().push_back(batch[k].object);
+    }
+    level = std::move(next);
+  }
+}
+
 }  // namespace
 
 ScenarioAnalysis AnalyzeExhaustive(FeasibilityOracle* oracle, int64_t limit,
-                                   const std::function<void(const AnalysisProgress&)>& progress) {
+                                   const std::function<void(const AnalysisProgress&)>& progress, bool level_batches) {
   ScenarioAnalysis a;
   const std::vector<std::string> obstacles = oracle->Obstacles();
   const std::string target = oracle->Target();
@@ -119,6 +146,14 @@ ScenarioAnalysis AnalyzeExhaustive(FeasibilityOracle* oracle, int64_t limit,
     monotone.Leave(feasible);
   };
   try {
+    if (level_batches) {
+      AskByLevel(oracle, obstacles, target, [&](int prefixes) {
+        at.prefixes += prefixes;
+        at.oracle_calls = oracle->distinct_queries() - before;
+        if (progress) progress(at);
+      });
+      at = AnalysisProgress{};
+    }
     visit();
   } catch (const TimeLimitReached& e) {
     a.truncated = true;

@@ -46,7 +46,12 @@ struct AnalysisProgress {
 // obstacle. Stops after `limit` feasible sequences (truncated = true). `progress`, when given,
 // is called after every question that reached the oracle (not its cache). At the time limit
 // (SetTimeLimit) it returns what it found so far, truncated, with `stopped` set.
+// With `level_batches` the same questions are asked first level by level, every feasible
+// prefix of a length in one batch (wide batches for many workers; an in-process oracle answers
+// best a prefix at a time, its states fresh), then the depth-first pass reads them back: the
+// same answers, counts and examples.
 ScenarioAnalysis AnalyzeExhaustive(FeasibilityOracle* oracle, int64_t limit = 10000000,
-                                   const std::function<void(const AnalysisProgress&)>& progress = {});
+                                   const std::function<void(const AnalysisProgress&)>& progress = {},
+                                   bool level_batches = false);
 
 }  // namespace qtree::taskplan

@@ -51,11 +51,14 @@ def test_a_small_scene_is_measured_and_predicted(tmp_path):
     report = json.loads(r.stdout)
     assert report["oracle"] == "kinematic"
     assert 0 < report["per_task_s"] < 1 and 0 < report["latency_s"] < 1
-    analysis = report["jobs"]["analysis"]
+    by_prefix, by_level = report["jobs"]["analysis_by_prefix"], report["jobs"]["analysis_by_level"]
     # A then B, B then A, each alone, the target after each prefix: every question once
-    assert analysis["questions"] == analysis["oracle_calls"] >= 3
-    assert sum(analysis["histogram"]) == analysis["batches"] >= 2
-    assert "1 worker(s), analysis" in r.stderr
+    for analysis in (by_prefix, by_level):
+        assert analysis["questions"] == analysis["oracle_calls"] >= 3
+        assert sum(analysis["histogram"]) == analysis["batches"] >= 2
+    assert by_level["oracle_calls"] == by_prefix["oracle_calls"]
+    assert by_level["batches"] < by_prefix["batches"]  # a batch per level, not per prefix
+    assert "1 worker(s), analysis_by_level" in r.stderr
     for job in report["jobs"].values():
         rows = {p["workers"]: p for p in job["predicted"]}
         assert abs(rows[1]["speedup"] - 1.0) < 1e-9

@@ -3,6 +3,8 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
 #include "taskplan/synthetic_oracle.h"
 #include "test_util.h"
 
@@ -45,6 +47,58 @@ INSTANTIATE_TEST_SUITE_P(
                       Shape{"scenes/synthetic/paper_n15.yaml", 6, 20, 15}),
     // a stable name (the default prints the struct's bytes, pointers included)
     [](const ::testing::TestParamInfo<Shape>& info) { return "N" + std::to_string(info.param.obstacles); });
+
+
+// An oracle that answers as a synthetic one and notes how wide each batch that reached it was.
+class WidthsOracle : public FeasibilityOracle {
+ public:
+  explicit WidthsOracle(SyntheticOracle inner) : inner_(std::move(inner)) {}
+  std::vector<std::string> Obstacles() const override { return inner_.Obstacles(); }
+  std::string Target() const override { return inner_.Target(); }
+  std::string ContentHash() const override { return inner_.ContentHash(); }
+  std::vector<size_t> widths;
+
+ protected:
+  Answer DoAsk(const Sequence& relocated, const std::string& object) override {
+    return inner_.Ask(relocated, object);
+  }
+  std::vector<Answer> DoAskMany(const std::vector<Question>& questions) override {
+    widths.push_back(questions.size());
+    return FeasibilityOracle::DoAskMany(questions);
+  }
+
+ private:
+  SyntheticOracle inner_;
+};
+
+// By levels the analysis asks the same questions in a batch per level, as wide as the level's
+// prefixes times the objects left, and finds the same optimum, counts, calls and violations.
+TEST(ExactSolver, LevelBatchesAskTheSameQuestionsInWideBatches) {
+  for (const char* file : {"scenes/synthetic/paper_n5.yaml", "scenes/synthetic/paper_n10.yaml"}) {
+    WidthsOracle by_prefix(SyntheticOracle::FromFile(qtree::testing::DataPath(file)));
+    WidthsOracle by_level(SyntheticOracle::FromFile(qtree::testing::DataPath(file)));
+    const ScenarioAnalysis a = AnalyzeExhaustive(&by_prefix);
+    int reports = 0;
+    const ScenarioAnalysis b = AnalyzeExhaustive(&by_level, 10000000, [&](const AnalysisProgress&) { ++reports; }, true);
+    EXPECT_EQ(a.optimal, b.optimal) << file;
+    EXPECT_EQ(a.optimal_level, b.optimal_level) << file;
+    EXPECT_EQ(a.optimal_count, b.optimal_count) << file;
+    EXPECT_EQ(a.feasible_count, b.feasible_count) << file;
+    EXPECT_EQ(a.oracle_calls, b.oracle_calls) << file;
+    EXPECT_EQ(a.monotonicity_violations, b.monotonicity_violations) << file;
+    EXPECT_EQ(by_prefix.Answered().size(), by_level.Answered().size()) << file;
+    size_t asked = 0;
+    for (size_t w : by_level.widths) asked += w;
+    EXPECT_EQ(asked, static_cast<size_t>(b.oracle_calls)) << file;  // each question reached it once
+    // a batch per level (the optimum's level, and the longer prefixes that lead on), against
+    // one per feasible prefix
+    EXPECT_LT(by_level.widths.size(), by_prefix.widths.size()) << file;
+    EXPECT_LE(by_level.widths.size(), by_level.Obstacles().size() + 1) << file;
+    EXPECT_GT(*std::max_element(by_level.widths.begin(), by_level.widths.end()),
+              *std::max_element(by_prefix.widths.begin(), by_prefix.widths.end())) << file;
+    EXPECT_GE(reports, static_cast<int>(by_level.widths.size())) << file;
+  }
+}
 
 }  // namespace
 }  // namespace qtree::taskplan

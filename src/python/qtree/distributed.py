@@ -8,9 +8,12 @@
     print(qtree.analyze(oracle.problem()))              # the same JSON as `qtree scene analyze`
 
 Each worker process keeps one world per scene (and its prefix states, as the in-process oracle
-does); a batch of questions (the exhaustive analysis asks one per prefix, the proofs one per
-round) is cut by prefix, each prefix's questions spread evenly over the workers, the first share sent to
-the worker that executed the prefix's last move when there is one (it holds the state). Answers are deterministic, so the counts, the plans and the
+does); a batch of questions (the exhaustive analysis asks one per prefix, or
+one per level: ``analysis_batches``; the proofs one per round) is cut by prefix. A prefix's
+questions are spread evenly over the workers, the first share sent to the worker that executed
+the prefix's last move when there is one (it holds the state); in a batch of at least one
+prefix per worker each prefix's questions stay together, sent to that worker. Answers are
+deterministic, so the counts, the plans and the
 JSON are those of the in-process oracle for any number of workers; a worker that dies has its
 groups run again elsewhere by Dask. The scene's file (and its meshes) must be readable at the
 same path on every worker (a shared folder, or the same checkout).
@@ -78,8 +81,10 @@ class Oracle:
         groups = []
         workers = max(1, len(self.client.scheduler_info().get("workers", {})))
         for prefix, indices in by_prefix.items():
-            # a prefix's questions spread over the workers (each brings its world to the prefix)
-            size = self.group or -(-len(indices) // workers)
+            # a prefix's questions spread over the workers (each brings its world to the prefix),
+            # or, when the batch holds a prefix for every worker (an analysis by levels), kept
+            # together for the worker that holds the prefix
+            size = self.group or (len(indices) if len(by_prefix) >= workers else -(-len(indices) // workers))
             for k in range(0, len(indices), size):
                 groups.append((prefix, indices[k:k + size]))
         return groups
