@@ -131,14 +131,13 @@ bool PlaceRest(Rng& rng, int n, int chain, double ring, double spacing, double b
   // behind at the ring's spacing while it holds them (within 1.2 rad of the target)
   const size_t arcs = placed.size();
   const double row = ring + 0.11;
-  bool one_row = true;
-  for (int k = 2; static_cast<int>(placed.size()) < n && one_row; ++k) {
+  for (int k = 2; static_cast<int>(placed.size()) < n; ++k) {
     const double along = k * spacing;
-    one_row = along / row <= 1.2;
-    if (!one_row) break;
+    if (along / row > 1.2) break;
     placed.push_back(DrawObstacle(rng, row, b0 + along / row));
     if (static_cast<int>(placed.size()) < n && k > chain + 1) placed.push_back(DrawObstacle(rng, row, b0 - along / row));
   }
+  if (static_cast<int>(placed.size()) >= n) return true;
   // more: rows packed closer, the first as above, the second at the back of the arm's reach
   // behind everything but the target and its neighbours, the third in front of the left arc
   // past the target's neighbour (it closes no move the optimum needs and makes the left way
@@ -153,9 +152,9 @@ bool PlaceRest(Rng& rng, int n, int chain, double ring, double spacing, double b
   const Row rows[] = {{row, 0.09, 2, past_end},
                       {std::min(ring + 0.205, kArmReach - 0.015), 0.078, 2, b0 - 0.01},
                       {ring - 0.115, 0.078, 3, -10.0}};
-  if (!one_row) placed.resize(arcs);
+  placed.resize(arcs);
   for (const Row& r : rows) {
-    for (int k = 2; !one_row && static_cast<int>(placed.size()) < n; ++k) {
+    for (int k = 2; static_cast<int>(placed.size()) < n; ++k) {
       const double left_b = b0 + k * r.spacing / r.radius, right_b = b0 - k * r.spacing / r.radius;
       if (left_b > kMaxRowBearing && right_b < -kMaxRightRowBearing) break;
       if (k >= r.left_from && left_b <= kMaxRowBearing) placed.push_back(DrawObstacle(rng, r.radius, left_b));
@@ -164,7 +163,7 @@ bool PlaceRest(Rng& rng, int n, int chain, double ring, double spacing, double b
       }
     }
   }
-  return one_row;
+  return false;
 }
 
 // The relocation slots at the sides and behind the arm, past everything in *s (`margin` rad),
@@ -172,7 +171,6 @@ bool PlaceRest(Rng& rng, int n, int chain, double ring, double spacing, double b
 void AddSlots(int n, int level, double margin, SceneSpec* out) {
   SceneSpec& s = *out;
   auto polar = [](double r, double b) { return std::array<double, 2>{r * std::cos(b), r * std::sin(b)}; };
-  // slots at the sides and behind the arm, past everything placed, alternating right and left,
   // as many as relocations can use (at least the optimum's)
   double lowest = std::atan2(s.target_place[1], s.target_place[0]), highest = std::atan2(s.target.xy[1], s.target.xy[0]);
   for (const ObjectSpec& o : s.obstacles) {

@@ -47,9 +47,9 @@ struct AnalysisProgress {
 // is called after every question that reached the oracle (not its cache). At the time limit
 // (SetTimeLimit) it returns what it found so far, truncated, with `stopped` set.
 // With `level_batches` the same questions are asked first level by level, every feasible
-// prefix of a length in one batch (wide batches for many workers; an in-process oracle answers
-// best a prefix at a time, its states fresh), then the depth-first pass reads them back: the
-// same answers, counts and examples.
+// prefix of a length in one batch (wide batches for threads and workers; an oracle keeping
+// whole physics states may have evicted a prefix's by the time its turn comes), then the
+// depth-first pass reads them back: the same answers, counts and examples.
 ScenarioAnalysis AnalyzeExhaustive(FeasibilityOracle* oracle, int64_t limit = 10000000,
                                    const std::function<void(const AnalysisProgress&)>& progress = {},
                                    bool level_batches = false);

@@ -19,6 +19,15 @@
 namespace qtree::generate {
 namespace {
 
+// A request for N obstacles with the unique optimum at level L, from the layout seed given.
+SolvableOptions Asked(int obstacles, int level, uint64_t seed) {
+  SolvableOptions o;
+  o.obstacles = obstacles;
+  o.level = level;
+  o.seed = seed;
+  return o;
+}
+
 TEST(ChainLayout, LoadsBackWithShuffledNamesAndIsDeterministic) {
   const std::string dir = qtree::testing::TempDir("chain");
   const scene::SceneSpec s = scene::GenerateChainScene(12, 5, 3);
@@ -82,10 +91,7 @@ TEST(ChainLayout, PackedRowsHoldUpToSixtyObstacles) {
 }
 
 TEST(SolvableScene, AGeneratedSceneHasItsUniqueOptimumLevel) {
-  SolvableOptions o;
-  o.obstacles = 5;
-  o.level = 3;
-  o.seed = 2;
+  SolvableOptions o = Asked(5, 3, 2);
   const SolvableScene g = GenerateSolvableScene(o);
   ASSERT_TRUE(g.found);
   ASSERT_EQ(g.optimum.size(), 3u);
@@ -107,10 +113,7 @@ TEST(SolvableScene, AGeneratedSceneHasItsUniqueOptimumLevel) {
 // A 25-obstacle table (packed rows) gets its unique level-6 optimum by the second draw, and the
 // blocker-guided search proves it again under sound blockers alone in a few calls per level.
 TEST(SolvableScene, APackedTableOfTwentyFiveHasItsUniqueOptimum) {
-  SolvableOptions o;
-  o.obstacles = 25;
-  o.level = 6;
-  o.seed = 1;
+  SolvableOptions o = Asked(25, 6, 1);
   const SolvableScene g = GenerateSolvableScene(o);
   ASSERT_TRUE(g.found);
   EXPECT_LE(g.draws.size(), 2u);  // the first draw: no sequence reaches its target
@@ -131,10 +134,7 @@ TEST(SolvableScene, APackedTableOfTwentyFiveHasItsUniqueOptimum) {
 // loaded as a scene file would be, and the kept scene's optimum is still unique at its level
 // (checked exhaustively on the kinematic layer); the YAML written loads back with its meshes.
 TEST(SolvableScene, MeshesFromTheAssetsTakeCylindersPlaces) {
-  SolvableOptions o;
-  o.obstacles = 5;
-  o.level = 3;
-  o.seed = 2;
+  SolvableOptions o = Asked(5, 3, 2);
   o.meshes = qtree::testing::DataPath("assets");
   const SolvableScene g = GenerateSolvableScene(o);
   ASSERT_TRUE(g.found);
