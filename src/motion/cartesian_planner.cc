@@ -99,9 +99,16 @@ std::optional<std::string> CartesianPlanner::Collides(const ToolState& s, const 
     parts.push_back({s.p - Eigen::Vector3d(0, 0, std::max(0.0, v.object_below - v.object_radius - 0.02)),
                      s.p + Eigen::Vector3d(0, 0, v.object_above - v.object_radius), v.object_radius});
   }
-  for (const Capsule& c : parts) {
+  for (std::size_t k = 0; k < parts.size(); ++k) {
+    const Capsule& c = parts[k];
     for (const sim::ObstacleShape& o : obstacles_) {
-      if (control::CapsuleObstacle(c.a, c.b, c.r, o).distance < options_.clearance) return o.name;
+      // a plane (the table) meets the upright carried object at its base, not where the
+      // capsule's round end would be: an object lower than its footprint is wide has a
+      // capsule reaching below its base
+      const double distance = k == 2 && o.kind == sim::ObstacleShape::Kind::kPlane
+                                  ? s.p.z() - v.object_below + 0.02 - o.height
+                                  : control::CapsuleObstacle(c.a, c.b, c.r, o).distance;
+      if (distance < options_.clearance) return o.name;
     }
   }
   return std::nullopt;

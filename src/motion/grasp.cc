@@ -22,8 +22,9 @@ Eigen::Matrix3d SideGraspRotation(double yaw) {
 namespace {
 
 // The grasp height above the table for a heading: the default when the object's width there
-// fits the hand, else the nearest band's centre whose width fits (fingers at least 2 cm below
-// the top and min_height above the table, as far as the object allows); negative when none.
+// fits the hand, else the centre of the nearest band whose width fits, or the point of it nearest
+// its centre that the fingers may take (at least 2 cm below the top and min_height above the
+// table, as far as the object allows); negative when none.
 double HeightByShape(const sim::World& world, const scene::SceneSpec& scene, const scene::ObjectSpec& object,
                      double yaw, double fallback, const GraspOptions& o, std::array<double, 2>* widths) {
   const Eigen::Vector2d across(-std::sin(yaw), std::cos(yaw));
@@ -35,13 +36,16 @@ double HeightByShape(const sim::World& world, const scene::SceneSpec& scene, con
       (*widths)[0] = std::min((*widths)[0], b.width);
       (*widths)[1] = std::max((*widths)[1], b.width);
     }
-    const double z = 0.5 * (b.z0 + b.z1) - scene.table.height;
-    if (z < bottom - 1e-9 || z > top + 1e-9 || b.width < o.min_width || b.width > o.max_width) continue;
-    // the band holding the default height wins outright
-    const double distance = (b.z0 - scene.table.height <= fallback && fallback <= b.z1 - scene.table.height)
-                                ? -1.0
-                                : std::abs(z - fallback);
-    if (distance < best_distance) best = distance < 0 ? fallback : z, best_distance = distance;
+    if (b.width < o.min_width || b.width > o.max_width) continue;
+    // the part of the band the fingers may take (a short box's one band reaches below min_height)
+    const double lo = std::max(b.z0 - scene.table.height, bottom), hi = std::min(b.z1 - scene.table.height, top);
+    if (lo > hi + 1e-9) continue;
+    // the band holding the default wins outright; another is taken at its centre, or as near it
+    // as the fingers may go
+    const bool holds = lo <= fallback + 1e-9 && fallback <= hi + 1e-9;
+    const double z = holds ? fallback : std::clamp(0.5 * (b.z0 + b.z1) - scene.table.height, lo, std::max(lo, hi));
+    const double distance = holds ? -1.0 : std::abs(z - fallback);
+    if (distance < best_distance) best = z, best_distance = distance;
   }
   return best;
 }
@@ -50,7 +54,7 @@ double HeightByShape(const sim::World& world, const scene::SceneSpec& scene, con
 
 std::vector<GraspCandidate> SideGrasps(const scene::SceneSpec& scene, const scene::ObjectSpec& object,
                                        const std::array<double, 2>& xy, const GraspOptions& o, const sim::World* world,
-                                       std::array<double, 2>* widths) {
+                                       std::array<double, 2>* widths, double clear_ahead) {
   const double bearing = std::atan2(xy[1] - scene.robot_xy[1], xy[0] - scene.robot_xy[0]);
   const double fallback =
       std::clamp(0.5 * object.height, std::min(o.min_height, object.height - 0.02), object.height - 0.02);
@@ -69,7 +73,15 @@ std::vector<GraspCandidate> SideGrasps(const scene::SceneSpec& scene, const scen
     g.grasp_height = height;
     const Eigen::Vector3d dir(std::cos(g.yaw), std::sin(g.yaw), 0.0);
     g.grasp = Eigen::Vector3d(xy[0], xy[1], scene.table.height + height);
-    g.pre_grasp = g.grasp - o.standoff * dir;
+    double standoff = o.standoff;
+    if (world != nullptr && clear_ahead > 0.0) {
+      // the object's near side along the approach, from its axis
+      const std::vector<sim::WidthBand> along = sim::WidthProfile(*world, object.name, dir.head<2>(), 1);
+      if (!along.empty() && along[0].width > 0.0) {
+        standoff = std::max(standoff, dir.head<2>().dot(Eigen::Vector2d(xy[0], xy[1])) - along[0].lo + clear_ahead);
+      }
+    }
+    g.pre_grasp = g.grasp - standoff * dir;
     g.lift = g.grasp + Eigen::Vector3d(0, 0, o.lift);
     ranked.emplace_back(std::abs(off), g);
   }

@@ -43,9 +43,13 @@ struct GraspOptions {
 // there decides: for each heading, the heights where its width across the fingers is within
 // the hand's range, the one nearest that default taken (a bottle by its body, not its neck),
 // and a heading that no height fits is dropped. *widths (when given) gets the narrowest and
-// widest width met, for the refusal when no heading is left.
+// widest width met, for the refusal when no heading is left. With `world`, a pre-grasp also stands
+// at least `clear_ahead` (the room the open hand needs ahead of the tool centre, clearance
+// included) from the object's near side: a box taken across its narrow side is deep along the
+// approach.
 std::vector<GraspCandidate> SideGrasps(const scene::SceneSpec& scene, const scene::ObjectSpec& object,
                                        const std::array<double, 2>& xy, const GraspOptions& options,
-                                       const sim::World* world = nullptr, std::array<double, 2>* widths = nullptr);
+                                       const sim::World* world = nullptr, std::array<double, 2>* widths = nullptr,
+                                       double clear_ahead = 0.0);
 
 }  // namespace qtree::motion

@@ -114,7 +114,9 @@ double PhysicalStages::SafeHeight() const {
 
 std::vector<GraspCandidate> PhysicalStages::Grasps() {
   std::array<double, 2> widths = {0.0, 0.0};
-  std::vector<GraspCandidate> out = SideGrasps(scene_, object_, {start_[0], start_[1]}, options_.grasp, &world_, &widths);
+  const double clear_ahead = options_.hand.hand_front + options_.hand.hand_radius + options_.planner.clearance + 0.005;
+  std::vector<GraspCandidate> out =
+      SideGrasps(scene_, object_, {start_[0], start_[1]}, options_.grasp, &world_, &widths, clear_ahead);
   grasp_refusal_.reset();
   const GraspOptions& g = options_.grasp;
   if (out.empty() && widths[1] > 0.0) {

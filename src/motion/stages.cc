@@ -26,6 +26,7 @@ struct Refusals {
   Refusal last{RelocationStatus::kOccluded, Stage::kPlanning, "", {}};
   std::optional<Refusal> physics;  // a planned and checked move that the physics refused
   std::vector<std::vector<std::string>> blockers;
+  int at_the_table = 0;  // grasps whose hand would touch the table
 
   void Add(const Refusal& r) {
     last = r;
@@ -50,7 +51,9 @@ Relocation Refused(const Refusals& seen, const std::set<std::string>& settled) {
   out.status = telling.status;
   out.refused_at = telling.stage;
   out.detail = !telling.detail.empty() ? telling.detail
-               : seen.blockers.empty()   ? "no side grasp can reach the object"
+               : seen.blockers.empty() && seen.at_the_table > 0
+                   ? "every side grasp would put the hand on the table: the object is too low for it"
+               : seen.blockers.empty() ? "no side grasp can reach the object"
                                          : "every approach is blocked";
   if (seen.blockers.empty() && out.status == RelocationStatus::kOccluded) out.status = RelocationStatus::kNoGrasp;
   // objects in the way of some approaches, the others impossible whatever is moved: occluded
@@ -67,6 +70,12 @@ Relocation RefusedByShape(const Refusal& r) {
   none.refused_at = r.stage;
   none.detail = r.detail;
   return none;
+}
+
+// A physics refusal that comes from how the hand held the object, not from where it went.
+bool GripFailure(RelocationStatus s) {
+  return s == RelocationStatus::kGraspSlipped || s == RelocationStatus::kGraspFailed ||
+         s == RelocationStatus::kMisplaced;
 }
 
 }  // namespace
@@ -96,7 +105,10 @@ Relocation SearchRelocation(RelocationStages& stages, const std::vector<Destinat
   }
   for (const GraspCandidate& g : grasps) {
     const auto in_way = Timed(&timing.grasps, [&] { return stages.Corridor(g); });
-    if (!in_way) continue;  // the table itself is in the way
+    if (!in_way) {  // the table itself is in the way
+      ++seen.at_the_table;
+      continue;
+    }
     if (!in_way->empty()) {
       seen.blockers.push_back(*in_way);
       continue;
@@ -142,6 +154,10 @@ Relocation SearchRelocation(RelocationStages& stages, const std::vector<Destinat
         return answer(done);
       }
       seen.Add(*failed);
+      if (executions >= limits.physics_attempts) return answer(Refused(seen, settled));
+      // a grip that failed (slipped, lost, or left the object off its place) fails at every
+      // destination: the next attempt takes another grasp
+      if (GripFailure(failed->status)) break;
     }
   }
   return answer(Refused(seen, settled));

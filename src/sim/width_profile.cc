@@ -105,7 +105,7 @@ std::vector<WidthBand> WidthProfile(const World& world, const std::string& body,
         }
       }
     }
-    w.width = z >= a ? z - a : 0.0;
+    if (z >= a) w.width = z - a, w.lo = a, w.hi = z;
     out.push_back(w);
   }
   return out;

@@ -14,6 +14,7 @@ namespace qtree::sim {
 struct WidthBand {
   double z0 = 0.0, z1 = 0.0;  // world heights of the band (m)
   double width = 0.0;         // extent of the object's cross-section along `across` (m)
+  double lo = 0.0, hi = 0.0;  // that extent's ends, as world positions projected on `across` (m)
 };
 
 // The body's geoms where the world has them now, in `bands` equal bands of its height: a mesh by

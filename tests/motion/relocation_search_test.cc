@@ -98,8 +98,32 @@ TEST(RelocationSearch, ExecutionsStopAtThePhysicsAttemptCap) {
   EXPECT_EQ(r.status, RelocationStatus::kGraspSlipped);
   EXPECT_EQ(r.refused_at, Stage::kPhysics);
   EXPECT_EQ(r.detail, "slipped");
-  // the first grasp's first two destinations, then nothing more is planned
-  EXPECT_EQ(stages.log.back(), "check_transfer d2");
+  // a slip is the grip's: the first destination of the first two grasps, then nothing more
+  // is planned
+  EXPECT_EQ(stages.Count("execute g0"), 1);
+  EXPECT_EQ(stages.log.back(), "execute g1 d0");
+  EXPECT_EQ(stages.Count("plan_approach"), 2);
+}
+
+// A grip that failed in physics fails wherever the object goes: the next attempt takes the next
+// grasp. A collision at the set-down is the destination's: the same grasp tries the next one.
+TEST(RelocationSearch, AFailedGripTriesTheNextGraspACollisionTheNextDestination) {
+  for (const RelocationStatus grip : {RelocationStatus::kGraspSlipped, RelocationStatus::kGraspFailed,
+                                      RelocationStatus::kMisplaced}) {
+    ScriptedStages stages(2);
+    stages.execution[{0, 0}] = {grip, Stage::kPhysics, "grip", {}};
+    const Relocation r = SearchRelocation(stages, kThreeSlots, {}, {true, 2});
+    ASSERT_TRUE(r.feasible) << StatusName(grip);
+    EXPECT_DOUBLE_EQ(r.approach_yaw, 1.0);
+    EXPECT_EQ(r.destination, (Destination{0, 0}));
+    EXPECT_EQ(stages.Count("plan_transfer g0"), 1);
+  }
+  ScriptedStages stages(2);
+  stages.execution[{0, 0}] = {RelocationStatus::kCollision, Stage::kPhysics, "set-down: the arm touched B", {}};
+  const Relocation r = SearchRelocation(stages, kThreeSlots, {}, {true, 2});
+  ASSERT_TRUE(r.feasible);
+  EXPECT_DOUBLE_EQ(r.approach_yaw, 0.0);
+  EXPECT_EQ(r.destination, (Destination{1, 0}));
   EXPECT_EQ(stages.Count("plan_approach"), 1);
 }
 
@@ -178,7 +202,7 @@ TEST(RelocationSearch, TableBlockedCorridorsAloneMeanNoGrasp) {
   for (int g = 0; g < 3; ++g) stages.corridor[g] = std::nullopt;
   const Relocation r = SearchRelocation(stages, kThreeSlots, {}, {true, 2});
   EXPECT_EQ(r.status, RelocationStatus::kNoGrasp);
-  EXPECT_EQ(r.detail, "no side grasp can reach the object");
+  EXPECT_EQ(r.detail, "every side grasp would put the hand on the table: the object is too low for it");
   EXPECT_EQ(stages.Count("plan_approach"), 0);
 }
 

@@ -523,6 +523,94 @@ TEST(WidthProfile, FollowsTheShapeBandByBand) {
   EXPECT_TRUE(sim::WidthProfile(world, "nobody", {1.0, 0.0}).empty());
 }
 
+namespace {
+
+// A box standing alone in front of the arm (household packaging: low, deep and narrow).
+scene::SceneSpec LoneBox(double sx, double sy, double sz, double yaw) {
+  const std::string text =
+      "name: box\ntable: {size: [1.1, 1.7], center: [0.45, 0.0], height: 0.7}\nrobot: {base: [0.0, 0.0]}\n"
+      "target: {name: target, shape: cylinder, radius: 0.03, height: 0.14, position: [0.6, -0.45], "
+      "place: [0.5, -0.55], mass: 0.2}\nobstacles:\n  - {name: B, shape: box, size: [" + std::to_string(sx) + ", " +
+      std::to_string(sy) + ", " + std::to_string(sz) + "], position: [0.68, 0.05], yaw: " + std::to_string(yaw) +
+      ", mass: 0.3}\nrelocation_zone:\n  slots: [[0.46, 0.55], [0.36, 0.62]]\n";
+  return scene::LoadSceneText(text, "box.yaml", ".");
+}
+
+}  // namespace
+
+// Boxes lower than 9 cm and deeper than the standoff, as a pudding box (3.5 x 11 x 8.9 cm) and
+// a potted-meat can (5 x 9.7 x 8.3 cm) stand: taken across a side that fits the hand, the
+// fingers 2 cm below the top (the band of the default height reaches below min_height), the
+// pre-grasp standing the open hand's reach off the box's near face (a 12 cm standoff put the hand
+// into an 11 cm deep box), the lifted box's base, not its capsule's round end, kept off the table.
+// Before, both were refused no_grasp_width at every yaw.
+TEST(SideGrasps, ALowDeepBoxIsTakenAcrossASideThatFits) {
+  const RelocationOptions defaults;
+  const double reach = defaults.hand.hand_front + defaults.hand.hand_radius + defaults.planner.clearance;
+  for (const std::array<double, 3> size : {std::array<double, 3>{0.035, 0.11, 0.089}, {0.05, 0.097, 0.083}}) {
+    for (const double yaw : {0.0, 0.8, 1.57}) {
+      const scene::SceneSpec s = LoneBox(size[0], size[1], size[2], yaw);
+      sim::World world(s);
+      const scene::ObjectSpec& box = *s.Find("B");
+      const std::vector<GraspCandidate> grasps = SideGrasps(s, box, {0.68, 0.05}, defaults.grasp, &world, nullptr, reach);
+      ASSERT_FALSE(grasps.empty()) << size[0] << " yaw " << yaw;
+      for (const GraspCandidate& g : grasps) {
+        EXPECT_NEAR(g.grasp_height, size[2] - 0.02, 1e-9);
+        const double a = g.yaw - yaw;  // the approach in the box's frame
+        EXPECT_LE(std::abs(std::sin(a)) * size[0] + std::abs(std::cos(a)) * size[1], defaults.grasp.max_width + 1e-6);
+        const double near_face = 0.5 * (std::abs(std::cos(a)) * size[0] + std::abs(std::sin(a)) * size[1]);
+        EXPECT_GE((g.grasp - g.pre_grasp).norm(), near_face + reach - 1e-9);
+        EXPECT_GE((g.grasp - g.pre_grasp).norm(), defaults.grasp.standoff - 1e-9);
+      }
+      RelocationOptions planning_only;
+      planning_only.physics = false;
+      const Relocation r = Relocator(s, planning_only).Relocate(world, "B", s.zone.slots[0]);
+      EXPECT_TRUE(r.feasible) << size[0] << " yaw " << yaw << ": " << StatusName(r.status) << " " << r.detail;
+    }
+  }
+  // a box too low for the hand (5.5 cm) says so
+  const scene::SceneSpec s = LoneBox(0.04, 0.08, 0.055, 0.0);
+  sim::World world(s);
+  RelocationOptions planning_only;
+  planning_only.physics = false;
+  const Relocation r = Relocator(s, planning_only).Relocate(world, "B", s.zone.slots[0]);
+  EXPECT_FALSE(r.feasible);
+  EXPECT_EQ(r.status, RelocationStatus::kNoGrasp);
+  EXPECT_NE(r.detail.find("too low for it"), std::string::npos) << r.detail;
+}
+
+// The potted-meat can in physics: held by friction within the grip limits, set down upright in
+// its slot.
+TEST(Relocator, ALowBoxIsRelocatedInPhysicsHeldByFriction) {
+  const scene::SceneSpec s = LoneBox(0.05, 0.097, 0.083, 0.4);
+  sim::World world(s);
+  const Relocation r = Relocator(s, RelocationOptions{}).Relocate(world, "B", s.zone.slots[0]);
+  ASSERT_TRUE(r.feasible) << StatusName(r.status) << ": " << r.detail;
+  ASSERT_TRUE(r.grip.measured);
+  EXPECT_FALSE(r.grip.weld);
+  EXPECT_LE(r.grip.slip, RelocationOptions{}.max_slip);
+  const std::array<double, 3> p = world.BodyPosition(world.BodyId("B"));
+  EXPECT_LT(std::hypot(p[0] - s.zone.slots[0][0], p[1] - s.zone.slots[0][1]), 0.02);
+  EXPECT_LT(world.BodyTilt(world.BodyId("B")) * 180.0 / M_PI, 3.0);
+}
+
+// A sugar box (3.8 x 8.9 x 17.5 cm) turned 0.8 rad slips 5.6 mm in the hand on its first grasp,
+// at either slot; the second physics attempt takes the next grasp, which holds it (a slipping
+// grip used to be tried again at the next slot, and the move was refused grasp_slipped).
+TEST(Relocator, AGripThatSlippedIsTriedAgainWithTheNextGrasp) {
+  const scene::SceneSpec s = LoneBox(0.038, 0.089, 0.175, 0.8);
+  sim::World world(s);
+  const RelocationOptions defaults;
+  const double reach = defaults.hand.hand_front + defaults.hand.hand_radius + defaults.planner.clearance + 0.005;
+  const std::vector<GraspCandidate> grasps = SideGrasps(s, *s.Find("B"), {0.68, 0.05}, defaults.grasp, &world, nullptr, reach);
+  ASSERT_GE(grasps.size(), 2u);
+  const Relocation r = Relocator(s, defaults).Relocate(world, "B", s.zone.slots);
+  ASSERT_TRUE(r.feasible) << StatusName(r.status) << ": " << r.detail;
+  EXPECT_NE(r.approach_yaw, grasps[0].yaw);
+  EXPECT_LE(r.grip.slip, defaults.max_slip);
+  EXPECT_FALSE(r.grip.weld);
+}
+
 // Grasps by the shape: the bottle is taken by its body; the box only from headings where it is
 // narrow enough; the drum from none, and its relocation is refused no_grasp_width with no
 // blockers (moving others cannot make it narrower).
