@@ -50,6 +50,23 @@ double HeightByShape(const sim::World& world, const scene::SceneSpec& scene, con
   return best;
 }
 
+// The headings square to the sides of a footprint that has flat sides (a box's four; none for a
+// round one): the footprint's narrowest direction across, found every 3 degrees, the fingers
+// closing along it and across it.
+std::vector<double> SquareHeadings(const sim::World& world, const std::string& body) {
+  double narrow = 1e9, wide = 0.0, narrow_at = 0.0;
+  for (int i = 0; i < 60; ++i) {
+    const double a = M_PI * i / 60.0;
+    const std::vector<sim::WidthBand> w = sim::WidthProfile(world, body, {std::cos(a), std::sin(a)}, 1);
+    if (w.empty()) return {};
+    if (w[0].width < narrow - 1e-9) narrow = w[0].width, narrow_at = a;
+    wide = std::max(wide, w[0].width);
+  }
+  if (narrow > 0.9 * wide) return {};  // round enough: no side to be square to
+  // the fingers close along (-sin yaw, cos yaw): across the narrow side at narrow_at -+ pi/2
+  return {narrow_at - 0.5 * M_PI, narrow_at + 0.5 * M_PI, narrow_at, narrow_at + M_PI};
+}
+
 }  // namespace
 
 std::vector<GraspCandidate> SideGrasps(const scene::SceneSpec& scene, const scene::ObjectSpec& object,
@@ -59,12 +76,23 @@ std::vector<GraspCandidate> SideGrasps(const scene::SceneSpec& scene, const scen
   const double fallback =
       std::clamp(0.5 * object.height, std::min(o.min_height, object.height - 0.02), object.height - 0.02);
   if (widths != nullptr) *widths = {1e9, 0.0};
-  std::vector<std::pair<double, GraspCandidate>> ranked;
+  // headings square to a flat-sided footprint's sides first, then those symmetric about the
+  // bearing: 0, +step, -step, +2 step, ...
+  std::vector<std::pair<double, bool>> offsets;  // off the bearing; square to the sides
+  if (world != nullptr) {
+    for (const double yaw : SquareHeadings(*world, object.name)) offsets.push_back({std::remainder(yaw - bearing, 2.0 * M_PI), true});
+  }
   for (int k = 0; k < o.headings; ++k) {
-    // headings symmetric about the bearing: 0, +step, -step, +2 step, ...
     const double step = 2.0 * M_PI / o.headings;
     const int m = (k + 1) / 2;
     const double off = (k % 2 == 1 ? 1 : -1) * m * step;
+    const bool near_square = std::any_of(offsets.begin(), offsets.end(), [&](const auto& q) {
+      return q.second && std::abs(std::remainder(q.first - off, 2.0 * M_PI)) < 0.5 * step;
+    });
+    if (!near_square) offsets.push_back({off, false});
+  }
+  std::vector<std::pair<double, GraspCandidate>> ranked;
+  for (const auto& [off, square] : offsets) {
     if (std::abs(off) > o.max_off_bearing + 1e-9) continue;
     GraspCandidate g;
     g.yaw = bearing + off;
@@ -83,7 +111,7 @@ std::vector<GraspCandidate> SideGrasps(const scene::SceneSpec& scene, const scen
     }
     g.pre_grasp = g.grasp - standoff * dir;
     g.lift = g.grasp + Eigen::Vector3d(0, 0, o.lift);
-    ranked.emplace_back(std::abs(off), g);
+    ranked.emplace_back(std::abs(off) - (square ? 10.0 : 0.0), g);
   }
   std::stable_sort(ranked.begin(), ranked.end(),
                    [](const auto& a, const auto& b) { return a.first < b.first; });

@@ -127,8 +127,8 @@ TEST(Cli, RelocateAnswersWithReasonAndBlockers) {
 // exhaustive searches take minutes: see the search below). It also counts the answers that
 // break monotonicity: none on scenario 1; on arc_n10 23, where the carries of its free objects
 // O9 and O10 are closed by the set-downs of O5 and of each other (the first: O10 after O6, O3,
-// O5); on arc_n15 three, O15's carry closed once O3 is set down (O15 after O7, O6, O3, then
-// after O5 and O4 too). The examples are the first five.
+// O5); on arc_n15 three, all about its free box O15, taken square to its sides: O15 after the
+// whole chain, O4 and O5 after the chain's first ones and O15. The examples are the first five.
 TEST(Cli, SceneAnalyzeFindsTheBundledScenariosChains) {
   struct Expected {
     const char* scene;
@@ -140,7 +140,7 @@ TEST(Cli, SceneAnalyzeFindsTheBundledScenariosChains) {
   const std::vector<Expected> all = {
       {"scenario1", {"O3", "O5", "O4", "target"}, 83, 15, 0},
       {"arc_n10", {"O6", "O3", "O5", "O4", "target"}, 357, 9, 23},
-      {"arc_n15", {"O7", "O6", "O3", "O5", "O4", "target"}, 199, 1, 3}};
+      {"arc_n15", {"O7", "O6", "O3", "O5", "O4", "target"}, 222, 1, 3}};
   for (const Expected& e : all) {
     const auto r = RunQtree("scene analyze " + DataPath(std::string("scenes/") + e.scene + ".yaml") +
                                 " --no-physics --json",
@@ -157,7 +157,7 @@ TEST(Cli, SceneAnalyzeFindsTheBundledScenariosChains) {
     EXPECT_EQ(j["violation_examples"].size(), static_cast<size_t>(std::min(e.violations, 5))) << e.scene;
     if (e.violations > 0) {
       const std::string first = e.scene == std::string("arc_n10") ? "O10 refused after {O6, O3, O5}"
-                                                                   : "O15 refused after {O7, O6, O3}";
+                                                                   : "O15 refused after {O7, O6, O3, O5, O4}";
       EXPECT_EQ(j["violation_examples"][0].get<std::string>().rfind(first, 0), 0u) << j["violation_examples"];
     }
     EXPECT_NE(r.err.find("analyze: done"), std::string::npos) << r.err;  // progress on stderr

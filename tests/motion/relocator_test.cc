@@ -594,21 +594,40 @@ TEST(Relocator, ALowBoxIsRelocatedInPhysicsHeldByFriction) {
   EXPECT_LT(world.BodyTilt(world.BodyId("B")) * 180.0 / M_PI, 3.0);
 }
 
-// A sugar box (3.8 x 8.9 x 17.5 cm) turned 0.8 rad slips 5.6 mm in the hand on its first grasp,
-// at either slot; the second physics attempt takes the next grasp, which holds it (a slipping
-// grip used to be tried again at the next slot, and the move was refused grasp_slipped).
-TEST(Relocator, AGripThatSlippedIsTriedAgainWithTheNextGrasp) {
+namespace {
+
+// The heading's angle to the nearest multiple of 90 degrees from `yaw` (rad).
+double OffSquare(double heading, double yaw) { return std::abs(std::remainder(heading - yaw, 0.5 * M_PI)); }
+
+}  // namespace
+
+// A box is taken square to its sides first, its fingers on two flat faces: a sugar box (3.8 x
+// 8.9 x 17.5 cm) turned 0.8 rad, whose headings from the bearing meet it 15 degrees off its
+// sides (a grip that turns the box as it closes, and slips 5.6 mm in the hand), is held by
+// friction and set down upright in its slot. A cylinder keeps the headings from the bearing.
+TEST(Relocator, ABoxIsTakenSquareToItsSides) {
   const scene::SceneSpec s = LoneBox(0.038, 0.089, 0.175, 0.8);
   sim::World world(s);
   const RelocationOptions defaults;
-  const double reach = defaults.hand.hand_front + defaults.hand.hand_radius + defaults.planner.clearance + 0.005;
-  const std::vector<GraspCandidate> grasps = SideGrasps(s, *s.Find("B"), {0.68, 0.05}, defaults.grasp, &world, nullptr, reach);
+  const std::vector<GraspCandidate> grasps = SideGrasps(s, *s.Find("B"), {0.68, 0.05}, defaults.grasp, &world);
   ASSERT_GE(grasps.size(), 2u);
+  EXPECT_LT(OffSquare(grasps[0].yaw, 0.8), 0.03);
+  EXPECT_LT(OffSquare(grasps[1].yaw, 0.8), 0.03);
   const Relocation r = Relocator(s, defaults).Relocate(world, "B", s.zone.slots);
   ASSERT_TRUE(r.feasible) << StatusName(r.status) << ": " << r.detail;
-  EXPECT_NE(r.approach_yaw, grasps[0].yaw);
-  EXPECT_LE(r.grip.slip, defaults.max_slip);
+  EXPECT_LT(OffSquare(r.approach_yaw, 0.8), 0.03);
+  ASSERT_TRUE(r.grip.measured);
   EXPECT_FALSE(r.grip.weld);
+  EXPECT_LE(r.grip.slip, defaults.max_slip);
+  const std::array<double, 3> p = world.BodyPosition(world.BodyId("B"));
+  EXPECT_LT(std::hypot(p[0] - r.destination[0], p[1] - r.destination[1]), 0.02);
+  EXPECT_LT(world.BodyTilt(world.BodyId("B")) * 180.0 / M_PI, 3.0);
+  const scene::SceneSpec round = ShapesScene();
+  sim::World round_world(round);
+  const std::vector<GraspCandidate> drum =
+      SideGrasps(round, *round.Find("can"), {0.74, 0.0}, defaults.grasp, &round_world);
+  ASSERT_FALSE(drum.empty());
+  EXPECT_NEAR(drum[0].yaw, 0.0, 1e-9);  // the bearing of (0.74, 0)
 }
 
 // Grasps by the shape: the bottle is taken by its body; the box only from headings where it is
