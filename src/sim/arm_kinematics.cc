@@ -135,11 +135,36 @@ void ArmKinematics::CapsuleWorld(const ArmCapsule& c, Eigen::Vector3d* a_W,
 
 namespace {
 
+// The area of the convex hull of the points' horizontal positions (monotone chain).
+double HullArea(std::vector<Eigen::Vector3d> p) {
+  std::sort(p.begin(), p.end(), [](const Eigen::Vector3d& a, const Eigen::Vector3d& b) {
+    return a.x() < b.x() || (a.x() == b.x() && a.y() < b.y());
+  });
+  auto cross = [](const Eigen::Vector3d& o, const Eigen::Vector3d& a, const Eigen::Vector3d& b) {
+    return (a.x() - o.x()) * (b.y() - o.y()) - (a.y() - o.y()) * (b.x() - o.x());
+  };
+  std::vector<Eigen::Vector3d> h(2 * p.size() + 1);
+  std::size_t k = 0;
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    while (k >= 2 && cross(h[k - 2], h[k - 1], p[i]) <= 0.0) --k;
+    h[k++] = p[i];
+  }
+  for (std::size_t i = p.size() - 1, t = k + 1; i-- > 0;) {
+    while (k >= t && cross(h[k - 2], h[k - 1], p[i]) <= 0.0) --k;
+    h[k++] = p[i];
+  }
+  double area = 0.0;
+  for (std::size_t i = 0; i + 1 < k; ++i) area += h[i].x() * h[i + 1].y() - h[i + 1].x() * h[i].y();
+  return 0.5 * std::abs(area);
+}
+
 // A mesh geom (its vertices: the hull the scene loader exported) as a stack of vertical
-// capsules, one per height band: each band's axis at the centre of its vertices' horizontal
-// extent, its radius the farthest vertex from that axis, the segment spanning the band, so the
-// stack holds every vertex (a capsule's caps reach beyond its band). A bottle becomes a wide
-// body and a thin neck, not the ball of MuJoCo's bounding sphere.
+// shapes, one per height band, each holding the hull's cross-sections in its band: a capsule
+// (its axis at the centre of the band's horizontal extent, its radius the farthest point from
+// that axis, the segment spanning the band; its caps reach beyond) or, where its footprint is
+// smaller and within a tenth of the section's own area, the band's smallest upright box (the
+// rectangle of least area about the band's points, turned every 3 degrees). A bottle becomes a wide body and a thin neck, a scanned box a
+// box, not the ball of MuJoCo's bounding sphere.
 std::vector<ObstacleShape> MeshSlices(const mjModel* m, int g, const Eigen::Matrix3d& R, const Eigen::Vector3d& c,
                                       const std::string& name) {
   constexpr int kBands = 6;
@@ -185,10 +210,38 @@ std::vector<ObstacleShape> MeshSlices(const mjModel* m, int g, const Eigen::Matr
     for (const Eigen::Vector3d& p : in) r = std::max(r, std::hypot(p.x() - ax, p.y() - ay));
     ObstacleShape s;
     s.name = name;
-    s.kind = ObstacleShape::Kind::kCapsule;
-    s.radius = r;
-    s.a_W = Eigen::Vector3d(ax, ay, z0);
-    s.b_W = Eigen::Vector3d(ax, ay, z1);
+    // the rectangle of least area about the band's points
+    double best_area = 1e18, best_angle = 0.0;
+    Eigen::Vector4d best_extent = Eigen::Vector4d::Zero();  // u0, u1, v0, v1
+    for (int k = 0; k < 30; ++k) {
+      const double a = 0.5 * M_PI * k / 30.0;
+      const Eigen::Vector2d u(std::cos(a), std::sin(a)), w(-std::sin(a), std::cos(a));
+      Eigen::Vector4d e(1e9, -1e9, 1e9, -1e9);
+      for (const Eigen::Vector3d& p : in) {
+        const double pu = u.dot(p.head<2>()), pw = w.dot(p.head<2>());
+        e = Eigen::Vector4d(std::min(e[0], pu), std::max(e[1], pu), std::min(e[2], pw), std::max(e[3], pw));
+      }
+      const double area = (e[1] - e[0]) * (e[3] - e[2]);
+      if (area < best_area - 1e-12) best_area = area, best_angle = a, best_extent = e;
+    }
+    // a box only where it fits the section closely (a scanned box; not a mug's body and handle,
+    // whose box corners reach where neither is)
+    if (best_area < M_PI * r * r && best_area <= 1.1 * HullArea(in)) {
+      const Eigen::Vector2d u(std::cos(best_angle), std::sin(best_angle)), w(-std::sin(best_angle), std::cos(best_angle));
+      const Eigen::Vector2d mid = 0.5 * (best_extent[0] + best_extent[1]) * u + 0.5 * (best_extent[2] + best_extent[3]) * w;
+      s.kind = ObstacleShape::Kind::kBox;
+      s.a_W = Eigen::Vector3d(mid.x(), mid.y(), 0.5 * (z0 + z1));
+      s.R_WB = Eigen::Matrix3d::Identity();
+      s.R_WB.col(0) << u.x(), u.y(), 0.0;
+      s.R_WB.col(1) << w.x(), w.y(), 0.0;
+      s.half = Eigen::Vector3d(0.5 * (best_extent[1] - best_extent[0]), 0.5 * (best_extent[3] - best_extent[2]),
+                               0.5 * (z1 - z0));
+    } else {
+      s.kind = ObstacleShape::Kind::kCapsule;
+      s.radius = r;
+      s.a_W = Eigen::Vector3d(ax, ay, z0);
+      s.b_W = Eigen::Vector3d(ax, ay, z1);
+    }
     out.push_back(s);
   }
   return out;

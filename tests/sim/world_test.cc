@@ -206,5 +206,39 @@ TEST(ArmKinematics, AMeshIsBoundedByCapsulesFittedToItsShape) {
   EXPECT_GT(world.model()->geom_rbound[g], 0.09);  // what planning used to keep clear of
 }
 
+// A mesh whose sections are rectangles is bounded by boxes, not by the capsules about their
+// corners: the cereal box (4 x 9 x 14 cm) turned 0.4 rad is six upright boxes of its footprint,
+// turned with it, where capsules would reach 4.9 cm from its axis across its 2 cm half-depth.
+// The mug with a handle keeps capsules: a box about its body and handle fits neither.
+TEST(ArmKinematics, AMeshOfRectangularSectionsIsBoundedByBoxes) {
+  const std::string text =
+      "name: boxes\ntable: {size: [1.1, 1.8], center: [0.45, 0.0], height: 0.7}\nrobot: {base: [0.0, 0.0]}\n"
+      "target: {name: can, shape: cylinder, radius: 0.03, height: 0.14, position: [0.74, 0.0], place: [0.55, -0.4]}\n"
+      "obstacles:\n  - {name: cereal, shape: mesh, mesh: " + DataPath("assets/cereal_box.obj") +
+      ", position: [0.70, 0.30], yaw: 0.4, mass: 0.3}\n"
+      "  - {name: mug, shape: mesh, mesh: " + DataPath("assets/mug_handle.obj") + ", position: [0.66, -0.32], mass: 0.3}\n"
+      "relocation_zone:\n  slots: [[0.35, 0.6], [0.35, -0.62]]\n";
+  const scene::SceneSpec s = scene::LoadSceneText(text, "boxes.yaml", ".");
+  World world(s);
+  int boxes = 0, mug_capsules = 0;
+  for (const ObstacleShape& o : ArmKinematics::Obstacles(world)) {
+    if (o.name == "mug" && o.kind == ObstacleShape::Kind::kCapsule) ++mug_capsules;
+    if (o.name != "cereal") continue;
+    ASSERT_EQ(o.kind, ObstacleShape::Kind::kBox);
+    ++boxes;
+    EXPECT_NEAR(o.a_W.x(), 0.70, 1e-3);
+    EXPECT_NEAR(o.a_W.y(), 0.30, 1e-3);
+    // its axes along the box's (to the 3 degree search) and its half sizes the box's
+    const double turn = std::atan2(o.R_WB(1, 0), o.R_WB(0, 0));
+    const double off = std::abs(std::remainder(turn - 0.4, 0.5 * M_PI));
+    EXPECT_LT(off, 0.03);
+    const double lo = std::min(o.half.x(), o.half.y()), hi = std::max(o.half.x(), o.half.y());
+    EXPECT_NEAR(lo, 0.02, 0.0015);
+    EXPECT_NEAR(hi, 0.045, 0.0015);
+  }
+  EXPECT_EQ(boxes, 6);
+  EXPECT_EQ(mug_capsules, 6);
+}
+
 }  // namespace
 }  // namespace qtree::sim
