@@ -1,0 +1,125 @@
+#!/usr/bin/python3
+"""Household shapes taken alone in physics: for each shape, at each place and yaw, one table with
+that object alone in front of the arm, asked `qtree relocate SCENE --object B --json` (planning,
+the STPIK check and the move in MuJoCo, held by friction). Prints per shape how many moves held
+and were placed, and each refusal with its reason. The shapes are boxes of household packaging
+and a can, as primitives or (--stl) as binary STL scans in millimetres written by this tool
+(every face cut in 6 x 6 squares, vertices moved by up to 0.3 mm of seeded noise).
+
+Usage: grip_sweep.py [--shapes can,mustard,sugar,potted,pudding] [--stl] [--qtree build/qtree]
+                     [--dir DIR]
+Progress on stderr, the table on stdout. Exit codes: 0 done, 2 bad input.
+"""
+import argparse
+import itertools
+import json
+import os
+import random
+import struct
+import subprocess
+import sys
+import tempfile
+
+from tool_args import fail
+
+# footprint x, y and height (m): the published sizes of a household object set's items
+SHAPES = {
+    "can": ("cylinder", (0.068, 0.068, 0.102)),
+    "mustard": ("box", (0.058, 0.095, 0.19)),
+    "sugar": ("box", (0.038, 0.089, 0.175)),
+    "potted": ("box", (0.05, 0.097, 0.083)),
+    "pudding": ("box", (0.035, 0.11, 0.089)),
+}
+PLACES = [(0.68, 0.05), (0.60, -0.25), (0.75, 0.25)]
+YAWS = [0.0, 0.6, 1.2, 2.0]
+
+
+def box_triangles(sx, sy, sz, n=6):
+    """A box's surface (base at z = 0, centred on the axis) as 12 n^2 triangles."""
+    tris = []
+
+    def face(o, u, v):
+        for i, j in itertools.product(range(n), range(n)):
+            corner = lambda a, b: [o[k] + u[k] * a / n + v[k] * b / n for k in range(3)]
+            p, q, r, s = corner(i, j), corner(i + 1, j), corner(i + 1, j + 1), corner(i, j + 1)
+            tris.extend([(p, q, r), (p, r, s)])
+
+    hx, hy = sx / 2, sy / 2
+    face((-hx, -hy, 0), (0, sy, 0), (sx, 0, 0))
+    face((-hx, -hy, sz), (sx, 0, 0), (0, sy, 0))
+    face((-hx, -hy, 0), (sx, 0, 0), (0, 0, sz))
+    face((hx, hy, 0), (-sx, 0, 0), (0, 0, sz))
+    face((hx, -hy, 0), (0, sy, 0), (0, 0, sz))
+    face((-hx, hy, 0), (0, -sy, 0), (0, 0, sz))
+    return tris
+
+
+def write_stl(path, tris, seed):
+    """Binary STL in millimetres, each triangle with its own vertices, moved by up to 0.3 mm."""
+    rnd = random.Random(seed)
+    with open(path, "wb") as f:
+        f.write(b"\0" * 80 + struct.pack("<I", len(tris)))
+        for t in tris:
+            f.write(struct.pack("<3f", 0, 0, 0))
+            for p in t:
+                f.write(struct.pack("<3f", *[1000.0 * (c + rnd.uniform(-0.0003, 0.0003)) for c in p]))
+            f.write(b"\0\0")
+
+
+def object_line(name, kind, size, stl):
+    if stl and kind == "box":
+        return f"shape: mesh, mesh: {stl}, scale: 0.001"
+    if kind == "cylinder":
+        return f"shape: cylinder, radius: {size[0] / 2}, height: {size[2]}"
+    return f"shape: box, size: [{size[0]}, {size[1]}, {size[2]}]"
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("--shapes", default=",".join(SHAPES))
+    ap.add_argument("--stl", action="store_true", help="the boxes as STL scans (the can stays a cylinder)")
+    ap.add_argument("--qtree", default=os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "build", "qtree"))
+    ap.add_argument("--dir", help="where the scenes go (default: a temporary folder)")
+    args = ap.parse_args()
+    shapes = [s for s in args.shapes.split(",") if s]
+    unknown = [s for s in shapes if s not in SHAPES]
+    if unknown or not shapes:
+        fail(f"--shapes: expected some of {','.join(SHAPES)}, got '{args.shapes}'")
+    if not os.access(args.qtree, os.X_OK):
+        fail(f"--qtree: {args.qtree} is not an executable")
+    folder = args.dir or tempfile.mkdtemp(prefix="qtree_grip_")
+    os.makedirs(folder, exist_ok=True)
+    print(f"{'shape':8} {'held':>6}  refusals (x, y, yaw: reason)")
+    for name in shapes:
+        kind, size = SHAPES[name]
+        stl = None
+        if args.stl and kind == "box":
+            stl = os.path.join(folder, f"{name}.stl")
+            write_stl(stl, box_triangles(*size), seed=1)
+        held, asked, refusals = 0, 0, []
+        yaws = [0.0] if kind == "cylinder" else YAWS
+        for (x, y), yaw in itertools.product(PLACES, yaws):
+            scene = os.path.join(folder, f"{name}_{x}_{y}_{yaw}.yaml")
+            with open(scene, "w") as f:
+                f.write(
+                    "name: grip\ntable: {size: [1.1, 1.7], center: [0.45, 0.0], height: 0.7}\nrobot: {base: [0.0, 0.0]}\n"
+                    "target: {name: target, shape: cylinder, radius: 0.03, height: 0.14, position: [0.45, -0.5], "
+                    "place: [0.35, -0.6], mass: 0.2}\nobstacles:\n"
+                    f"  - {{name: B, {object_line(name, kind, size, stl)}, position: [{x}, {y}], yaw: {yaw}, mass: 0.3}}\n"
+                    "relocation_zone:\n  slots: [[0.46, 0.55], [0.36, 0.62]]\n")
+            out = subprocess.run([args.qtree, "relocate", scene, "--object", "B", "--json"], capture_output=True, text=True)
+            if out.returncode != 0:
+                fail(f"{scene}: qtree relocate exited {out.returncode}: {out.stderr.strip()[:300]}")
+            answer = json.loads(out.stdout)
+            asked += 1
+            if answer["feasible"]:
+                held += 1
+            else:
+                refusals.append(f"({x}, {y}, {yaw}: {answer['reason']})")
+            print(f"grip_sweep: {name} at ({x}, {y}) yaw {yaw}: {answer['reason'] or 'relocated'}", file=sys.stderr)
+        print(f"{name:8} {held:>3}/{asked:<3} {' '.join(refusals)}")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
