@@ -5,7 +5,7 @@ import os
 import subprocess
 import sys
 
-from conftest import BUILD, TOP
+from conftest import BUILD, TOP, assert_refused, assert_refuses_a_missing_qtree
 
 TOOL = os.path.join(TOP, "tools", "bench_scale.py")
 QTREE = os.path.join(BUILD, "qtree")
@@ -17,12 +17,8 @@ def run(*args, cwd=None):
 
 
 def test_bad_options_are_refused_with_exit_2(tmp_path):
-    r = run("--sizes", "4,x")
-    assert r.returncode == 2
-    assert "--sizes: expected integers separated by commas, got '4,x'" in r.stderr
-    r = subprocess.run([sys.executable, TOOL, "--qtree", str(tmp_path / "none")], capture_output=True, text=True)
-    assert r.returncode == 2
-    assert "is not an executable" in r.stderr
+    assert_refused(run("--sizes", "4,x"), "--sizes: expected integers separated by commas, got '4,x'")
+    assert_refuses_a_missing_qtree(TOOL, tmp_path)
 
 
 def test_a_small_table_is_generated_planned_and_tabled(tmp_path):

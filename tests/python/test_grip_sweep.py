@@ -5,7 +5,7 @@ import os
 import subprocess
 import sys
 
-from conftest import BUILD, TOP
+from conftest import BUILD, TOP, assert_refused, assert_refuses_a_missing_qtree
 
 TOOL = os.path.join(TOP, "tools", "grip_sweep.py")
 QTREE = os.path.join(BUILD, "qtree")
@@ -16,12 +16,9 @@ def run(*args):
 
 
 def test_bad_input_is_refused_with_exit_2(tmp_path):
-    r = run("--shapes", "can,bogus")
-    assert r.returncode == 2
-    assert "--shapes: expected some of can,mustard,sugar,potted,pudding, got 'can,bogus'" in r.stderr
-    r = subprocess.run([sys.executable, TOOL, "--qtree", str(tmp_path / "none")], capture_output=True, text=True)
-    assert r.returncode == 2
-    assert "is not an executable" in r.stderr
+    assert_refused(run("--shapes", "can,bogus"),
+                   "--shapes: expected some of can,mustard,sugar,potted,pudding, got 'can,bogus'")
+    assert_refuses_a_missing_qtree(TOOL, tmp_path)
 
 
 def test_the_can_and_the_scanned_sugar_box_are_held(tmp_path):
