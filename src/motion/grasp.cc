@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <tuple>
 
 #include "sim/width_profile.h"
 
@@ -80,7 +81,9 @@ std::vector<GraspCandidate> SideGrasps(const scene::SceneSpec& scene, const scen
   // bearing: 0, +step, -step, +2 step, ...
   std::vector<std::pair<double, bool>> offsets;  // off the bearing; square to the sides
   if (world != nullptr) {
-    for (const double yaw : SquareHeadings(*world, object.name)) offsets.push_back({std::remainder(yaw - bearing, 2.0 * M_PI), true});
+    for (const double yaw : SquareHeadings(*world, object.name)) {
+      offsets.push_back({std::remainder(yaw - bearing, 2.0 * M_PI), true});
+    }
   }
   for (int k = 0; k < o.headings; ++k) {
     const double step = 2.0 * M_PI / o.headings;
@@ -91,7 +94,7 @@ std::vector<GraspCandidate> SideGrasps(const scene::SceneSpec& scene, const scen
     });
     if (!near_square) offsets.push_back({off, false});
   }
-  std::vector<std::pair<double, GraspCandidate>> ranked;
+  std::vector<std::tuple<bool, double, GraspCandidate>> ranked;  // off square, off the bearing
   for (const auto& [off, square] : offsets) {
     if (std::abs(off) > o.max_off_bearing + 1e-9) continue;
     GraspCandidate g;
@@ -106,17 +109,19 @@ std::vector<GraspCandidate> SideGrasps(const scene::SceneSpec& scene, const scen
       // the object's near side along the approach, from its axis
       const std::vector<sim::WidthBand> along = sim::WidthProfile(*world, object.name, dir.head<2>(), 1);
       if (!along.empty() && along[0].width > 0.0) {
-        standoff = std::max(standoff, dir.head<2>().dot(Eigen::Vector2d(xy[0], xy[1])) - along[0].lo + clear_ahead);
+        const double near_side = dir.head<2>().dot(Eigen::Vector2d(xy[0], xy[1])) - along[0].lo;
+        standoff = std::max(standoff, near_side + clear_ahead);
       }
     }
     g.pre_grasp = g.grasp - standoff * dir;
     g.lift = g.grasp + Eigen::Vector3d(0, 0, o.lift);
-    ranked.emplace_back(std::abs(off) - (square ? 10.0 : 0.0), g);
+    ranked.emplace_back(!square, std::abs(off), g);
   }
-  std::stable_sort(ranked.begin(), ranked.end(),
-                   [](const auto& a, const auto& b) { return a.first < b.first; });
+  std::stable_sort(ranked.begin(), ranked.end(), [](const auto& a, const auto& b) {
+    return std::make_pair(std::get<0>(a), std::get<1>(a)) < std::make_pair(std::get<0>(b), std::get<1>(b));
+  });
   std::vector<GraspCandidate> out;
-  for (const auto& [off, g] : ranked) out.push_back(g);
+  for (const auto& entry : ranked) out.push_back(std::get<2>(entry));
   return out;
 }
 

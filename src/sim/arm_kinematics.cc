@@ -163,8 +163,8 @@ double HullArea(std::vector<Eigen::Vector3d> p) {
 // (its axis at the centre of the band's horizontal extent, its radius the farthest point from
 // that axis, the segment spanning the band; its caps reach beyond) or, where its footprint is
 // smaller and within a tenth of the section's own area, the band's smallest upright box (the
-// rectangle of least area about the band's points, turned every 3 degrees). A bottle becomes a wide body and a thin neck, a scanned box a
-// box, not the ball of MuJoCo's bounding sphere.
+// rectangle of least area about the band's points, turned every 3 degrees). A bottle becomes a
+// wide body and a thin neck, a scanned box a box, not the ball of MuJoCo's bounding sphere.
 std::vector<ObstacleShape> MeshSlices(const mjModel* m, int g, const Eigen::Matrix3d& R, const Eigen::Vector3d& c,
                                       const std::string& name) {
   constexpr int kBands = 6;
@@ -227,8 +227,10 @@ std::vector<ObstacleShape> MeshSlices(const mjModel* m, int g, const Eigen::Matr
     // a box only where it fits the section closely (a scanned box; not a mug's body and handle,
     // whose box corners reach where neither is)
     if (best_area < M_PI * r * r && best_area <= 1.1 * HullArea(in)) {
-      const Eigen::Vector2d u(std::cos(best_angle), std::sin(best_angle)), w(-std::sin(best_angle), std::cos(best_angle));
-      const Eigen::Vector2d mid = 0.5 * (best_extent[0] + best_extent[1]) * u + 0.5 * (best_extent[2] + best_extent[3]) * w;
+      const Eigen::Vector2d u(std::cos(best_angle), std::sin(best_angle));
+      const Eigen::Vector2d w(-std::sin(best_angle), std::cos(best_angle));
+      const Eigen::Vector2d mid =
+          0.5 * (best_extent[0] + best_extent[1]) * u + 0.5 * (best_extent[2] + best_extent[3]) * w;
       s.kind = ObstacleShape::Kind::kBox;
       s.a_W = Eigen::Vector3d(mid.x(), mid.y(), 0.5 * (z0 + z1));
       s.R_WB = Eigen::Matrix3d::Identity();
