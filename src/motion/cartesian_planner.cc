@@ -90,23 +90,24 @@ std::optional<std::string> CartesianPlanner::Collides(const ToolState& s, const 
   struct Capsule {
     Eigen::Vector3d a, b;
     double r;
+    bool carried = false;
   };
   std::vector<Capsule> parts = {
       {s.p + v.hand_front * z, s.p - v.hand_back * z, v.hand_radius},
       {s.p - v.hand_back * z, s.p - v.wrist_back * z, v.wrist_radius}};
+  // the carried object's bottom 2 cm are left out so that it may be set down on the table
+  constexpr double kLeftOut = 0.02;
   if (v.carrying) {
-    // the bottom 2 cm are left out so that the object may be set down on the table
-    parts.push_back({s.p - Eigen::Vector3d(0, 0, std::max(0.0, v.object_below - v.object_radius - 0.02)),
-                     s.p + Eigen::Vector3d(0, 0, v.object_above - v.object_radius), v.object_radius});
+    parts.push_back({s.p - Eigen::Vector3d(0, 0, std::max(0.0, v.object_below - v.object_radius - kLeftOut)),
+                     s.p + Eigen::Vector3d(0, 0, v.object_above - v.object_radius), v.object_radius, true});
   }
-  for (std::size_t k = 0; k < parts.size(); ++k) {
-    const Capsule& c = parts[k];
+  for (const Capsule& c : parts) {
     for (const sim::ObstacleShape& o : obstacles_) {
       // a plane (the table) meets the upright carried object at its base, not where the
       // capsule's round end would be: an object lower than its footprint is wide has a
       // capsule reaching below its base
-      const double distance = k == 2 && o.kind == sim::ObstacleShape::Kind::kPlane
-                                  ? s.p.z() - v.object_below + 0.02 - o.height
+      const double distance = c.carried && o.kind == sim::ObstacleShape::Kind::kPlane
+                                  ? s.p.z() - v.object_below + kLeftOut - o.height
                                   : control::CapsuleObstacle(c.a, c.b, c.r, o).distance;
       if (distance < options_.clearance) return o.name;
     }

@@ -72,6 +72,15 @@ Relocation RefusedByShape(const Refusal& r) {
   return none;
 }
 
+// The answer when every destination is taken.
+Relocation NoPlace() {
+  Relocation none;
+  none.status = RelocationStatus::kNoPlace;
+  none.refused_at = Stage::kPlanning;
+  none.detail = "no free place to put the object";
+  return none;
+}
+
 // A physics refusal that comes from how the hand held the object, not from where it went.
 bool GripFailure(RelocationStatus s) {
   return s == RelocationStatus::kGraspSlipped || s == RelocationStatus::kGraspFailed ||
@@ -90,13 +99,7 @@ Relocation SearchRelocation(RelocationStages& stages, const std::vector<Destinat
     r.timing.total = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     return r;
   };
-  if (destinations.empty()) {
-    Relocation none;
-    none.status = RelocationStatus::kNoPlace;
-    none.refused_at = Stage::kPlanning;
-    none.detail = "no free place to put the object";
-    return answer(none);
-  }
+  if (destinations.empty()) return answer(NoPlace());
   Refusals seen;
   int executions = 0;
   const std::vector<GraspCandidate> grasps = Timed(&timing.grasps, [&] { return stages.Grasps(); });
@@ -145,7 +148,8 @@ Relocation SearchRelocation(RelocationStages& stages, const std::vector<Destinat
         done.detail = "planned and checked (no physics)";
         return answer(done);
       }
-      if (executions++ >= limits.physics_attempts) return answer(Refused(seen, settled));
+      if (executions >= limits.physics_attempts) return answer(Refused(seen, settled));
+      ++executions;
       const std::optional<Refusal> failed = Timed(&timing.physics, [&] {
         return stages.Execute(g, *approach.value, *transfer.value, d, &done.trajectory);
       });

@@ -2,6 +2,7 @@
 #include "sim/arm_kinematics.h"
 
 #include <algorithm>
+#include <optional>
 #include <cmath>
 #include <cstring>
 
@@ -158,13 +159,46 @@ double HullArea(std::vector<Eigen::Vector3d> p) {
   return 0.5 * std::abs(area);
 }
 
+// The upright box of least area (turned every 3 degrees) about a band's points, from z0 to z1,
+// when it fits the section closely (within a tenth of its area) and is smaller than the
+// capsule of radius r: a scanned box, not a mug's body and handle, whose box corners reach where
+// neither is.
+std::optional<ObstacleShape> TightBox(const std::vector<Eigen::Vector3d>& in, double r, double z0, double z1) {
+  double best_area = 1e18, best_angle = 0.0;
+  Eigen::Vector4d best_extent = Eigen::Vector4d::Zero();  // u0, u1, v0, v1
+  for (int k = 0; k < 30; ++k) {
+    const double a = 0.5 * M_PI * k / 30.0;
+    const Eigen::Vector2d u(std::cos(a), std::sin(a)), w(-std::sin(a), std::cos(a));
+    Eigen::Vector4d e(1e9, -1e9, 1e9, -1e9);
+    for (const Eigen::Vector3d& p : in) {
+      const double pu = u.dot(p.head<2>()), pw = w.dot(p.head<2>());
+      e = Eigen::Vector4d(std::min(e[0], pu), std::max(e[1], pu), std::min(e[2], pw), std::max(e[3], pw));
+    }
+    const double area = (e[1] - e[0]) * (e[3] - e[2]);
+    if (area < best_area - 1e-12) best_area = area, best_angle = a, best_extent = e;
+  }
+  if (best_area >= M_PI * r * r || best_area > 1.1 * HullArea(in)) return std::nullopt;
+  const Eigen::Vector2d u(std::cos(best_angle), std::sin(best_angle));
+  const Eigen::Vector2d w(-std::sin(best_angle), std::cos(best_angle));
+  const Eigen::Vector2d mid =
+      0.5 * (best_extent[0] + best_extent[1]) * u + 0.5 * (best_extent[2] + best_extent[3]) * w;
+  ObstacleShape box;
+  box.kind = ObstacleShape::Kind::kBox;
+  box.a_W = Eigen::Vector3d(mid.x(), mid.y(), 0.5 * (z0 + z1));
+  box.R_WB = Eigen::Matrix3d::Identity();
+  box.R_WB.col(0) << u.x(), u.y(), 0.0;
+  box.R_WB.col(1) << w.x(), w.y(), 0.0;
+  box.half = Eigen::Vector3d(0.5 * (best_extent[1] - best_extent[0]), 0.5 * (best_extent[3] - best_extent[2]),
+                             0.5 * (z1 - z0));
+  return box;
+}
+
 // A mesh geom (its vertices: the hull the scene loader exported) as a stack of vertical
 // shapes, one per height band, each holding the hull's cross-sections in its band: a capsule
 // (its axis at the centre of the band's horizontal extent, its radius the farthest point from
-// that axis, the segment spanning the band; its caps reach beyond) or, where its footprint is
-// smaller and within a tenth of the section's own area, the band's smallest upright box (the
-// rectangle of least area about the band's points, turned every 3 degrees). A bottle becomes a
-// wide body and a thin neck, a scanned box a box, not the ball of MuJoCo's bounding sphere.
+// that axis, the segment spanning the band; its caps reach beyond) or the band's TightBox. A
+// bottle becomes a wide body and a thin neck, a scanned box a box, not the ball of MuJoCo's
+// bounding sphere.
 std::vector<ObstacleShape> MeshSlices(const mjModel* m, int g, const Eigen::Matrix3d& R, const Eigen::Vector3d& c,
                                       const std::string& name) {
   constexpr int kBands = 6;
@@ -208,43 +242,16 @@ std::vector<ObstacleShape> MeshSlices(const mjModel* m, int g, const Eigen::Matr
     const double ax = 0.5 * (x0 + x1), ay = 0.5 * (y0 + y1);
     double r = 0.0;
     for (const Eigen::Vector3d& p : in) r = std::max(r, std::hypot(p.x() - ax, p.y() - ay));
-    ObstacleShape s;
-    s.name = name;
-    // the rectangle of least area about the band's points
-    double best_area = 1e18, best_angle = 0.0;
-    Eigen::Vector4d best_extent = Eigen::Vector4d::Zero();  // u0, u1, v0, v1
-    for (int k = 0; k < 30; ++k) {
-      const double a = 0.5 * M_PI * k / 30.0;
-      const Eigen::Vector2d u(std::cos(a), std::sin(a)), w(-std::sin(a), std::cos(a));
-      Eigen::Vector4d e(1e9, -1e9, 1e9, -1e9);
-      for (const Eigen::Vector3d& p : in) {
-        const double pu = u.dot(p.head<2>()), pw = w.dot(p.head<2>());
-        e = Eigen::Vector4d(std::min(e[0], pu), std::max(e[1], pu), std::min(e[2], pw), std::max(e[3], pw));
-      }
-      const double area = (e[1] - e[0]) * (e[3] - e[2]);
-      if (area < best_area - 1e-12) best_area = area, best_angle = a, best_extent = e;
+    std::optional<ObstacleShape> s = TightBox(in, r, z0, z1);
+    if (!s) {
+      s.emplace();
+      s->kind = ObstacleShape::Kind::kCapsule;
+      s->radius = r;
+      s->a_W = Eigen::Vector3d(ax, ay, z0);
+      s->b_W = Eigen::Vector3d(ax, ay, z1);
     }
-    // a box only where it fits the section closely (a scanned box; not a mug's body and handle,
-    // whose box corners reach where neither is)
-    if (best_area < M_PI * r * r && best_area <= 1.1 * HullArea(in)) {
-      const Eigen::Vector2d u(std::cos(best_angle), std::sin(best_angle));
-      const Eigen::Vector2d w(-std::sin(best_angle), std::cos(best_angle));
-      const Eigen::Vector2d mid =
-          0.5 * (best_extent[0] + best_extent[1]) * u + 0.5 * (best_extent[2] + best_extent[3]) * w;
-      s.kind = ObstacleShape::Kind::kBox;
-      s.a_W = Eigen::Vector3d(mid.x(), mid.y(), 0.5 * (z0 + z1));
-      s.R_WB = Eigen::Matrix3d::Identity();
-      s.R_WB.col(0) << u.x(), u.y(), 0.0;
-      s.R_WB.col(1) << w.x(), w.y(), 0.0;
-      s.half = Eigen::Vector3d(0.5 * (best_extent[1] - best_extent[0]), 0.5 * (best_extent[3] - best_extent[2]),
-                               0.5 * (z1 - z0));
-    } else {
-      s.kind = ObstacleShape::Kind::kCapsule;
-      s.radius = r;
-      s.a_W = Eigen::Vector3d(ax, ay, z0);
-      s.b_W = Eigen::Vector3d(ax, ay, z1);
-    }
-    out.push_back(s);
+    s->name = name;
+    out.push_back(*s);
   }
   return out;
 }
