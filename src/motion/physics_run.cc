@@ -227,6 +227,25 @@ class Recorder {
   MotionRecord record_;
 };
 
+// Fingers held from the grip to the release, released on every way out of the move.
+class FingerHold {
+ public:
+  explicit FingerHold(sim::World& world) : world_(world) {}
+  ~FingerHold() { Release(); }
+  void Hold(double stiffness) {
+    world_.HoldFingers(stiffness);
+    held_ = true;
+  }
+  void Release() {
+    if (held_) world_.ReleaseFingers();
+    held_ = false;
+  }
+
+ private:
+  sim::World& world_;
+  bool held_ = false;
+};
+
 // The move itself: approach, close the fingers, hold (weld), lift, carry, release, retreat,
 // home. `*top` tracks the object's highest point.
 void RunMove(sim::World& world, control::Stpik& loop, const sim::ArmVector& home,
@@ -244,9 +263,11 @@ void RunMove(sim::World& world, control::Stpik& loop, const sim::ArmVector& home
   // close the fingers gently, then let the hand hold what they hold
   *phase = Phase::kGrasp;
   MoveFingers(world, 0.0, o.finger_close, o.close_time);
+  FingerHold hold(world);
   if (world.HasWeld(object)) {
     world.Step(100);
   } else {
+    if (o.finger_hold > 0.0) hold.Hold(o.finger_hold);
     SettleGrip(world, object);
   }
   const std::set<std::string> fingers = FingersOn(world, object);
@@ -270,6 +291,7 @@ void RunMove(sim::World& world, control::Stpik& loop, const sim::ArmVector& home
   *phase = Phase::kPlace;
   grip->Stop();
   world.SetWeld(object, false);
+  hold.Release();
   MoveFingers(world, o.finger_close, 0.0, o.close_time);
   // the retreat starts with the open fingers around the object: it is left out of the
   // clearance tasks, and any contact with it still fails the move

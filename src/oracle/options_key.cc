@@ -14,7 +14,7 @@ static_assert(sizeof(motion::GraspOptions) == 56, "write the new GraspOptions fi
 static_assert(sizeof(motion::HandVolume) == 80, "write the new HandVolume field into the key");
 static_assert(sizeof(motion::PlannerOptions) == 88, "write the new PlannerOptions field into the key");
 static_assert(sizeof(control::StpikOptions) == 168, "write the new StpikOptions field into the key");
-static_assert(sizeof(motion::RelocationOptions) == 632, "write the new RelocationOptions field into the key");
+static_assert(sizeof(motion::RelocationOptions) == 640, "write the new RelocationOptions field into the key");
 
 ordered_json Of(const motion::GraspOptions& o) {
   return {{"headings", o.headings}, {"max_off_bearing", o.max_off_bearing}, {"standoff", o.standoff},
@@ -70,6 +70,7 @@ std::string SerializeOptions(const motion::RelocationOptions& o) {
   j["near_place_turn"] = o.near_place_turn;
   j["finger_close"] = o.finger_close;
   j["close_time"] = o.close_time;
+  j["finger_hold"] = o.finger_hold;
   j["lift_min"] = o.lift_min;
   j["others_tolerance"] = o.others_tolerance;
   j["place_tolerance"] = o.place_tolerance;

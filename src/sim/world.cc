@@ -107,7 +107,11 @@ void World::Init(const scene::ComposedModel& model) {
   }
   for (int k = 1; k <= 3; ++k) {
     const int a = mj_name2id(m_, mjOBJ_ACTUATOR, ("act_finger_" + std::to_string(k)).c_str());
-    if (a >= 0) finger_actuators_.push_back(a);
+    if (a >= 0) {
+      finger_actuators_.push_back(a);
+      finger_servos_.push_back({m_->actuator_gainprm[a * mjNGAIN], m_->actuator_forcerange[2 * a],
+                                m_->actuator_forcerange[2 * a + 1]});
+    }
   }
   for (int j = 0; j < m_->njnt; ++j) {
     if (m_->jnt_type[j] == mjJNT_FREE) continue;
@@ -244,6 +248,30 @@ void World::SetArmTargets(const std::vector<double>& q_ref) {
 void World::SetFingerTargets(double q) {
   for (int a : finger_actuators_) {
     d_->ctrl[a] = std::clamp(q, m_->actuator_ctrlrange[2 * a], m_->actuator_ctrlrange[2 * a + 1]);
+  }
+}
+
+void World::SetFingerServo(int a, double kp, double force_low, double force_high) {
+  m_->actuator_gainprm[a * mjNGAIN] = kp;
+  m_->actuator_biasprm[a * mjNBIAS + 1] = -kp;
+  m_->actuator_forcerange[2 * a] = force_low;
+  m_->actuator_forcerange[2 * a + 1] = force_high;
+}
+
+void World::HoldFingers(double stiffness) {
+  for (size_t i = 0; i < finger_actuators_.size(); ++i) {
+    const int a = finger_actuators_[i];
+    const auto [kp, low, high] = finger_servos_[i];
+    const int joint = m_->actuator_trnid[2 * a];
+    d_->ctrl[a] = d_->qpos[m_->jnt_qposadr[joint]] + high / stiffness;
+    SetFingerServo(a, stiffness, 10.0 * low, 10.0 * high);
+  }
+}
+
+void World::ReleaseFingers() {
+  for (size_t i = 0; i < finger_actuators_.size(); ++i) {
+    const auto [kp, low, high] = finger_servos_[i];
+    SetFingerServo(finger_actuators_[i], kp, low, high);
   }
 }
 

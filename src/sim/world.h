@@ -109,6 +109,12 @@ class World {
   void SetArmTargets(const std::vector<double>& q_ref);
   // Sets the 3 finger servos' targets (rad, 0 open .. 1.51 closed).
   void SetFingerTargets(double q);
+  // Holds each finger where it is: its servo's target set just past its position so that it
+  // presses with its force limit, its gain raised to `stiffness` (N m/rad) and its force range
+  // widened tenfold, so that a push back meets a stiff joint (a non-backdrivable drive).
+  void HoldFingers(double stiffness);
+  // The finger servos' gains and force ranges as loaded.
+  void ReleaseFingers();
   // Puts a free body at rest at a position, upright (its free joint's qpos, zero velocity),
   // then recomputes the kinematics. For planning without physics.
   void PlaceBody(const std::string& body, const std::array<double, 3>& position);
@@ -138,6 +144,7 @@ class World {
 
  private:
   void Init(const scene::ComposedModel& model);
+  void SetFingerServo(int actuator, double kp, double force_low, double force_high);
 
   mjModel* m_ = nullptr;
   mjData* d_ = nullptr;
@@ -150,6 +157,7 @@ class World {
   std::vector<int> arm_joint_dofs_;   // dof addresses of joint_1..7
   std::vector<int> arm_actuators_;    // act_joint_1..7
   std::vector<int> finger_actuators_;  // act_finger_1..3
+  std::vector<std::array<double, 3>> finger_servos_;  // kp, force low, force high as loaded
 };
 
 // MuJoCo's version as "major.minor.patch" (mj_version: 222 is 2.2.2).

@@ -526,12 +526,13 @@ TEST(WidthProfile, FollowsTheShapeBandByBand) {
 namespace {
 
 // A box standing alone in front of the arm (household packaging: low, deep and narrow).
-scene::SceneSpec LoneBox(double sx, double sy, double sz, double yaw) {
+scene::SceneSpec LoneBox(double sx, double sy, double sz, double yaw, std::array<double, 2> at = {0.68, 0.05}) {
   const std::string text =
       "name: box\ntable: {size: [1.1, 1.7], center: [0.45, 0.0], height: 0.7}\nrobot: {base: [0.0, 0.0]}\n"
       "target: {name: target, shape: cylinder, radius: 0.03, height: 0.14, position: [0.6, -0.45], "
       "place: [0.5, -0.55], mass: 0.2}\nobstacles:\n  - {name: B, shape: box, size: [" + std::to_string(sx) + ", " +
-      std::to_string(sy) + ", " + std::to_string(sz) + "], position: [0.68, 0.05], yaw: " + std::to_string(yaw) +
+      std::to_string(sy) + ", " + std::to_string(sz) + "], position: [" + std::to_string(at[0]) + ", " +
+      std::to_string(at[1]) + "], yaw: " + std::to_string(yaw) +
       ", mass: 0.3}\nrelocation_zone:\n  slots: [[0.46, 0.55], [0.36, 0.62]]\n";
   return scene::LoadSceneText(text, "box.yaml", ".");
 }
@@ -591,6 +592,31 @@ TEST(Relocator, ALowBoxIsRelocatedInPhysicsHeldByFriction) {
   EXPECT_LE(r.grip.slip, RelocationOptions{}.max_slip);
   const std::array<double, 3> p = world.BodyPosition(world.BodyId("B"));
   EXPECT_LT(std::hypot(p[0] - s.zone.slots[0][0], p[1] - s.zone.slots[0][1]), 0.02);
+  EXPECT_LT(world.BodyTilt(world.BodyId("B")) * 180.0 / M_PI, 3.0);
+}
+
+// Closed fingers hold where they stopped (finger_hold): the pudding box at (0.6, -0.25) turned
+// 1.2 rad, taken 12 degrees off its sides. With plain force-limited servos the two fingers on one
+// side pushed it and the single finger back as they closed, and it crept 7.5 mm in the hand
+// during the carry (grasp_slipped); held, it stays within the grip limits and is set down upright.
+TEST(Relocator, ClosedFingersHoldWhereTheyStopped) {
+  const scene::SceneSpec s = LoneBox(0.035, 0.11, 0.089, 1.2, {0.6, -0.25});
+  RelocationOptions plain;
+  plain.finger_hold = 0.0;
+  sim::World before(s);
+  const Relocation pushed = Relocator(s, plain).Relocate(before, "B", s.zone.slots);
+  EXPECT_FALSE(pushed.feasible);
+  EXPECT_EQ(pushed.status, RelocationStatus::kGraspSlipped) << pushed.detail;
+  sim::World world(s);
+  const RelocationOptions defaults;
+  const Relocation r = Relocator(s, defaults).Relocate(world, "B", s.zone.slots);
+  ASSERT_TRUE(r.feasible) << StatusName(r.status) << ": " << r.detail;
+  ASSERT_TRUE(r.grip.measured);
+  EXPECT_FALSE(r.grip.weld);
+  EXPECT_LE(r.grip.slip, defaults.max_slip);
+  EXPECT_LE(r.grip.tilt_deg, defaults.max_hand_tilt_deg);
+  const std::array<double, 3> p = world.BodyPosition(world.BodyId("B"));
+  EXPECT_LT(std::hypot(p[0] - r.destination[0], p[1] - r.destination[1]), 0.02);
   EXPECT_LT(world.BodyTilt(world.BodyId("B")) * 180.0 / M_PI, 3.0);
 }
 

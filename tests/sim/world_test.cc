@@ -107,6 +107,46 @@ TEST(World, ReportsContactsByBodyName) {
   EXPECT_NEAR(force, 0.2 * 9.81, 0.1);
 }
 
+// Held fingers are non-backdrivable: closed halfway and held, finger 1 pushed open with 4 N m
+// (more than its servo's 2.4 N m) gives less than 0.1 rad; released, the servo yields to the
+// same push and the finger opens to its stop. Release restores the servos as loaded.
+TEST(World, HeldFingersResistAPushBackThatPlainServosYieldTo) {
+  const scene::SceneSpec s = scene::LoadScene(DataPath("scenes/scenario1.yaml"));
+  World world(s);
+  const mjModel* m = world.model();
+  const int joint = mj_name2id(m, mjOBJ_JOINT, "finger_joint_1");
+  const int actuator = mj_name2id(m, mjOBJ_ACTUATOR, "act_finger_1");
+  ASSERT_GE(joint, 0);
+  ASSERT_GE(actuator, 0);
+  const double kp = m->actuator_gainprm[actuator * mjNGAIN];
+  const double force_high = m->actuator_forcerange[2 * actuator + 1];
+  EXPECT_DOUBLE_EQ(force_high, 2.4);
+  world.SetFingerTargets(0.6);
+  world.Step(500);
+  mjData* d = const_cast<mjData*>(world.data());
+  const double closed = d->qpos[m->jnt_qposadr[joint]];
+  EXPECT_NEAR(closed, 0.6, 0.05);
+  world.HoldFingers(100.0);
+  EXPECT_NEAR(d->ctrl[actuator], closed + force_high / 100.0, 1e-12);
+  // a torque about the finger's joint axis on its proximal phalanx, opening it
+  const int body = m->jnt_bodyid[joint];
+  auto pushed_open = [&] {
+    for (int step = 0; step < 250; ++step) {
+      for (int k = 0; k < 3; ++k) d->xfrc_applied[6 * body + 3 + k] = -4.0 * d->xaxis[3 * joint + k];
+      world.Step(1);
+    }
+    for (int k = 0; k < 6; ++k) d->xfrc_applied[6 * body + k] = 0.0;
+    return d->qpos[m->jnt_qposadr[joint]];
+  };
+  EXPECT_GT(pushed_open(), closed - 0.1);
+  world.ReleaseFingers();
+  EXPECT_DOUBLE_EQ(m->actuator_gainprm[actuator * mjNGAIN], kp);
+  EXPECT_DOUBLE_EQ(m->actuator_biasprm[actuator * mjNBIAS + 1], -kp);
+  EXPECT_DOUBLE_EQ(m->actuator_forcerange[2 * actuator + 1], force_high);
+  world.SetFingerTargets(closed);
+  EXPECT_LT(pushed_open(), 0.05);
+}
+
 TEST(World, RefusesAModelMujocoCannotCompile) {
   scene::ComposedModel bad{"<mujoco><worldbody><geom type='sphere'/></worldbody></mujoco>", {}, {}};
   EXPECT_THROW(World w(bad), SimError);
