@@ -232,19 +232,72 @@ class FingerHold {
  public:
   explicit FingerHold(sim::World& world) : world_(world) {}
   ~FingerHold() { Release(); }
-  void Hold(double stiffness) {
-    world_.HoldFingers(stiffness);
-    held_ = true;
+  void Hold(int k, double stiffness) {
+    if (held_.insert(k).second) world_.HoldFinger(k, stiffness);
   }
+  bool held(int k) const { return held_.count(k) > 0; }
   void Release() {
-    if (held_) world_.ReleaseFingers();
-    held_ = false;
+    if (!held_.empty()) world_.ReleaseFingers();
+    held_.clear();
   }
 
  private:
   sim::World& world_;
-  bool held_ = false;
+  std::set<int> held_;
 };
+
+// Closes the fingers in `seconds` and holds them (`stiffness`). Finger 1, the single finger
+// facing the pair 2 and 3, is held as soon as its proximal phalanx touches the object: the
+// pair, together twice its force, would push it back to its open stop with the object against
+// it (off the tool centre, and still touching the open hand at the retreat).
+void CloseAndHold(sim::World& world, const std::string& object, double to, double seconds, double stiffness,
+                  FingerHold* hold) {
+  const int steps = static_cast<int>(seconds / world.model()->opt.timestep);
+  for (int i = 0; i < steps; ++i) {
+    if (FingersOn(world, object).count("finger_1") > 0) hold->Hold(0, stiffness);
+    for (int k = 0; k < 3; ++k) {
+      if (!hold->held(k)) world.SetFingerTarget(k, to * (i + 1) / steps);
+    }
+    world.Step(1);
+  }
+  for (int k = 0; k < 3; ++k) hold->Hold(k, stiffness);
+}
+
+// Opens the fingers from where they are to fully open in `seconds` (a ramp from the closing
+// target would first squeeze the object, and push it out of the hand along the approach).
+void OpenFingers(sim::World& world, double seconds) {
+  const std::vector<double> from = world.FingerQ();
+  const int steps = static_cast<int>(seconds / world.model()->opt.timestep);
+  for (int i = 0; i < steps; ++i) {
+    for (int k = 0; k < static_cast<int>(from.size()); ++k) {
+      world.SetFingerTarget(k, from[k] * (1.0 - static_cast<double>(i + 1) / steps));
+    }
+    world.Step(1);
+  }
+}
+
+// A path moved by `shift`: every waypoint by all of it, or (`ramp`) by the share of the path's
+// time that has passed at it, so that the path starts where it did.
+control::CartesianPath Shifted(const control::CartesianPath& path, const Eigen::Vector3d& shift, bool ramp) {
+  std::vector<control::Waypoint> wps = path.waypoints();
+  const double T = path.duration();
+  for (control::Waypoint& w : wps) w.p += (ramp && T > 0.0 ? w.t / T : 1.0) * shift;
+  return control::CartesianPath(std::move(wps));
+}
+
+// Where the set-down must move so that the object, where the fingers left it off the tool
+// centre at the grasp (in the tool's frame), lands on the planned place: the horizontal part of
+// that offset turned to the set-down's heading, reversed; none past `limit` (such a grip is
+// judged as it falls).
+Eigen::Vector3d SetDownShift(const sim::World& world, const MovePlan& plan, double limit) {
+  const control::Waypoint& grasp = plan.approach->phases[0].path.waypoints().back();
+  const control::Waypoint& set_down = plan.transfer->phases[0].path.waypoints().back();
+  const std::array<double, 3> p = world.BodyPosition(world.BodyId(plan.object));
+  const Eigen::Vector3d off(p[0] - grasp.p.x(), p[1] - grasp.p.y(), 0.0);
+  Eigen::Vector3d shift = -(set_down.q * (grasp.q.conjugate() * off));
+  shift.z() = 0.0;
+  return shift.norm() <= limit ? shift : Eigen::Vector3d::Zero();
+}
 
 // The move itself: approach, close the fingers, hold (weld), lift, carry, release, retreat,
 // home. `*top` tracks the object's highest point.
@@ -262,12 +315,16 @@ void RunMove(sim::World& world, control::Stpik& loop, const sim::ArmVector& home
   if (!Follow(loop, world, plan.approach->phases[0].path, {object}, "approach", run)) return;
   // close the fingers gently, then let the hand hold what they hold
   *phase = Phase::kGrasp;
-  MoveFingers(world, 0.0, o.finger_close, o.close_time);
   FingerHold hold(world);
   if (world.HasWeld(object)) {
+    MoveFingers(world, 0.0, o.finger_close, o.close_time);
     world.Step(100);
   } else {
-    if (o.finger_hold > 0.0) hold.Hold(o.finger_hold);
+    if (o.finger_hold > 0.0) {
+      CloseAndHold(world, object, o.finger_close, o.close_time, o.finger_hold, &hold);
+    } else {
+      MoveFingers(world, 0.0, o.finger_close, o.close_time);
+    }
     SettleGrip(world, object);
   }
   const std::set<std::string> fingers = FingersOn(world, object);
@@ -282,7 +339,9 @@ void RunMove(sim::World& world, control::Stpik& loop, const sim::ArmVector& home
   const bool lifted = Follow(loop, world, plan.approach->phases[1].path, {object}, "carry", run);
   *top = std::max(*top, world.BodyPosition(world.BodyId(object))[2]);
   *phase = Phase::kCarry;
-  if (!lifted || !Follow(loop, world, plan.transfer->phases[0].path, {object}, "carry", run)) return;
+  const Eigen::Vector3d shift =
+      o.place_by_grip && !world.HasWeld(object) ? SetDownShift(world, plan, 2.0 * o.place_tolerance) : Eigen::Vector3d::Zero();
+  if (!lifted || !Follow(loop, world, Shifted(plan.transfer->phases[0].path, shift, true), {object}, "carry", run)) return;
   if (FingersOn(world, object).size() < 2) {
     run->status = RelocationStatus::kGraspSlipped;
     run->detail = "the fingers lost the object during the carry";
@@ -292,12 +351,12 @@ void RunMove(sim::World& world, control::Stpik& loop, const sim::ArmVector& home
   grip->Stop();
   world.SetWeld(object, false);
   hold.Release();
-  MoveFingers(world, o.finger_close, 0.0, o.close_time);
+  OpenFingers(world, o.close_time);
   // the retreat starts with the open fingers around the object: it is left out of the
   // clearance tasks, and any contact with it still fails the move
   loop.SetObstacles(Without(sim::ArmKinematics::Obstacles(world), o.unperceived), {object});
   *phase = Phase::kRetreat;
-  if (Follow(loop, world, plan.transfer->phases[1].path, {}, "retreat", run)) {
+  if (Follow(loop, world, Shifted(plan.transfer->phases[1].path, shift, false), {}, "retreat", run)) {
     *phase = Phase::kHome;
     GoHome(world, home, o.homing_speed, run);
   }

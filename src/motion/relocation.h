@@ -58,6 +58,10 @@ struct RelocationOptions {
   double lift_min = 0.03;        // the object must rise at least this much (m)
   double others_tolerance = 0.005;  // every other object must move less (m)
   double place_tolerance = 0.02;    // the object must end this close to its place (m)
+  // Held by friction, the set-down (and the retreat) move by where the object sits in the hand
+  // off the tool centre once the fingers hold it, so that it lands on its place: the carry's
+  // end is then not the checked one, and the physics judges the moved path.
+  bool place_by_grip = true;
   double max_tilt_deg = 3.0;        // and stand upright within this
   // Held by friction alone (no weld): while the hand holds it (fingers closed to fingers
   // opening), the object may shift this little in the hand's frame: its centre (m) and its

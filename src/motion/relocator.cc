@@ -3,6 +3,7 @@
 
 #include <cmath>
 
+#include "common/format.h"
 #include "motion/physical_stages.h"
 #include "motion/stages.h"
 
@@ -52,12 +53,14 @@ RelocationStatus JudgeOutcome(const sim::World& world, const std::string& object
     *detail = "the object was not lifted";
     return RelocationStatus::kGraspSlipped;
   }
-  if (std::hypot(end[0] - destination[0], end[1] - destination[1]) > options.place_tolerance) {
-    *detail = "the object ended off its place";
+  const double off = std::hypot(end[0] - destination[0], end[1] - destination[1]);
+  if (off > options.place_tolerance) {
+    *detail = Format("the object ended %.1f cm off its place (at most %.1f)", 1e2 * off, 1e2 * options.place_tolerance);
     return RelocationStatus::kMisplaced;
   }
-  if (world.BodyTilt(body) * 180.0 / M_PI > options.max_tilt_deg) {
-    *detail = "the object ended tilted";
+  const double tilt = world.BodyTilt(body) * 180.0 / M_PI;
+  if (tilt > options.max_tilt_deg) {
+    *detail = Format("the object ended tilted %.1f deg (at most %.1f)", tilt, options.max_tilt_deg);
     return RelocationStatus::kMisplaced;
   }
   return RelocationStatus::kFeasible;

@@ -14,7 +14,7 @@ static_assert(sizeof(motion::GraspOptions) == 56, "write the new GraspOptions fi
 static_assert(sizeof(motion::HandVolume) == 80, "write the new HandVolume field into the key");
 static_assert(sizeof(motion::PlannerOptions) == 88, "write the new PlannerOptions field into the key");
 static_assert(sizeof(control::StpikOptions) == 168, "write the new StpikOptions field into the key");
-static_assert(sizeof(motion::RelocationOptions) == 640, "write the new RelocationOptions field into the key");
+static_assert(sizeof(motion::RelocationOptions) == 648, "write the new RelocationOptions field into the key");
 
 ordered_json Of(const motion::GraspOptions& o) {
   return {{"headings", o.headings}, {"max_off_bearing", o.max_off_bearing}, {"standoff", o.standoff},
@@ -74,6 +74,7 @@ std::string SerializeOptions(const motion::RelocationOptions& o) {
   j["lift_min"] = o.lift_min;
   j["others_tolerance"] = o.others_tolerance;
   j["place_tolerance"] = o.place_tolerance;
+  j["place_by_grip"] = o.place_by_grip;
   j["max_tilt_deg"] = o.max_tilt_deg;
   j["max_slip"] = o.max_slip;
   j["max_hand_tilt_deg"] = o.max_hand_tilt_deg;

@@ -251,6 +251,17 @@ void World::SetFingerTargets(double q) {
   }
 }
 
+void World::SetFingerTarget(int k, double q) {
+  const int a = finger_actuators_.at(k);
+  d_->ctrl[a] = std::clamp(q, m_->actuator_ctrlrange[2 * a], m_->actuator_ctrlrange[2 * a + 1]);
+}
+
+std::vector<double> World::FingerQ() const {
+  std::vector<double> q;
+  for (int a : finger_actuators_) q.push_back(d_->qpos[m_->jnt_qposadr[m_->actuator_trnid[2 * a]]]);
+  return q;
+}
+
 void World::SetFingerServo(int a, double kp, double force_low, double force_high) {
   m_->actuator_gainprm[a * mjNGAIN] = kp;
   m_->actuator_biasprm[a * mjNBIAS + 1] = -kp;
@@ -258,20 +269,17 @@ void World::SetFingerServo(int a, double kp, double force_low, double force_high
   m_->actuator_forcerange[2 * a + 1] = force_high;
 }
 
-void World::HoldFingers(double stiffness) {
-  for (size_t i = 0; i < finger_actuators_.size(); ++i) {
-    const int a = finger_actuators_[i];
-    const auto [kp, low, high] = finger_servos_[i];
-    const int joint = m_->actuator_trnid[2 * a];
-    d_->ctrl[a] = d_->qpos[m_->jnt_qposadr[joint]] + high / stiffness;
-    SetFingerServo(a, stiffness, 10.0 * low, 10.0 * high);
-  }
+void World::HoldFinger(int k, double stiffness) {
+  const int a = finger_actuators_.at(k);
+  const auto [kp, low, high] = finger_servos_[k];
+  d_->ctrl[a] = FingerQ()[k] + high / stiffness;
+  SetFingerServo(a, stiffness, 10.0 * low, 10.0 * high);
 }
 
 void World::ReleaseFingers() {
-  for (size_t i = 0; i < finger_actuators_.size(); ++i) {
-    const auto [kp, low, high] = finger_servos_[i];
-    SetFingerServo(finger_actuators_[i], kp, low, high);
+  for (size_t k = 0; k < finger_actuators_.size(); ++k) {
+    const auto [kp, low, high] = finger_servos_[k];
+    SetFingerServo(finger_actuators_[k], kp, low, high);
   }
 }
 

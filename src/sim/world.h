@@ -107,12 +107,15 @@ class World {
   std::vector<double> ArmQdot() const;
   // Sets the 7 arm servos' targets (ctrl of act_joint_1..7, clamped to their ranges).
   void SetArmTargets(const std::vector<double>& q_ref);
-  // Sets the 3 finger servos' targets (rad, 0 open .. 1.51 closed).
+  // Sets the 3 finger servos' targets (rad, 0 open .. 1.51 closed): all, or finger k (0..2).
   void SetFingerTargets(double q);
-  // Holds each finger where it is: its servo's target set just past its position so that it
-  // presses with its force limit, its gain raised to `stiffness` (N m/rad) and its force range
-  // widened tenfold, so that a push back meets a stiff joint (a non-backdrivable drive).
-  void HoldFingers(double stiffness);
+  void SetFingerTarget(int k, double q);
+  // The 3 finger servos' joint positions (rad).
+  std::vector<double> FingerQ() const;
+  // Holds finger k (0..2) where it is: its servo's target set just past its position so that
+  // it presses with its force limit, its gain raised to `stiffness` (N m/rad) and its force
+  // range widened tenfold, so that a push back meets a stiff joint (a non-backdrivable drive).
+  void HoldFinger(int k, double stiffness);
   // The finger servos' gains and force ranges as loaded.
   void ReleaseFingers();
   // Puts a free body at rest at a position, upright (its free joint's qpos, zero velocity),

@@ -595,6 +595,13 @@ TEST(Relocator, ALowBoxIsRelocatedInPhysicsHeldByFriction) {
   EXPECT_LT(world.BodyTilt(world.BodyId("B")) * 180.0 / M_PI, 3.0);
 }
 
+namespace {
+
+// The heading's angle to the nearest multiple of 90 degrees from `yaw` (rad).
+double OffSquare(double heading, double yaw) { return std::abs(std::remainder(heading - yaw, 0.5 * M_PI)); }
+
+}  // namespace
+
 // Closed fingers hold where they stopped (finger_hold): the pudding box at (0.6, -0.25) turned
 // 1.2 rad, taken 12 degrees off its sides. With plain force-limited servos the two fingers on one
 // side pushed it and the single finger back as they closed, and it crept 7.5 mm in the hand
@@ -620,12 +627,28 @@ TEST(Relocator, ClosedFingersHoldWhereTheyStopped) {
   EXPECT_LT(world.BodyTilt(world.BodyId("B")) * 180.0 / M_PI, 3.0);
 }
 
-namespace {
-
-// The heading's angle to the nearest multiple of 90 degrees from `yaw` (rad).
-double OffSquare(double heading, double yaw) { return std::abs(std::remainder(heading - yaw, 0.5 * M_PI)); }
-
-}  // namespace
+// The set-down moves by where the fingers left the object in the hand (place_by_grip): the
+// pudding box square to the base (yaw 0), whose square headings the arm cannot take, is gripped
+// 26 degrees off its sides and turned by the closing fingers off the tool centre. Set down where
+// the plan put the tool, it ended 2.1 cm off its slot (misplaced); moved by its offset in the
+// hand, it lands on its slot, upright.
+TEST(Relocator, TheSetDownMovesByWhereTheObjectSitsInTheHand) {
+  const scene::SceneSpec s = LoneBox(0.035, 0.11, 0.089, 0.0);
+  RelocationOptions as_planned;
+  as_planned.place_by_grip = false;
+  sim::World before(s);
+  const Relocation off = Relocator(s, as_planned).Relocate(before, "B", s.zone.slots);
+  EXPECT_FALSE(off.feasible);
+  sim::World world(s);
+  const RelocationOptions defaults;
+  const Relocation r = Relocator(s, defaults).Relocate(world, "B", s.zone.slots);
+  ASSERT_TRUE(r.feasible) << StatusName(r.status) << ": " << r.detail;
+  EXPECT_GT(OffSquare(r.approach_yaw, 0.0), 0.3);
+  EXPECT_LE(r.grip.slip, defaults.max_slip);
+  const std::array<double, 3> p = world.BodyPosition(world.BodyId("B"));
+  EXPECT_LT(std::hypot(p[0] - r.destination[0], p[1] - r.destination[1]), defaults.place_tolerance);
+  EXPECT_LT(world.BodyTilt(world.BodyId("B")) * 180.0 / M_PI, 3.0);
+}
 
 // A box is taken square to its sides first, its fingers on two flat faces: a sugar box (3.8 x
 // 8.9 x 17.5 cm) turned 0.8 rad, whose headings from the bearing meet it 15 degrees off its

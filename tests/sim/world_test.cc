@@ -126,7 +126,7 @@ TEST(World, HeldFingersResistAPushBackThatPlainServosYieldTo) {
   mjData* d = const_cast<mjData*>(world.data());
   const double closed = d->qpos[m->jnt_qposadr[joint]];
   EXPECT_NEAR(closed, 0.6, 0.05);
-  world.HoldFingers(100.0);
+  world.HoldFinger(0, 100.0);
   EXPECT_NEAR(d->ctrl[actuator], closed + force_high / 100.0, 1e-12);
   // a torque about the finger's joint axis on its proximal phalanx, opening it
   const int body = m->jnt_bodyid[joint];
