@@ -4,10 +4,11 @@ that object alone in front of the arm, asked `qtree relocate SCENE --object B --
 the STPIK check and the move in MuJoCo, held by friction). Prints per shape how many moves held
 and were placed, and each refusal with its reason. The shapes are boxes of household packaging
 and a can, as primitives or (--stl) as binary STL scans in millimetres written by this tool
-(every face cut in 6 x 6 squares, vertices moved by up to 0.3 mm of seeded noise).
+(every face cut in 6 x 6 squares, vertices moved by up to 0.3 mm of seeded noise). Each weighs
+0.3 kg, or (--published-masses) what the item weighs as published.
 
-Usage: grip_sweep.py [--shapes can,mustard,sugar,potted,pudding] [--stl] [--qtree build/qtree]
-                     [--dir DIR]
+Usage: grip_sweep.py [--shapes can,mustard,sugar,potted,pudding] [--stl] [--published-masses]
+                     [--qtree build/qtree] [--dir DIR]
 Progress on stderr, the table on stdout. Exit codes: 0 done, 2 bad input.
 """
 import argparse
@@ -30,6 +31,8 @@ SHAPES = {
     "potted": ("box", (0.05, 0.097, 0.083)),
     "pudding": ("box", (0.035, 0.11, 0.089)),
 }
+# their published masses (kg)
+MASSES = {"can": 0.349, "mustard": 0.603, "sugar": 0.514, "potted": 0.370, "pudding": 0.187}
 PLACES = [(0.68, 0.05), (0.60, -0.25), (0.75, 0.25)]
 YAWS = [0.0, 0.6, 1.2, 2.0]
 
@@ -78,6 +81,7 @@ def main():
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--shapes", default=",".join(SHAPES))
     ap.add_argument("--stl", action="store_true", help="the boxes as STL scans (the can stays a cylinder)")
+    ap.add_argument("--published-masses", action="store_true", help="each item's published mass (default 0.3 kg)")
     ap.add_argument("--qtree", default=os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "build", "qtree"))
     ap.add_argument("--dir", help="where the scenes go (default: a temporary folder)")
     args = ap.parse_args()
@@ -92,6 +96,7 @@ def main():
     print(f"{'shape':8} {'held':>6}  refusals (x, y, yaw: reason)")
     for name in shapes:
         kind, size = SHAPES[name]
+        mass = MASSES[name] if args.published_masses else 0.3
         stl = None
         if args.stl and kind == "box":
             stl = os.path.join(folder, f"{name}.stl")
@@ -105,7 +110,7 @@ def main():
                     "name: grip\ntable: {size: [1.1, 1.7], center: [0.45, 0.0], height: 0.7}\nrobot: {base: [0.0, 0.0]}\n"
                     "target: {name: target, shape: cylinder, radius: 0.03, height: 0.14, position: [0.45, -0.5], "
                     "place: [0.35, -0.6], mass: 0.2}\nobstacles:\n"
-                    f"  - {{name: B, {object_line(name, kind, size, stl)}, position: [{x}, {y}], yaw: {yaw}, mass: 0.3}}\n"
+                    f"  - {{name: B, {object_line(name, kind, size, stl)}, position: [{x}, {y}], yaw: {yaw}, mass: {mass}}}\n"
                     "relocation_zone:\n  slots: [[0.46, 0.55], [0.36, 0.62]]\n")
             out = subprocess.run([args.qtree, "relocate", scene, "--object", "B", "--json"], capture_output=True, text=True)
             if out.returncode != 0:
