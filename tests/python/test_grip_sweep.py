@@ -1,6 +1,7 @@
 """tools/grip_sweep.py: bad input is refused with exit 2 and a sentence; the sugar box as an STL
 scan at a place and yaw the sweep covers is held by friction and placed, and its table counts
 every move it asked."""
+import json
 import os
 import subprocess
 import sys
@@ -31,3 +32,29 @@ def test_the_can_and_the_scanned_sugar_box_are_held(tmp_path):
     assert held == 12
     assert (tmp_path / "sugar.stl").stat().st_size == 84 + 50 * 12 * 36
     assert r.stderr.count("grip_sweep: ") == 15  # progress for each move
+
+
+def test_a_clutter_of_scanned_boxes_is_planned_and_proven_in_physics(tmp_path):
+    """The soup can hidden behind four boxes written as STL scans in millimetres (sugar, pudding,
+    potted meat, mustard at their published masses): the plan is proven, each of its moves
+    held by friction in physics."""
+    sys.path.insert(0, os.path.join(TOP, "tools"))
+    import grip_sweep
+    for name in ("sugar", "pudding", "potted", "mustard"):
+        grip_sweep.write_stl(str(tmp_path / f"{name}.stl"), grip_sweep.box_triangles(*grip_sweep.SHAPES[name][1]), seed=1)
+    poses = {"sugar": (0.64, 0.0, 0.2), "pudding": (0.70, 0.16, 1.1), "potted": (0.70, -0.15, 0.4), "mustard": (0.92, 0.14, 0.9)}
+    lines = [f"  - {{name: {n}, shape: mesh, mesh: {n}.stl, scale: 0.001, position: [{x}, {y}], yaw: {yaw}, "
+             f"mass: {grip_sweep.MASSES[n]}}}" for n, (x, y, yaw) in poses.items()]
+    scene = tmp_path / "clutter.yaml"
+    scene.write_text(
+        "name: scan_clutter\ntable: {size: [1.1, 1.7], center: [0.45, 0.0], height: 0.7}\nrobot: {base: [0.0, 0.0]}\n"
+        "target: {name: soup, shape: cylinder, radius: 0.034, height: 0.102, position: [0.80, 0.02], "
+        "place: [0.35, -0.6], mass: 0.349}\nobstacles:\n" + "\n".join(lines) +
+        "\nrelocation_zone:\n  slots: [[0.46, 0.55], [0.30, 0.64], [0.60, 0.42], [0.15, 0.68]]\n")
+    r = subprocess.run([QTREE, "plan", str(scene), "--json"], capture_output=True, text=True, timeout=900)
+    assert r.returncode == 0, r.stderr
+    plan = json.loads(r.stdout)
+    # two sequences of 3 reach the can (sugar and pudding in either order); the search takes this one
+    assert plan["sequence"] == ["sugar", "pudding", "soup"]
+    assert plan["optimal"] and plan["certificate"]["proven"]
+    assert plan["certificate"]["lower_bound"] == 3
