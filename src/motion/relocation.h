@@ -50,10 +50,10 @@ struct RelocationOptions {
   double near_place_turn = 0.5;
   double finger_close = 1.3;     // finger servo target when closed (rad)
   double close_time = 0.5;       // time to close (and to open) the fingers (s)
-  // Once closed, each finger holds where it stopped with this stiffness (N m/rad), pressing
-  // with its servo's force limit, as the hand's non-backdrivable finger drives do: the two
-  // fingers on one side do not push the object and the single finger back. 0: the fingers
-  // stay plain force-limited servos.
+  // Held by friction, each finger holds where it stopped with this stiffness (N m/rad),
+  // pressing with its servo's force limit, as the hand's non-backdrivable finger drives do:
+  // finger 1 from its first touch of the object, fingers 2 and 3 once the closing ends, so that
+  // the pair does not push the object and finger 1 back. 0: plain force-limited servos.
   double finger_hold = 100.0;
   double lift_min = 0.03;        // the object must rise at least this much (m)
   double others_tolerance = 0.005;  // every other object must move less (m)

@@ -116,7 +116,7 @@ class World {
   // it presses with its force limit, its gain raised to `stiffness` (N m/rad) and its force
   // range widened tenfold, so that a push back meets a stiff joint (a non-backdrivable drive).
   void HoldFinger(int k, double stiffness);
-  // The finger servos' gains and force ranges as loaded.
+  // Gives every finger servo back its gain and force range as loaded.
   void ReleaseFingers();
   // Puts a free body at rest at a position, upright (its free joint's qpos, zero velocity),
   // then recomputes the kinematics. For planning without physics.
