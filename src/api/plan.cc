@@ -855,7 +855,23 @@ LayerComparison CompareLayers(const Scene& scene, const PlanOptions& options) {
   const std::shared_ptr<taskplan::FeasibilityOracle> physics = OracleOf(problem, o);
   const SaveCacheOnUnwind keep(physics.get(), o.cache);
   const Stopwatch clock;
-  const taskplan::Comparison c = taskplan::CompareOracles(kinematic.get(), physics.get(), kUnbounded);
+  double printed = -1.0;
+  bool cheap_reported = false;
+  const taskplan::Comparison c =
+      taskplan::CompareOracles(kinematic.get(), physics.get(), kUnbounded, [&](const taskplan::CompareProgress& p) {
+        if (o.quiet) return;
+        const double t = clock.Seconds();
+        const bool first_of_physics = p.cheap_done && !cheap_reported;
+        if (!first_of_physics && t - printed < 1.0) return;  // at most a line a second
+        printed = t;
+        cheap_reported = cheap_reported || p.cheap_done;
+        if (!p.cheap_done) {
+          std::fprintf(stderr, "  compare: kinematic analysis, %d questions  %.1f s\n", p.questions, t);
+        } else {
+          std::fprintf(stderr, "  compare: physics asked %d of %d questions, %d agree  %.1f s\n", p.compared,
+                       p.questions, p.agree, t);
+        }
+      });
   if (!o.cache.empty()) physics->SaveCache(o.cache);
   LayerComparison r;
   r.source = scene.file();

@@ -40,15 +40,22 @@ class RecordingOracle : public FeasibilityOracle {
 
 }  // namespace
 
-Comparison CompareOracles(FeasibilityOracle* cheap, FeasibilityOracle* expensive, int64_t limit) {
+Comparison CompareOracles(FeasibilityOracle* cheap, FeasibilityOracle* expensive, int64_t limit,
+                          const std::function<void(const CompareProgress&)>& progress) {
   if (cheap->Obstacles() != expensive->Obstacles() || cheap->Target() != expensive->Target()) {
     throw InputError("compare: the two oracles name different objects");
   }
   RecordingOracle recording(cheap);
-  const ScenarioAnalysis x = AnalyzeExhaustive(&recording, limit);
+  const ScenarioAnalysis x = AnalyzeExhaustive(&recording, limit, [&](const AnalysisProgress&) {
+    if (progress) progress(CompareProgress{false, static_cast<int>(recording.asked.size()), 0, 0});
+  });
   Comparison c;
   c.truncated = x.truncated;
   c.questions = static_cast<int>(recording.asked.size());
+  auto report = [&] {
+    if (progress) progress(CompareProgress{true, c.questions, c.compared, c.agree});
+  };
+  report();
   // by prefix length, then prefix: a prefix's own steps are answered before its questions
   std::map<Sequence, std::vector<size_t>> by_prefix;
   for (size_t i = 0; i < recording.asked.size(); ++i) by_prefix[recording.asked[i].first.relocated].push_back(i);
@@ -81,6 +88,7 @@ Comparison CompareOracles(FeasibilityOracle* cheap, FeasibilityOracle* expensive
         (mine.feasible ? c.cheap_yes_expensive_no : c.cheap_no_expensive_yes).push_back({p, q.object, mine, theirs});
       }
     }
+    report();
   }
   return c;
 }

@@ -2,6 +2,7 @@
 // disagreements by kind.
 #pragma once
 
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -27,10 +28,21 @@ struct Comparison {
   bool truncated = false;      // the cheap analysis stopped at its bound or the time limit
 };
 
+// How far a comparison has got: the cheap analysis's questions so far (while it runs), then
+// those asked of the expensive oracle too.
+struct CompareProgress {
+  bool cheap_done = false;
+  int questions = 0;
+  int compared = 0;
+  int agree = 0;
+};
+
 // Runs the exhaustive analysis on `cheap`, then asks `expensive` every question it asked whose
 // prefix `expensive` also reaches (shorter prefixes first, each prefix's questions as one
 // batch) and sorts the answers by agreement. Moves behind a prefix only the expensive oracle
-// allows are not seen: the first disagreement on the way to them is.
-Comparison CompareOracles(FeasibilityOracle* cheap, FeasibilityOracle* expensive, int64_t limit = 10000000);
+// allows are not seen: the first disagreement on the way to them is. `progress`, when given, is
+// called after each question of the cheap analysis and each batch asked of the expensive one.
+Comparison CompareOracles(FeasibilityOracle* cheap, FeasibilityOracle* expensive, int64_t limit = 10000000,
+                          const std::function<void(const CompareProgress&)>& progress = {});
 
 }  // namespace qtree::taskplan

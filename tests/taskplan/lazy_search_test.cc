@@ -121,9 +121,19 @@ TEST(CompareOracles, SortsTheDisagreementsByKind) {
   }
   // the same oracle twice: no disagreement
   RuleOracle same(Needs{{"T", {{"A", "C"}}}});
-  const Comparison none = CompareOracles(&cheap, &same);
+  std::vector<CompareProgress> seen;
+  const Comparison none = CompareOracles(&cheap, &same, 1000, [&](const CompareProgress& p) { seen.push_back(p); });
   EXPECT_EQ(none.agree, none.compared);
   EXPECT_EQ(none.prefix_unreached, 0);
+  // progress: the cheap analysis's questions as they come, then the expensive one's by batch,
+  // ending at the comparison's own counts
+  ASSERT_GE(seen.size(), 2u);
+  EXPECT_FALSE(seen.front().cheap_done);
+  EXPECT_TRUE(seen.back().cheap_done);
+  EXPECT_EQ(seen.back().questions, none.questions);
+  EXPECT_EQ(seen.back().compared, none.compared);
+  EXPECT_EQ(seen.back().agree, none.agree);
+  for (size_t i = 1; i < seen.size(); ++i) EXPECT_GE(seen[i].compared, seen[i - 1].compared);
 }
 
 }  // namespace
