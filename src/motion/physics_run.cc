@@ -81,15 +81,6 @@ scene::SceneSpec WithFixed(const scene::SceneSpec& scene, const sim::World& worl
   return out;
 }
 
-// Moves the finger servos' targets from one opening to another over `seconds`, stepping.
-void MoveFingers(sim::World& world, double from, double to, double seconds) {
-  const int steps = static_cast<int>(seconds / world.model()->opt.timestep);
-  for (int i = 0; i < steps; ++i) {
-    world.SetFingerTargets(from + (to - from) * (i + 1) / steps);
-    world.Step(1);
-  }
-}
-
 // The hand's body (the arm's last link), in whose frame the grip is measured.
 constexpr const char* kHandBody = "j2s7s300_link_7";
 
@@ -246,20 +237,21 @@ class FingerHold {
   std::set<int> held_;
 };
 
-// Closes the fingers in `seconds` and holds them (`stiffness`). Finger 1, the single finger
-// facing the pair 2 and 3, is held as soon as its proximal phalanx touches the object: the
-// pair, together twice its force, would push it back to its open stop with the object against
-// it (off the tool centre, and still touching the open hand at the retreat).
-void CloseAndHold(sim::World& world, const std::string& object, double to, double seconds, double stiffness,
+// Closes the fingers in `seconds`; with `hold`, holds them (`stiffness`). Finger 1, the single
+// finger facing the pair 2 and 3, is then held as soon as its proximal phalanx touches the
+// object: the pair, together twice its force, would push it back to its open stop with the
+// object against it (off the tool centre, and still touching the open hand at the retreat).
+void CloseFingers(sim::World& world, const std::string& object, double to, double seconds, double stiffness,
                   FingerHold* hold) {
   const int steps = static_cast<int>(seconds / world.model()->opt.timestep);
   for (int i = 0; i < steps; ++i) {
-    if (FingersOn(world, object).count("finger_1") > 0) hold->Hold(0, stiffness);
+    if (hold != nullptr && !hold->held(0) && FingersOn(world, object).count("finger_1") > 0) hold->Hold(0, stiffness);
     for (int k = 0; k < 3; ++k) {
-      if (!hold->held(k)) world.SetFingerTarget(k, to * (i + 1) / steps);
+      if (hold == nullptr || !hold->held(k)) world.SetFingerTarget(k, to * (i + 1) / steps);
     }
     world.Step(1);
   }
+  if (hold == nullptr) return;
   for (int k = 0; k < 3; ++k) hold->Hold(k, stiffness);
 }
 
@@ -316,15 +308,12 @@ void RunMove(sim::World& world, control::Stpik& loop, const sim::ArmVector& home
   // close the fingers gently, then let the hand hold what they hold
   *phase = Phase::kGrasp;
   FingerHold hold(world);
-  if (world.HasWeld(object)) {
-    MoveFingers(world, 0.0, o.finger_close, o.close_time);
+  const bool weld = world.HasWeld(object);
+  CloseFingers(world, object, o.finger_close, o.close_time, o.finger_hold,
+               !weld && o.finger_hold > 0.0 ? &hold : nullptr);
+  if (weld) {
     world.Step(100);
   } else {
-    if (o.finger_hold > 0.0) {
-      CloseAndHold(world, object, o.finger_close, o.close_time, o.finger_hold, &hold);
-    } else {
-      MoveFingers(world, 0.0, o.finger_close, o.close_time);
-    }
     SettleGrip(world, object);
   }
   const std::set<std::string> fingers = FingersOn(world, object);
