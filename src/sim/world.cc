@@ -14,6 +14,15 @@ namespace qtree::sim {
 
 namespace {
 
+// mjData's stack (mjtNum): MuJoCo 2.2 sizes it by default as 5 (njmax + nv)^2, 233 MB a world
+// at 60 obstacles. What a step takes is about 4 rows x dofs of the constraints in use (measured:
+// 0.96 M at 627 rows of 2030, 379 dofs): 6 njmax nv + 4 nv^2 keeps 1.5 times that at a full
+// constraint buffer, never above MuJoCo's own size.
+int StackSize(const mjModel* m) {
+  const long long want = 6LL * m->njmax * m->nv + 4LL * m->nv * m->nv + 1000;
+  return static_cast<int>(std::min<long long>(m->nstack, want));
+}
+
 std::mutex g_warning_mutex;
 std::string g_last_warning;
 int g_warning_count = 0;
@@ -89,6 +98,7 @@ void World::Init(const scene::ComposedModel& model) {
   m_ = mj_loadXML("qtree_model.xml", vfs.get(), error, sizeof error);
   mj_deleteVFS(vfs.get());
   if (m_ == nullptr) throw SimError(std::string("MuJoCo cannot compile the model: ") + error);
+  m_->nstack = StackSize(m_);
   d_ = mj_makeData(m_);
   if (d_ == nullptr) {
     mj_deleteModel(m_);
