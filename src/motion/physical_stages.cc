@@ -177,7 +177,54 @@ StageResult<ToolPaths> PhysicalStages::PlanApproach(const GraspCandidate& g) {
   return StageResult<ToolPaths>::Ok(std::move(paths));
 }
 
+PlanResult PhysicalStages::ArcCarry(const ToolState& start, const ToolState& goal, const HandVolume& carrying) const {
+  // a carry that turns far about the base: up to the safe height, then round the base axis at
+  // a radius going from the start's to the goal's, the hand's heading turning with the bearing
+  PlanResult out;
+  const double bx = scene_.robot_xy[0], by = scene_.robot_xy[1];
+  const double b0 = std::atan2(start.p.y() - by, start.p.x() - bx), b1 = std::atan2(goal.p.y() - by, goal.p.x() - bx);
+  const double turn = std::remainder(b1 - b0, 2.0 * M_PI);
+  if (std::abs(turn) < options_.arc_carry_beyond) return out;
+  const double r0 = std::hypot(start.p.x() - bx, start.p.y() - by), r1 = std::hypot(goal.p.x() - bx, goal.p.y() - by);
+  const double rel0 = std::remainder(start.yaw - b0, 2.0 * M_PI), rel1 = std::remainder(goal.yaw - b1, 2.0 * M_PI);
+  // high enough that the carried object passes over every other object (those set down on the
+  // way round included)
+  double top = scene_.table.height;
+  for (const scene::ObjectSpec* o : scene_.Objects()) {
+    if (o->name != object_.name) top = std::max(top, scene_.table.height + o->height);
+  }
+  const double z = std::max(goal.p.z(), top + carrying.object_below + options_.arc_carry_clearance);
+  const int steps = std::max(2, static_cast<int>(std::ceil(std::abs(turn) / 0.35)));
+  std::vector<ToolState> way = {start, ToolState{Eigen::Vector3d(start.p.x(), start.p.y(), z), start.yaw}};
+  for (int i = 1; i <= steps; ++i) {
+    const double u = static_cast<double>(i) / steps, b = b0 + u * turn, r = r0 + u * (r1 - r0);
+    way.push_back(ToolState{Eigen::Vector3d(bx + r * std::cos(b), by + r * std::sin(b), z), b + rel0 + u * (rel1 - rel0)});
+  }
+  way.back().yaw = goal.yaw;
+  if (z > goal.p.z() + 1e-6) {
+    way.back().p = Eigen::Vector3d(goal.p.x(), goal.p.y(), z);
+    way.push_back(goal);
+  } else {
+    way.back() = goal;
+  }
+  for (size_t i = 0; i + 1 < way.size(); ++i) {
+    if (!without_object_.SegmentValid(way[i], way[i + 1], carrying)) return out;
+  }
+  out.status = PlanStatus::kOk;
+  out.waypoints = std::move(way);
+  return out;
+}
+
 StageResult<ToolPaths> PhysicalStages::PlanTransfer(const GraspCandidate& g, const Destination& d) {
+  return PlanCarry(g, d, false);
+}
+
+std::optional<ToolPaths> PhysicalStages::PlanTransferAround(const GraspCandidate& g, const Destination& d) {
+  StageResult<ToolPaths> r = PlanCarry(g, d, true);
+  return r.value;
+}
+
+StageResult<ToolPaths> PhysicalStages::PlanCarry(const GraspCandidate& g, const Destination& d, bool around) {
   // the place: the same grasp height above the destination, approached along its bearing
   // (turned off it when the place is near the base)
   const double table = scene_.table.height, safe = SafeHeight();
@@ -203,7 +250,8 @@ StageResult<ToolPaths> PhysicalStages::PlanTransfer(const GraspCandidate& g, con
       start = backed;
     }
   }
-  const PlanResult carry = without_object_.Plan(start, above_place, carrying);
+  const PlanResult carry = around ? ArcCarry(start, above_place, carrying) : without_object_.Plan(start, above_place, carrying);
+  if (around && carry.status != PlanStatus::kOk) return StageResult<ToolPaths>::Refused({RelocationStatus::kNoPath, Stage::kPlanning, "no arc round the base", {}});
   if (carry.status != PlanStatus::kOk || !without_object_.SegmentValid(above_place, place, carrying)) {
     Refusal r{RelocationStatus::kNoPath, Stage::kPlanning,
               std::string("no collision-free carry (") + PlanStatusName(carry.status) + ")", {}};

@@ -28,6 +28,7 @@ class PhysicalStages : public RelocationStages {
   std::optional<std::vector<std::string>> Corridor(const GraspCandidate& grasp) override;
   StageResult<ToolPaths> PlanApproach(const GraspCandidate& grasp) override;
   StageResult<ToolPaths> PlanTransfer(const GraspCandidate& grasp, const Destination& destination) override;
+  std::optional<ToolPaths> PlanTransferAround(const GraspCandidate& grasp, const Destination& destination) override;
   StageResult<CheckedMove> CheckApproach(const ToolPaths& paths) override;
   StageResult<CheckedMove> CheckTransfer(const CheckedMove& approach, const ToolPaths& paths,
                                          const Destination& destination) override;
@@ -43,6 +44,11 @@ class PhysicalStages : public RelocationStages {
 
  private:
   // The hand carrying the object taken by `grasp`.
+  // The carry as an arc about the base when it turns beyond options.arc_carry_beyond (status
+  // kNoPath when it turns less or a segment is not clear).
+  // The carry and retreat: planned by OMPL, or (`around`) on ArcCarry's arc.
+  StageResult<ToolPaths> PlanCarry(const GraspCandidate& grasp, const Destination& destination, bool around);
+  PlanResult ArcCarry(const ToolState& start, const ToolState& goal, const HandVolume& carrying) const;
   HandVolume Carrying(const GraspCandidate& grasp) const;
   // The height transfers run at (z).
   double SafeHeight() const;

@@ -46,6 +46,13 @@ struct RelocationOptions {
   // turned `near_place_turn` off the place's bearing (toward larger bearings): a radial set-down
   // and retreat that close fold the elbow and the wrist into their limits (joints 4 and 6),
   // measured on the workspace grid at 0.55 and 0.60 m (m, rad).
+  // A carry refused (in planning or in the STPIK check) that turns farther than this about the
+  // base axis (rad) is tried again on an arc round it: up above every other object, round at a
+  // radius going from the lift's to the place's, the hand's heading turning with the bearing.
+  // The straight carry of a far turn passes close to the base, where the arm folds onto itself.
+  double arc_carry_beyond = 1.0;
+  // The arc's height: the carried object's base this far above the tallest other object (m).
+  double arc_carry_clearance = 0.05;
   double near_place = 0.62;
   double near_place_turn = 0.5;
   double finger_close = 1.3;     // finger servo target when closed (rad)

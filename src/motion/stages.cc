@@ -128,15 +128,20 @@ Relocation SearchRelocation(RelocationStages& stages, const std::vector<Destinat
     }
     for (const Destination& d : destinations) {
       const StageResult<ToolPaths> carry = Timed(&timing.planning, [&] { return stages.PlanTransfer(g, d); });
+      std::optional<StageResult<CheckedMove>> transfer;
       if (!carry.ok()) {
         seen.Add(carry.refusal);
-        continue;
+      } else {
+        transfer = Timed(&timing.check, [&] { return stages.CheckTransfer(*approach.value, *carry.value, d); });
+        if (!transfer->ok()) seen.Add(transfer->refusal);
       }
-      const StageResult<CheckedMove> transfer =
-          Timed(&timing.check, [&] { return stages.CheckTransfer(*approach.value, *carry.value, d); });
-      if (!transfer.ok()) {
-        seen.Add(transfer.refusal);
-        continue;
+      if (!transfer || !transfer->ok()) {
+        // round the base on an arc instead; its refusal is not reported (the first carry's says
+        // why the place failed)
+        const std::optional<ToolPaths> around = Timed(&timing.planning, [&] { return stages.PlanTransferAround(g, d); });
+        if (!around) continue;
+        transfer = Timed(&timing.check, [&] { return stages.CheckTransfer(*approach.value, *around, d); });
+        if (!transfer->ok()) continue;
       }
       Relocation done;
       done.feasible = true;
@@ -151,7 +156,7 @@ Relocation SearchRelocation(RelocationStages& stages, const std::vector<Destinat
       if (executions >= limits.physics_attempts) return answer(Refused(seen, settled));
       ++executions;
       const std::optional<Refusal> failed = Timed(&timing.physics, [&] {
-        return stages.Execute(g, *approach.value, *transfer.value, d, &done.trajectory);
+        return stages.Execute(g, *approach.value, *transfer->value, d, &done.trajectory);
       });
       if (!failed) {
         done.detail = "relocated";

@@ -73,6 +73,11 @@ class RelocationStages {
   virtual StageResult<ToolPaths> PlanApproach(const GraspCandidate& grasp) = 0;
   // OMPL tool paths: the carry from the lift to the set-down at `destination`, then the retreat.
   virtual StageResult<ToolPaths> PlanTransfer(const GraspCandidate& grasp, const Destination& destination) = 0;
+  // Another carry to the same place, tried when PlanTransfer's carry is refused (in planning or
+  // in the check): round the base on an arc (nullopt: none).
+  virtual std::optional<ToolPaths> PlanTransferAround(const GraspCandidate& /*grasp*/, const Destination& /*destination*/) {
+    return std::nullopt;
+  }
   // The STPIK check of the whole arm along the approach and lift.
   virtual StageResult<CheckedMove> CheckApproach(const ToolPaths& paths) = 0;
   // The STPIK check of the carry and retreat from where the approach left the arm, then home.

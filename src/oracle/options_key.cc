@@ -14,7 +14,7 @@ static_assert(sizeof(motion::GraspOptions) == 56, "write the new GraspOptions fi
 static_assert(sizeof(motion::HandVolume) == 80, "write the new HandVolume field into the key");
 static_assert(sizeof(motion::PlannerOptions) == 88, "write the new PlannerOptions field into the key");
 static_assert(sizeof(control::StpikOptions) == 168, "write the new StpikOptions field into the key");
-static_assert(sizeof(motion::RelocationOptions) == 648, "write the new RelocationOptions field into the key");
+static_assert(sizeof(motion::RelocationOptions) == 664, "write the new RelocationOptions field into the key");
 
 ordered_json Of(const motion::GraspOptions& o) {
   return {{"headings", o.headings}, {"max_off_bearing", o.max_off_bearing}, {"standoff", o.standoff},
@@ -68,6 +68,8 @@ std::string SerializeOptions(const motion::RelocationOptions& o) {
   j["turn_beyond"] = o.turn_beyond;
   j["near_place"] = o.near_place;
   j["near_place_turn"] = o.near_place_turn;
+  j["arc_carry_beyond"] = o.arc_carry_beyond;
+  j["arc_carry_clearance"] = o.arc_carry_clearance;
   j["finger_close"] = o.finger_close;
   j["close_time"] = o.close_time;
   j["finger_hold"] = o.finger_hold;

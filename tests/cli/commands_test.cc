@@ -125,10 +125,11 @@ TEST(Cli, RelocateAnswersWithReasonAndBlockers) {
 // 10: its two objects apart from the chain can be moved at any time, the second after the
 // first), and the arc layouts scenarios 2 and 3 had before they became clutter (the clutter's
 // exhaustive searches take minutes: see the search below). It also counts the answers that
-// break monotonicity: none on scenario 1; on arc_n10 23, where the carries of its free objects
+// break monotonicity: none on scenario 1; on arc_n10 15, where the carries of its free objects
 // O9 and O10 are closed by the set-downs of O5 and of each other (the first: O10 after O6, O3,
-// O5); on arc_n15 three, all about its free box O15, taken square to its sides: O15 after the
-// whole chain, O4 and O5 after the chain's first ones and O15. The examples are the first five.
+// O5), and where a carry that goes round the base on an arc takes a slot the next one needed; on
+// arc_n15 two, both about its free box O15, taken square to its sides: O15 after the whole
+// chain, O4 after the chain's first ones and O15. The examples are the first five.
 TEST(Cli, SceneAnalyzeFindsTheBundledScenariosChains) {
   struct Expected {
     const char* scene;
@@ -139,8 +140,8 @@ TEST(Cli, SceneAnalyzeFindsTheBundledScenariosChains) {
   };
   const std::vector<Expected> all = {
       {"scenario1", {"O3", "O5", "O4", "target"}, 83, 15, 0},
-      {"arc_n10", {"O6", "O3", "O5", "O4", "target"}, 357, 9, 23},
-      {"arc_n15", {"O7", "O6", "O3", "O5", "O4", "target"}, 222, 1, 3}};
+      {"arc_n10", {"O6", "O3", "O5", "O4", "target"}, 389, 2, 15},
+      {"arc_n15", {"O7", "O6", "O3", "O5", "O4", "target"}, 266, 1, 2}};
   for (const Expected& e : all) {
     const auto r = RunQtree("scene analyze " + DataPath(std::string("scenes/") + e.scene + ".yaml") +
                                 " --no-physics --json",
@@ -341,12 +342,9 @@ TEST(Cli, SearchOnTheBundledScenariosProvesTheirChains) {
     EXPECT_EQ(j["certificate"]["assumptions"], nlohmann::json::array({"sound_blockers"})) << e.scene;
     EXPECT_FALSE(j["certificate"]["assumptions_by_construction"].get<bool>()) << e.scene;
     const auto& violations = j["certificate"]["violations"];
-    // only monotonicity may break (arc_n10: O10 relocated first, refused after O9), which this
-    // proof does not assume
-    for (const auto& v : violations) {
-      EXPECT_NE(v.get<std::string>().find(": monotonicity: "), std::string::npos) << e.scene << ": " << v;
-    }
-    EXPECT_EQ(violations.empty(), e.scene != std::string("arc_n10")) << e.scene << ": " << violations;
+    // the proofs meet no answer that contradicts what they rest on (arc_n10's O10, refused after
+    // O9 once relocated first, is no longer met since carries go round the base)
+    EXPECT_TRUE(violations.empty()) << e.scene << ": " << violations;
     EXPECT_LE(j["oracle_calls"].get<int>(), e.max_calls) << e.scene;
     EXPECT_EQ(j["steps"].size(), e.chain.size()) << e.scene;  // where every object stood after each
   }

@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 
 #include <map>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -20,6 +21,9 @@ class ScriptedStages : public RelocationStages {
   std::map<int, std::optional<std::vector<std::string>>> corridor;  // by grasp
   std::map<int, Refusal> approach_plan, approach_check;              // by grasp
   std::map<std::pair<int, int>, Refusal> transfer_plan, transfer_check, execution;  // by grasp, destination
+  // the carries round the base there are (by grasp, destination), and their checks' refusals
+  std::set<std::pair<int, int>> around;
+  std::map<std::pair<int, int>, Refusal> around_check;
   std::vector<std::string> log;
 
   std::vector<GraspCandidate> Grasps() override {
@@ -45,9 +49,17 @@ class ScriptedStages : public RelocationStages {
     log.push_back("plan_transfer " + Name(g) + " " + Name(d));
     return Answer<ToolPaths>(transfer_plan, std::make_pair(Index(g), Index(d)));
   }
-  StageResult<CheckedMove> CheckTransfer(const CheckedMove&, const ToolPaths&, const Destination& d) override {
-    log.push_back("check_transfer " + Name(d));
-    return Answer<CheckedMove>(transfer_check, std::make_pair(current_, Index(d)));
+  std::optional<ToolPaths> PlanTransferAround(const GraspCandidate& g, const Destination& d) override {
+    log.push_back("plan_around " + Name(g) + " " + Name(d));
+    if (around.count({Index(g), Index(d)}) == 0) return std::nullopt;
+    ToolPaths arc;
+    arc.phases.resize(3);  // marks the carry round the base for CheckTransfer
+    return arc;
+  }
+  StageResult<CheckedMove> CheckTransfer(const CheckedMove&, const ToolPaths& paths, const Destination& d) override {
+    const bool arc = paths.phases.size() == 3;
+    log.push_back((arc ? "check_around " : "check_transfer ") + Name(d));
+    return Answer<CheckedMove>(arc ? around_check : transfer_check, std::make_pair(current_, Index(d)));
   }
   std::optional<Refusal> Execute(const GraspCandidate& g, const CheckedMove&, const CheckedMove&,
                                  const Destination& d, std::vector<sim::ArmVector>* trajectory) override {
@@ -151,7 +163,8 @@ TEST(RelocationSearch, DestinationsAreTriedInOrderForEachGraspThenTheNextGrasp) 
   ASSERT_TRUE(r.feasible);
   const std::vector<std::string> expected = {
       "grasps", "corridor g0", "plan_approach g0", "check_approach 0",
-      "plan_transfer g0 d0", "plan_transfer g0 d1", "check_transfer d1", "plan_transfer g0 d2",
+      "plan_transfer g0 d0", "plan_around g0 d0", "plan_transfer g0 d1", "check_transfer d1",
+      "plan_around g0 d1", "plan_transfer g0 d2", "plan_around g0 d2",  // no arc round the base there
       "corridor g1", "plan_approach g1", "check_approach 0",
       "plan_transfer g1 d0", "check_transfer d0", "execute g1 d0"};
   EXPECT_EQ(stages.log, expected);
@@ -160,6 +173,32 @@ TEST(RelocationSearch, DestinationsAreTriedInOrderForEachGraspThenTheNextGrasp) 
   EXPECT_EQ(r.trajectory.size(), 3u);
   EXPECT_EQ(r.status, RelocationStatus::kFeasible);
   EXPECT_EQ(r.refused_at, Stage::kNone);
+}
+
+// A carry refused (planned or checked) is tried again round the base where there is such an arc:
+// the move then goes that way; an arc refused too leaves the first carry's refusal as the answer.
+TEST(RelocationSearch, ARefusedCarryIsTriedRoundTheBaseAndTheFirstRefusalIsKept) {
+  const Refusal lost{RelocationStatus::kSelfCollision, Stage::kCheck, "carry: path lost", {}};
+  ScriptedStages stages(1);
+  stages.transfer_check[{0, 0}] = lost;
+  stages.transfer_plan[{0, 1}] = {RelocationStatus::kNoPath, Stage::kPlanning, "no carry", {}};
+  stages.around = {{0, 0}, {0, 1}};
+  stages.around_check[{0, 0}] = {RelocationStatus::kCollision, Stage::kCheck, "arc: hit O2", {}};
+  const Relocation r = SearchRelocation(stages, kThreeSlots, {}, {false, 2});
+  ASSERT_TRUE(r.feasible);
+  EXPECT_EQ(r.destination, (Destination{1, 0}));  // d0 refused both ways, d1 by its arc
+  EXPECT_EQ(stages.log, (std::vector<std::string>{"grasps", "corridor g0", "plan_approach g0", "check_approach 0",
+                                                   "plan_transfer g0 d0", "check_transfer d0", "plan_around g0 d0",
+                                                   "check_around d0", "plan_transfer g0 d1", "plan_around g0 d1",
+                                                   "check_around d1", "set_down d1"}));
+  ScriptedStages one(1);
+  one.transfer_check[{0, 0}] = lost;
+  one.around = {{0, 0}};
+  one.around_check[{0, 0}] = {RelocationStatus::kCollision, Stage::kCheck, "arc: hit O2", {}};
+  const Relocation refused = SearchRelocation(one, {{0, 0}}, {}, {false, 2});
+  EXPECT_FALSE(refused.feasible);
+  EXPECT_EQ(refused.status, RelocationStatus::kSelfCollision);
+  EXPECT_EQ(refused.detail, "carry: path lost");
 }
 
 TEST(RelocationSearch, WithoutPhysicsTheFirstCheckedMoveIsSetDown) {

@@ -149,6 +149,33 @@ TEST(Workspace, ANearGraspSetsDownWithTheHandTurned) {
   }
 }
 
+// A place 115 deg round the base from the object: the straight carry passes close to the base,
+// where the arm folds onto itself, and is refused; round the base on an arc, above a taller
+// object standing under the way, the move is held, placed upright and touches nothing else.
+TEST(Workspace, AFarTurnIsCarriedRoundTheBase) {
+  scene::SceneSpec s = qtree::testing::WorkspaceCell(0.72, 0.0);
+  s.zone.slots = {{0.74 * std::cos(2.0), 0.74 * std::sin(2.0)}};
+  scene::ObjectSpec tall = qtree::testing::WorkspaceCylinder("N", 0.2, 0.72);
+  tall.height = 0.2;
+  s.obstacles.push_back(tall);
+  RelocationOptions straight;
+  straight.physics = false;
+  straight.arc_carry_beyond = 10.0;  // never round
+  sim::World plain(s);
+  const Relocation refused = Relocator(s, straight).Relocate(plain, "C", FreeDestinations(plain, s, "C"));
+  EXPECT_FALSE(refused.feasible);
+  sim::World world(s);
+  const Relocation r = Relocator(s, RelocationOptions{}).Relocate(world, "C", FreeDestinations(world, s, "C"));
+  ASSERT_TRUE(r.feasible) << StatusName(r.status) << ": " << r.detail;
+  EXPECT_FALSE(r.grip.weld);
+  EXPECT_LT(r.grip.slip, 0.005);
+  const auto p = world.BodyPosition(world.BodyId("C"));
+  EXPECT_LT(std::hypot(p[0] - s.zone.slots[0][0], p[1] - s.zone.slots[0][1]), 0.02);
+  EXPECT_LT(world.BodyTilt(world.BodyId("C")) * 180.0 / M_PI, 3.0);
+  const auto n = world.BodyPosition(world.BodyId("N"));
+  EXPECT_LT(std::hypot(n[0] - 0.2, n[1] - 0.72), 0.002);  // the object under the way stood still
+}
+
 TEST_F(FreeTest, TheOccludedTargetBecomesFeasibleOnceItsBlockerIsMoved) {
   sim::World world(scene_);
   Relocator relocator(scene_, RelocationOptions{});

@@ -67,7 +67,9 @@ namespace {
 // prefix P, is an object feasible after P still feasible after P and any other object feasible
 // there? The old arc layout of scenario 2 (arc_n10) has two free objects beside its chain (O9
 // and O10), and it is not: once O5 or O9 is set down in its slot, the carry of O10 to the next
-// free slot runs into it, and O9's once O10 and O5 are.
+// free slot runs into it, and O9's once O10 and O5 are; and a free object set down first in the
+// slot the chain's O4 or O5 reaches round the base (on the left, 80 deg from them) leaves it only
+// slots it cannot reach (O4 after O6, O3, O5, O9: O9 in that slot, O4 refused).
 TEST(PhysicsOracle, TheArcLayoutBreaksMonotonicityWhereASetDownBlocksACarry) {
   const scene::SceneSpec s = scene::LoadScene(DataPath("scenes/arc_n10.yaml"));
   PhysicsOracle oracle(s, OptionsOf(/*no_physics=*/true), 2);
@@ -99,9 +101,12 @@ TEST(PhysicsOracle, TheArcLayoutBreaksMonotonicityWhereASetDownBlocksACarry) {
   };
   visit({});
   EXPECT_GT(checked, 5);
-  EXPECT_EQ(broken, (std::vector<std::string>{"O10 after O6 O3 O5 ", "O10 after O6 O3 O9 ", "O9 after O6 O3 O10 O5 ",
-                                              "O10 after O6 O9 ", "O9 after O6 O10 O3 O5 ", "O10 after O9 ",
-                                              "O9 after O10 O6 O3 O5 "}));
+  EXPECT_EQ(broken, (std::vector<std::string>{"O10 after O6 O3 O5 ", "O9 after O6 O3 O5 O4 ", "O4 after O6 O3 O5 O9 ",
+                                              "O10 after O6 O3 O9 ", "O9 after O6 O3 O10 O5 O4 ",
+                                              "O4 after O6 O3 O10 O5 O9 ", "O10 after O6 O9 O3 O5 ",
+                                              "O9 after O6 O10 O3 O5 ", "O5 after O6 O10 O3 O9 ",
+                                              "O10 after O9 O6 O3 O5 ", "O9 after O10 O6 O3 O5 ",
+                                              "O5 after O10 O6 O3 O9 "}));
 }
 
 }  // namespace
