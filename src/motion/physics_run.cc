@@ -291,6 +291,21 @@ Eigen::Vector3d SetDownShift(const sim::World& world, const MovePlan& plan, doub
   return shift.norm() <= limit ? shift : Eigen::Vector3d::Zero();
 }
 
+// The carry shifted by `*shift`, when the STPIK check passes it from where the arm is now; else
+// the carry as planned (and *shift zero): a set-down moved toward another object may bring the
+// hand too close to it for the controller to hold the path.
+control::CartesianPath CheckedShift(control::Stpik& loop, const sim::World& world, const control::CartesianPath& carry,
+                                    Eigen::Vector3d* shift) {
+  if (shift->squaredNorm() == 0.0) return carry;
+  control::CartesianPath shifted = Shifted(carry, *shift, true);
+  const std::vector<double> now = world.ArmQ();
+  sim::ArmVector q0;
+  for (int k = 0; k < sim::kArmDof; ++k) q0[k] = now[k];
+  if (control::Check(loop, q0, shifted).ok()) return shifted;
+  shift->setZero();
+  return carry;
+}
+
 // The move itself: approach, close the fingers, hold (weld), lift, carry, release, retreat,
 // home. `*top` tracks the object's highest point.
 void RunMove(sim::World& world, control::Stpik& loop, const sim::ArmVector& home,
@@ -328,9 +343,11 @@ void RunMove(sim::World& world, control::Stpik& loop, const sim::ArmVector& home
   const bool lifted = Follow(loop, world, plan.approach->phases[1].path, {object}, "carry", run);
   *top = std::max(*top, world.BodyPosition(world.BodyId(object))[2]);
   *phase = Phase::kCarry;
-  const Eigen::Vector3d shift =
+  Eigen::Vector3d shift =
       o.place_by_grip && !world.HasWeld(object) ? SetDownShift(world, plan, 2.0 * o.place_tolerance) : Eigen::Vector3d::Zero();
-  if (!lifted || !Follow(loop, world, Shifted(plan.transfer->phases[0].path, shift, true), {object}, "carry", run)) return;
+  if (!lifted) return;
+  const control::CartesianPath carry = CheckedShift(loop, world, plan.transfer->phases[0].path, &shift);
+  if (!Follow(loop, world, carry, {object}, "carry", run)) return;
   if (FingersOn(world, object).size() < 2) {
     run->status = RelocationStatus::kGraspSlipped;
     run->detail = "the fingers lost the object during the carry";

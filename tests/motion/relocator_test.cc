@@ -677,6 +677,24 @@ TEST(Relocator, TheSetDownMovesByWhereTheObjectSitsInTheHand) {
   EXPECT_LT(world.BodyTilt(world.BodyId("B")) * 180.0 / M_PI, 3.0);
 }
 
+// A set-down shift the STPIK check refuses is not made: arc_n10's target, gripped 1.8 cm off the
+// tool centre, would be set down that much nearer O6, already in its slot 17 cm from p_t,f, and
+// the controller lost the carry there (finger 3 held off O6); carried as planned, it is placed.
+TEST(Relocator, ASetDownShiftTheCheckRefusesIsNotMade) {
+  const scene::SceneSpec s = scene::LoadScene(DataPath("scenes/arc_n10.yaml"));
+  sim::World world(s);
+  const RelocationOptions defaults;
+  const Relocator relocator(s, defaults);
+  for (const char* name : {"O6", "O3", "O5", "O4", "target"}) {
+    const Relocation r = relocator.Relocate(world, name, FreeDestinations(world, s, name));
+    ASSERT_TRUE(r.feasible) << name << ": " << StatusName(r.status) << ": " << r.detail;
+    const std::array<double, 3> p = world.BodyPosition(world.BodyId(name));
+    EXPECT_LT(std::hypot(p[0] - r.destination[0], p[1] - r.destination[1]), defaults.place_tolerance) << name;
+  }
+  const std::array<double, 3> t = world.BodyPosition(world.BodyId("target"));
+  EXPECT_LT(std::hypot(t[0] - s.target_place[0], t[1] - s.target_place[1]), defaults.place_tolerance);
+}
+
 // A box is taken square to its sides first, its fingers on two flat faces: a sugar box (3.8 x
 // 8.9 x 17.5 cm) turned 0.8 rad, whose headings from the bearing meet it 15 degrees off its
 // sides (a grip that turns the box as it closes, and slips 5.6 mm in the hand), is held by
