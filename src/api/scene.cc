@@ -142,6 +142,8 @@ void RenderScene(const Scene& scene, const std::string& out, const std::string& 
   WritePngInPlace(renderer.Render(world, camera), out);
 }
 
+int MaxGeneratedLevel() { return scene::kMaxChainLevel; }
+
 Scene GenerateScene(int obstacles, uint64_t seed) { return Scene(scene::GenerateScene(obstacles, seed)); }
 
 GeneratedScene GenerateSolvable(const GenerateOptions& options,

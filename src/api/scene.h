@@ -85,6 +85,9 @@ void RenderScene(const Scene& scene, const std::string& out, const std::string& 
 // A random valid cluttered scene of `obstacles` obstacles, deterministic in `seed`.
 Scene GenerateScene(int obstacles, uint64_t seed);
 
+// The deepest optimum `scene generate --level` lays out.
+int MaxGeneratedLevel();
+
 // What `scene generate --level` asks: a layout whose unique optimum has a level.
 struct GenerateOptions {
   int obstacles = 8;     // N

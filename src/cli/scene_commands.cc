@@ -115,7 +115,8 @@ CLI::App* AddSceneCommands(CLI::App& app, int* code) {
   gen->add_option("--seed", a->seed, "random seed")->required();
   gen->add_option("-o,--out", a->out, "output YAML file (default stdout)");
   CLI::Option* level = gen->add_option(
-      "--level", a->level, "a scene whose unique optimum has this level, checked with the motion layer (1..7)");
+      "--level", a->level, "a scene whose unique optimum has this level, checked with the motion layer (1.." +
+                              std::to_string(api::MaxGeneratedLevel()) + ")");
   gen->add_flag("--physics", a->physics, "with --level: check every move in MuJoCo too")->needs(level);
   gen->add_flag("--meshes", a->meshes,
                 "with --level: about half the cylinders made household meshes from assets/ (a can, a scanned can, a bottle)")

@@ -22,9 +22,9 @@ SceneSpec GenerateScene(int obstacles, uint64_t seed);
 // a layout that does not fit.
 SceneSpec GenerateChainScene(int obstacles, int level, uint64_t seed);
 
-// The deepest chain the ring holds: a longer one runs past where the arm reaches unturned, and
-// leaves no room for the slots.
-constexpr int kMaxChainLevel = 7;
+// The deepest chain the ring holds with room for the slots past it (its objects reach the slots
+// round the base: a carry turning far goes on an arc about the base axis).
+constexpr int kMaxChainLevel = 9;
 // The most obstacles a chain layout takes (the scene loader's limit).
 constexpr int kMaxChainObstacles = 60;
 // How far round the packed rows go (bearing from the arm's front, rad), on the left and on the

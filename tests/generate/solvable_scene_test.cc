@@ -48,7 +48,7 @@ TEST(ChainLayout, LoadsBackWithShuffledNamesAndIsDeterministic) {
 
 TEST(ChainLayout, RefusesLevelsAndCountsItCannotLayOut) {
   EXPECT_THROW(scene::GenerateChainScene(5, 0, 1), InputError);
-  EXPECT_THROW(scene::GenerateChainScene(9, 8, 1), InputError);   // deeper than the ring holds
+  EXPECT_THROW(scene::GenerateChainScene(11, 10, 1), InputError);  // deeper than the ring holds
   EXPECT_THROW(scene::GenerateChainScene(3, 6, 1), InputError);   // a chain of 5 needs 5
   EXPECT_THROW(scene::GenerateChainScene(61, 4, 1), InputError);  // the loader's limit
   SolvableOptions o;
