@@ -5,7 +5,7 @@ plans each with the blocker-guided search, on the kinematic layer and (with --ph
 lazy proof, and prints per table and per size the oracle calls, wall time and peak memory of
 the plan ("found": a sequence; "proven": its level, or that none exists, certified). With --csv and --plot, writes the rows and a plot of calls, seconds and MB by size.
 
-Usage: bench_scale.py [--sizes 15,25,40,60] [--seeds 1,2,3] [--level 6] [--physics]
+Usage: bench_scale.py [--sizes 15,25,40,60] [--seeds 1,2,3] [--level 6] [--physics] [--time-limit 300]
                       [--qtree build/qtree] [--dir DIR] [--csv FILE] [--plot FILE.png]
 Progress on stderr, the table on stdout. Exit codes: 0 done, 2 bad input.
 """
@@ -40,12 +40,15 @@ def main():
     ap.add_argument("--qtree", default=os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "build", "qtree"))
     ap.add_argument("--dir", default="scale_tables", help="where the generated tables are written (reused)")
     ap.add_argument("--max-draws", type=int, default=10)
+    ap.add_argument("--time-limit", type=float, default=300.0, help="seconds a plan may take (qtree plan --time-limit)")
     ap.add_argument("--csv")
     ap.add_argument("--plot")
     a = ap.parse_args()
     sizes, seeds = numbers(a.sizes, "sizes"), numbers(a.seeds, "seeds")
     if not os.access(a.qtree, os.X_OK):
         fail(f"--qtree: {a.qtree} is not an executable")
+    if not a.time_limit > 0:
+        fail(f"--time-limit: expected a positive number of seconds, got {a.time_limit}")
     os.makedirs(a.dir, exist_ok=True)
     modes = ["kinematic"] + (["physics"] if a.physics else [])
     rows = []
@@ -61,7 +64,8 @@ def main():
                     print(f"bench_scale: no table of {n} at level {a.level} for seed {seed} ({wall:.1f} s)", file=sys.stderr)
                     continue
             for mode in modes:
-                command = [a.qtree, "plan", table, "--json", "--quiet"] + (["--kinematic"] if mode == "kinematic" else [])
+                command = [a.qtree, "plan", table, "--json", "--quiet", "--time-limit", str(a.time_limit)] + (
+                    ["--kinematic"] if mode == "kinematic" else [])
                 code, out, wall, mb = run_child(command)
                 try:
                     j = json.loads(out)
@@ -74,7 +78,8 @@ def main():
                        "seconds": round(wall, 2), "peak_mb": round(mb, 1)}
                 rows.append(row)
                 print(f"bench_scale: n={n} seed={seed} {mode}: level {row['level']}, {row['calls']} calls, "
-                      f"{wall:.1f} s, {mb:.0f} MB, {row['method'] or 'unproven'}", file=sys.stderr)
+                      f"{wall:.1f} s, {mb:.0f} MB, {row['method'] or ('stopped by the time limit' if code == 3 else 'unproven')}",
+                      file=sys.stderr)
     print(f"{'obstacles':>9} {'mode':>9} {'tables':>6} {'found':>5} {'proven':>6} {'calls':>12} {'seconds':>14} {'peak MB':>14}")
     for n in sizes:
         for mode in modes:

@@ -18,6 +18,7 @@ def run(*args, cwd=None):
 
 def test_bad_options_are_refused_with_exit_2(tmp_path):
     assert_refused(run("--sizes", "4,x"), "--sizes: expected integers separated by commas, got '4,x'")
+    assert_refused(run("--time-limit", "0"), "--time-limit: expected a positive number of seconds, got 0.0")
     assert_refuses_a_missing_qtree(TOOL, tmp_path)
 
 
