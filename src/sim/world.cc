@@ -14,12 +14,14 @@ namespace qtree::sim {
 
 namespace {
 
-// mjData's stack (mjtNum): MuJoCo 2.2 sizes it by default as 5 (njmax + nv)^2, 233 MB a world
-// at 60 obstacles. What a step takes is about 4 rows x dofs of the constraints in use (measured:
-// 0.96 M at 627 rows of 2030, 379 dofs): 6 njmax nv + 4 nv^2 keeps 1.5 times that at a full
-// constraint buffer, never above MuJoCo's own size.
+// mjData's stack (mjtNum), where MuJoCo 2.2 puts a step's constraint arrays: by default
+// 5 (njmax + nv)^2, 233 MB a world at 60 obstacles. A step takes the constraint rows in use
+// squared (efc_AR) and a few rows x dofs and dofs squared: measured 0.96 M at 627 rows of 2030
+// and 379 dofs, where njmax^2 + 4 njmax nv + 4 nv^2 (taken at a full constraint buffer) gives
+// 7.8 M. Never above MuJoCo's own size.
 int StackSize(const mjModel* m) {
-  const long long want = 6LL * m->njmax * m->nv + 4LL * m->nv * m->nv + 1000;
+  const long long rows = m->njmax, dofs = m->nv;
+  const long long want = rows * rows + 4 * rows * dofs + 4 * dofs * dofs + 20 * rows + 1000;
   return static_cast<int>(std::min<long long>(m->nstack, want));
 }
 

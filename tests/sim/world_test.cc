@@ -207,12 +207,12 @@ TEST(World, ADenseTableOfSixtyObstaclesSettlesWithoutABufferWarning) {
       EXPECT_LT(o.tilt * 180.0 / M_PI, 3.0) << o.name;
       EXPECT_LT(o.moved, 0.005) << o.name;
     }
-    // the stack is sized by what a step takes: a fifth of MuJoCo's own 5 (njmax + nv)^2 at 60
-    // obstacles, and every object resting on the table takes less than half of it
+    // the stack is sized by what a step takes: about a quarter of MuJoCo's own 5 (njmax + nv)^2
+    // from 45 obstacles, and every object resting on the table takes less than a third of it
     const mjModel* m = world.model();
     const double own = 5.0 * (m->njmax + m->nv) * (m->njmax + m->nv);
-    EXPECT_LT(m->nstack, (n >= 45 ? 0.3 : 1.0) * own) << n;
-    EXPECT_LT(world.data()->maxuse_stack, m->nstack / 2) << n;
+    EXPECT_LT(m->nstack, (n >= 45 ? 0.35 : 1.0) * own) << n;
+    EXPECT_LT(world.data()->maxuse_stack, m->nstack / 3) << n;
   }
 }
 
