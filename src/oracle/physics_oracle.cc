@@ -42,13 +42,13 @@ PhysicsOracle::PhysicsOracle(const scene::SceneSpec& scene, motion::RelocationOp
     : scene_(scene), options_(options), threads_(std::max(1, threads)) {
   workers_.push_back(MakeWorker());
   after_[""] = Kept{workers_.front().world->Save(), 0};
-  // a snapshot is mjData's main buffer (1.6 MB for a 10-obstacle scene, more where the
-  // scene's contacts need larger buffers) and the state vectors, only the vectors on the
-  // kinematic layer (nothing steps the physics after a prefix there); a quarter of the memory
-  // limit holds them (1 GB without a limit)
+  // a snapshot is mjData's main buffer (its constraint arrays grow with njmax squared: 3.8 MB
+  // for scenario 1, 7.9 MB for scenario 3, 69 MB at 60 obstacles) and the state vectors, only
+  // the vectors on the kinematic layer (nothing steps the physics after a prefix there); a
+  // quarter of the memory limit holds them (1 GB without a limit)
   const mjModel* m = workers_.front().world->model();
   snapshot_bytes_ = sizeof(mjtNum) * static_cast<size_t>(3 * m->nv + m->nq + 6 * m->nbody + m->nu + m->na + 7 * m->nmocap);
-  if (options_.physics) snapshot_bytes_ += static_cast<size_t>(m->nbuffer) + sizeof(mjData);
+  if (options_.physics) snapshot_bytes_ += static_cast<size_t>(workers_.front().world->data()->nbuffer) + sizeof(mjData);
   snapshot_budget_ = MemoryLimit() > 0.0 ? static_cast<size_t>(MemoryLimit() * 1024.0 * 1024.0 / 4.0)
                                          : (size_t{1} << 30);
   // everything the answers depend on: the model composed from the scene (every object, slot

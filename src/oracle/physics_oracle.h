@@ -62,6 +62,8 @@ class PhysicsOracle : public taskplan::FeasibilityOracle {
   // Bytes of prefix states kept (default: a quarter of the memory limit, 1 GB without one);
   // fewer only costs relocations run again, never a different answer.
   void set_snapshot_budget(size_t bytes) { snapshot_budget_ = bytes; }
+  // One kept prefix state's size (B): with physics, mjData's main buffer is most of it.
+  size_t snapshot_bytes() const { return snapshot_bytes_; }
 
  protected:
   // The motion records go into the cache file too (with the answers they belong to).

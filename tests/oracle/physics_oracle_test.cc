@@ -211,6 +211,19 @@ TEST(PhysicsOracle, PrefixStatesAreReused) {
   EXPECT_EQ(cold.computed_calls(), 3);
 }
 
+// The budget of kept prefix states counts what a state holds: with physics mjData's main buffer
+// (its constraint arrays, njmax squared), which the model's own buffer is not; on the kinematic
+// layer only the state vectors.
+TEST(PhysicsOracle, AKeptStateIsCountedAtItsSize) {
+  const scene::SceneSpec s = Scene("scenario1");
+  PhysicsOracle physics(s, OptionsOf(/*no_physics=*/false));
+  const mjData* d = physics.world().data();
+  EXPECT_GE(physics.snapshot_bytes(), static_cast<size_t>(d->nbuffer));
+  EXPECT_GT(static_cast<size_t>(d->nbuffer), 2 * static_cast<size_t>(physics.world().model()->nbuffer));
+  PhysicsOracle kinematic(s, OptionsOf(/*no_physics=*/true));
+  EXPECT_LT(kinematic.snapshot_bytes(), 100000u);
+}
+
 // With room for no prefix state but the start's, every prefix is relocated again when it is
 // needed, and every answer is the same as with the states kept.
 TEST(PhysicsOracle, ATightSnapshotBudgetReplaysPrefixesToTheSameAnswers) {
