@@ -291,17 +291,22 @@ Eigen::Vector3d SetDownShift(const sim::World& world, const MovePlan& plan, doub
   return shift.norm() <= limit ? shift : Eigen::Vector3d::Zero();
 }
 
-// The carry shifted by `*shift`, when the STPIK check passes it from where the arm is now; else
-// the carry as planned (and *shift zero): a set-down moved toward another object may bring the
-// hand too close to it for the controller to hold the path.
+// The carry shifted by `*shift`, or by half of it, the first that the STPIK check passes from
+// where the arm is now; else the carry as planned (and *shift zero): a set-down moved toward
+// another object may bring the hand too close to it for the controller to hold the path.
 control::CartesianPath CheckedShift(control::Stpik& loop, const sim::World& world, const control::CartesianPath& carry,
                                     Eigen::Vector3d* shift) {
   if (shift->squaredNorm() == 0.0) return carry;
-  control::CartesianPath shifted = Shifted(carry, *shift, true);
   const std::vector<double> now = world.ArmQ();
   sim::ArmVector q0;
   for (int k = 0; k < sim::kArmDof; ++k) q0[k] = now[k];
-  if (control::Check(loop, q0, shifted).ok()) return shifted;
+  for (const double part : {1.0, 0.5}) {
+    control::CartesianPath shifted = Shifted(carry, part * *shift, true);
+    if (control::Check(loop, q0, shifted).ok()) {
+      *shift *= part;
+      return shifted;
+    }
+  }
   shift->setZero();
   return carry;
 }

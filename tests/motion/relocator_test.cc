@@ -12,6 +12,7 @@
 #include "motion/grasp.h"
 #include "motion/workspace_scene.h"
 #include "sim/width_profile.h"
+#include "scene/scene_generator.h"
 #include "scene/scene_loader.h"
 #include "test_util.h"
 
@@ -693,6 +694,24 @@ TEST(Relocator, ASetDownShiftTheCheckRefusesIsNotMade) {
   }
   const std::array<double, 3> t = world.BodyPosition(world.BodyId("target"));
   EXPECT_LT(std::hypot(t[0] - s.target_place[0], t[1] - s.target_place[1]), defaults.place_tolerance);
+}
+
+// Half the shift where the whole is refused by the check: on the generated 40-obstacle level-6
+// table of seed 2, O22 is gripped 2.4 cm off the tool centre after O9, O27 and O32; shifted by
+// all of it, its set-down comes so near O27 in its slot that the check loses the path; carried as
+// planned, it ends 2.5 cm off its place (misplaced); shifted by half, it is placed.
+TEST(Relocator, AHalfShiftIsMadeWhereTheWholeOneIsRefused) {
+  const scene::SceneSpec s = scene::GenerateChainScene(40, 6, 2);
+  sim::World world(s);
+  const RelocationOptions defaults;
+  const Relocator relocator(s, defaults);
+  for (const char* name : {"O9", "O27", "O32", "O22"}) {
+    const Relocation r = relocator.Relocate(world, name, FreeDestinations(world, s, name));
+    ASSERT_TRUE(r.feasible) << name << ": " << StatusName(r.status) << ": " << r.detail;
+    const std::array<double, 3> p = world.BodyPosition(world.BodyId(name));
+    EXPECT_LT(std::hypot(p[0] - r.destination[0], p[1] - r.destination[1]), defaults.place_tolerance) << name;
+    EXPECT_LT(world.BodyTilt(world.BodyId(name)) * 180.0 / M_PI, 3.0) << name;
+  }
 }
 
 // A box is taken square to its sides first, its fingers on two flat faces: a sugar box (3.8 x
