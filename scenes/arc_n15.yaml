@@ -6,8 +6,8 @@
 # optimum (a zone can hold fewer objects than the scene has).
 # Measured with the motion layer, physics on (`qtree scene analyze scenes/arc_n15.yaml`):
 #   unique optimum O7 -> O6 -> O3 -> O5 -> O4 -> target (tree level 6, as in the paper),
-#   1 feasible sequence of xi_t = 3.55e12 (the paper: 20), 81 oracle calls.
-#   Every move held by friction alone (no weld); in the hand at most 3.6 mm, 0.7 deg (slip, turn);
+#   1 feasible sequence of xi_t = 3.55e12 (the paper: 20), 266 oracle calls.
+#   Every move held by friction alone (no weld); in the hand at most 2.7 mm, 0.2 deg (slip, turn);
 #   placed upright within 0.1 deg.
 name: arc_n15
 table:
