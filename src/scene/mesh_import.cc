@@ -201,6 +201,14 @@ bool ImportMesh(const std::string& path, double scale, UpAxis up, ImportedMesh* 
     return false;
   }
   Soup soup = Merge(ai, up, scale);
+  // a coordinate that is not a number passes every comparison below and breaks qhull
+  for (size_t i = 0; i < soup.points.size(); ++i) {
+    const Point& p = soup.points[i];
+    if (!std::isfinite(p[0]) || !std::isfinite(p[1]) || !std::isfinite(p[2])) {
+      *error = "mesh '" + path + "': vertex " + std::to_string(i + 1) + " has a coordinate that is not a finite number";
+      return false;
+    }
+  }
   // the extents first: a unit mistake is the likeliest problem, and its hint the most useful
   Point lo = {std::numeric_limits<double>::max(), std::numeric_limits<double>::max(), std::numeric_limits<double>::max()};
   Point hi = {-lo[0], -lo[1], -lo[2]};

@@ -5,6 +5,8 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstring>
+#include <limits>
 #include <regex>
 
 #include "common/error.h"
@@ -375,6 +377,19 @@ TEST(MeshImport, RefusesAFlatMeshAndHintsAtMillimetres) {
   EXPECT_NEAR(m.height, 0.1, 1e-6);
   const std::string two = WriteFile(dir + "/two.obj", "v 0 0 0\nv 0.1 0 0\nv 0 0.1 0\nf 1 2 3\n");
   EXPECT_FALSE(ImportMesh(two, 1.0, UpAxis::kZ, &m, &error));
+}
+
+// A binary STL whose one vertex is not a number (found by the mesh fuzzer: it passed the extents
+// and crashed qhull) is refused with a sentence naming the vertex.
+TEST(MeshImport, RefusesAVertexThatIsNotANumber) {
+  const std::string dir = TempDir("nanmesh");
+  std::string stl = BoxStl();
+  const float nan = std::numeric_limits<float>::quiet_NaN();
+  std::memcpy(&stl[80 + 4 + 12 + 4], &nan, 4);  // the first triangle's first vertex, its y
+  ImportedMesh m;
+  std::string error;
+  EXPECT_FALSE(ImportMesh(WriteFile(dir + "/nan.stl", stl), 1.0, UpAxis::kZ, &m, &error));
+  EXPECT_NE(error.find("has a coordinate that is not a finite number"), std::string::npos) << error;
 }
 
 TEST(MeshImport, AFileWithYUpStandsOnZ) {
