@@ -178,8 +178,9 @@ StageResult<ToolPaths> PhysicalStages::PlanApproach(const GraspCandidate& g) {
 }
 
 PlanResult PhysicalStages::ArcCarry(const ToolState& start, const ToolState& goal, const HandVolume& carrying) const {
-  // a carry that turns far about the base: up to the safe height, then round the base axis at
-  // a radius going from the start's to the goal's, the hand's heading turning with the bearing
+  // a carry that turns far about the base: up above every other object, then round the base
+  // axis at a radius going from the start's to the goal's, the hand's heading turning with the
+  // bearing, then down to the goal
   PlanResult out;
   const double bx = scene_.robot_xy[0], by = scene_.robot_xy[1];
   const double b0 = std::atan2(start.p.y() - by, start.p.x() - bx), b1 = std::atan2(goal.p.y() - by, goal.p.x() - bx);
@@ -251,7 +252,9 @@ StageResult<ToolPaths> PhysicalStages::PlanCarry(const GraspCandidate& g, const 
     }
   }
   const PlanResult carry = around ? ArcCarry(start, above_place, carrying) : without_object_.Plan(start, above_place, carrying);
-  if (around && carry.status != PlanStatus::kOk) return StageResult<ToolPaths>::Refused({RelocationStatus::kNoPath, Stage::kPlanning, "no arc round the base", {}});
+  if (around && carry.status != PlanStatus::kOk) {
+    return StageResult<ToolPaths>::Refused({RelocationStatus::kNoPath, Stage::kPlanning, "no arc round the base", {}});
+  }
   if (carry.status != PlanStatus::kOk || !without_object_.SegmentValid(above_place, place, carrying)) {
     Refusal r{RelocationStatus::kNoPath, Stage::kPlanning,
               std::string("no collision-free carry (") + PlanStatusName(carry.status) + ")", {}};

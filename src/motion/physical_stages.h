@@ -44,10 +44,10 @@ class PhysicalStages : public RelocationStages {
 
  private:
   // The hand carrying the object taken by `grasp`.
-  // The carry as an arc about the base when it turns beyond options.arc_carry_beyond (status
-  // kNoPath when it turns less or a segment is not clear).
   // The carry and retreat: planned by OMPL, or (`around`) on ArcCarry's arc.
   StageResult<ToolPaths> PlanCarry(const GraspCandidate& grasp, const Destination& destination, bool around);
+  // The carry as an arc about the base when it turns beyond options.arc_carry_beyond (status
+  // kNoPath when it turns less or a segment is not clear).
   PlanResult ArcCarry(const ToolState& start, const ToolState& goal, const HandVolume& carrying) const;
   HandVolume Carrying(const GraspCandidate& grasp) const;
   // The height transfers run at (z).

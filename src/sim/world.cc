@@ -16,9 +16,9 @@ namespace {
 
 // mjData's stack (mjtNum), a step's scratch (the constraint arrays themselves live in the main
 // buffer): by default 5 (njmax + nv)^2, 233 MB a world at 60 obstacles. Measured: 0.96 M at 627
-// constraint rows of 2030 and 379 dofs. Sized as if it grew with the rows squared up to a full
-// constraint buffer: njmax^2 + 4 njmax nv + 4 nv^2, 7.8 M there (twice what the rows in use
-// squared and rows x dofs came to in the measurement). Never above MuJoCo's own size.
+// constraint rows of 2030 and 379 dofs, about rows^2 + 2 rows dofs + dofs^2 there. Sized for a
+// full constraint buffer with room to spare: njmax^2 + 4 njmax nv + 4 nv^2, 7.8 M at 60
+// obstacles (62 MB). Never above MuJoCo's own size.
 int StackSize(const mjModel* m) {
   const long long rows = m->njmax, dofs = m->nv;
   const long long want = rows * rows + 4 * rows * dofs + 4 * dofs * dofs + 20 * rows + 1000;
