@@ -298,8 +298,7 @@ control::CartesianPath CheckedShift(control::Stpik& loop, const sim::World& worl
                                     Eigen::Vector3d* shift) {
   if (shift->squaredNorm() == 0.0) return carry;
   const std::vector<double> now = world.ArmQ();
-  sim::ArmVector q0;
-  for (int k = 0; k < sim::kArmDof; ++k) q0[k] = now[k];
+  const sim::ArmVector q0 = Eigen::Map<const sim::ArmVector>(now.data());
   for (const double part : {1.0, 0.5}) {
     control::CartesianPath shifted = Shifted(carry, part * *shift, true);
     if (control::Check(loop, q0, shifted).ok()) {

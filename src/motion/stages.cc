@@ -87,6 +87,24 @@ bool GripFailure(RelocationStatus s) {
          s == RelocationStatus::kMisplaced;
 }
 
+// The carry to `d` planned and checked, or (when refused) the one round the base; nullopt when
+// neither passes. Only the first carry's refusal is added to *seen: it says why the place failed.
+std::optional<CheckedMove> PlanAndCheckTransfer(RelocationStages& stages, const GraspCandidate& g,
+                                                const CheckedMove& approach, const Destination& d,
+                                                RelocationTiming* timing, Refusals* seen) {
+  const StageResult<ToolPaths> carry = Timed(&timing->planning, [&] { return stages.PlanTransfer(g, d); });
+  if (carry.ok()) {
+    StageResult<CheckedMove> checked = Timed(&timing->check, [&] { return stages.CheckTransfer(approach, *carry.value, d); });
+    if (checked.ok()) return std::move(checked.value);
+    seen->Add(checked.refusal);
+  } else {
+    seen->Add(carry.refusal);
+  }
+  const std::optional<ToolPaths> around = Timed(&timing->planning, [&] { return stages.PlanTransferAround(g, d); });
+  if (!around) return std::nullopt;
+  return Timed(&timing->check, [&] { return stages.CheckTransfer(approach, *around, d); }).value;
+}
+
 }  // namespace
 
 Relocation SearchRelocation(RelocationStages& stages, const std::vector<Destination>& destinations,
@@ -127,22 +145,8 @@ Relocation SearchRelocation(RelocationStages& stages, const std::vector<Destinat
       continue;
     }
     for (const Destination& d : destinations) {
-      const StageResult<ToolPaths> carry = Timed(&timing.planning, [&] { return stages.PlanTransfer(g, d); });
-      std::optional<StageResult<CheckedMove>> transfer;
-      if (!carry.ok()) {
-        seen.Add(carry.refusal);
-      } else {
-        transfer = Timed(&timing.check, [&] { return stages.CheckTransfer(*approach.value, *carry.value, d); });
-        if (!transfer->ok()) seen.Add(transfer->refusal);
-      }
-      if (!transfer || !transfer->ok()) {
-        // round the base on an arc instead; its refusal is not reported (the first carry's says
-        // why the place failed)
-        const std::optional<ToolPaths> around = Timed(&timing.planning, [&] { return stages.PlanTransferAround(g, d); });
-        if (!around) continue;
-        transfer = Timed(&timing.check, [&] { return stages.CheckTransfer(*approach.value, *around, d); });
-        if (!transfer->ok()) continue;
-      }
+      const std::optional<CheckedMove> transfer = PlanAndCheckTransfer(stages, g, *approach.value, d, &timing, &seen);
+      if (!transfer) continue;
       Relocation done;
       done.feasible = true;
       done.status = RelocationStatus::kFeasible;
@@ -156,7 +160,7 @@ Relocation SearchRelocation(RelocationStages& stages, const std::vector<Destinat
       if (executions >= limits.physics_attempts) return answer(Refused(seen, settled));
       ++executions;
       const std::optional<Refusal> failed = Timed(&timing.physics, [&] {
-        return stages.Execute(g, *approach.value, *transfer->value, d, &done.trajectory);
+        return stages.Execute(g, *approach.value, *transfer, d, &done.trajectory);
       });
       if (!failed) {
         done.detail = "relocated";

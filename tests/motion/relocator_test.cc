@@ -678,6 +678,20 @@ TEST(Relocator, TheSetDownMovesByWhereTheObjectSitsInTheHand) {
   EXPECT_LT(world.BodyTilt(world.BodyId("B")) * 180.0 / M_PI, 3.0);
 }
 
+// Relocates `names` in turn with physics and the default options, each to its first free place:
+// every move feasible, the object within the place tolerance of its destination and upright.
+void RelocateInTurnAndPlace(const scene::SceneSpec& s, const std::vector<std::string>& names, sim::World* world) {
+  const RelocationOptions defaults;
+  const Relocator relocator(s, defaults);
+  for (const std::string& name : names) {
+    const Relocation r = relocator.Relocate(*world, name, FreeDestinations(*world, s, name));
+    ASSERT_TRUE(r.feasible) << name << ": " << StatusName(r.status) << ": " << r.detail;
+    const std::array<double, 3> p = world->BodyPosition(world->BodyId(name));
+    EXPECT_LT(std::hypot(p[0] - r.destination[0], p[1] - r.destination[1]), defaults.place_tolerance) << name;
+    EXPECT_LT(world->BodyTilt(world->BodyId(name)) * 180.0 / M_PI, 3.0) << name;
+  }
+}
+
 // A set-down shift the STPIK check refuses is not made: arc_n10's target, gripped 1.8 cm off the
 // tool centre, would be set down that much nearer O6, already in its slot 17 cm from p_t,f, and
 // the controller lost the carry there (finger 3 held off O6); carried as planned, it is placed.
@@ -685,13 +699,7 @@ TEST(Relocator, ASetDownShiftTheCheckRefusesIsNotMade) {
   const scene::SceneSpec s = scene::LoadScene(DataPath("scenes/arc_n10.yaml"));
   sim::World world(s);
   const RelocationOptions defaults;
-  const Relocator relocator(s, defaults);
-  for (const char* name : {"O6", "O3", "O5", "O4", "target"}) {
-    const Relocation r = relocator.Relocate(world, name, FreeDestinations(world, s, name));
-    ASSERT_TRUE(r.feasible) << name << ": " << StatusName(r.status) << ": " << r.detail;
-    const std::array<double, 3> p = world.BodyPosition(world.BodyId(name));
-    EXPECT_LT(std::hypot(p[0] - r.destination[0], p[1] - r.destination[1]), defaults.place_tolerance) << name;
-  }
+  RelocateInTurnAndPlace(s, {"O6", "O3", "O5", "O4", "target"}, &world);
   const std::array<double, 3> t = world.BodyPosition(world.BodyId("target"));
   EXPECT_LT(std::hypot(t[0] - s.target_place[0], t[1] - s.target_place[1]), defaults.place_tolerance);
 }
@@ -703,15 +711,7 @@ TEST(Relocator, ASetDownShiftTheCheckRefusesIsNotMade) {
 TEST(Relocator, AHalfShiftIsMadeWhereTheWholeOneIsRefused) {
   const scene::SceneSpec s = scene::GenerateChainScene(40, 6, 2);
   sim::World world(s);
-  const RelocationOptions defaults;
-  const Relocator relocator(s, defaults);
-  for (const char* name : {"O9", "O27", "O32", "O22"}) {
-    const Relocation r = relocator.Relocate(world, name, FreeDestinations(world, s, name));
-    ASSERT_TRUE(r.feasible) << name << ": " << StatusName(r.status) << ": " << r.detail;
-    const std::array<double, 3> p = world.BodyPosition(world.BodyId(name));
-    EXPECT_LT(std::hypot(p[0] - r.destination[0], p[1] - r.destination[1]), defaults.place_tolerance) << name;
-    EXPECT_LT(world.BodyTilt(world.BodyId(name)) * 180.0 / M_PI, 3.0) << name;
-  }
+  RelocateInTurnAndPlace(s, {"O9", "O27", "O32", "O22"}, &world);
 }
 
 // A box is taken square to its sides first, its fingers on two flat faces: a sugar box (3.8 x
