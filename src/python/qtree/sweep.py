@@ -25,8 +25,10 @@ import argparse
 import hashlib
 import json
 import os
+import socket
 import sys
 import tempfile
+import time
 
 import yaml
 
@@ -117,8 +119,10 @@ def run_shard(shard):
     options = dict(shard["options"])
     options.update(runs=shard["runs"], first_seed=shard["first_seed"], policies=[shard["policy"]], quiet=True,
                    threads=1)
+    start = time.perf_counter()
     result = qtree.bench(_problem(shard["problem"]), **options)
-    return {"shard": shard, "csv": result.csv(), "build": qtree.build_info()}
+    return {"shard": shard, "csv": result.csv(), "build": qtree.build_info(),
+            "seconds": round(time.perf_counter() - start, 3), "worker": f"{socket.gethostname()}:{os.getpid()}"}
 
 
 def _write(path, data):
@@ -155,6 +159,7 @@ def run(spec, client, out, progress=sys.stderr):
     print(f"sweep: {len(results)} shards done before, {len(todo)} to run", file=progress)
     failures = []
     total = len(results) + len(todo)
+    start, busy, workers = time.perf_counter(), 0.0, set()
     futures = {client.submit(run_shard, s, pure=False, key="qtree-shard-" + shard_id(s)): s for s in todo}
     for future in as_completed(futures):
         shard = futures[future]
@@ -168,7 +173,12 @@ def run(spec, client, out, progress=sys.stderr):
             continue
         _write(os.path.join(out, sid + ".json"), data)
         results[sid] = data
+        busy += data["seconds"]
+        workers.add(data["worker"])
         print(f"sweep: shard {sid} done ({len(results)} of {total})", file=progress, flush=True)
+    if todo:
+        print(f"sweep: {len(todo)} shards in {time.perf_counter() - start:.1f} s on {len(workers)} workers, "
+              f"{busy:.1f} s of runs", file=progress)
     tables = {}
     order = {p: i for i, p in enumerate(["rnd", "lrnd", "hlrnd", "heg", "bheg", "search"])}
     for problem in spec["problems"]:
