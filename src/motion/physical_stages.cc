@@ -279,7 +279,8 @@ CheckedPhase PhysicalStages::CheckPhase(const sim::ArmVector& q0, const Eigen::V
                                          {options_.careful_linear_speed, options_.careful_angular_speed}};
   return CheckAtSpeeds(
       speeds, [&](const ToolSpeed& s) { return PathThrough(p0, R0, states, s); },
-      [&](const control::CartesianPath& path) { return control::Check(stpik_, q0, path); });
+      [&](const control::CartesianPath& path) { return control::Check(stpik_, q0, path); }, stpik_.options(),
+      options_.fast_timing_error_share);
 }
 
 StageResult<CheckedMove> PhysicalStages::CheckPhases(const sim::ArmVector& q0, const ToolPaths& paths,

@@ -37,6 +37,11 @@ struct RelocationOptions {
   // controller's (stpik.rate, 500 Hz). At 250 Hz a joint at full speed moves 3.4 mrad a step,
   // about 2.5 mm at the tool, against 30 mm clearance thresholds.
   double check_rate = 250.0;
+  // A brisk or plain timing is taken only if the check's tool stays within this share of the
+  // along-path tolerances (30 mm, 10 deg): where a joint runs at its speed limit the tool falls
+  // behind its path, in the check and a little more in the physics loop (a 40-object table: 29.3
+  // mm in the check, 30 mm in physics). The careful timing keeps the full tolerances.
+  double fast_timing_error_share = 0.5;
   double safe_height = 0.24;     // transfers run this high above the table (m)
   // An object whose pre-grasp bearing (from the base axis) is farther than this from the
   // tool's at home is approached from home turned about the base axis (joint 1, continuous)

@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <optional>
 
 namespace qtree::motion {
@@ -194,14 +195,22 @@ control::CartesianPath PathThrough(const Eigen::Vector3d& p0, const Eigen::Matri
 
 CheckedPhase CheckAtSpeeds(const std::vector<ToolSpeed>& speeds,
                            const std::function<control::CartesianPath(const ToolSpeed&)>& timed,
-                           const std::function<control::TrackResult(const control::CartesianPath&)>& check) {
+                           const std::function<control::TrackResult(const control::CartesianPath&)>& check,
+                           const control::StpikOptions& o, double share) {
   CheckedPhase phase;
-  for (const ToolSpeed& s : speeds) {
-    phase.path = timed(s);
+  std::optional<CheckedPhase> passed;  // the first timing that passed, kept if no later one does
+  for (size_t i = 0; i < speeds.size(); ++i) {
+    phase.path = timed(speeds[i]);
     phase.check = check(phase.path);
-    if (phase.check.ok()) break;
+    if (!phase.check.ok()) continue;
+    const bool last = i + 1 == speeds.size();
+    if (last || (phase.check.max_position_error <= share * o.path_position_tolerance &&
+                 phase.check.max_orientation_error <= share * o.path_orientation_tolerance * M_PI / 180.0)) {
+      return phase;
+    }
+    if (!passed) passed = phase;
   }
-  return phase;
+  return passed ? *passed : phase;
 }
 
 RelocationStatus StatusOf(control::TrackStatus s) {

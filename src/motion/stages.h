@@ -118,11 +118,14 @@ struct ToolSpeed {
 control::CartesianPath PathThrough(const Eigen::Vector3d& p0, const Eigen::Matrix3d& R0,
                                    const std::vector<ToolState>& states, const ToolSpeed& speed);
 
-// Times a phase at each speed in turn (brisk first) and checks it, until the check passes;
+// Times a phase at each speed in turn (brisk first) and checks it, until the check passes; a
+// timing before the last is taken at once only if the tool kept within `share` of the
+// along-path tolerances of `o`, else it is kept in case no slower one passes. When none passes,
 // the last one tried is returned (its failure is the one to report).
 CheckedPhase CheckAtSpeeds(const std::vector<ToolSpeed>& speeds,
                            const std::function<control::CartesianPath(const ToolSpeed&)>& timed,
-                           const std::function<control::TrackResult(const control::CartesianPath&)>& check);
+                           const std::function<control::TrackResult(const control::CartesianPath&)>& check,
+                           const control::StpikOptions& o, double share);
 
 // The relocation status of a controller failure.
 RelocationStatus StatusOf(control::TrackStatus status);

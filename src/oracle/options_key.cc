@@ -14,7 +14,7 @@ static_assert(sizeof(motion::GraspOptions) == 56, "write the new GraspOptions fi
 static_assert(sizeof(motion::HandVolume) == 80, "write the new HandVolume field into the key");
 static_assert(sizeof(motion::PlannerOptions) == 88, "write the new PlannerOptions field into the key");
 static_assert(sizeof(control::StpikOptions) == 168, "write the new StpikOptions field into the key");
-static_assert(sizeof(motion::RelocationOptions) == 664, "write the new RelocationOptions field into the key");
+static_assert(sizeof(motion::RelocationOptions) == 672, "write the new RelocationOptions field into the key");
 
 ordered_json Of(const motion::GraspOptions& o) {
   return {{"headings", o.headings}, {"max_off_bearing", o.max_off_bearing}, {"standoff", o.standoff},
@@ -64,6 +64,7 @@ std::string SerializeOptions(const motion::RelocationOptions& o) {
   j["careful_angular_speed"] = o.careful_angular_speed;
   j["homing_speed"] = o.homing_speed;
   j["check_rate"] = o.check_rate;
+  j["fast_timing_error_share"] = o.fast_timing_error_share;
   j["safe_height"] = o.safe_height;
   j["turn_beyond"] = o.turn_beyond;
   j["near_place"] = o.near_place;

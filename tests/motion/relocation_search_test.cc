@@ -277,24 +277,55 @@ TEST(CheckAtSpeeds, ABriskFailureIsRetimedCarefully) {
   // 0.4 m at 0.2 m/s mean: 1.875 * 2 s = 3.75 s; at 0.1 m/s: 7.5 s
   int calls = 0;
   const CheckedPhase careful = CheckAtSpeeds(
-      speeds, timed, [&](const control::CartesianPath& p) { return PassesAtLeast(p, 5.0, &calls); });
+      speeds, timed, [&](const control::CartesianPath& p) { return PassesAtLeast(p, 5.0, &calls); }, {}, 0.5);
   EXPECT_TRUE(careful.check.ok());
   EXPECT_EQ(calls, 2);
   EXPECT_NEAR(careful.path.duration(), 7.5, 1e-9);
 
   calls = 0;
   const CheckedPhase brisk = CheckAtSpeeds(
-      speeds, timed, [&](const control::CartesianPath& p) { return PassesAtLeast(p, 1.0, &calls); });
+      speeds, timed, [&](const control::CartesianPath& p) { return PassesAtLeast(p, 1.0, &calls); }, {}, 0.5);
   EXPECT_TRUE(brisk.check.ok());
   EXPECT_EQ(calls, 1);
   EXPECT_NEAR(brisk.path.duration(), 3.75, 1e-9);
 
   calls = 0;
   const CheckedPhase neither = CheckAtSpeeds(
-      speeds, timed, [&](const control::CartesianPath& p) { return PassesAtLeast(p, 10.0, &calls); });
+      speeds, timed, [&](const control::CartesianPath& p) { return PassesAtLeast(p, 10.0, &calls); }, {}, 0.5);
   EXPECT_FALSE(neither.check.ok());  // the careful timing's failure is the one kept
   EXPECT_EQ(calls, 2);
   EXPECT_NEAR(neither.path.duration(), 7.5, 1e-9);
+}
+
+// A check that passes every path, the brisk one with the tool `brisk_error` (m) off its path,
+// the careful one on it; it fails the careful one when `careful_fails`.
+control::TrackResult PassesOff(const control::CartesianPath& path, double brisk_error, bool careful_fails) {
+  control::TrackResult r;
+  const bool brisk = path.duration() < 5.0;
+  r.status = !brisk && careful_fails ? control::TrackStatus::kTrackingError : control::TrackStatus::kOk;
+  r.max_position_error = brisk ? brisk_error : 0.001;
+  return r;
+}
+
+TEST(CheckAtSpeeds, ABriskTimingFarOffItsPathIsRetimedAndKeptIfNothingSlowerPasses) {
+  const std::vector<ToolState> states = {{Eigen::Vector3d(0.4, 0, 0), 0.0}};
+  const Eigen::Matrix3d R0 = SideGraspRotation(0.0);
+  const std::vector<ToolSpeed> speeds = {{0.2, 0.3}, {0.1, 0.2}};
+  auto timed = [&](const ToolSpeed& s) { return PathThrough(Eigen::Vector3d::Zero(), R0, states, s); };
+  control::StpikOptions o;
+  o.path_position_tolerance = 0.03;
+  auto with = [&](double error, bool careful_fails) {
+    return CheckAtSpeeds(speeds, timed, [&](const control::CartesianPath& p) { return PassesOff(p, error, careful_fails); },
+                         o, 0.5);
+  };
+  EXPECT_NEAR(with(0.014, false).path.duration(), 3.75, 1e-9);  // within half the 30 mm: brisk
+  const CheckedPhase retimed = with(0.029, false);                // a joint at its limit: 29 mm
+  EXPECT_TRUE(retimed.check.ok());
+  EXPECT_NEAR(retimed.path.duration(), 7.5, 1e-9);
+  const CheckedPhase kept = with(0.029, true);  // the careful timing fails: the brisk one stands
+  EXPECT_TRUE(kept.check.ok());
+  EXPECT_NEAR(kept.path.duration(), 3.75, 1e-9);
+  EXPECT_DOUBLE_EQ(kept.check.max_position_error, 0.029);
 }
 
 TEST(MinimalSets, DropsSupersetsAndDuplicates) {
