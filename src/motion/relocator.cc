@@ -1,6 +1,7 @@
 // Relocating one object: the stages in a simulated world, driven by the search.
 #include "motion/relocator.h"
 
+#include <algorithm>
 #include <cmath>
 
 #include "common/format.h"
@@ -9,12 +10,54 @@
 
 namespace qtree::motion {
 
+namespace {
+
+// The distance from `p` to the segment from `a` to `b` (m).
+double ToSegment(const std::array<double, 2>& p, const std::array<double, 2>& a, const std::array<double, 2>& b) {
+  const double dx = b[0] - a[0], dy = b[1] - a[1];
+  const double len2 = dx * dx + dy * dy;
+  const double t = len2 > 0 ? std::clamp(((p[0] - a[0]) * dx + (p[1] - a[1]) * dy) / len2, 0.0, 1.0) : 0.0;
+  return std::hypot(p[0] - a[0] - t * dx, p[1] - a[1] - t * dy);
+}
+
+// How many ways in a footprint of radius `r` at `slot` closes: for each object still where the
+// scene put it (the target among them) and each heading a side grasp comes from (the bearing
+// from the base, then every 30 deg up to 90 either side), the strip from the object's centre
+// back along the heading, past its footprint by the pre-grasp standoff and the hand's length to
+// the wrist, as wide as the hand's radius beside the footprint.
+int WaysClosed(const std::array<double, 2>& slot, double r, const sim::World& world, const scene::SceneSpec& scene,
+               const std::string& object, const std::set<std::string>& moved) {
+  const GraspOptions grasp;
+  const double reach = grasp.standoff + HandVolume{}.hand_back, half_width = HandVolume{}.hand_radius + r;
+  const double step = 2.0 * M_PI / grasp.headings;
+  int closed = 0;
+  std::vector<const scene::ObjectSpec*> unmoved = {&scene.target};
+  for (const scene::ObjectSpec& o : scene.obstacles) {
+    if (o.name != object && moved.count(o.name) == 0) unmoved.push_back(&o);
+  }
+  for (const scene::ObjectSpec* o : unmoved) {
+    const auto p = world.BodyPosition(world.BodyId(o->name));
+    const std::array<double, 2> at = {p[0], p[1]};
+    const double bearing = std::atan2(at[1] - scene.robot_xy[1], at[0] - scene.robot_xy[0]);
+    const double out = o->FootprintRadius() + reach;
+    for (int k = -grasp.headings / 2; k <= grasp.headings / 2; ++k) {
+      if (std::abs(k * step) > grasp.max_off_bearing + 1e-9) continue;
+      const double yaw = bearing + k * step;
+      const std::array<double, 2> end = {at[0] - out * std::cos(yaw), at[1] - out * std::sin(yaw)};
+      if (ToSegment(slot, at, end) < half_width) ++closed;
+    }
+  }
+  return closed;
+}
+
+}  // namespace
+
 std::vector<std::array<double, 2>> FreeDestinations(const sim::World& world, const scene::SceneSpec& scene,
-                                                    const std::string& object) {
+                                                    const std::string& object, const std::set<std::string>& moved) {
   if (object == scene.target.name) return {scene.target_place};
   const scene::ObjectSpec* spec = scene.Find(object);
   const double r = spec != nullptr ? spec->FootprintRadius() : 0.0;
-  std::vector<std::array<double, 2>> out;
+  std::vector<std::pair<int, std::array<double, 2>>> out;  // (ways closed, slot)
   for (const std::array<double, 2>& slot : scene.zone.slots) {
     bool taken = false;
     for (const scene::ObjectSpec* o : scene.Objects()) {
@@ -22,9 +65,12 @@ std::vector<std::array<double, 2>> FreeDestinations(const sim::World& world, con
       const auto p = world.BodyPosition(world.BodyId(o->name));
       taken = taken || std::hypot(p[0] - slot[0], p[1] - slot[1]) < r + o->FootprintRadius() + kSlotGap;
     }
-    if (!taken) out.push_back(slot);
+    if (!taken) out.push_back({scene.zone.keep_ways ? WaysClosed(slot, r, world, scene, object, moved) : 0, slot});
   }
-  return out;
+  std::stable_sort(out.begin(), out.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
+  std::vector<std::array<double, 2>> slots;
+  for (const auto& [closed, slot] : out) slots.push_back(slot);
+  return slots;
 }
 
 std::map<std::string, std::array<double, 3>> ObjectPositions(const sim::World& world,

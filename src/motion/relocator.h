@@ -47,9 +47,14 @@ class Relocator {
 constexpr double kSlotGap = 0.03;
 
 // Where `object` may go in the world's present state: p_t,f for the target; else the relocation
-// slots that no other object stands on (footprints kSlotGap apart), in the scene's order.
+// slots that no other object stands on (footprints kSlotGap apart), in the scene's order, or
+// with `placement: keep_ways` those that close the fewest ways first: a slot closes the way of
+// an object still where the scene put it (not in `moved`, the target among them) when the
+// object's footprint there crosses the strip the hand comes in by, from that object toward
+// the arm's base (as long as the pre-grasp standoff and the hand, as wide as the hand).
 std::vector<std::array<double, 2>> FreeDestinations(const sim::World& world, const scene::SceneSpec& scene,
-                                                    const std::string& object);
+                                                    const std::string& object,
+                                                    const std::set<std::string>& moved = {});
 
 // Where every object of a scene is, by name.
 std::map<std::string, std::array<double, 3>> ObjectPositions(const sim::World& world,

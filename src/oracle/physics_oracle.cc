@@ -58,6 +58,7 @@ PhysicsOracle::PhysicsOracle(const scene::SceneSpec& scene, motion::RelocationOp
   uint64_t h = Fnv1a(model.xml);
   for (const auto& [name, bytes] : model.files) h = Fnv1a(bytes, Fnv1a(name, h));
   h = Fnv1a(SerializeOptions(options), h);
+  if (scene.zone.keep_ways) h = Fnv1a(std::string("placement: keep_ways"), h);  // the slots' order
   hash_ = "scene:" + Hex(h);
 }
 
@@ -149,8 +150,9 @@ bool PhysicsOracle::Reach(Worker& worker, const taskplan::Sequence& prefix, std:
   world.Restore(start);
   for (size_t i = known; i < prefix.size(); ++i) {
     ++prefix_relocations_;
+    const std::set<std::string> done(prefix.begin(), prefix.begin() + i);
     motion::Relocation r =
-        worker.relocator->Relocate(world, prefix[i], motion::FreeDestinations(world, scene_, prefix[i]));
+        worker.relocator->Relocate(world, prefix[i], motion::FreeDestinations(world, scene_, prefix[i], done));
     if (!r.feasible) {
       *why = prefix[i] + " cannot be relocated after the ones before it (" + motion::StatusName(r.status) + ")";
       return false;
@@ -171,8 +173,8 @@ PhysicsOracle::Outcome PhysicsOracle::Compute(Worker& worker, const taskplan::Se
     return out;
   }
   sim::World& world = *worker.world;
-  out.relocation = worker.relocator->Relocate(world, object, motion::FreeDestinations(world, scene_, object),
-                                              std::set<std::string>(relocated.begin(), relocated.end()));
+  const std::set<std::string> moved(relocated.begin(), relocated.end());
+  out.relocation = worker.relocator->Relocate(world, object, motion::FreeDestinations(world, scene_, object, moved), moved);
   const motion::Relocation& r = out.relocation;
   out.recorded = true;
   out.record.seconds = r.timing.total;

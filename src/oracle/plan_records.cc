@@ -29,7 +29,8 @@ std::vector<motion::MotionRecord> PlanRecords(const scene::SceneSpec& s, const t
   for (size_t k = 0; k < sequence.size(); ++k) {
     ThrowIfInterrupted();
     const std::string& object = sequence[k];
-    motion::Relocation r = relocator.Relocate(world, object, motion::FreeDestinations(world, s, object));
+    const std::set<std::string> done(sequence.begin(), sequence.begin() + k);
+    motion::Relocation r = relocator.Relocate(world, object, motion::FreeDestinations(world, s, object, done));
     if (!r.feasible) {
       throw InputError({InputProblem{plan_label, 0, 0, "the plan is infeasible in " + scene_label + ": step " +
                                                           std::to_string(k + 1) + " (" + object + ") " +

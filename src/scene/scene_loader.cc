@@ -480,6 +480,9 @@ void ReadZone(MapReader& r, ProblemList* problems, SceneSpec* s) {
     } else {
       z.Problem("slots", "missing: give 'slots' (a list of [x, y]) or 'region'");
     }
+    const std::string placement = z.String("placement", "first_come", true);
+    if (placement != "first_come" && placement != "keep_ways") z.Problem("placement", "expected first_come or keep_ways");
+    s->zone.keep_ways = placement == "keep_ways";
     z.Finish();
   }
 }

@@ -77,6 +77,9 @@ struct RelocationZoneSpec {
   std::vector<std::array<double, 2>> slots;  // slots x, y (m), tried in this order
   std::vector<int> slot_lines;               // 1-based line of each slot in the file (0: none)
   int line = 0;                              // 1-based line of relocation_zone in the file
+  // placement: keep_ways (the free slots that close the fewest ways of the objects not yet
+  // moved first) or first_come (the default: the slots in order)
+  bool keep_ways = false;
 };
 
 // A whole scene as loaded and checked.

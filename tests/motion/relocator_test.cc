@@ -368,6 +368,25 @@ INSTANTIATE_TEST_SUITE_P(Bundled, ScenarioChain,
                                            Chain{"scenario3", {"O2", "O5", "O11", "O7", "O14"}}),
                          [](const auto& info) { return std::string(info.param.scene); });
 
+// With placement keep_ways the free slots that cross the way in to an object not yet moved
+// come last (in their order), first_come keeps the scene's order, and a moved object's way
+// no longer counts.
+TEST(FreeDestinations, KeepWaysTriesTheSlotsThatCloseAWayLast) {
+  scene::SceneSpec s = scene::LoadScene(DataPath("scenes/free_test.yaml"));
+  const std::array<double, 2> before_target = {0.50, 0.0};  // between the base and the target (0.78, 0)
+  const std::array<double, 2> before_a = {0.449, 0.275};    // 20 cm from A (0.62, 0.38) toward the base
+  const std::array<double, 2> clear = {0.0, 0.75};          // beside the base
+  s.zone.slots = {before_target, before_a, clear};
+  sim::World world(s);
+  using Slots = std::vector<std::array<double, 2>>;
+  EXPECT_EQ(FreeDestinations(world, s, "B"), (Slots{before_target, before_a, clear}));
+  s.zone.keep_ways = true;
+  EXPECT_EQ(FreeDestinations(world, s, "B"), (Slots{clear, before_target, before_a}));
+  EXPECT_EQ(FreeDestinations(world, s, "B", {"A"}), (Slots{before_a, clear, before_target}));
+  // for A: its own ways are not counted; before_a crosses one of B's (60 deg off its bearing)
+  EXPECT_EQ(FreeDestinations(world, s, "A"), (Slots{clear, before_a, before_target}));
+}
+
 // Free slots: the target goes to p_t,f; a slot with an object on it is skipped; with every slot
 // taken the move is refused as no_place and the world is left as it was.
 TEST(FreeDestinations, SkipTakenSlotsAndRefuseWhenNoneIsLeft) {

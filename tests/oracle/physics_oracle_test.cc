@@ -195,6 +195,24 @@ TEST(PhysicsOracle, ACacheKeyIgnoresTheScenesComments) {
   EXPECT_NE(key_of("c.yaml", moved), key);
 }
 
+// Scenario 1 with two slots first in its list before its chain: first come, O3 is set down
+// before the target, which is then refused after O3, O5 and O4; with keep_ways O3 goes to a
+// slot behind the arm and the chain's optimum holds. The placement is part of the cache key.
+TEST(PhysicsOracle, KeepWaysSetsAnObjectDownOutOfTheWaysStillNeeded) {
+  scene::SceneSpec s = Scene("scenario1");
+  s.zone.slots.insert(s.zone.slots.begin(), {{0.54, -0.05}, {0.53, -0.17}});
+  s.zone.slot_lines.insert(s.zone.slot_lines.begin(), 2, 0);
+  const std::vector<taskplan::Question> chain = {
+      {{}, "O3"}, {{"O3"}, "O5"}, {{"O3", "O5"}, "O4"}, {{"O3", "O5", "O4"}, "target"}};
+  PhysicsOracle first(s, OptionsOf(/*no_physics=*/true));
+  for (size_t i = 0; i + 1 < chain.size(); ++i) EXPECT_TRUE(first.Ask(chain[i].relocated, chain[i].object).feasible);
+  EXPECT_FALSE(first.Ask(chain.back().relocated, chain.back().object).feasible);
+  s.zone.keep_ways = true;
+  PhysicsOracle keep(s, OptionsOf(/*no_physics=*/true));
+  for (const taskplan::Question& q : chain) EXPECT_TRUE(keep.Ask(q.relocated, q.object).feasible) << q.object;
+  EXPECT_NE(keep.ContentHash(), first.ContentHash());
+}
+
 // A prefix is relocated once: its state is kept for every later question after it.
 TEST(PhysicsOracle, PrefixStatesAreReused) {
   const scene::SceneSpec s = Scene("scenario1");

@@ -79,6 +79,17 @@ TEST(SceneLoader, LoadsAGoodScene) {
   EXPECT_DOUBLE_EQ(s.target_place[1], -0.45);
 }
 
+// The relocation zone's placement: first_come by default, keep_ways when asked; another word is
+// refused on its line.
+TEST(SceneLoader, ReadsThePlacementOfTheRelocationZone) {
+  EXPECT_FALSE(LoadScene(WriteFile(TempDir("first") + "/s.yaml", kGood)).zone.keep_ways);
+  std::string text = kGood;
+  text += "  placement: keep_ways\n";
+  EXPECT_TRUE(LoadScene(WriteFile(TempDir("keep") + "/s.yaml", text)).zone.keep_ways);
+  const InputError e = LoadBad("  slots: [[0.4, 0.55], [0.5, 0.45]]", "  slots: [[0.4, 0.55]]\n  placement: nearest");
+  EXPECT_TRUE(HasProblem(e, 20, "placement.*expected first_come or keep_ways")) << e.what();
+}
+
 TEST(SceneLoader, LoadsTheBundledScenarios) {
   for (const char* name : {"scenario1", "scenario2", "scenario3", "mesh_test"}) {
     const SceneSpec s = LoadScene(DataPath(std::string("scenes/") + name + ".yaml"));
