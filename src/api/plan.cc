@@ -37,8 +37,6 @@ using oracle::PhysicsOracle;
 
 namespace {
 
-// The frame rate at which a scene's oracle with a cache records its moves (render's default).
-constexpr int kRecordFps = 30;
 // The exhaustive search's default bound on feasible sequences.
 constexpr int64_t kUnbounded = 10000000;
 

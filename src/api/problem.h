@@ -18,6 +18,10 @@ class SyntheticOracle;
 
 namespace qtree::api {
 
+// The frame rate at which a scene's oracle with a cache records its moves (render's default):
+// the cache's motion records are at this rate.
+constexpr int kRecordFps = 30;
+
 // A planning problem: where its answers come from.
 class Problem {
  public:

@@ -118,6 +118,17 @@ nlohmann::json PhysicsOracle::MergeExtra(const nlohmann::json& on_disk) const {
   return out;
 }
 
+nlohmann::json PhysicsOracle::ExtraOf(const std::vector<taskplan::Sequence>& sequences) const {
+  nlohmann::json records = nlohmann::json::array();
+  std::lock_guard<std::mutex> lock(snapshots_mutex_);
+  for (const taskplan::Sequence& sequence : sequences) {
+    auto it = records_.find(PrefixKey(sequence));
+    if (it != records_.end()) records.push_back(RecordToJson(sequence, it->second));
+  }
+  if (records.empty()) return nullptr;
+  return {{"records", std::move(records)}};
+}
+
 void PhysicsOracle::LoadExtra(const nlohmann::json& extra) {
   if (!extra.is_object() || !extra.contains("records") || !extra["records"].is_array()) return;
   const int nq = workers_.front().world->model()->nq;

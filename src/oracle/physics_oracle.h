@@ -65,6 +65,10 @@ class PhysicsOracle : public taskplan::FeasibilityOracle {
   // One kept prefix state's size (B): with physics, mjData's main buffer is most of it.
   size_t snapshot_bytes() const { return snapshot_bytes_; }
 
+  // The motion records of the moves that reached `sequences` ({"records": [...]}), null when
+  // none is known.
+  nlohmann::json ExtraOf(const std::vector<taskplan::Sequence>& sequences) const override;
+
  protected:
   // The motion records go into the cache file too (with the answers they belong to).
   nlohmann::json MergeExtra(const nlohmann::json& on_disk) const override;

@@ -7,7 +7,9 @@
 #include <pybind11/stl.h>
 
 #include <csignal>
+#include <map>
 #include <memory>
+#include <mutex>
 #include <string>
 #include <vector>
 
@@ -50,6 +52,23 @@ class PythonOracle : public taskplan::FeasibilityOracle {
   std::string ContentHash() const override { return hash_; }
 
  protected:
+  // Records given by add_extra (a worker's moves), written to the cache with the file's own.
+  nlohmann::json MergeExtra(const nlohmann::json& on_disk) const override {
+    std::map<std::string, nlohmann::json> merged;
+    Take(on_disk, &merged);
+    {
+      std::lock_guard<std::mutex> lock(records_mutex_);
+      for (const auto& [key, r] : records_) merged[key] = r;
+    }
+    if (merged.empty()) return nullptr;
+    nlohmann::json out = {{"records", nlohmann::json::array()}};
+    for (auto& [key, r] : merged) out["records"].push_back(std::move(r));
+    return out;
+  }
+  void LoadExtra(const nlohmann::json& extra) override {
+    std::lock_guard<std::mutex> lock(records_mutex_);
+    Take(extra, &records_);
+  }
   taskplan::Answer DoAsk(const taskplan::Sequence& relocated, const std::string& object) override {
     py::gil_scoped_acquire gil;
     const py::object r = ask_(object, py::cast(relocated));
@@ -74,6 +93,14 @@ class PythonOracle : public taskplan::FeasibilityOracle {
   }
 
  private:
+  // The records of an extra ({"records": [{"sequence": [...], ...}]}) by sequence.
+  static void Take(const nlohmann::json& extra, std::map<std::string, nlohmann::json>* into) {
+    if (!extra.is_object() || !extra.contains("records") || !extra["records"].is_array()) return;
+    for (const nlohmann::json& r : extra["records"]) {
+      if (r.is_object() && r.contains("sequence") && r["sequence"].is_array()) (*into)[r["sequence"].dump()] = r;
+    }
+  }
+
   static taskplan::Answer AnswerOf(const py::handle& r, const std::string& object) {
     taskplan::Answer a;
     py::object feasible, reason, blockers;
@@ -107,6 +134,8 @@ class PythonOracle : public taskplan::FeasibilityOracle {
   py::object ask_many_;
   std::vector<std::string> obstacles_;
   std::string target_, name_, hash_;
+  mutable std::mutex records_mutex_;
+  std::map<std::string, nlohmann::json> records_;
 };
 
 // Interrupt check points ask Python whether Ctrl-C was pressed (only the main thread runs
@@ -321,6 +350,22 @@ void BindOracles(py::module_& m) {
           },
           py::arg("questions"), "answers to [(object, prefix), ...], the independent ones at once")
       .def("save_cache", &taskplan::FeasibilityOracle::SaveCache, py::arg("path"))
+      .def(
+          "extra_of",
+          [](const taskplan::FeasibilityOracle& o, const std::vector<taskplan::Sequence>& sequences) {
+            const nlohmann::json j = o.ExtraOf(sequences);
+            return j.is_null() ? std::string() : j.dump();
+          },
+          py::arg("sequences"), "the motion records of the moves that reached these sequences, as JSON ('' when none)")
+      .def(
+          "add_extra",
+          [](taskplan::FeasibilityOracle& o, const std::string& text) {
+            if (text.empty()) return;
+            const nlohmann::json j = nlohmann::json::parse(text, nullptr, false);
+            if (j.is_discarded()) throw InputError("add_extra: expected the JSON extra_of gives");
+            o.AddExtra(j);
+          },
+          py::arg("extra"), "takes in what extra_of gave (another oracle's records), for save_cache")
       .def("load_cache", &taskplan::FeasibilityOracle::LoadCache, py::arg("path"));
   py::class_<PythonOracle, taskplan::FeasibilityOracle, std::shared_ptr<PythonOracle>>(m, "PythonOracle")
       .def(py::init<py::function, std::vector<std::string>, std::string, std::string, py::object, std::string>(),
@@ -328,14 +373,15 @@ void BindOracles(py::module_& m) {
            py::arg("ask_many") = py::none(), py::arg("content_hash") = "");
   m.def(
       "scene_oracle",
-      [](const api::Scene& scene, bool no_physics, int threads) {
+      [](const api::Scene& scene, bool no_physics, int threads, bool record) {
         api::PlanOptions o;
         o.no_physics = no_physics;
         o.oracle_threads = threads;
-        return api::Problem::OfScene(scene).MakeOracle(o);
+        return api::Problem::OfScene(scene).MakeOracle(o, record ? api::kRecordFps : 0.0);
       },
-      py::arg("scene"), py::arg("no_physics") = false, py::arg("threads") = 1,
-      "the motion layer of a scene as an oracle (physics, or kinematic with no_physics)",
+      py::arg("scene"), py::arg("no_physics") = false, py::arg("threads") = 1, py::arg("record") = false,
+      "the motion layer of a scene as an oracle (physics, or kinematic with no_physics); with record, "
+      "physics records each move's frames as a cache keeps them",
       py::call_guard<py::gil_scoped_release>());
   m.def(
       "bench_table",

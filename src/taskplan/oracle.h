@@ -75,6 +75,18 @@ class FeasibilityOracle {
   std::vector<std::pair<Question, Answer>> Answered() const;
   void ResetCounts();
 
+  // What the cache keeps beyond the answers for the moves that reached `sequences` (a physics
+  // oracle's motion records), in the cache's "extra" format; null when none. With AddExtra it
+  // carries them from an oracle answering on another's behalf (a Dask worker) to the one whose
+  // cache is written.
+  virtual nlohmann::json ExtraOf(const std::vector<Sequence>& sequences) const {
+    (void)sequences;
+    return nullptr;
+  }
+  void AddExtra(const nlohmann::json& extra) {
+    if (!extra.is_null()) LoadExtra(extra);
+  }
+
   // Loads answers from a cache file written by SaveCache. A missing file is fine; a file of
   // another format version, for other content, or corrupt, is ignored with a warning on stderr
   // (and overwritten by the next SaveCache). Returns the number of answers loaded.

@@ -45,6 +45,19 @@ def test_the_distributed_analysis_is_the_cli_json(client, tmp_path):
                          capture_output=True, text=True)
     assert out.returncode == 0, out.stderr
     assert json.loads(out.stdout)["sequence"] == ["B", "target"]
+    # with the workers' motion records, the same the in-process oracle keeps for the plan's moves
+    own = tmp_path / "own.json"
+    out = subprocess.run([QTREE, "plan", FREE, "--proof", "physics", "--cache", str(own), "--json", "--quiet"],
+                         capture_output=True, text=True)
+    assert out.returncode == 0, out.stderr
+
+    def records(path):
+        with open(path) as f:
+            return {json.dumps(r["sequence"]): r for r in json.load(f)["extra"]["records"]}
+    mine, theirs = records(cache), records(own)
+    assert set(mine) >= {'["B"]', '["B", "target"]'}
+    for key in ('["B"]', '["B", "target"]'):
+        assert mine[key] == theirs[key]
 
 
 def test_a_plan_on_the_distributed_kinematic_oracle_is_the_in_process_plan(client):
@@ -82,15 +95,21 @@ def test_a_sweep_gives_qtree_bench_tables_and_resumes(client, tmp_path):
                            capture_output=True, text=True)
     assert tables["paper_n5"][0] == bench.stdout
     assert len(tables) == 3 and all(t[1].count("\n") == 1 + 3 * 6 for t in tables.values())
-    # a rerun computes no finished shard; a removed one is computed again, the same
+    # a rerun computes no finished shard; a removed one is computed again, the same (but for
+    # how long it took and where)
     shard = sorted(f for f in os.listdir(out) if f.startswith("paper_n5-heg"))[0]
-    before = json.load(open(os.path.join(out, shard)))
+
+    def result(path):
+        data = json.load(open(path))
+        assert data.pop("seconds") >= 0 and ":" in data.pop("worker")
+        return data
+    before = result(os.path.join(out, shard))
     os.remove(os.path.join(out, shard))
     log = tmp_path / "log"
     with open(log, "w") as progress:
         again, _ = qtree.sweep.run(spec, client, out, progress=progress)
     assert "17 shards done before, 1 to run" in log.read_text()
-    assert json.load(open(os.path.join(out, shard))) == before
+    assert result(os.path.join(out, shard)) == before
     assert again == tables
 
 

@@ -34,15 +34,19 @@ def _worker_oracle(text, label, base_dir, no_physics):
     oracle = _ORACLES.get(key)
     if oracle is None:
         scene = _qtree.Scene.from_string(text, label, base_dir)
-        oracle = _qtree.scene_oracle(scene, no_physics, 1)
+        # with physics each move's frames are recorded, as a cache keeps them
+        oracle = _qtree.scene_oracle(scene, no_physics, 1, record=not no_physics)
         _ORACLES[key] = oracle
     return oracle
 
 
 def answer_group(text, label, base_dir, no_physics, questions):
-    """On a worker: the answers to [(object, prefix), ...] as (feasible, reason, blockers)."""
+    """On a worker: the answers to [(object, prefix), ...] as (feasible, reason, blockers), and
+    the motion records of the feasible moves (JSON, '' when none)."""
     oracle = _worker_oracle(text, label, base_dir, no_physics)
-    return [(a.feasible, a.reason, a.blockers) for a in oracle.ask_many(questions)]
+    answers = [(a.feasible, a.reason, a.blockers) for a in oracle.ask_many(questions)]
+    reached = [list(prefix) + [obj] for (obj, prefix), a in zip(questions, answers) if a[0]]
+    return answers, oracle.extra_of(reached) if reached and not no_physics else ""
 
 
 class Oracle:
@@ -50,7 +54,9 @@ class Oracle:
 
     Keywords: no_physics (the kinematic layer), group (questions per task; default: a prefix's
     questions spread evenly over the workers). ``problem()`` is what qtree.plan / qtree.analyze take;
-    ``save_cache(path)`` writes the answers in the format ``--cache`` reads.
+    ``save_cache(path)`` writes the answers, and with physics the workers' motion records of the
+    feasible moves (recorded as the in-process oracle with a cache records them), in the format
+    ``--cache`` reads.
     """
 
     def __init__(self, scene, client, no_physics=False, group=None):
@@ -104,8 +110,9 @@ class Oracle:
         self.tasks += len(futures)
         results = self.client.gather(futures)
         answers = [None] * len(questions)
-        for (prefix, indices), future, result in zip(groups, futures, results):
+        for (prefix, indices), future, (result, records) in zip(groups, futures, results):
             worker = self._worker_of(future)
+            self.native.add_extra(records)
             for i, (feasible, reason, blockers) in zip(indices, result):
                 answers[i] = {"feasible": feasible, "reason": reason, "blockers": blockers}
                 if feasible and worker:
