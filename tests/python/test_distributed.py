@@ -186,8 +186,17 @@ def test_the_distributed_analysis_example_prints_the_cli_json():
     assert out.stdout == theirs.stdout
 
 
-def test_the_paper_sweep_example_is_a_valid_spec():
+def test_the_paper_sweep_example_runs_on_a_small_scale(client, tmp_path):
     spec = qtree.sweep.load_spec(os.path.join(TOP, "src", "python", "examples", "sweep_paper.yaml"))
     assert len(spec["problems"]) == 23 and len(spec["policies"]) == 6
     assert all(os.path.exists(p["path"]) for p in spec["problems"] if p["kind"] == "synthetic")
     assert len(qtree.sweep.shards(spec)) == 23 * 6 * 2
+    # its three paper problems and two of its generated ones, every policy, 2 seeds
+    spec["problems"], spec["seeds"] = spec["problems"][:5], [1, 2]
+    tables, failures = qtree.sweep.run(spec, client, str(tmp_path / "out"), progress=open(os.devnull, "w"))
+    assert not failures
+    assert sorted(tables) == sorted(["paper_n5", "paper_n10", "paper_n15", "gen_n20_l6_s1", "gen_n20_l6_s2"])
+    assert all(t[1].count("\n") == 1 + 6 * 2 for t in tables.values())
+    bench = subprocess.run([QTREE, "bench", "--synthetic", spec["problems"][1]["path"], "--runs", "2", "--policies",
+                            "rnd", "lrnd", "hlrnd", "heg", "bheg", "search"], capture_output=True, text=True)
+    assert tables["paper_n10"][0] == bench.stdout
