@@ -50,8 +50,8 @@ constexpr double kSlotGap = 0.03;
 // slots that no other object stands on (footprints kSlotGap apart), in the scene's order, or
 // with `placement: keep_ways` those that close the fewest ways first: a slot closes the way of
 // an object still where the scene put it (not in `moved`, the target among them) when the
-// object's footprint there crosses the strip the hand comes in by, from that object toward
-// the arm's base (as long as the pre-grasp standoff and the hand, as wide as the hand).
+// object's footprint there crosses a strip the hand comes in by at one of that object's grasp
+// headings (as long as the pre-grasp standoff and the hand, as wide as the hand).
 std::vector<std::array<double, 2>> FreeDestinations(const sim::World& world, const scene::SceneSpec& scene,
                                                     const std::string& object,
                                                     const std::set<std::string>& moved = {});
