@@ -134,6 +134,7 @@ void PlanOptions::Validate() const {
   o.steady_episodes = steady_episodes;
   if (o.policy != taskplan::Policy::kSearch) o.Validate();
   Check(steady_test == "nodes" || steady_test == "qbar", "--steady-test: expected nodes or qbar");
+  Check(rnd_reading == "frontier" || rnd_reading == "walk", "--rnd-reading: expected frontier or walk");
   Check(update_order == "backward" || update_order == "forward", "--update-order: expected backward or forward");
   Check(analysis_batches == "auto" || analysis_batches == "level" || analysis_batches == "prefix",
         "--analysis-batches: expected auto, level or prefix");

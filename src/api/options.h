@@ -19,6 +19,7 @@ struct PlanOptions {
   int steady_episodes = 100;    // consecutive steady episodes that stop a training
   std::string steady_test = "nodes";  // a steady episode: "nodes" (no node added and Eq. 11) or "qbar" (Eq. 11 alone)
   std::string update_order = "backward";  // Eq. 5 on an episode's known edges: at its end, last edge first; or "forward", as visited
+  std::string rnd_reading = "frontier";  // RND: "frontier" (a random frontier node's actions all asked) or "walk" (one random action after another)
   bool lookahead = false;       // search: ask the plan's unasked objects in the same batch
   bool count_optimal = false;   // search: also count the optimum's sequences (xi*)
   bool no_physics = false;      // scene oracle: plan and STPIK-check only, no MuJoCo run
@@ -51,6 +52,8 @@ struct PlanOptions {
       "a steady episode: nodes (adds no node and moves Qbar by at most beta) or qbar (Eq. 11 alone)");
     v("update_order", &PlanOptions::update_order,
       "Eq. 5 on an episode's known edges: backward (at its end, from the last edge) or forward (as visited)");
+    v("rnd_reading", &PlanOptions::rnd_reading,
+      "RND: frontier (a random node of the frontier has all its actions asked) or walk (one random action after another, a refusal skipped)");
     v("lookahead", &PlanOptions::lookahead,
       "search: ask the plan's unasked objects in the same batch (more calls, fewer rounds)");
     v("count_optimal", &PlanOptions::count_optimal,

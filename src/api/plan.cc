@@ -106,6 +106,7 @@ taskplan::QTreeOptions TrainingOptionsOf(const PlanOptions& a) {
   o.steady_episodes = a.steady_episodes;
   o.steady_needs_no_new_node = a.steady_test != "qbar";
   o.update_order = a.update_order == "forward" ? taskplan::UpdateOrder::kForward : taskplan::UpdateOrder::kBackward;
+  o.rnd_reading = a.rnd_reading == "walk" ? taskplan::RndReading::kWalk : taskplan::RndReading::kFrontier;
   return o;
 }
 

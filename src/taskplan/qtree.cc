@@ -340,6 +340,27 @@ int QTree::RandomWalk(TrainingResult* result) {
   }
 }
 
+int QTree::ExpandFrontier(TrainingResult* result) {
+  if (frontier_.empty()) return -2;
+  const size_t pick = rng_.UniformIndex(frontier_.size());
+  const int node = frontier_[pick];
+  frontier_.erase(frontier_.begin() + static_cast<long>(pick));
+  std::vector<int> actions;
+  const std::vector<bool> used = TakenOnPath(node);
+  for (size_t a = 0; a < actions_.size(); ++a) {
+    if (!used[a]) actions.push_back(static_cast<int>(a));
+  }
+  for (size_t i = actions.size(); i > 1; --i) std::swap(actions[i - 1], actions[rng_.UniformIndex(i)]);
+  for (int action : actions) {
+    const Edge* edge = FindEdge(node, action);
+    if (edge == nullptr) edge = Expand(node, action, result);
+    if (edge->reward == options_.reward_refused) continue;
+    if (action == target_action()) return edge->child;
+    frontier_.push_back(edge->child);
+  }
+  return -1;
+}
+
 TrainingResult QTree::Train(const std::function<void(const Progress&)>& progress) {
   TrainingResult result;
   int steady = 0;
@@ -353,9 +374,14 @@ TrainingResult QTree::Train(const std::function<void(const Progress&)>& progress
           options_.policy == Policy::kHeg || options_.policy == Policy::kBheg;
       result.final_epsilon = greedy_policy ? Epsilon(options_, k) : 0.0;
       if (options_.policy == Policy::kRnd) {
-        rnd_target = RandomWalk(&result);
+        if (options_.rnd_reading == RndReading::kWalk) {
+          rnd_target = RandomWalk(&result);
+        } else {
+          rnd_target = ExpandFrontier(&result);
+        }
         result.qbar.push_back(QBar());
-        if (rnd_target >= 0) break;
+        if (rnd_target >= 0 || rnd_target == -2) break;
+        if (progress && k % 100 == 0) progress(Progress{k, oracle_calls_, 0.0, result.qbar.back()});
         continue;
       }
       const bool added = Episode(k, &result);

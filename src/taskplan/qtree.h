@@ -17,7 +17,7 @@ namespace qtree::taskplan {
 
 // Exploration policies of Sect. 3.2.1.
 enum class Policy {
-  kRnd,    // random walk, no learning; stops the first time the target is relocated
+  kRnd,    // random exploration, no learning (RndReading); stops the first time the target is relocated
   kLrnd,   // random action among the available ones; Q-learning
   kHlrnd,  // as kLrnd, but the target first wherever it was never tried
   kHeg,    // epsilon-greedy with the target-first heuristic, epsilon per Eq. 9
@@ -38,6 +38,16 @@ enum class UpdateOrder {
   kBackward,  // at the episode's end, from its last edge back to the root
 };
 
+// How RND reads the paper's "explores the graph resorting to a Breadth First Search policy by
+// randomly choosing actions until the target is reached" (src/taskplan/README.md measures both).
+enum class RndReading {
+  // a node is taken at random from the frontier (the feasible prefixes not yet expanded) and
+  // every action not on its path is asked, in random order, until the target is relocated
+  kFrontier,
+  // one random action after another from the root, a refused one skipped for another
+  kWalk,
+};
+
 // Options of a training; defaults are the paper's.
 struct QTreeOptions {
   Policy policy = Policy::kHeg;
@@ -55,6 +65,7 @@ struct QTreeOptions {
   // Eq. 11 alone, so an episode that adds an edge of reward 0 (Qbar unchanged) counts as steady
   bool steady_needs_no_new_node = true;
   UpdateOrder update_order = UpdateOrder::kBackward;
+  RndReading rnd_reading = RndReading::kFrontier;
   uint64_t seed = 1;
 
   // Throws InputError naming the first bad field.
@@ -133,6 +144,9 @@ class QTree {
   bool Episode(int k, TrainingResult* result);
   // Runs one RND walk; returns the node where the target was relocated, or -1 when stuck.
   int RandomWalk(TrainingResult* result);
+  // Expands one RND frontier node (an episode); returns the node where the target was
+  // relocated, -1 to go on, -2 when the frontier is empty.
+  int ExpandFrontier(TrainingResult* result);
   // Which actions the path from the root to `node` has taken.
   std::vector<bool> TakenOnPath(int node) const;
   ObjectSet TakenSet(int node) const;  // the same as a set
@@ -173,6 +187,7 @@ class QTree {
   int knowledge_revision_ = 0;
   std::vector<std::tuple<int, int, double>> heuristic_;  // per node: revision, action, value
   int oracle_calls_ = 0;
+  std::vector<int> frontier_ = {0};  // kRnd, kFrontier: feasible nodes not expanded yet
 };
 
 }  // namespace qtree::taskplan

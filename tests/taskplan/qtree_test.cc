@@ -87,10 +87,14 @@ TEST(QTree, ExtractFollowsTheHighestWeights) {
 }
 
 TEST(QTree, AsksTheOracleOncePerDistinctQuestion) {
-  for (Policy p : {Policy::kLrnd, Policy::kHlrnd, Policy::kHeg, Policy::kRnd}) {
+  const std::vector<std::pair<Policy, RndReading>> trainings = {
+      {Policy::kLrnd, RndReading::kFrontier}, {Policy::kHlrnd, RndReading::kFrontier},
+      {Policy::kHeg, RndReading::kFrontier}, {Policy::kRnd, RndReading::kFrontier}, {Policy::kRnd, RndReading::kWalk}};
+  for (const auto& [p, reading] : trainings) {
     SyntheticOracle oracle = Paper(10);
     QTreeOptions o;
     o.policy = p;
+    o.rnd_reading = reading;
     o.seed = 7;
     QTree tree(&oracle, o);
     const TrainingResult r = tree.Train();
@@ -176,6 +180,41 @@ TEST(QTree, RandomPolicyFindsTheOptimumLessOften) {
   for (const BenchRun& r : runs) {
     if (r.policy == Policy::kRnd) {
       EXPECT_TRUE(r.result.found) << r.seed;
+    }
+  }
+}
+
+// The two readings of RND's "Breadth First Search ... randomly choosing actions" on paper_n5's
+// tree (O1, then O2 or O5, then O3 or O5, then the target or O5): a walk among the allowed moves
+// is optimal 1 time in 8; expanding a random frontier node in full about half of the time
+// (0.51 by enumeration), against the paper's 60 %.
+TEST(QTree, RndReadingsFindTheOptimumAsTheirOddsSay) {
+  SyntheticOracle proto = Paper(5);
+  const ScenarioAnalysis exact = AnalyzeExhaustive(&proto);
+  ASSERT_EQ(exact.optimal_level, 4);
+  for (RndReading reading : {RndReading::kFrontier, RndReading::kWalk}) {
+    QTreeOptions o;
+    o.policy = Policy::kRnd;
+    o.rnd_reading = reading;
+    const std::vector<BenchRun> runs =
+        RunBench([&] { return std::make_unique<SyntheticOracle>(proto); }, {Policy::kRnd}, 400, o,
+                 exact.optimal_level, 2);
+    int optimal = 0, episodes = 0;
+    for (const BenchRun& r : runs) {
+      ASSERT_TRUE(r.result.found) << r.seed;
+      EXPECT_GE(static_cast<int>(r.result.sequence.size()), 4);
+      optimal += static_cast<int>(r.result.sequence.size()) == 4;
+      episodes += r.result.episodes;
+    }
+    const double share = optimal / 400.0;
+    if (reading == RndReading::kFrontier) {
+      EXPECT_GT(share, 0.43);
+      EXPECT_LT(share, 0.59);
+      EXPECT_GT(episodes, 400 * 3);  // a node expanded per episode: the root, O1, ... at least 4 for the optimum
+    } else {
+      EXPECT_GT(share, 0.08);
+      EXPECT_LT(share, 0.18);
+      EXPECT_EQ(episodes, 400);  // one walk reaches the target on this tree
     }
   }
 }
