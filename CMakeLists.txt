@@ -81,6 +81,7 @@ target_include_directories(qtree_render PUBLIC ${OSMESA_INCLUDE_DIRS})
 target_link_libraries(qtree_render PUBLIC qtree_sim qtree_render_core ${OSMESA_LIBRARIES})
 
 add_library(qtree_control STATIC
+  src/control/check_memo.cc
   src/control/geometry.cc
   src/control/stpik.cc
   src/control/trajectory.cc
@@ -251,7 +252,8 @@ qtree_test(taskplan_tests qtree_taskplan tests/taskplan/synthetic_oracle_test.cc
   tests/taskplan/oracle_test.cc tests/taskplan/exact_solver_test.cc
   tests/taskplan/blocker_search_test.cc tests/taskplan/set_count_test.cc
   tests/taskplan/synthetic_generator_test.cc tests/taskplan/lazy_search_test.cc)
-qtree_test(control_tests qtree_control tests/control/geometry_test.cc tests/control/stpik_test.cc)
+qtree_test(control_tests qtree_control tests/control/check_memo_test.cc tests/control/geometry_test.cc
+           tests/control/stpik_test.cc)
 qtree_test(motion_search_tests qtree_motion tests/motion/relocation_search_test.cc)
 qtree_test(motion_tests qtree_motion tests/motion/relocator_test.cc tests/motion/cartesian_planner_test.cc)
 qtree_test(render_tests qtree_render tests/render/renderer_test.cc)

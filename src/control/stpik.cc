@@ -140,6 +140,22 @@ Stpik::Stpik(sim::ArmKinematics* kinematics, StpikOptions options)
   }
 }
 
+bool ObstacleBound(const sim::ObstacleShape& o, Eigen::Vector3d* centre, double* radius) {
+  switch (o.kind) {
+    case sim::ObstacleShape::Kind::kPlane:
+      return false;
+    case sim::ObstacleShape::Kind::kBox:
+      *centre = o.a_W;
+      *radius = o.half.norm();
+      return true;
+    case sim::ObstacleShape::Kind::kCapsule:
+      break;
+  }
+  *centre = 0.5 * (o.a_W + o.b_W);
+  *radius = 0.5 * (o.b_W - o.a_W).norm() + o.radius;
+  return true;
+}
+
 void Stpik::SetObstacles(std::vector<sim::ObstacleShape> obstacles, std::set<std::string> ignore) {
   obstacles_.clear();
   for (sim::ObstacleShape& o : obstacles) {
@@ -147,8 +163,6 @@ void Stpik::SetObstacles(std::vector<sim::ObstacleShape> obstacles, std::set<std
   }
 }
 
-// Tasks are considered when within this of their threshold (rad or m).
-constexpr double kHorizon = 0.05;
 
 void Stpik::CollectSetTasks(StepResult* result, std::vector<SetTask>* tasks) {
   CollectJointTasks(tasks);
@@ -214,17 +228,14 @@ void Stpik::CollectClearanceTasks(const std::vector<Eigen::Vector3d>& a, const s
   const auto& caps = kin_->capsules();
   const double horizon = kHorizon;
   // clearance to objects and the table; bounding spheres skip the far pairs
-  const double reach = options_.obstacle_threshold + horizon;
+  const double reach = ObstacleReach();
   for (size_t i = 0; i < caps.size(); ++i) {
     const Eigen::Vector3d centre = 0.5 * (a[i] + b[i]);
     const double cap_bound = 0.5 * (b[i] - a[i]).norm() + caps[i].radius;
     for (const sim::ObstacleShape& o : obstacles_) {
-      if (o.kind != sim::ObstacleShape::Kind::kPlane) {
-        const Eigen::Vector3d o_centre =
-            o.kind == sim::ObstacleShape::Kind::kBox ? o.a_W : Eigen::Vector3d(0.5 * (o.a_W + o.b_W));
-        const double o_bound = o.kind == sim::ObstacleShape::Kind::kBox
-                                   ? o.half.norm()
-                                   : 0.5 * (o.b_W - o.a_W).norm() + o.radius;
+      Eigen::Vector3d o_centre;
+      double o_bound = 0.0;
+      if (ObstacleBound(o, &o_centre, &o_bound)) {
         const double lower = (centre - o_centre).norm() - cap_bound - o_bound;
         if (lower > reach) {
           if (lower < result->min_obstacle_distance) {

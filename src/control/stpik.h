@@ -80,6 +80,9 @@ struct StepResult {
   double orientation_error = 0.0;      // rad
 };
 
+// The sphere an obstacle is first tested by (false for a plane, which is always measured).
+bool ObstacleBound(const sim::ObstacleShape& o, Eigen::Vector3d* centre, double* radius);
+
 // Damped pseudo-inverse whose damping grows only when the smallest singular value falls under
 // `threshold` (to `damping_max` at zero).
 Eigen::MatrixXd DampedPinv(const Eigen::MatrixXd& a, double threshold, double damping_max);
@@ -99,6 +102,15 @@ class Stpik {
 
   const StpikOptions& options() const { return options_; }
   sim::ArmKinematics* kinematics() { return kin_; }
+  const sim::ArmKinematics* kinematics() const { return kin_; }
+  // The obstacles of the clearance tasks (those not ignored), in SetObstacles' order.
+  const std::vector<sim::ObstacleShape>& obstacles() const { return obstacles_; }
+
+  // Tasks are considered when within this of their threshold (rad or m).
+  static constexpr double kHorizon = 0.05;
+  // An obstacle (not the table) whose bounding sphere stays farther than this from every
+  // capsule's is skipped by the solve: it changes only the reported smallest clearance.
+  double ObstacleReach() const { return options_.obstacle_threshold + kHorizon; }
 
  private:
   // A scalar set-based task near its threshold: value, lower threshold and Jacobian row.

@@ -103,7 +103,33 @@ const char* TrackStatusName(TrackStatus s) {
   return "?";
 }
 
-TrackResult Check(Stpik& stpik, const sim::ArmVector& q0, const CartesianPath& path) {
+void SweptVolume::Add(int step, const sim::ArmKinematics& kin) {
+  const auto& caps = kin.capsules();
+  const size_t window = static_cast<size_t>(step / kWindow);
+  capsules = static_cast<int>(caps.size());
+  if (boxes.size() < (window + 1) * caps.size()) boxes.resize((window + 1) * caps.size(), Eigen::AlignedBox3f());
+  for (size_t c = 0; c < caps.size(); ++c) {
+    Eigen::Vector3d a, b;
+    kin.CapsuleWorld(caps[c], &a, &b);
+    // as the clearance tasks bound a capsule, widened by a tenth of a millimetre for the floats
+    const Eigen::Vector3d centre = 0.5 * (a + b);
+    const double r = 0.5 * (b - a).norm() + caps[c].radius + 1e-4;
+    Eigen::AlignedBox3f& box = boxes[window * caps.size() + c];
+    box.extend((centre - Eigen::Vector3d::Constant(r)).cast<float>());
+    box.extend((centre + Eigen::Vector3d::Constant(r)).cast<float>());
+  }
+}
+
+double SweptVolume::LowerDistance(const Eigen::Vector3d& centre, double radius) const {
+  const Eigen::Vector3f c = centre.cast<float>();
+  double lowest = 1e9;
+  for (const Eigen::AlignedBox3f& box : boxes) {
+    if (!box.isEmpty()) lowest = std::min(lowest, static_cast<double>(box.exteriorDistance(c)));
+  }
+  return lowest - radius - 1e-4;  // the float rounding of the centre and the distance
+}
+
+TrackResult Check(Stpik& stpik, const sim::ArmVector& q0, const CartesianPath& path, SweptVolume* swept) {
   const StpikOptions& o = stpik.options();
   const double dt = 1.0 / o.rate;
   const sim::ArmLimits& lim = stpik.kinematics()->limits();
@@ -114,6 +140,7 @@ TrackResult Check(Stpik& stpik, const sim::ArmVector& q0, const CartesianPath& p
   for (int i = 0; i <= steps; ++i) {
     const double t = i * dt;
     const StepResult step = stpik.Solve(q, path.At(t));
+    if (swept != nullptr) swept->Add(i, *stpik.kinematics());
     r.q.push_back(q);
     if (Judge(o, step, q, lim, t, path.duration(), &r)) return r;
     q += dt * step.qdot;
@@ -121,7 +148,8 @@ TrackResult Check(Stpik& stpik, const sim::ArmVector& q0, const CartesianPath& p
   return r;
 }
 
-TrackResult CheckJointLine(Stpik& stpik, const sim::ArmVector& q0, const sim::ArmVector& q1, double speed) {
+TrackResult CheckJointLine(Stpik& stpik, const sim::ArmVector& q0, const sim::ArmVector& q1, double speed,
+                           SweptVolume* swept) {
   const double dt = 1.0 / stpik.options().rate;
   const sim::ArmLimits& lim = stpik.kinematics()->limits();
   const double duration = (q1 - q0).cwiseAbs().maxCoeff() / speed;
@@ -134,6 +162,7 @@ TrackResult CheckJointLine(Stpik& stpik, const sim::ArmVector& q0, const sim::Ar
     // a solve toward where the tool already is: its distances, no motion
     const PoseTarget here{stpik.kinematics()->ToolPosition(), stpik.kinematics()->ToolRotation()};
     const StepResult step = stpik.Solve(q, here);
+    if (swept != nullptr) swept->Add(i, *stpik.kinematics());
     r.q.push_back(q);
     r.time = i * dt;
     if (JudgeSafety(stpik.options(), step, q, lim, &r)) return r;

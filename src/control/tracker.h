@@ -43,13 +43,30 @@ struct TrackResult {
   bool ok() const { return status == TrackStatus::kOk; }
 };
 
-// Integrates the hierarchy's joint velocities along the path from q0, with no physics.
-TrackResult Check(Stpik& stpik, const sim::ArmVector& q0, const CartesianPath& path);
+// Where the arm's capsules went during a check: per window of kWindow steps and per capsule, a
+// box holding the capsule's bounding sphere at each of those steps. An obstacle whose bounding
+// sphere stays farther than Stpik::ObstacleReach() from all of them entered no solve.
+struct SweptVolume {
+  static constexpr int kWindow = 25;
+  int capsules = 0;
+  std::vector<Eigen::AlignedBox3f> boxes;  // window-major: boxes[w * capsules + c], rounded outward
+
+  // After the solve of step `step` (the kinematics at that step's configuration).
+  void Add(int step, const sim::ArmKinematics& kin);
+  // A lower bound of the distance between the sphere and every capsule's over the steps added.
+  double LowerDistance(const Eigen::Vector3d& centre, double radius) const;
+  size_t bytes() const { return boxes.size() * sizeof(Eigen::AlignedBox3f); }
+};
+
+// Integrates the hierarchy's joint velocities along the path from q0, with no physics;
+// `swept` (optional) gets where the arm went.
+TrackResult Check(Stpik& stpik, const sim::ArmVector& q0, const CartesianPath& path, SweptVolume* swept = nullptr);
 
 // A straight line in joint space from q0 to q1, no joint faster than `speed` (rad/s), checked
 // at the controller's rate for joint limits, self-hits and clearance (no task acts on it).
 // `duration` of the result's time is the line's.
-TrackResult CheckJointLine(Stpik& stpik, const sim::ArmVector& q0, const sim::ArmVector& q1, double speed);
+TrackResult CheckJointLine(Stpik& stpik, const sim::ArmVector& q0, const sim::ArmVector& q1, double speed,
+                           SweptVolume* swept = nullptr);
 
 // Drives the simulated arm along the path: at every control step reads the joint state, solves
 // the hierarchy and commands the servos (integrated reference plus damping feed-forward).

@@ -52,7 +52,7 @@ HandVolume AtTheObject(HandVolume v) {
 }  // namespace
 
 PhysicalStages::PhysicalStages(const scene::SceneSpec& scene, const RelocationOptions& options, sim::World& world,
-                               sim::ArmKinematics& kin, const scene::ObjectSpec& object)
+                               sim::ArmKinematics& kin, const scene::ObjectSpec& object, control::CheckMemo* memo)
     : scene_(scene),
       options_(options),
       world_(world),
@@ -63,7 +63,8 @@ PhysicalStages::PhysicalStages(const scene::SceneSpec& scene, const RelocationOp
       with_object_(all_, OverTheTable(scene, options.planner)),
       without_object_(Without(all_, {object.name}), OverTheTable(scene, options.planner)),
       table_only_(Planes(all_), OverTheTable(scene, options.planner)),
-      stpik_(&kin, CheckOptions(options)) {
+      stpik_(&kin, CheckOptions(options)),
+      memo_(memo) {
   for (const sim::ObstacleShape& o : all_) {
     if (o.name != object.name && o.kind != sim::ObstacleShape::Kind::kPlane) {
       each_object_.emplace_back(std::vector{o}, OverTheTable(scene, options.planner));
@@ -279,7 +280,7 @@ CheckedPhase PhysicalStages::CheckPhase(const sim::ArmVector& q0, const Eigen::V
                                          {options_.careful_linear_speed, options_.careful_angular_speed}};
   return CheckAtSpeeds(
       speeds, [&](const ToolSpeed& s) { return PathThrough(p0, R0, states, s); },
-      [&](const control::CartesianPath& path) { return control::Check(stpik_, q0, path); }, stpik_.options(),
+      [&](const control::CartesianPath& path) { return RunCheck(q0, path); }, stpik_.options(),
       options_.fast_timing_error_share);
 }
 
@@ -300,6 +301,14 @@ StageResult<CheckedMove> PhysicalStages::CheckPhases(const sim::ArmVector& q0, c
   return StageResult<CheckedMove>::Ok(std::move(move));
 }
 
+control::TrackResult PhysicalStages::RunCheck(const sim::ArmVector& q0, const control::CartesianPath& path) {
+  return memo_ != nullptr ? memo_->Check(stpik_, q0, path) : control::Check(stpik_, q0, path);
+}
+
+control::TrackResult PhysicalStages::RunJointLine(const sim::ArmVector& q0, const sim::ArmVector& q1, double speed) {
+  return memo_ != nullptr ? memo_->CheckJointLine(stpik_, q0, q1, speed) : control::CheckJointLine(stpik_, q0, q1, speed);
+}
+
 Refusal PhysicalStages::RefusedByCheck(const char* phase, const control::TrackResult& check) const {
   Refusal r;
   r.status = StatusOf(check.status);
@@ -316,7 +325,7 @@ StageResult<CheckedMove> PhysicalStages::CheckApproach(const ToolPaths& paths) {
   stpik_.SetObstacles(all_, {object_.name});
   if (!paths.transit_to) return CheckPhases(kin_.home(), paths, {"approach", "lift"});
   // the turn about the base, in joint space at the homing speed, then the approach from there
-  control::TrackResult transit = control::CheckJointLine(stpik_, kin_.home(), *paths.transit_to, options_.homing_speed);
+  control::TrackResult transit = RunJointLine(kin_.home(), *paths.transit_to, options_.homing_speed);
   if (!transit.ok()) return StageResult<CheckedMove>::Refused(RefusedByCheck("turn", transit));
   StageResult<CheckedMove> move = CheckPhases(*paths.transit_to, paths, {"approach", "lift"});
   if (move.ok()) move.value->transit = std::move(transit);
@@ -340,8 +349,7 @@ StageResult<CheckedMove> PhysicalStages::CheckTransfer(const CheckedMove& approa
   }
   stpik_.SetObstacles(placed);
   control::TrackResult& homing = move.value->homing;
-  homing = control::CheckJointLine(stpik_, move.value->phases.back().check.q.back(), kin_.home(),
-                                   options_.homing_speed);
+  homing = RunJointLine(move.value->phases.back().check.q.back(), kin_.home(), options_.homing_speed);
   stpik_.SetObstacles(all_, {object_.name});
   if (!homing.ok()) return StageResult<CheckedMove>::Refused(RefusedByCheck("homing", homing));
   return move;

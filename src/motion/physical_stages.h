@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "control/check_memo.h"
 #include "control/stpik.h"
 #include "motion/cartesian_planner.h"
 #include "motion/relocation.h"
@@ -20,8 +21,9 @@ class PhysicalStages : public RelocationStages {
  public:
   // Stages for relocating `object` (in `scene`, standing in `world`); `kin` is the arm's
   // kinematics for `world`.
+  // `memo` (optional, not owned) remembers the STPIK checks across relocations in this world.
   PhysicalStages(const scene::SceneSpec& scene, const RelocationOptions& options, sim::World& world,
-                 sim::ArmKinematics& kin, const scene::ObjectSpec& object);
+                 sim::ArmKinematics& kin, const scene::ObjectSpec& object, control::CheckMemo* memo = nullptr);
 
   std::vector<GraspCandidate> Grasps() override;
   std::optional<Refusal> GraspRefusal() const override { return grasp_refusal_; }
@@ -58,6 +60,9 @@ class PhysicalStages : public RelocationStages {
   // Checks the phases of `paths` in turn from q0; the refusal names the failing phase.
   StageResult<CheckedMove> CheckPhases(const sim::ArmVector& q0, const ToolPaths& paths,
                                        const std::vector<const char*>& names);
+  // control::Check and CheckJointLine with the stages' controller, through the memo if any.
+  control::TrackResult RunCheck(const sim::ArmVector& q0, const control::CartesianPath& path);
+  control::TrackResult RunJointLine(const sim::ArmVector& q0, const sim::ArmVector& q1, double speed);
   // The refusal of a failed check in `phase`, with the objects that held the arm.
   Refusal RefusedByCheck(const char* phase, const control::TrackResult& check) const;
 
@@ -81,6 +86,7 @@ class PhysicalStages : public RelocationStages {
   // Home turned about the base axis so that the tool's bearing is `bearing`.
   sim::ArmVector TurnedHome(double bearing) const;
   control::Stpik stpik_;                       // the check's controller
+  control::CheckMemo* memo_;                   // not owned; may be null
   std::optional<sim::Snapshot> before_;        // the state before the first execution
   double simulated_ = 0.0;
   MotionRecord record_;

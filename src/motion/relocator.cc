@@ -2,8 +2,11 @@
 #include "motion/relocator.h"
 
 #include <algorithm>
+#include <cerrno>
 #include <cmath>
+#include <cstdlib>
 
+#include "common/error.h"
 #include "common/format.h"
 #include "motion/physical_stages.h"
 #include "motion/stages.h"
@@ -156,8 +159,20 @@ const char* StageName(Stage stage) {
   return "?";
 }
 
+size_t CheckMemoBytes() {
+  const char* text = std::getenv("QTREE_CHECK_MEMO_MB");
+  if (text == nullptr) return size_t{128} << 20;
+  char* end = nullptr;
+  errno = 0;
+  const long mb = std::strtol(text, &end, 10);
+  if (*text == '\0' || *end != '\0' || errno != 0 || mb < 0 || mb > 65536) {
+    throw InputError(std::string("QTREE_CHECK_MEMO_MB: expected a whole number of MB from 0 to 65536, got '") + text + "'");
+  }
+  return static_cast<size_t>(mb) << 20;
+}
+
 Relocator::Relocator(const scene::SceneSpec& scene, RelocationOptions options)
-    : scene_(scene), options_(std::move(options)) {
+    : scene_(scene), options_(std::move(options)), memo_bytes_(CheckMemoBytes()) {
   options_.stpik.Validate();
 }
 Relocation Relocator::Relocate(sim::World& world, const std::string& object,
@@ -184,8 +199,11 @@ Relocation Relocator::Relocate(sim::World& world, const std::string& object,
   if (kin_ == nullptr || kin_world_ != world.id()) {
     kin_ = std::make_shared<sim::ArmKinematics>(world);
     kin_world_ = world.id();
+    // on the kinematic layer only: a physics run reads every configuration of its checks, and
+    // after one the fingers and the objects stand a little off, so its checks seldom repeat
+    memo_ = memo_bytes_ > 0 && !options_.physics ? std::make_shared<control::CheckMemo>(memo_bytes_) : nullptr;
   }
-  PhysicalStages stages(scene_, options_, world, *kin_, *spec);
+  PhysicalStages stages(scene_, options_, world, *kin_, *spec, memo_.get());
   Relocation r = SearchRelocation(stages, destinations, fixed, {options_.physics, options_.physics_attempts});
   if (r.feasible) {
     r.record = stages.TakeRecord();

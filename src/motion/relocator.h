@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "control/check_memo.h"
 #include "motion/relocation.h"
 #include "motion/stages.h"
 #include "scene/scene_spec.h"
@@ -34,6 +35,10 @@ class Relocator {
   }
 
   const RelocationOptions& options() const { return options_; }
+  // The check memo's hits and misses so far (in the world relocated in last).
+  std::pair<int64_t, int64_t> check_memo() const {
+    return memo_ ? std::pair<int64_t, int64_t>{memo_->hits(), memo_->misses()} : std::pair<int64_t, int64_t>{0, 0};
+  }
 
  private:
   scene::SceneSpec scene_;
@@ -41,7 +46,15 @@ class Relocator {
   // the arm's kinematics for the last world relocated in (its mjData is costly to make anew)
   mutable std::shared_ptr<sim::ArmKinematics> kin_;
   mutable uint64_t kin_world_ = 0;
+  // the STPIK checks of earlier relocations in that world (control/check_memo.h), when the
+  // moves are not executed in physics
+  mutable std::shared_ptr<control::CheckMemo> memo_;
+  size_t memo_bytes_ = 0;
 };
+
+// The check memo's budget per world: QTREE_CHECK_MEMO_MB (0: none) or 128 MB; throws
+// InputError on a value that is not a whole number of 0 to 65536.
+size_t CheckMemoBytes();
 
 // Free space kept between an object set down in a slot and any other object's footprint (m).
 constexpr double kSlotGap = 0.03;

@@ -38,6 +38,18 @@ taskplan::Sequence SequenceOfKey(const std::string& k) {
 
 }  // namespace
 
+int64_t PhysicsOracle::checks_remembered() const {
+  int64_t n = 0;
+  for (const Worker& w : workers_) n += w.relocator->check_memo().first;
+  return n;
+}
+
+int64_t PhysicsOracle::checks_solved() const {
+  int64_t n = 0;
+  for (const Worker& w : workers_) n += w.relocator->check_memo().second;
+  return n;
+}
+
 PhysicsOracle::PhysicsOracle(const scene::SceneSpec& scene, motion::RelocationOptions options, int threads)
     : scene_(scene), options_(options), threads_(std::max(1, threads)) {
   workers_.push_back(MakeWorker());

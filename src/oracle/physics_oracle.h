@@ -59,6 +59,10 @@ class PhysicsOracle : public taskplan::FeasibilityOracle {
   const std::vector<CallRecord>& calls() const { return calls_; }
   // Relocations run to reach a prefix that no snapshot held (not counted as calls).
   int prefix_relocations() const { return prefix_relocations_; }
+  // STPIK checks answered by the worlds' check memos without solving (control/check_memo.h),
+  // and those solved.
+  int64_t checks_remembered() const;
+  int64_t checks_solved() const;
   // Bytes of prefix states kept (default: a quarter of the memory limit, 1 GB without one);
   // fewer only costs relocations run again, never a different answer.
   void set_snapshot_budget(size_t bytes) { snapshot_budget_ = bytes; }

@@ -92,6 +92,17 @@ void ArmKinematics::SyncPositions(const World& world) {
   for (int k = 0; k < kArmDof; ++k) d_->qpos[qpos_[k]] = q_[k];
 }
 
+std::vector<double> ArmKinematics::HandPositions() const {
+  std::vector<double> out;
+  for (int j = 0; j < m_->njnt; ++j) {
+    const int adr = m_->jnt_qposadr[j];
+    if (m_->jnt_type[j] == mjJNT_FREE || m_->jnt_type[j] == mjJNT_BALL) continue;
+    if (std::find(qpos_.begin(), qpos_.end(), adr) != qpos_.end()) continue;
+    out.push_back(d_->qpos[adr]);
+  }
+  return out;
+}
+
 void ArmKinematics::SetQ(const ArmVector& q) {
   q_ = q;
   for (int k = 0; k < kArmDof; ++k) d_->qpos[qpos_[k]] = q[k];

@@ -58,6 +58,9 @@ class ArmKinematics {
   // arm's joints; SetQ updates the kinematics.
   void SyncPositions(const World& world);
   const ArmVector& q() const { return q_; }
+  // The positions of the joints that are neither the arm's 7 nor free (the fingers), in model
+  // order: with q, what places the capsules.
+  std::vector<double> HandPositions() const;
 
   // Pose of the tool centre (`tcp` site): position and rotation in the world frame.
   Eigen::Vector3d ToolPosition() const;

@@ -10,7 +10,10 @@
 #include <iterator>
 #include <set>
 
+#include <nlohmann/json.hpp>
+
 #include "scene/scene_loader.h"
+#include "taskplan/exact_solver.h"
 #include "test_util.h"
 
 namespace qtree::oracle {
@@ -280,3 +283,48 @@ TEST(PhysicsOracle, CallsAreRecordedByTheStageThatRefused) {
 
 }  // namespace
 }  // namespace qtree::oracle
+
+namespace qtree::oracle {
+namespace {
+
+// The analysis of every sequence of scenario 1 on the kinematic layer, with every STPIK check
+// solved anew (QTREE_CHECK_MEMO_MB=0) and with the memo (the default): the same answers to every
+// question, most checks remembered.
+TEST(PhysicsOracle, TheCheckMemoChangesNoAnswer) {
+  const scene::SceneSpec s = Scene("scenario1");
+  ::setenv("QTREE_CHECK_MEMO_MB", "0", 1);
+  PhysicsOracle plain(s, OptionsOf(/*no_physics=*/true));
+  ::unsetenv("QTREE_CHECK_MEMO_MB");
+  PhysicsOracle memo(s, OptionsOf(/*no_physics=*/true));
+  const taskplan::ScenarioAnalysis a = taskplan::AnalyzeExhaustive(&plain);
+  const taskplan::ScenarioAnalysis b = taskplan::AnalyzeExhaustive(&memo);
+  EXPECT_EQ(a.feasible_count, b.feasible_count);
+  EXPECT_EQ(a.optimal, b.optimal);
+  EXPECT_EQ(a.oracle_calls, b.oracle_calls);
+  EXPECT_EQ(a.monotonicity_violations, b.monotonicity_violations);
+  ASSERT_EQ(plain.calls().size(), memo.calls().size());
+  for (size_t i = 0; i < plain.calls().size(); ++i) {
+    EXPECT_EQ(plain.calls()[i].OutcomeName(), memo.calls()[i].OutcomeName()) << "call " << i;
+  }
+  // every question asked again of the other oracle (from its cache): the same answer
+  const std::string file = ::testing::TempDir() + "/memo_cache.json";
+  memo.SaveCache(file);
+  std::ifstream in(file);
+  const nlohmann::json cache = nlohmann::json::parse(in);
+  int compared = 0;
+  for (const auto& q : cache["answers"]) {
+    const taskplan::Sequence after = q["sequence"].get<taskplan::Sequence>();
+    const std::string object = q["object"].get<std::string>();
+    EXPECT_EQ(plain.Ask(after, object), memo.Ask(after, object)) << object;
+    ++compared;
+  }
+  EXPECT_EQ(compared, a.oracle_calls);
+  EXPECT_EQ(plain.checks_remembered(), 0);
+  EXPECT_GT(memo.checks_remembered(), memo.checks_solved());
+  std::printf("scenario1: %lld checks remembered, %lld solved\n", static_cast<long long>(memo.checks_remembered()),
+              static_cast<long long>(memo.checks_solved()));
+}
+
+}  // namespace
+}  // namespace qtree::oracle
+
