@@ -8,6 +8,7 @@
 
 #include "common/error.h"
 #include "common/format.h"
+#include "common/interrupt.h"
 #include "motion/physical_stages.h"
 #include "motion/stages.h"
 
@@ -161,7 +162,11 @@ const char* StageName(Stage stage) {
 
 size_t CheckMemoBytes() {
   const char* text = std::getenv("QTREE_CHECK_MEMO_MB");
-  if (text == nullptr) return size_t{128} << 20;
+  if (text == nullptr) {
+    // at most an eighth of the run's memory limit
+    const double limit = MemoryLimit() > 0.0 ? MemoryLimit() * 1024.0 * 1024.0 / 8.0 : 1e18;
+    return static_cast<size_t>(std::min(static_cast<double>(size_t{128} << 20), limit));
+  }
   char* end = nullptr;
   errno = 0;
   const long mb = std::strtol(text, &end, 10);

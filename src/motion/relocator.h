@@ -52,7 +52,8 @@ class Relocator {
   size_t memo_bytes_ = 0;
 };
 
-// The check memo's budget per world: QTREE_CHECK_MEMO_MB (0: none) or 128 MB; throws
+// The check memo's budget per world: QTREE_CHECK_MEMO_MB (0: none), or 128 MB but at most an
+// eighth of the run's memory limit (common/interrupt.h); throws
 // InputError on a value that is not a whole number of 0 to 65536.
 size_t CheckMemoBytes();
 

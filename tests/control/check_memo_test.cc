@@ -3,22 +3,13 @@
 
 #include <gtest/gtest.h>
 
-#include <fstream>
-#include <sstream>
-
 #include "scene/scene_loader.h"
+#include "test_util.h"
 
 namespace qtree::control {
 namespace {
 
 using sim::ArmVector;
-
-std::string ArmXml() {
-  std::ifstream f(scene::ArmModelPath());
-  std::stringstream s;
-  s << f.rdbuf();
-  return s.str();
-}
 
 sim::ObstacleShape Pole(const std::string& name, const Eigen::Vector3d& at) {
   sim::ObstacleShape pole;
@@ -50,7 +41,7 @@ void ExpectSame(const TrackResult& a, const TrackResult& b) {
 // The arm alone at home, a 30 cm line of the tool, and a pole that the forearm meets on it.
 class Memo : public ::testing::Test {
  protected:
-  Memo() : world_(scene::ComposedModel{ArmXml(), {}, {}}), kin_(world_), stpik_(&kin_, StpikOptions{}) {
+  Memo() : world_(scene::ComposedModel{qtree::testing::ReadText(scene::ArmModelPath()), {}, {}}), kin_(world_), stpik_(&kin_, StpikOptions{}) {
     kin_.SetQ(kin_.home());
     p0_ = kin_.ToolPosition();
     R0_ = kin_.ToolRotation();

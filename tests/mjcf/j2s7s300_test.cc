@@ -45,12 +45,7 @@ Eigen::Matrix4d DhToolCentre(const double* q) {
   return t * tool;
 }
 
-std::string ReadText(const std::string& path) {
-  std::ifstream f(path);
-  std::stringstream s;
-  s << f.rdbuf();
-  return s.str();
-}
+using qtree::testing::ReadText;
 
 class ArmModelTest : public ::testing::Test {
  protected:
