@@ -3,7 +3,9 @@
 (`qtree scene generate --obstacles N --level L --seed S`, checked on the kinematic layer), then
 plans each with the blocker-guided search, on the kinematic layer and (with --physics) with the
 lazy proof, and prints per table and per size the oracle calls, wall time and peak memory of
-the plan ("found": a sequence; "proven": its level, or that none exists, certified). With --csv and --plot, writes the rows and a plot of calls, seconds and MB by size.
+the plan ("found": a sequence; "proven": its level, or that none exists, certified;
+"violations": the monotonicity violations among the answers the search met, from its
+certificate). With --csv and --plot, writes the rows and a plot of calls, seconds and MB by size.
 
 Usage: bench_scale.py [--sizes 15,25,40,60] [--seeds 1,2,3] [--level 6] [--physics] [--time-limit 300]
                       [--qtree build/qtree] [--dir DIR] [--csv FILE] [--plot FILE.png]
@@ -75,12 +77,15 @@ def main():
                        "level": len(j.get("sequence", [])), "proven": bool(j.get("certificate", {}).get("proven")),
                        "method": j.get("certificate", {}).get("method", ""),
                        "calls": j.get("oracle_calls", 0), "physics_calls": j.get("physics_calls", ""),
+                       "monotonicity_met": sum(v.startswith("monotonicity") for v in
+                                               j.get("certificate", {}).get("violations", [])),
                        "seconds": round(wall, 2), "peak_mb": round(mb, 1)}
                 rows.append(row)
                 print(f"bench_scale: n={n} seed={seed} {mode}: level {row['level']}, {row['calls']} calls, "
-                      f"{wall:.1f} s, {mb:.0f} MB, {row['method'] or ('stopped by the time limit' if code == 3 else 'unproven')}",
-                      file=sys.stderr)
-    print(f"{'obstacles':>9} {'mode':>9} {'tables':>6} {'found':>5} {'proven':>6} {'calls':>12} {'seconds':>14} {'peak MB':>14}")
+                      f"{wall:.1f} s, {mb:.0f} MB, {row['method'] or ('stopped by the time limit' if code == 3 else 'unproven')}, "
+                      f"{row['monotonicity_met']} monotonicity violations met", file=sys.stderr)
+    print(f"{'obstacles':>9} {'mode':>9} {'tables':>6} {'found':>5} {'proven':>6} {'calls':>12} {'seconds':>14} {'peak MB':>14} "
+          f"{'violations':>10}")
     for n in sizes:
         for mode in modes:
             rs = [r for r in rows if r["obstacles"] == n and r["mode"] == mode]
@@ -90,7 +95,7 @@ def main():
                 v = [r[key] for r in rs]
                 return f"{statistics.mean(v):.1f} ({min(v):g}-{max(v):g})"
             print(f"{n:>9} {mode:>9} {len(rs):>6} {sum(r['level'] > 0 for r in rs):>5} {sum(r['proven'] for r in rs):>6} {span('calls'):>12} "
-                  f"{span('seconds'):>14} {span('peak_mb'):>14}")
+                  f"{span('seconds'):>14} {span('peak_mb'):>14} {sum(r['monotonicity_met'] for r in rs):>10}")
     if a.csv:
         with open(a.csv, "w", newline="") as f:
             w = csv.DictWriter(f, fieldnames=list(rows[0].keys()) if rows else ["obstacles"])

@@ -34,6 +34,8 @@ def test_a_small_table_is_generated_planned_and_tabled(tmp_path):
         ("4", "kinematic", "3", "True", "sound_bound")
     assert 3 <= int(row["calls"]) <= 20
     assert float(row["peak_mb"]) > 10
+    assert row["monotonicity_met"] == "0"  # a generated table's chain, planned: nothing contradicted
     table = [line.split() for line in r.stdout.splitlines()[1:]]
     assert table[0][:5] == ["4", "kinematic", "1", "1", "1"]
+    assert table[0][-1] == "0"  # the violations column
     assert "bench_scale: n=4 seed=1 kinematic: level 3" in r.stderr
