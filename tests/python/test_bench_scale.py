@@ -34,8 +34,23 @@ def test_a_small_table_is_generated_planned_and_tabled(tmp_path):
         ("4", "kinematic", "3", "True", "sound_bound")
     assert 3 <= int(row["calls"]) <= 20
     assert float(row["peak_mb"]) > 10
-    assert row["monotonicity_met"] == "0"  # a generated table's chain, planned: nothing contradicted
+    assert row["monotonicity"] == "0"  # a generated table's chain, planned: nothing contradicted
     table = [line.split() for line in r.stdout.splitlines()[1:]]
     assert table[0][:5] == ["4", "kinematic", "1", "1", "1"]
     assert table[0][-1] == "0"  # the violations column
     assert "bench_scale: n=4 seed=1 kinematic: level 3" in r.stderr
+
+
+def test_the_analysis_counts_every_violation_of_a_small_table(tmp_path):
+    out = tmp_path / "rows.csv"
+    r = run("--sizes", "4", "--seeds", "1", "--level", "3", "--analyze", "--dir", str(tmp_path / "tables"),
+            "--csv", str(out))
+    assert r.returncode == 0, r.stderr
+    rows = {row["mode"]: row for row in csv.DictReader(open(out))}
+    assert set(rows) == {"kinematic", "analysis"}
+    analysis = rows["analysis"]
+    # the exhaustive analysis finds the plan's level and asks at least the search's questions
+    assert (analysis["level"], analysis["proven"], analysis["method"]) == ("3", "True", "exhaustive")
+    assert int(analysis["calls"]) >= int(rows["kinematic"]["calls"])
+    assert analysis["monotonicity"] == "0"
+    assert "kinematic: level 3" in r.stderr and "analysis: level 3" in r.stderr
