@@ -468,3 +468,34 @@ TEST(Cli, AnOptionsFileGivesWhatItsFlagsWould) {
 
 }  // namespace
 }  // namespace qtree::cli
+
+namespace qtree {
+namespace {
+
+using qtree::testing::DataPath;
+using qtree::testing::RunQtree;
+
+// The check memo's budget comes from the environment: a bad value is bad input (exit 2, named),
+// and no memo at all gives the same analysis as the default one.
+TEST(Cli, TheCheckMemoBudgetIsReadFromTheEnvironment) {
+  const std::string scene = DataPath("scenes/free_test.yaml");
+  for (const char* bad : {"abc", "-1", "70000", "12MB", ""}) {
+    ::setenv("QTREE_CHECK_MEMO_MB", bad, 1);
+    const auto refused = RunQtree("scene analyze " + scene + " --kinematic --json", "memo_bad");
+    ::unsetenv("QTREE_CHECK_MEMO_MB");
+    EXPECT_EQ(refused.exit_code, 2) << bad;
+    EXPECT_NE(refused.err.find("QTREE_CHECK_MEMO_MB: expected a whole number"), std::string::npos) << refused.err;
+    EXPECT_TRUE(refused.out.empty()) << bad;
+  }
+  const auto with_memo = RunQtree("scene analyze " + scene + " --kinematic --json", "memo_on");
+  ::setenv("QTREE_CHECK_MEMO_MB", "0", 1);
+  const auto without = RunQtree("scene analyze " + scene + " --kinematic --json", "memo_off");
+  ::unsetenv("QTREE_CHECK_MEMO_MB");
+  ASSERT_EQ(with_memo.exit_code, 0) << with_memo.err;
+  ASSERT_EQ(without.exit_code, 0) << without.err;
+  EXPECT_EQ(with_memo.out, without.out);
+  EXPECT_NE(with_memo.out.find("\"feasible_sequences\": 1"), std::string::npos) << with_memo.out;
+}
+
+}  // namespace
+}  // namespace qtree
