@@ -2,7 +2,6 @@
 #include "control/check_memo.h"
 
 #include <algorithm>
-#include <cstring>
 
 namespace qtree::control {
 
