@@ -70,7 +70,8 @@ void CheckMemo::Store(const std::string& key, const Stpik& stpik, const TrackRes
   order_.emplace_back(key, e.id);
   entries_[key].push_back(std::move(e));
   while (bytes_ > max_bytes_ && !order_.empty()) {
-    const auto [old_key, id] = order_.front();
+    const std::string old_key = order_.front().first;
+    const uint64_t id = order_.front().second;
     order_.pop_front();
     auto it = entries_.find(old_key);
     if (it == entries_.end()) continue;
