@@ -85,6 +85,19 @@ void CheckMemo::Store(const std::string& key, const Stpik& stpik, const TrackRes
   }
 }
 
+TrackResult CheckMemo::Remembered(const std::string& key, const Stpik& stpik,
+                                  const std::function<TrackResult(SweptVolume*)>& run) {
+  if (const TrackResult* known = Find(key, stpik)) {
+    ++hits_;
+    return *known;
+  }
+  ++misses_;
+  SweptVolume swept;
+  TrackResult r = run(&swept);
+  Store(key, stpik, r, std::move(swept));
+  return r;
+}
+
 TrackResult CheckMemo::Check(Stpik& stpik, const sim::ArmVector& q0, const CartesianPath& path) {
   std::string key = "path";
   PutHand(&key, stpik);
@@ -94,15 +107,7 @@ TrackResult CheckMemo::Check(Stpik& stpik, const sim::ArmVector& q0, const Carte
     for (int k = 0; k < 3; ++k) Put(&key, w.p[k]);
     Put(&key, w.q.w()), Put(&key, w.q.x()), Put(&key, w.q.y()), Put(&key, w.q.z());
   }
-  if (const TrackResult* known = Find(key, stpik)) {
-    ++hits_;
-    return *known;
-  }
-  ++misses_;
-  SweptVolume swept;
-  TrackResult r = control::Check(stpik, q0, path, &swept);
-  Store(key, stpik, r, std::move(swept));
-  return r;
+  return Remembered(key, stpik, [&](SweptVolume* swept) { return control::Check(stpik, q0, path, swept); });
 }
 
 TrackResult CheckMemo::CheckJointLine(Stpik& stpik, const sim::ArmVector& q0, const sim::ArmVector& q1,
@@ -112,15 +117,8 @@ TrackResult CheckMemo::CheckJointLine(Stpik& stpik, const sim::ArmVector& q0, co
   PutArm(&key, q0);
   PutArm(&key, q1);
   Put(&key, speed);
-  if (const TrackResult* known = Find(key, stpik)) {
-    ++hits_;
-    return *known;
-  }
-  ++misses_;
-  SweptVolume swept;
-  TrackResult r = control::CheckJointLine(stpik, q0, q1, speed, &swept);
-  Store(key, stpik, r, std::move(swept));
-  return r;
+  return Remembered(key, stpik,
+                    [&](SweptVolume* swept) { return control::CheckJointLine(stpik, q0, q1, speed, swept); });
 }
 
 }  // namespace qtree::control

@@ -4,6 +4,7 @@
 
 #include <cstdint>
 #include <deque>
+#include <functional>
 #include <string>
 #include <unordered_map>
 #include <vector>
@@ -44,6 +45,9 @@ class CheckMemo {
   // The stored result for `key` valid with the stpik's present obstacles, or nullptr.
   const TrackResult* Find(const std::string& key, const Stpik& stpik) const;
   void Store(const std::string& key, const Stpik& stpik, const TrackResult& r, SweptVolume swept);
+  // The stored result for `key`, else run(&swept) kept under it.
+  TrackResult Remembered(const std::string& key, const Stpik& stpik,
+                         const std::function<TrackResult(SweptVolume*)>& run);
 
   size_t max_bytes_;
   size_t bytes_ = 0;

@@ -313,15 +313,20 @@ void QTree::Update(Edge* edge) {
   edge->q += options_.alpha * (target - edge->q);
 }
 
+std::vector<int> QTree::Untaken(int node) const {
+  std::vector<int> out;
+  const std::vector<bool> used = TakenOnPath(node);
+  for (size_t a = 0; a < actions_.size(); ++a) {
+    if (!used[a]) out.push_back(static_cast<int>(a));
+  }
+  return out;
+}
+
 int QTree::RandomWalk(TrainingResult* result) {
   int node = 0;
   while (true) {
     // the actions not relocated on this path; refusals are forgotten between walks
-    std::vector<int> candidates;
-    const std::vector<bool> used = TakenOnPath(node);
-    for (size_t a = 0; a < actions_.size(); ++a) {
-      if (!used[a]) candidates.push_back(static_cast<int>(a));
-    }
+    std::vector<int> candidates = Untaken(node);
     int next = -1;
     while (!candidates.empty()) {
       const size_t pick = rng_.UniformIndex(candidates.size());
@@ -345,11 +350,7 @@ int QTree::ExpandFrontier(TrainingResult* result) {
   const size_t pick = rng_.UniformIndex(frontier_.size());
   const int node = frontier_[pick];
   frontier_.erase(frontier_.begin() + static_cast<long>(pick));
-  std::vector<int> actions;
-  const std::vector<bool> used = TakenOnPath(node);
-  for (size_t a = 0; a < actions_.size(); ++a) {
-    if (!used[a]) actions.push_back(static_cast<int>(a));
-  }
+  std::vector<int> actions = Untaken(node);
   for (size_t i = actions.size(); i > 1; --i) std::swap(actions[i - 1], actions[rng_.UniformIndex(i)]);
   for (int action : actions) {
     const Edge* edge = FindEdge(node, action);

@@ -150,6 +150,7 @@ class QTree {
   // Which actions the path from the root to `node` has taken.
   std::vector<bool> TakenOnPath(int node) const;
   ObjectSet TakenSet(int node) const;  // the same as a set
+  std::vector<int> Untaken(int node) const;  // the other actions, in order
   Sequence SequenceOf(int node) const;
   const Edge* FindEdge(int node, int action) const;
   Edge* FindEdge(int node, int action);
