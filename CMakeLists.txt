@@ -106,6 +106,7 @@ add_library(qtree_taskplan STATIC
   src/taskplan/blocker_search.cc
   src/taskplan/lazy_search.cc
   src/taskplan/compare.cc
+  src/taskplan/gated_oracle.cc
   src/taskplan/tree_dot.cc
   src/taskplan/explain.cc
   src/taskplan/set_count.cc

@@ -22,6 +22,7 @@
 #include "scene/mjcf_composer.h"
 #include "taskplan/compare.h"
 #include "taskplan/exact_solver.h"
+#include "taskplan/gated_oracle.h"
 #include "taskplan/lazy_search.h"
 #include "taskplan/qtree.h"
 #include "taskplan/set_count.h"
@@ -766,11 +767,27 @@ AnalysisResult Analyze(const Problem& problem, const PlanOptions& options) {
   const SaveCacheOnUnwind keep(oracle.get(), o.cache);
   const bool physics = problem.scene() != nullptr && !o.no_physics;
   const bool by_level = o.analysis_batches == "level" || (o.analysis_batches == "auto" && !physics);
-  AnalysisResult r = oracle->SetDependent() ? AnalyzeBySets(oracle.get(), !o.quiet)
-                                            : AnalyzeByEnumeration(oracle.get(), !o.quiet, by_level);
+  // with physics and the lazy proof, physics is asked only what the kinematic layer allows
+  std::shared_ptr<taskplan::FeasibilityOracle> kinematic;
+  std::unique_ptr<taskplan::GatedOracle> gated;
+  if (physics && o.proof == "lazy") {
+    PlanOptions k = o;
+    k.no_physics = true;
+    kinematic = problem.MakeOracle(k);
+    gated = std::make_unique<taskplan::GatedOracle>(kinematic.get(), oracle.get());
+  }
+  taskplan::FeasibilityOracle* asked = gated ? gated.get() : oracle.get();
+  AnalysisResult r = asked->SetDependent() ? AnalyzeBySets(asked, !o.quiet)
+                                           : AnalyzeByEnumeration(asked, !o.quiet, by_level);
   r.source = problem.source();
   r.oracle = problem.Kind(o);
   r.obstacles = oracle->Obstacles().size();
+  if (physics) r.proof = o.proof;
+  if (gated) {
+    r.kinematic_refusals = gated->cheap_refusals();
+    r.physics_questions = gated->expensive_asked();
+    r.kinematic_unreached = gated->cheap_unreached();
+  }
   if (!o.cache.empty()) oracle->SaveCache(o.cache);
   if (const auto* physics = dynamic_cast<const PhysicsOracle*>(oracle.get()); physics != nullptr && !o.quiet) {
     PrintCallTimes(*physics);
@@ -811,6 +828,15 @@ std::string AnalysisResult::ToJson() const {
     j["monotonicity_violations"] = *monotonicity_violations;
     j["violation_examples"] = violation_examples;
   }
+  if (!proof.empty()) {
+    j["proof"] = proof;
+    if (proof == "lazy") {
+      j["physics_questions"] = physics_questions;
+      j["kinematic_refusals"] = kinematic_refusals;
+      j["kinematic_unreached"] = kinematic_unreached;
+      j["assumptions"] = {taskplan::kRelaxationAssumption};
+    }
+  }
   return j.dump(2);
 }
 
@@ -833,6 +859,12 @@ std::string AnalysisResult::ToText() const {
   if (monotonicity_violations) {
     t += Format("monotonicity violations: %lld%s\n", static_cast<long long>(*monotonicity_violations),
                 violation_examples.empty() ? "" : (" (e.g. " + violation_examples.front() + ")").c_str());
+  }
+  if (proof == "lazy") {
+    t += Format("physics asked %d questions, %d refused on the kinematic layer (the lazy proof: assuming %s)\n",
+                physics_questions, kinematic_refusals, taskplan::kRelaxationAssumption);
+  } else if (proof == "physics") {
+    t += "every question asked of physics\n";
   }
   return t;
 }

@@ -120,6 +120,12 @@ struct AnalysisResult {
   std::vector<std::string> violation_examples;
   std::string stopped;               // the limit that cut it, or ""
   bool limited = false;
+  // with physics: "lazy" (physics asked only what the kinematic layer allows, its refusals
+  // taken as physics's, assuming the relaxation) or "physics" (every question asked of physics)
+  std::string proof;
+  int physics_questions = 0;         // lazy: questions asked of physics
+  int kinematic_refusals = 0;        // lazy: questions the kinematic layer refused
+  int kinematic_unreached = 0;       // lazy: of physics's, behind a prefix the kinematic layer refused
 
   std::string ToJson() const;  // `qtree analyze --json`
   std::string ToText() const;  // `qtree analyze`

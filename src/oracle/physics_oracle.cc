@@ -191,7 +191,7 @@ PhysicsOracle::Outcome PhysicsOracle::Compute(Worker& worker, const taskplan::Se
   std::string why;
   if (!Reach(worker, relocated, &why)) {
     out.prefix_infeasible = true;
-    out.answer.reason = "prefix_infeasible";
+    out.answer.reason = taskplan::kPrefixInfeasible;
     out.relocation.detail = why;
     return out;
   }

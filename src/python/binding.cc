@@ -449,6 +449,10 @@ void BindPlans(py::module_& m) {
       .def_readonly("optimal_level", &api::AnalysisResult::optimal_level)
       .def_readonly("xi_t", &api::AnalysisResult::xi_t)
       .def_readonly("truncated", &api::AnalysisResult::truncated)
+      .def_readonly("oracle", &api::AnalysisResult::oracle)
+      .def_readonly("proof", &api::AnalysisResult::proof)
+      .def_readonly("physics_questions", &api::AnalysisResult::physics_questions)
+      .def_readonly("kinematic_refusals", &api::AnalysisResult::kinematic_refusals)
       .def_property_readonly("optimal_sequences", [](const api::AnalysisResult& r) {
         return r.optimal_sequences ? py::object(py::float_(static_cast<double>(*r.optimal_sequences))) : py::none();
       })

@@ -28,6 +28,9 @@ struct Answer {
   }
 };
 
+// The reason of an answer whose prefix the oracle could not replay (no refusal of the move).
+inline constexpr const char* kPrefixInfeasible = "prefix_infeasible";
+
 // One question: relocate `object` after `relocated` (in that order).
 struct Question {
   Sequence relocated;

@@ -167,6 +167,34 @@ TEST(Cli, SceneAnalyzeFindsTheBundledScenariosChains) {
   }
 }
 
+// With physics the analysis asks physics only what the kinematic layer allows (the lazy
+// proof's relaxation, stated in the JSON); --proof physics asks physics every question. On
+// free_test both count the same: 7 questions, 4 of them refused on the kinematic layer.
+TEST(Cli, ThePhysicsAnalysisAsksPhysicsOnlyWhatTheKinematicLayerAllows) {
+  const std::string scene = DataPath("scenes/free_test.yaml");
+  const auto lazy = RunQtree("scene analyze " + scene + " --json", "analyze_lazy");
+  const auto all = RunQtree("scene analyze " + scene + " --json --proof physics", "analyze_all");
+  ASSERT_EQ(lazy.exit_code, 0) << lazy.err;
+  ASSERT_EQ(all.exit_code, 0) << all.err;
+  const auto l = nlohmann::json::parse(lazy.out), a = nlohmann::json::parse(all.out);
+  for (const char* key : {"optimal", "optimal_sequences", "feasible_sequences", "oracle_calls", "monotonicity_violations"}) {
+    EXPECT_EQ(l[key], a[key]) << key;
+  }
+  EXPECT_EQ(l["optimal"].get<std::vector<std::string>>(), (std::vector<std::string>{"B", "target"}));
+  EXPECT_EQ(l["oracle"], "physics");
+  EXPECT_EQ(l["proof"], "lazy");
+  EXPECT_EQ(l["physics_questions"].get<int>(), 3);
+  EXPECT_EQ(l["kinematic_refusals"].get<int>(), 4);
+  EXPECT_EQ(l["physics_questions"].get<int>() + l["kinematic_refusals"].get<int>(), l["oracle_calls"].get<int>());
+  EXPECT_EQ(l["assumptions"], nlohmann::json::array({"physics_refuses_what_kinematics_refuses"}));
+  EXPECT_EQ(a["proof"], "physics");
+  EXPECT_FALSE(a.contains("physics_questions"));
+  // only the physics questions reached the physics run: feasible ones, or refused in physics
+  EXPECT_NE(lazy.err.find("calls feasible"), std::string::npos) << lazy.err;
+  EXPECT_EQ(lazy.err.find("calls refused_in_check"), std::string::npos) << lazy.err;
+  EXPECT_NE(all.err.find("calls refused_in_check"), std::string::npos) << all.err;
+}
+
 TEST(Cli, BenchPrintsThePapersTable) {
   const std::string dir = TempDir("cli_bench");
   const auto r = RunQtree("bench --synthetic " + DataPath("scenes/synthetic/paper_n5.yaml") +

@@ -2,6 +2,8 @@
 #include "taskplan/lazy_search.h"
 
 #include "taskplan/compare.h"
+#include "taskplan/exact_solver.h"
+#include "taskplan/gated_oracle.h"
 
 #include <gtest/gtest.h>
 
@@ -134,6 +136,73 @@ TEST(CompareOracles, SortsTheDisagreementsByKind) {
   EXPECT_EQ(seen.back().compared, none.compared);
   EXPECT_EQ(seen.back().agree, none.agree);
   for (size_t i = 1; i < seen.size(); ++i) EXPECT_GE(seen[i].compared, seen[i - 1].compared);
+}
+
+TEST(GatedOracle, AsksTheExpensiveOracleOnlyWhatTheCheapOneAllows) {
+  using Needs = std::map<std::string, std::vector<std::vector<std::string>>>;
+  // physics also needs C gone before the target
+  RuleOracle cheap(Needs{{"T", {{"A"}}}}), expensive(Needs{{"T", {{"A", "C"}}}});
+  GatedOracle gated(&cheap, &expensive);
+  const Answer first = gated.Ask({}, "T");  // the cheap refusal is the answer
+  EXPECT_FALSE(first.feasible);
+  EXPECT_EQ(first.reason, "occluded");
+  EXPECT_EQ(first.blockers, (std::vector<std::vector<std::string>>{{"A"}}));
+  EXPECT_EQ(expensive.computed_calls(), 0);
+  const Answer second = gated.Ask({"A"}, "T");  // allowed cheaply: physics decides
+  EXPECT_FALSE(second.feasible);
+  EXPECT_EQ(second.blockers, (std::vector<std::vector<std::string>>{{"C"}}));
+  const std::vector<Answer> batch = gated.AskMany({{{"A", "C"}, "T"}, {{}, "B"}, {{"B"}, "T"}});
+  EXPECT_TRUE(batch[0].feasible);
+  EXPECT_TRUE(batch[1].feasible);
+  EXPECT_FALSE(batch[2].feasible);
+  EXPECT_EQ(gated.cheap_refusals(), 2);
+  EXPECT_EQ(gated.expensive_asked(), 3);
+  EXPECT_EQ(expensive.computed_calls(), 3);
+  EXPECT_EQ(gated.cheap_unreached(), 0);
+}
+
+TEST(GatedOracle, AnAnalysisThroughItCountsAsTheExpensiveOneWithFewerExpensiveCalls) {
+  using Needs = std::map<std::string, std::vector<std::vector<std::string>>>;
+  const Needs rules{{"T", {{"A"}, {"B", "C", "D"}}}, {"A", {{"D"}}}};
+  RuleOracle cheap(rules), expensive(rules), alone(rules);
+  GatedOracle gated(&cheap, &expensive);
+  const ScenarioAnalysis through = AnalyzeExhaustive(&gated);
+  const ScenarioAnalysis direct = AnalyzeExhaustive(&alone);
+  EXPECT_EQ(through.optimal, direct.optimal);
+  EXPECT_EQ(through.optimal, (Sequence{"D", "A", "T"}));
+  EXPECT_EQ(through.optimal_count, direct.optimal_count);
+  EXPECT_EQ(through.feasible_count, direct.feasible_count);
+  EXPECT_EQ(through.oracle_calls, direct.oracle_calls);
+  EXPECT_EQ(gated.cheap_refusals() + gated.expensive_asked(), direct.oracle_calls);
+  EXPECT_EQ(expensive.computed_calls(), gated.expensive_asked());
+  EXPECT_LT(expensive.computed_calls(), alone.computed_calls());
+}
+
+// Refuses every question behind a prefix holding `unreached` as a prefix it cannot replay.
+class UnreachingOracle : public RuleOracle {
+ public:
+  explicit UnreachingOracle(std::string unreached) : RuleOracle({}), unreached_(std::move(unreached)) {}
+
+ protected:
+  Answer DoAsk(const Sequence& done, const std::string& object) override {
+    if (std::find(done.begin(), done.end(), unreached_) != done.end()) return {false, kPrefixInfeasible, {}};
+    return RuleOracle::DoAsk(done, object);
+  }
+
+ private:
+  std::string unreached_;
+};
+
+TEST(GatedOracle, APrefixTheCheapOracleCannotReplayGoesToTheExpensiveOne) {
+  using Needs = std::map<std::string, std::vector<std::vector<std::string>>>;
+  UnreachingOracle cheap("B");
+  RuleOracle expensive(Needs{{"T", {{"A"}}}});
+  GatedOracle gated(&cheap, &expensive);
+  EXPECT_FALSE(gated.Ask({"B"}, "T").feasible);  // physics's answer: A is still there
+  EXPECT_EQ(gated.Ask({"B"}, "T").reason, "occluded");
+  EXPECT_TRUE(gated.Ask({"B", "A"}, "T").feasible);
+  EXPECT_EQ(gated.cheap_unreached(), 2);
+  EXPECT_EQ(gated.cheap_refusals(), 0);
 }
 
 }  // namespace
