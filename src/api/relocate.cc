@@ -74,6 +74,8 @@ RelocationAnswer Relocate(const Scene& scene, const std::string& object, const s
   out.detail = r.detail;
   out.blockers = a.blockers;
   out.destination = r.destination;
+  if (a.feasible && r.ways_closed >= 0) out.ways_closed = r.ways_closed;
+  out.keep_ways = s.zone.keep_ways;
   out.physics = o.physics;
   if (r.grip.measured) {
     out.grip = Grip{r.grip.weld, std::round(r.grip.slip * 1e4) / 10.0, std::round(r.grip.tilt_deg * 10.0) / 10.0,
@@ -100,6 +102,7 @@ std::string RelocationAnswer::ToJson() const {
   j["detail"] = detail;
   j["blockers"] = blockers;
   if (feasible) j["destination"] = destination;
+  if (ways_closed) j["ways_closed"] = *ways_closed;
   j["physics"] = physics;
   if (grip) {
     j["grip"] = {{"held_by", grip->weld ? "weld" : "friction"},
@@ -116,7 +119,14 @@ std::string RelocationAnswer::ToJson() const {
 std::string RelocationAnswer::ToText() const {
   std::string t = Format("%s: %s%s%s (%s)\n", object.c_str(), feasible ? "feasible" : "infeasible",
                          reason.empty() ? "" : ", ", reason.c_str(), detail.c_str());
-  if (feasible) t += Format("  put at (%.3f, %.3f)\n", destination[0], destination[1]);
+  if (feasible) {
+    t += Format("  put at (%.3f, %.3f)", destination[0], destination[1]);
+    if (ways_closed && *ways_closed > 0) {
+      t += Format(", where it closes %d way%s of objects still to move%s", *ways_closed, *ways_closed == 1 ? "" : "s",
+                  keep_ways ? ": no free slot it could reach keeps them all open" : " (placement: first_come)");
+    }
+    t += "\n";
+  }
   if (feasible && grip) {
     t += Format("  held by %s: slipped %.1f mm and turned %.1f deg in the hand, placed %.1f deg from upright\n",
                 grip->weld ? "a weld" : "friction", grip->slip_mm, grip->tilt_in_hand_deg, grip->placed_tilt_deg);

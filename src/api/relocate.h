@@ -65,6 +65,10 @@ struct RelocationAnswer {
   // Alternatives: the object stays refused until every object of one set is relocated.
   std::vector<std::vector<std::string>> blockers;
   std::array<double, 2> destination = {0.0, 0.0};  // where it was put (feasible)
+  // an obstacle relocated: how many ways of the objects still to move it closes there (the
+  // approach strips and the target's carry of `placement: keep_ways`)
+  std::optional<int> ways_closed;
+  bool keep_ways = false;          // the scene's placement
   bool physics = true;             // executed in MuJoCo (else planned and checked only)
   std::optional<Grip> grip;        // measured in physics
   std::vector<std::array<double, 7>> trajectory;  // the arm's joint positions per control step (rad)

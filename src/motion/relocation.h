@@ -192,6 +192,9 @@ struct Relocation {
   std::vector<sim::ArmVector> trajectory;          // executed joint positions per control step
   double approach_yaw = 0.0;                       // heading of the approach used
   std::array<double, 2> destination = {0.0, 0.0};  // where the object was put
+  // an obstacle relocated: the ways of the objects still to move its destination closes
+  // (WaysClosedAt); -1 otherwise
+  int ways_closed = -1;
   Stage refused_at = Stage::kNone;                 // the stage whose refusal is reported
   MotionRecord record;                             // with RelocationOptions::record_fps
   GripFigures grip;                                // when executed in physics

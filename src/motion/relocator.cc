@@ -24,13 +24,12 @@ double ToSegment(const std::array<double, 2>& p, const std::array<double, 2>& a,
   return std::hypot(p[0] - a[0] - t * dx, p[1] - a[1] - t * dy);
 }
 
-// How many ways in a footprint of radius `r` at `slot` closes: for each object still where the
-// scene put it (the target among them) and each heading a side grasp comes from (the bearing
-// from the base, then every 30 deg up to 90 either side), the strip from the object's centre
-// back along the heading, past its footprint by the pre-grasp standoff and the hand's length to
-// the wrist, as wide as the hand's radius beside the footprint.
-int WaysClosed(const std::array<double, 2>& slot, double r, const sim::World& world, const scene::SceneSpec& scene,
-               const std::string& object, const std::set<std::string>& moved) {
+}  // namespace
+
+int WaysClosedAt(const sim::World& world, const scene::SceneSpec& scene, const std::string& object,
+                 const std::set<std::string>& moved, const std::array<double, 2>& slot) {
+  const scene::ObjectSpec* spec = scene.Find(object);
+  const double r = spec != nullptr ? spec->FootprintRadius() : 0.0;
   const GraspOptions grasp;
   const double reach = grasp.standoff + HandVolume{}.hand_back, half_width = HandVolume{}.hand_radius + r;
   const double step = 2.0 * M_PI / grasp.headings;
@@ -51,10 +50,13 @@ int WaysClosed(const std::array<double, 2>& slot, double r, const sim::World& wo
       if (ToSegment(slot, at, end) < half_width) ++closed;
     }
   }
+  // the target's carry, from where it stands to p_t,f, as wide as the hand beside both footprints
+  if (object != scene.target.name) {
+    const auto p = world.BodyPosition(world.BodyId(scene.target.name));
+    if (ToSegment(slot, {p[0], p[1]}, scene.target_place) < half_width + scene.target.FootprintRadius()) ++closed;
+  }
   return closed;
 }
-
-}  // namespace
 
 std::vector<std::array<double, 2>> FreeDestinations(const sim::World& world, const scene::SceneSpec& scene,
                                                     const std::string& object, const std::set<std::string>& moved) {
@@ -69,7 +71,7 @@ std::vector<std::array<double, 2>> FreeDestinations(const sim::World& world, con
       const auto p = world.BodyPosition(world.BodyId(o->name));
       taken = taken || std::hypot(p[0] - slot[0], p[1] - slot[1]) < r + o->FootprintRadius() + kSlotGap;
     }
-    if (!taken) out.push_back({scene.zone.keep_ways ? WaysClosed(slot, r, world, scene, object, moved) : 0, slot});
+    if (!taken) out.push_back({scene.zone.keep_ways ? WaysClosedAt(world, scene, object, moved, slot) : 0, slot});
   }
   std::stable_sort(out.begin(), out.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
   std::vector<std::array<double, 2>> slots;
@@ -215,6 +217,7 @@ Relocation Relocator::Relocate(sim::World& world, const std::string& object,
     r.grip = stages.grip();
     r.record.destination = r.destination;
     r.record.control_steps = r.trajectory.size();
+    if (object != scene_.target.name) r.ways_closed = WaysClosedAt(world, scene_, object, settled, r.destination);
   }
   return r;
 }

@@ -65,10 +65,20 @@ constexpr double kSlotGap = 0.03;
 // with `placement: keep_ways` those that close the fewest ways first: a slot closes the way of
 // an object still where the scene put it (not in `moved`, the target among them) when the
 // object's footprint there crosses a strip the hand comes in by at one of that object's grasp
-// headings (as long as the pre-grasp standoff and the hand, as wide as the hand).
+// headings (as long as the pre-grasp standoff and the hand, as wide as the hand), or the
+// target's carry to p_t,f (WaysClosedAt).
 std::vector<std::array<double, 2>> FreeDestinations(const sim::World& world, const scene::SceneSpec& scene,
                                                     const std::string& object,
                                                     const std::set<std::string>& moved = {});
+
+// How many ways of the objects still to move a footprint of `object` at `slot` closes: for
+// each object still where the scene put it (not `object`, not in `moved`, the target among
+// them) and each heading a side grasp comes from (the bearing from the base, then every 30 deg
+// up to 90 either side), the strip from the object's centre back along the heading, past its
+// footprint by the pre-grasp standoff and the hand's length to the wrist, as wide as the
+// hand's radius beside the footprints; and the target's carry from where it stands to p_t,f.
+int WaysClosedAt(const sim::World& world, const scene::SceneSpec& scene, const std::string& object,
+                 const std::set<std::string>& moved, const std::array<double, 2>& slot);
 
 // Where every object of a scene is, by name.
 std::map<std::string, std::array<double, 3>> ObjectPositions(const sim::World& world,

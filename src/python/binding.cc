@@ -313,6 +313,7 @@ void BindRelocation(py::module_& m) {
       .def_readonly("detail", &api::RelocationAnswer::detail)
       .def_readonly("blockers", &api::RelocationAnswer::blockers)
       .def_readonly("physics", &api::RelocationAnswer::physics)
+      .def_readonly("ways_closed", &api::RelocationAnswer::ways_closed)
       .def_readonly("grip", &api::RelocationAnswer::grip)
       .def_readonly("timing", &api::RelocationAnswer::timing)
       .def_readonly("motion", &api::RelocationAnswer::motion)

@@ -115,6 +115,14 @@ TEST(Cli, RelocateAnswersWithReasonAndBlockers) {
   EXPECT_NE(blocked.out.find("\"feasible\": false"), std::string::npos) << blocked.out;
   EXPECT_NE(blocked.out.find("\"blockers\""), std::string::npos);
   EXPECT_NE(blocked.out.find("\"timing\""), std::string::npos);
+  // a relocated obstacle: where it went and how many ways of the objects still to move it closes
+  const auto moved = RunQtree("relocate " + scene + " --object A --no-physics --json", "reloc_a");
+  ASSERT_EQ(moved.exit_code, 0) << moved.err;
+  const auto a = nlohmann::json::parse(moved.out);
+  EXPECT_TRUE(a["feasible"].get<bool>());
+  ASSERT_TRUE(a.contains("ways_closed")) << moved.out;
+  EXPECT_GE(a["ways_closed"].get<int>(), 0);
+  EXPECT_FALSE(nlohmann::json::parse(blocked.out).contains("ways_closed"));
   EXPECT_EQ(RunQtree("relocate " + scene + " --object nosuch", "reloc_bad").exit_code, 2);
   EXPECT_EQ(RunQtree("relocate " + scene + " --object target --after Z", "reloc_bad2").exit_code, 2);
 }

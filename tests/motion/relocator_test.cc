@@ -385,6 +385,14 @@ TEST(FreeDestinations, KeepWaysTriesTheSlotsThatCloseAWayLast) {
   EXPECT_EQ(FreeDestinations(world, s, "B", {"A"}), (Slots{before_a, clear, before_target}));
   // for A: its own ways are not counted; before_a crosses one of B's (60 deg off its bearing)
   EXPECT_EQ(FreeDestinations(world, s, "A"), (Slots{clear, before_a, before_target}));
+  // the target's carry to p_t,f (0.58, -0.42) is a way too: a slot on it, 4 cm short of the
+  // place, crosses no approach; for the target itself its own carry does not count
+  const std::array<double, 2> on_carry = {0.60, -0.38};
+  EXPECT_EQ(WaysClosedAt(world, s, "B", {}, on_carry), 1);
+  EXPECT_EQ(WaysClosedAt(world, s, "target", {}, on_carry), 0);
+  EXPECT_EQ(WaysClosedAt(world, s, "B", {}, clear), 0);
+  s.zone.slots = {on_carry, clear};
+  EXPECT_EQ(FreeDestinations(world, s, "B"), (Slots{clear, on_carry}));
 }
 
 // Free slots: the target goes to p_t,f; a slot with an object on it is skipped; with every slot
