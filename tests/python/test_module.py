@@ -58,9 +58,11 @@ def test_a_relocation_is_the_cli_json_and_carries_arrays():
     theirs = cli_json("relocate", FREE, "--object", "B", "--no-physics")
     assert without_timing(a.to_json()) == without_timing(theirs)
     assert a.feasible and a.reason == ""
+    assert a.ways_closed == json.loads(theirs)["ways_closed"] == 2  # the first slot closes two ways
     assert isinstance(a.trajectory, numpy.ndarray) and a.trajectory.shape == (0, 7)  # nothing executed
     refused = scene.relocate(scene.target, no_physics=True)
     assert not refused.feasible and ["B"] in refused.blockers
+    assert refused.ways_closed is None
     assert refused.refused_at in (qtree.Stage.planning, qtree.Stage.stpik_check)
     assert refused.to_dict()["refused_at"] == refused.refused_at.name
 
