@@ -136,8 +136,9 @@ void PlanOptions::Validate() const {
   Check(steady_test == "nodes" || steady_test == "qbar", "--steady-test: expected nodes or qbar");
   Check(rnd_reading == "frontier" || rnd_reading == "walk", "--rnd-reading: expected frontier or walk");
   Check(update_order == "backward" || update_order == "forward", "--update-order: expected backward or forward");
-  Check(analysis_batches == "auto" || analysis_batches == "level" || analysis_batches == "prefix",
-        "--analysis-batches: expected auto, level or prefix");
+  Check(analysis_batches == "auto" || analysis_batches == "level" || analysis_batches == "prefix" ||
+            analysis_batches == "children",
+        "--analysis-batches: expected auto, level, children or prefix");
   Check(tree_depth >= 1 && tree_depth <= 64, "--tree-depth: expected 1 to 64");
   Check(!lazy || o.policy != taskplan::Policy::kSearch,
         "--lazy: for the Q-Tree policies (the search proves lazily already: --proof)");

@@ -29,8 +29,9 @@ struct PlanOptions {
   bool lazy = false;            // a Q-Tree policy on a scene with physics: explore on the kinematic layer
   int oracle_threads = 2;       // scene oracle: physics worlds answering a batch at once
   // analysis: "level" (every feasible prefix of a length in one batch: wide batches for threads
-  // and workers), "prefix" (a batch per prefix, the freshest states) or "auto" (by level, but by
-  // prefix on the physics oracle, whose whole states a level would evict)
+  // and workers), "prefix" (a batch per prefix, the freshest states), "children" (a prefix's
+  // feasible children's questions in one batch) or "auto" (by level, but by children on a
+  // scene with physics, whose whole states a level would evict)
   std::string analysis_batches = "auto";
   std::string cache;            // persistent oracle cache file ("": none)
   double time_limit = 0.0;      // s; 0: none
@@ -65,7 +66,7 @@ struct PlanOptions {
       "a Q-Tree policy on a scene with physics: explore on the kinematic layer, execute the final sequence in physics");
     v("oracle_threads", &PlanOptions::oracle_threads, "scene oracle: physics worlds answering a batch at once");
     v("analysis_batches", &PlanOptions::analysis_batches,
-      "analysis: level (a level's prefixes in one batch), prefix (a batch per prefix) or auto (level, prefix with physics); the same answers");
+      "analysis: level (a level's prefixes in one batch), children (a prefix's children in one), prefix (a batch per prefix) or auto (level, children with physics); the same answers");
     v("cache", &PlanOptions::cache, "persistent oracle cache file");
     v("time_limit", &PlanOptions::time_limit, "stop after this many seconds, the cache kept (0: none)");
     v("memory_limit", &PlanOptions::memory_limit, "MB of data the run may hold (0: none)");

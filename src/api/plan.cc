@@ -363,8 +363,8 @@ PlanResult PlanByTraining(const Problem& problem, const PlanOptions& o, taskplan
 // Exhaustive search (an oracle whose answers depend on the order); with `show`, a progress line
 // on stderr at most every second and one at the end.
 taskplan::ScenarioAnalysis Exhaustive(taskplan::FeasibilityOracle* oracle, int64_t limit, bool show,
-                                      bool level_batches) {
-  if (!show) return taskplan::AnalyzeExhaustive(oracle, limit, {}, level_batches);
+                                      taskplan::AnalysisBatches batches) {
+  if (!show) return taskplan::AnalyzeExhaustive(oracle, limit, {}, batches);
   const Stopwatch clock;
   double printed = -1.0;
   const taskplan::ScenarioAnalysis x =
@@ -375,7 +375,7 @@ taskplan::ScenarioAnalysis Exhaustive(taskplan::FeasibilityOracle* oracle, int64
         std::fprintf(stderr, "  analyze: oracle calls %5d  prefixes %6lld  feasible sequences %6lld  best level %d  %.1f s\n",
                      p.oracle_calls, static_cast<long long>(p.prefixes), static_cast<long long>(p.feasible_count),
                      p.best_level, t);
-      }, level_batches);
+      }, batches);
   std::fprintf(stderr, "  analyze: done, %d oracle calls, %.1f s\n", x.oracle_calls, clock.Seconds());
   return x;
 }
@@ -408,8 +408,9 @@ AnalysisResult AnalyzeBySets(taskplan::FeasibilityOracle* oracle, bool show) {
 }
 
 // Analysis of an oracle whose answers depend on the order: bounded enumeration.
-AnalysisResult AnalyzeByEnumeration(taskplan::FeasibilityOracle* oracle, bool show, bool level_batches = false) {
-  const taskplan::ScenarioAnalysis x = Exhaustive(oracle, kUnbounded, show, level_batches);
+AnalysisResult AnalyzeByEnumeration(taskplan::FeasibilityOracle* oracle, bool show,
+                                    taskplan::AnalysisBatches batches = taskplan::AnalysisBatches::kPrefix) {
+  const taskplan::ScenarioAnalysis x = Exhaustive(oracle, kUnbounded, show, batches);
   AnalysisResult r;
   r.method = "enumeration";
   // cut short before any sequence reached the target: not known
@@ -766,7 +767,13 @@ AnalysisResult Analyze(const Problem& problem, const PlanOptions& options) {
   std::shared_ptr<taskplan::FeasibilityOracle> oracle = OracleOf(problem, o);
   const SaveCacheOnUnwind keep(oracle.get(), o.cache);
   const bool physics = problem.scene() != nullptr && !o.no_physics;
-  const bool by_level = o.analysis_batches == "level" || (o.analysis_batches == "auto" && !physics);
+  // auto: by levels on the kinematic layer; with physics, whose whole states a level would
+  // evict, a prefix's children at once
+  const taskplan::AnalysisBatches batches =
+      o.analysis_batches == "level"                                ? taskplan::AnalysisBatches::kLevel
+      : o.analysis_batches == "prefix"                             ? taskplan::AnalysisBatches::kPrefix
+      : o.analysis_batches == "children" || physics                ? taskplan::AnalysisBatches::kChildren
+                                                                   : taskplan::AnalysisBatches::kLevel;
   // with physics and the lazy proof, physics is asked only what the kinematic layer allows
   std::shared_ptr<taskplan::FeasibilityOracle> kinematic;
   std::unique_ptr<taskplan::GatedOracle> gated;
@@ -778,11 +785,13 @@ AnalysisResult Analyze(const Problem& problem, const PlanOptions& options) {
   }
   taskplan::FeasibilityOracle* asked = gated ? gated.get() : oracle.get();
   AnalysisResult r = asked->SetDependent() ? AnalyzeBySets(asked, !o.quiet)
-                                           : AnalyzeByEnumeration(asked, !o.quiet, by_level);
+                                           : AnalyzeByEnumeration(asked, !o.quiet, batches);
   r.source = problem.source();
   r.oracle = problem.Kind(o);
   r.obstacles = oracle->Obstacles().size();
-  if (physics) r.proof = o.proof;
+  // a physics oracle without the gate (--proof physics, or one of the user's, such as Dask's)
+  // was asked every question
+  r.proof = gated ? "lazy" : r.oracle == "physics" ? "physics" : "";
   if (gated) {
     r.kinematic_refusals = gated->cheap_refusals();
     r.physics_questions = gated->expensive_asked();

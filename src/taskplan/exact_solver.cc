@@ -84,7 +84,8 @@ void AskByLevel(FeasibilityOracle* oracle, const std::vector<std::string>& obsta
 }  // namespace
 
 ScenarioAnalysis AnalyzeExhaustive(FeasibilityOracle* oracle, int64_t limit,
-                                   const std::function<void(const AnalysisProgress&)>& progress, bool level_batches) {
+                                   const std::function<void(const AnalysisProgress&)>& progress,
+                                   AnalysisBatches batches) {
   ScenarioAnalysis a;
   const std::vector<std::string> obstacles = oracle->Obstacles();
   const std::string target = oracle->Target();
@@ -96,18 +97,21 @@ ScenarioAnalysis AnalyzeExhaustive(FeasibilityOracle* oracle, int64_t limit,
   AnalysisProgress at;
   // the target and every remaining obstacle after the current prefix: independent questions,
   // asked as one batch (an oracle may answer them in parallel)
-  auto ask_all = [&]() {
-    std::vector<Question> batch = {Question{prefix, target}};
-    for (size_t i = 0; i < obstacles.size(); ++i) {
-      if (!used[i]) batch.push_back(Question{prefix, obstacles[i]});
-    }
-    const std::vector<Answer> answers = oracle->AskMany(batch);
+  auto report = [&] {
     if (progress && oracle->distinct_queries() - before != at.oracle_calls) {
       at.oracle_calls = oracle->distinct_queries() - before;
       at.feasible_count = a.feasible_count;
       at.best_level = a.optimal_level;
       progress(at);
     }
+  };
+  auto ask_all = [&]() {
+    std::vector<Question> batch = {Question{prefix, target}};
+    for (size_t i = 0; i < obstacles.size(); ++i) {
+      if (!used[i]) batch.push_back(Question{prefix, obstacles[i]});
+    }
+    const std::vector<Answer> answers = oracle->AskMany(batch);
+    report();
     std::vector<bool> feasible(obstacles.size() + 1, false);  // obstacles, then the target
     feasible[obstacles.size()] = answers[0].feasible;
     for (size_t i = 0, k = 1; i < obstacles.size(); ++i) {
@@ -123,6 +127,21 @@ ScenarioAnalysis AnalyzeExhaustive(FeasibilityOracle* oracle, int64_t limit,
       return;
     }
     const std::vector<bool> feasible = ask_all();
+    if (batches == AnalysisBatches::kChildren) {
+      // the questions the feasible children will ask, at once
+      std::vector<Question> batch;
+      for (size_t i = 0; i < obstacles.size(); ++i) {
+        if (used[i] || !feasible[i]) continue;
+        Sequence child = prefix;
+        child.push_back(obstacles[i]);
+        batch.push_back(Question{child, target});
+        for (size_t j = 0; j < obstacles.size(); ++j) {
+          if (!used[j] && j != i) batch.push_back(Question{child, obstacles[j]});
+        }
+      }
+      if (!batch.empty()) oracle->AskMany(batch);
+      report();
+    }
     monotone.Enter(prefix, used, feasible);
     if (feasible[obstacles.size()]) {
       ++a.feasible_count;
@@ -146,7 +165,7 @@ ScenarioAnalysis AnalyzeExhaustive(FeasibilityOracle* oracle, int64_t limit,
     monotone.Leave(feasible);
   };
   try {
-    if (level_batches) {
+    if (batches == AnalysisBatches::kLevel) {
       AskByLevel(oracle, obstacles, target, [&](int prefixes) {
         at.prefixes += prefixes;
         at.oracle_calls = oracle->distinct_queries() - before;

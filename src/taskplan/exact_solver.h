@@ -42,16 +42,22 @@ struct AnalysisProgress {
   int best_level = 0;           // shortest found so far (0: none yet)
 };
 
+// How an exhaustive analysis batches its questions (the answers, counts and examples are the
+// same): a prefix's questions at a time; every feasible child's of a prefix at once (wider
+// batches for threads, from states just reached); or level by level first.
+enum class AnalysisBatches { kPrefix, kChildren, kLevel };
+
 // Depth-first over every feasible prefix, asking the oracle for the target and each remaining
 // obstacle. Stops after `limit` feasible sequences (truncated = true). `progress`, when given,
 // is called after every question that reached the oracle (not its cache). At the time limit
 // (SetTimeLimit) it returns what it found so far, truncated, with `stopped` set.
-// With `level_batches` the same questions are asked first level by level, every feasible
-// prefix of a length in one batch (wide batches for threads and workers; an oracle keeping
-// whole physics states may have evicted a prefix's by the time its turn comes), then the
-// depth-first pass reads them back: the same answers, counts and examples.
+// With kLevel the same questions are asked first level by level, every feasible prefix of a
+// length in one batch (wide batches for threads and workers; an oracle keeping whole physics
+// states may have evicted a prefix's by the time its turn comes), then the depth-first pass
+// reads them back. With kChildren, on entering a prefix the questions after each of its
+// feasible children are asked in one batch, which the children then read back.
 ScenarioAnalysis AnalyzeExhaustive(FeasibilityOracle* oracle, int64_t limit = 10000000,
                                    const std::function<void(const AnalysisProgress&)>& progress = {},
-                                   bool level_batches = false);
+                                   AnalysisBatches batches = AnalysisBatches::kPrefix);
 
 }  // namespace qtree::taskplan

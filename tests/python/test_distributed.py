@@ -34,9 +34,13 @@ def test_the_distributed_analysis_is_the_cli_json(client, tmp_path):
     scene = qtree.Scene.load(FREE)
     oracle = qtree.distributed.Oracle(scene, client)
     mine = qtree.analyze(oracle.problem(), quiet=True)
-    theirs = subprocess.run([QTREE, "scene", "analyze", FREE, "--json"], capture_output=True, text=True)
+    # physics asked every question, as the CLI's --proof physics does (its default asks the
+    # kinematic layer first)
+    theirs = subprocess.run([QTREE, "scene", "analyze", FREE, "--json", "--proof", "physics"], capture_output=True,
+                            text=True)
     assert theirs.returncode == 0, theirs.stderr
     assert mine.to_json() + "\n" == theirs.stdout
+    assert mine.proof == "physics"
     assert oracle.tasks > 0
     # its answers go into a cache the CLI reads: the same plan, no motion-layer call
     cache = tmp_path / "cache.json"

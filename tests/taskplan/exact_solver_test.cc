@@ -79,7 +79,8 @@ TEST(ExactSolver, LevelBatchesAskTheSameQuestionsInWideBatches) {
     WidthsOracle by_level(SyntheticOracle::FromFile(qtree::testing::DataPath(file)));
     const ScenarioAnalysis a = AnalyzeExhaustive(&by_prefix);
     int reports = 0;
-    const ScenarioAnalysis b = AnalyzeExhaustive(&by_level, 10000000, [&](const AnalysisProgress&) { ++reports; }, true);
+    const ScenarioAnalysis b =
+        AnalyzeExhaustive(&by_level, 10000000, [&](const AnalysisProgress&) { ++reports; }, AnalysisBatches::kLevel);
     EXPECT_EQ(a.optimal, b.optimal) << file;
     EXPECT_EQ(a.optimal_level, b.optimal_level) << file;
     EXPECT_EQ(a.optimal_count, b.optimal_count) << file;
@@ -97,6 +98,29 @@ TEST(ExactSolver, LevelBatchesAskTheSameQuestionsInWideBatches) {
     EXPECT_GT(*std::max_element(by_level.widths.begin(), by_level.widths.end()),
               *std::max_element(by_prefix.widths.begin(), by_prefix.widths.end())) << file;
     EXPECT_GE(reports, static_cast<int>(by_level.widths.size())) << file;
+  }
+}
+
+// By children the analysis asks, on entering a prefix, every question of its feasible children
+// in one batch: the same questions once each, the same results, fewer and wider batches.
+TEST(ExactSolver, ChildrenBatchesAskTheSameQuestionsInFewerBatches) {
+  for (const char* file : {"scenes/synthetic/paper_n5.yaml", "scenes/synthetic/paper_n10.yaml"}) {
+    WidthsOracle by_prefix(SyntheticOracle::FromFile(qtree::testing::DataPath(file)));
+    WidthsOracle by_children(SyntheticOracle::FromFile(qtree::testing::DataPath(file)));
+    const ScenarioAnalysis a = AnalyzeExhaustive(&by_prefix);
+    const ScenarioAnalysis b = AnalyzeExhaustive(&by_children, 10000000, {}, AnalysisBatches::kChildren);
+    EXPECT_EQ(a.optimal, b.optimal) << file;
+    EXPECT_EQ(a.optimal_count, b.optimal_count) << file;
+    EXPECT_EQ(a.feasible_count, b.feasible_count) << file;
+    EXPECT_EQ(a.oracle_calls, b.oracle_calls) << file;
+    EXPECT_EQ(a.monotonicity_violations, b.monotonicity_violations) << file;
+    EXPECT_EQ(a.violation_examples, b.violation_examples) << file;
+    size_t asked = 0;
+    for (size_t w : by_children.widths) asked += w;
+    EXPECT_EQ(asked, static_cast<size_t>(b.oracle_calls)) << file;  // each question reached it once
+    EXPECT_LT(by_children.widths.size(), by_prefix.widths.size()) << file;
+    EXPECT_GT(*std::max_element(by_children.widths.begin(), by_children.widths.end()),
+              *std::max_element(by_prefix.widths.begin(), by_prefix.widths.end())) << file;
   }
 }
 

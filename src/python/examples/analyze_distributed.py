@@ -1,5 +1,6 @@
 """The exhaustive analysis of a scene on Dask workers: prints exactly the JSON of
-`qtree scene analyze SCENE --json` (and the wall time on stderr).
+`qtree scene analyze SCENE --json --proof physics` (every question asked of the workers' motion
+layer; with --no-physics that of `--no-physics`), and the wall time on stderr.
 
     python3 analyze_distributed.py SCENE [--scheduler ADDRESS] [--workers N] [--no-physics]
                                    [--by-prefix]

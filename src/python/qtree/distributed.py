@@ -5,7 +5,7 @@
     client = Client()                                   # or Client("tcp://scheduler:8786")
     scene = qtree.Scene.load("scenes/scenario2.yaml")
     oracle = qtree.distributed.Oracle(scene, client)
-    print(qtree.analyze(oracle.problem()))              # the same JSON as `qtree scene analyze`
+    print(qtree.analyze(oracle.problem()))              # as `qtree scene analyze --proof physics`
 
 Each worker process keeps one world per scene (and its prefix states, as the in-process oracle
 does); a batch of questions (the exhaustive analysis asks one per prefix, or
