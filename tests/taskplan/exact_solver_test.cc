@@ -71,6 +71,22 @@ class WidthsOracle : public FeasibilityOracle {
   SyntheticOracle inner_;
 };
 
+// Two analyses of the same problem found the same (`b` through `batched`, which was asked each
+// question once).
+void ExpectTheSameAnalysis(const ScenarioAnalysis& a, const ScenarioAnalysis& b, const WidthsOracle& batched,
+                           const char* file) {
+  EXPECT_EQ(a.optimal, b.optimal) << file;
+  EXPECT_EQ(a.optimal_level, b.optimal_level) << file;
+  EXPECT_EQ(a.optimal_count, b.optimal_count) << file;
+  EXPECT_EQ(a.feasible_count, b.feasible_count) << file;
+  EXPECT_EQ(a.oracle_calls, b.oracle_calls) << file;
+  EXPECT_EQ(a.monotonicity_violations, b.monotonicity_violations) << file;
+  EXPECT_EQ(a.violation_examples, b.violation_examples) << file;
+  size_t asked = 0;
+  for (size_t w : batched.widths) asked += w;
+  EXPECT_EQ(asked, static_cast<size_t>(b.oracle_calls)) << file;
+}
+
 // By levels the analysis asks the same questions in a batch per level, as wide as the level's
 // prefixes times the objects left, and finds the same optimum, counts, calls and violations.
 TEST(ExactSolver, LevelBatchesAskTheSameQuestionsInWideBatches) {
@@ -81,16 +97,8 @@ TEST(ExactSolver, LevelBatchesAskTheSameQuestionsInWideBatches) {
     int reports = 0;
     const ScenarioAnalysis b =
         AnalyzeExhaustive(&by_level, 10000000, [&](const AnalysisProgress&) { ++reports; }, AnalysisBatches::kLevel);
-    EXPECT_EQ(a.optimal, b.optimal) << file;
-    EXPECT_EQ(a.optimal_level, b.optimal_level) << file;
-    EXPECT_EQ(a.optimal_count, b.optimal_count) << file;
-    EXPECT_EQ(a.feasible_count, b.feasible_count) << file;
-    EXPECT_EQ(a.oracle_calls, b.oracle_calls) << file;
-    EXPECT_EQ(a.monotonicity_violations, b.monotonicity_violations) << file;
+    ExpectTheSameAnalysis(a, b, by_level, file);
     EXPECT_EQ(by_prefix.Answered().size(), by_level.Answered().size()) << file;
-    size_t asked = 0;
-    for (size_t w : by_level.widths) asked += w;
-    EXPECT_EQ(asked, static_cast<size_t>(b.oracle_calls)) << file;  // each question reached it once
     // a batch per level (the optimum's level, and the longer prefixes that lead on), against
     // one per feasible prefix
     EXPECT_LT(by_level.widths.size(), by_prefix.widths.size()) << file;
@@ -109,15 +117,7 @@ TEST(ExactSolver, ChildrenBatchesAskTheSameQuestionsInFewerBatches) {
     WidthsOracle by_children(SyntheticOracle::FromFile(qtree::testing::DataPath(file)));
     const ScenarioAnalysis a = AnalyzeExhaustive(&by_prefix);
     const ScenarioAnalysis b = AnalyzeExhaustive(&by_children, 10000000, {}, AnalysisBatches::kChildren);
-    EXPECT_EQ(a.optimal, b.optimal) << file;
-    EXPECT_EQ(a.optimal_count, b.optimal_count) << file;
-    EXPECT_EQ(a.feasible_count, b.feasible_count) << file;
-    EXPECT_EQ(a.oracle_calls, b.oracle_calls) << file;
-    EXPECT_EQ(a.monotonicity_violations, b.monotonicity_violations) << file;
-    EXPECT_EQ(a.violation_examples, b.violation_examples) << file;
-    size_t asked = 0;
-    for (size_t w : by_children.widths) asked += w;
-    EXPECT_EQ(asked, static_cast<size_t>(b.oracle_calls)) << file;  // each question reached it once
+    ExpectTheSameAnalysis(a, b, by_children, file);
     EXPECT_LT(by_children.widths.size(), by_prefix.widths.size()) << file;
     EXPECT_GT(*std::max_element(by_children.widths.begin(), by_children.widths.end()),
               *std::max_element(by_prefix.widths.begin(), by_prefix.widths.end())) << file;
