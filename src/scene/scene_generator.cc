@@ -44,11 +44,14 @@ void WriteObject(std::ostringstream& y, const ObjectSpec& o, const std::string& 
 }  // namespace
 
 SceneSpec GenerateScene(int n, uint64_t seed) {
-  if (n < 1 || n > 16) throw InputError("--obstacles: expected 1 to 16, got " + std::to_string(n));
+  if (n < 1 || n > 60) throw InputError("--obstacles: expected 1 to 60, got " + std::to_string(n));
   Rng rng(seed);
   SceneSpec s;
   s.name = "generated_n" + std::to_string(n) + "_s" + std::to_string(seed);
-  s.table.size = {1.1, 1.8};
+  // up to 16 obstacles around the target's bearing (+-0.5 rad); past that the clutter widens to
+  // +-1.4 rad (80 deg) at 60, on a table wide enough for it
+  const double spread = n <= 16 ? 0.5 : 0.5 + 0.9 * (n - 16) / 44.0;
+  s.table.size = {1.1, n <= 16 ? 1.8 : 2.0};
   s.table.center = {0.45, 0.0};
   s.table.height = 0.7;
   s.robot_xy = {0.0, 0.0};
@@ -69,7 +72,7 @@ SceneSpec GenerateScene(int n, uint64_t seed) {
   // rejection sampling around the target, checked with the loader's own layout rules
   int placed = 0, tries = 0;
   while (placed < n) {
-    if (++tries > 20000) throw InputError("scene generator: could not place the obstacles");
+    if (++tries > (n <= 16 ? 20000 : 400000)) throw InputError("scene generator: could not place the obstacles");
     ObjectSpec o;
     o.name = "O" + std::to_string(placed + 1);
     o.line = 0;
@@ -83,7 +86,7 @@ SceneSpec GenerateScene(int n, uint64_t seed) {
       o.height = o.box[2];
       o.yaw = rng.Uniform(-0.6, 0.6);
     }
-    o.xy = polar(rng.Uniform(kArmMinReach + 0.01, kArmReach - 0.01), rng.Uniform(-0.5, 0.5));
+    o.xy = polar(rng.Uniform(kArmMinReach + 0.01, kArmReach - 0.01), rng.Uniform(-spread, spread));
     o.mass = rng.Uniform(0.15, 0.4);
     o.friction = 1.0;
     o.rgba = {rng.Uniform(0.6, 0.9), rng.Uniform(0.1, 0.3), rng.Uniform(0.1, 0.3), 1.0};

@@ -9,7 +9,8 @@
 namespace qtree::scene {
 
 // A random valid scene: the target at the back of the table, `obstacles` cylinders and boxes
-// packed around it, a relocation slot for each up to 8. Throws InputError for N outside 1..16.
+// packed around it (past 16 obstacles spread up to 80 deg either side), a relocation slot for
+// each up to 8. Throws InputError for N outside 1..60.
 SceneSpec GenerateScene(int obstacles, uint64_t seed);
 
 // The layout a level-L scene is drawn from (not checked with the motion layer: see

@@ -12,7 +12,7 @@ namespace {
 
 TEST(SceneGenerator, WritesValidScenesThatLoadBack) {
   const std::string dir = qtree::testing::TempDir("gen");
-  for (int n : {1, 5, 10, 15}) {
+  for (int n : {1, 5, 10, 15, 30, 60}) {
     const SceneSpec s = GenerateScene(n, 7);
     ASSERT_EQ(s.obstacles.size(), static_cast<size_t>(n));
     const std::string path = qtree::testing::WriteFile(dir + "/g.yaml", SceneToYaml(s, "test"));
@@ -32,7 +32,7 @@ TEST(SceneGenerator, IsDeterministicPerSeed) {
 
 TEST(SceneGenerator, RefusesBadCounts) {
   EXPECT_THROW(GenerateScene(0, 1), InputError);
-  EXPECT_THROW(GenerateScene(40, 1), InputError);
+  EXPECT_THROW(GenerateScene(61, 1), InputError);
 }
 
 }  // namespace
