@@ -1,6 +1,8 @@
 // What the answers prove, and the shortest sequences they allow.
 #include "taskplan/blocker_knowledge.h"
 
+#include "common/interrupt.h"
+
 #include <queue>
 #include <tuple>
 #include <unordered_set>
@@ -168,6 +170,7 @@ std::vector<ObjectSet> BlockerKnowledge::ShortestSets(const ObjectSet& given, in
     const auto [size, unknowns, order, set] = open.top();
     open.pop();
     if (!found.empty() && size > found.front().Count()) break;
+    if (popped % 64 == 0) ThrowIfInterrupted();  // Ctrl-C and the time limit reach it here too
     if (++popped > max_states) {
       *exhausted = true;
       return {};
@@ -277,6 +280,7 @@ std::vector<int> BlockerKnowledge::ShortestSoundPlan(
   for (int64_t popped = 0; !open.empty();) {
     const ObjectSet set = std::get<3>(open.top());
     open.pop();
+    if (popped % 64 == 0) ThrowIfInterrupted();
     if (++popped > max_states || set.Count() > kMaxSoundSet + 1) {
       *exhausted = true;
       return {};

@@ -159,7 +159,13 @@ class Planner {
         continue;
       }
       bool exhausted = false;
-      const Prefix plan = ShortestPlan(&exhausted);
+      Prefix plan;
+      try {
+        plan = ShortestPlan(&exhausted);
+      } catch (const TimeLimitReached& e) {  // the offline search is long on a wide table
+        result_.certificate.stopped = e.what();
+        return true;
+      }
       if (exhausted) {
         result_.certificate.stopped = "search states (" + std::to_string(options_.max_states) + ")";
         return true;
@@ -240,7 +246,14 @@ class Planner {
     };
     while (!SoundnessBroken()) {
       bool exhausted = false;
-      const Prefix plan = knowledge_.ShortestSoundPlan(options_.max_states, &exhausted, prefer);
+      Prefix plan;
+      try {
+        plan = knowledge_.ShortestSoundPlan(options_.max_states, &exhausted, prefer);
+      } catch (const TimeLimitReached& e) {
+        result_.certificate.stopped = e.what();
+        KeepVerified(best);
+        return true;
+      }
       if (exhausted) return false;
       if (plan.empty()) {
         result_.found = false;

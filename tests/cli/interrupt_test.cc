@@ -120,6 +120,22 @@ TEST(Cli, LimitATimeLimitGivesTheAnalysisSoFar) {
   EXPECT_TRUE(j.at("solvable").is_null());
 }
 
+// A random 25-obstacle table whose offline search (the shortest sequence the answers allow)
+// runs long after its 30th question: the time limit stops it there too (it ran 174 s past a
+// 20 s limit before the search checked the limit).
+TEST(Cli, LimitATimeLimitStopsTheSearchBetweenQuestions) {
+  const std::string dir = TempDir("limit_search");
+  ASSERT_EQ(qtree::testing::RunQtree("scene generate --obstacles 25 --seed 7 -o " + dir + "/t.yaml", "limit_gen").exit_code, 0);
+  const auto start = std::chrono::steady_clock::now();
+  const auto r = qtree::testing::RunQtree("plan " + dir + "/t.yaml --kinematic --time-limit 6 --json --quiet", "limit_search");
+  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  EXPECT_EQ(r.exit_code, 3) << r.err;
+  const nlohmann::json j = nlohmann::json::parse(r.out);
+  EXPECT_EQ(j.at("certificate").at("stopped").get<std::string>(), "the time limit of 6 s was reached");
+  EXPECT_FALSE(j.at("found").get<bool>());
+  EXPECT_LT(seconds, 60.0);
+}
+
 TEST(Cli, LimitATimeLimitCountsTheBenchRunsThatFinished) {
   const std::string dir = TempDir("limit_bench");
   const auto r = qtree::testing::RunQtree("bench --synthetic " + DataPath("scenes/synthetic/gen_n40_l10.yaml") +
