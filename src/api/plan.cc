@@ -769,11 +769,11 @@ AnalysisResult Analyze(const Problem& problem, const PlanOptions& options) {
   const bool physics = problem.scene() != nullptr && !o.no_physics;
   // auto: by levels on the kinematic layer; with physics, whose whole states a level would
   // evict, a prefix's children at once
-  const taskplan::AnalysisBatches batches =
-      o.analysis_batches == "level"                                ? taskplan::AnalysisBatches::kLevel
-      : o.analysis_batches == "prefix"                             ? taskplan::AnalysisBatches::kPrefix
-      : o.analysis_batches == "children" || physics                ? taskplan::AnalysisBatches::kChildren
-                                                                   : taskplan::AnalysisBatches::kLevel;
+  using Batches = taskplan::AnalysisBatches;
+  const Batches batches = o.analysis_batches == "level"                    ? Batches::kLevel
+                          : o.analysis_batches == "prefix"                 ? Batches::kPrefix
+                          : o.analysis_batches == "children" || physics    ? Batches::kChildren
+                                                                           : Batches::kLevel;
   // with physics and the lazy proof, physics is asked only what the kinematic layer allows
   std::shared_ptr<taskplan::FeasibilityOracle> kinematic;
   std::unique_ptr<taskplan::GatedOracle> gated;

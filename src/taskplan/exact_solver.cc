@@ -54,6 +54,17 @@ class MonotonicityCheck {
   std::vector<int> feasible_before_;  // per object: prefixes on the path where it was feasible
 };
 
+// The target and every obstacle not `used` after `prefix`, target first: the questions the
+// depth-first pass asks there.
+std::vector<Question> QuestionsAfter(const Sequence& prefix, const std::vector<bool>& used,
+                                     const std::vector<std::string>& obstacles, const std::string& target) {
+  std::vector<Question> batch = {Question{prefix, target}};
+  for (size_t i = 0; i < obstacles.size(); ++i) {
+    if (!used[i]) batch.push_back(Question{prefix, obstacles[i]});
+  }
+  return batch;
+}
+
 // Asks every question the depth-first pass will, level by level: the target and each remaining
 // obstacle after every feasible prefix of a length, in one batch; the feasible obstacles make
 // the next level's prefixes. Stops growing past `max_prefixes` prefixes in a level (the
@@ -64,10 +75,10 @@ void AskByLevel(FeasibilityOracle* oracle, const std::vector<std::string>& obsta
   while (!level.empty() && level.size() <= max_prefixes) {
     std::vector<Question> batch;
     for (const Sequence& prefix : level) {
-      batch.push_back(Question{prefix, target});
-      for (const std::string& o : obstacles) {
-        if (std::find(prefix.begin(), prefix.end(), o) == prefix.end()) batch.push_back(Question{prefix, o});
-      }
+      std::vector<bool> used(obstacles.size());
+      for (size_t i = 0; i < obstacles.size(); ++i) used[i] = std::count(prefix.begin(), prefix.end(), obstacles[i]) > 0;
+      const std::vector<Question> after = QuestionsAfter(prefix, used, obstacles, target);
+      batch.insert(batch.end(), after.begin(), after.end());
     }
     const std::vector<Answer> answers = oracle->AskMany(batch);
     asked(static_cast<int>(level.size()));
@@ -79,6 +90,38 @@ void AskByLevel(FeasibilityOracle* oracle, const std::vector<std::string>& obsta
     }
     level = std::move(next);
   }
+}
+
+// The target and every remaining obstacle after `prefix`, asked as one batch of independent
+// questions (an oracle may answer them in parallel): which are feasible, obstacles in order
+// (false for those `used`), then the target.
+std::vector<bool> FeasibleAfter(FeasibilityOracle* oracle, const Sequence& prefix, const std::vector<bool>& used,
+                                const std::vector<std::string>& obstacles, const std::string& target) {
+  const std::vector<Answer> answers = oracle->AskMany(QuestionsAfter(prefix, used, obstacles, target));
+  std::vector<bool> feasible(obstacles.size() + 1, false);
+  feasible[obstacles.size()] = answers[0].feasible;
+  for (size_t i = 0, k = 1; i < obstacles.size(); ++i) {
+    if (!used[i]) feasible[i] = answers[k++].feasible;
+  }
+  return feasible;
+}
+
+// Asks at once the questions after each feasible child of `prefix` (its obstacles `used`,
+// `feasible` as answered there), which the children then read back from the cache.
+void AskChildren(FeasibilityOracle* oracle, const Sequence& prefix, std::vector<bool> used,
+                 const std::vector<bool>& feasible, const std::vector<std::string>& obstacles,
+                 const std::string& target) {
+  std::vector<Question> batch;
+  for (size_t i = 0; i < obstacles.size(); ++i) {
+    if (used[i] || !feasible[i]) continue;
+    Sequence child = prefix;
+    child.push_back(obstacles[i]);
+    used[i] = true;
+    const std::vector<Question> after = QuestionsAfter(child, used, obstacles, target);
+    used[i] = false;
+    batch.insert(batch.end(), after.begin(), after.end());
+  }
+  if (!batch.empty()) oracle->AskMany(batch);
 }
 
 }  // namespace
@@ -95,8 +138,6 @@ ScenarioAnalysis AnalyzeExhaustive(FeasibilityOracle* oracle, int64_t limit,
   Sequence prefix;
   std::vector<bool> used(obstacles.size(), false);
   AnalysisProgress at;
-  // the target and every remaining obstacle after the current prefix: independent questions,
-  // asked as one batch (an oracle may answer them in parallel)
   auto report = [&] {
     if (progress && oracle->distinct_queries() - before != at.oracle_calls) {
       at.oracle_calls = oracle->distinct_queries() - before;
@@ -105,20 +146,6 @@ ScenarioAnalysis AnalyzeExhaustive(FeasibilityOracle* oracle, int64_t limit,
       progress(at);
     }
   };
-  auto ask_all = [&]() {
-    std::vector<Question> batch = {Question{prefix, target}};
-    for (size_t i = 0; i < obstacles.size(); ++i) {
-      if (!used[i]) batch.push_back(Question{prefix, obstacles[i]});
-    }
-    const std::vector<Answer> answers = oracle->AskMany(batch);
-    report();
-    std::vector<bool> feasible(obstacles.size() + 1, false);  // obstacles, then the target
-    feasible[obstacles.size()] = answers[0].feasible;
-    for (size_t i = 0, k = 1; i < obstacles.size(); ++i) {
-      if (!used[i]) feasible[i] = answers[k++].feasible;
-    }
-    return feasible;
-  };
   MonotonicityCheck monotone(obstacles, target, &a);
   std::function<void()> visit = [&] {
     ++at.prefixes;
@@ -126,20 +153,10 @@ ScenarioAnalysis AnalyzeExhaustive(FeasibilityOracle* oracle, int64_t limit,
       a.truncated = true;
       return;
     }
-    const std::vector<bool> feasible = ask_all();
+    const std::vector<bool> feasible = FeasibleAfter(oracle, prefix, used, obstacles, target);
+    report();
     if (batches == AnalysisBatches::kChildren) {
-      // the questions the feasible children will ask, at once
-      std::vector<Question> batch;
-      for (size_t i = 0; i < obstacles.size(); ++i) {
-        if (used[i] || !feasible[i]) continue;
-        Sequence child = prefix;
-        child.push_back(obstacles[i]);
-        batch.push_back(Question{child, target});
-        for (size_t j = 0; j < obstacles.size(); ++j) {
-          if (!used[j] && j != i) batch.push_back(Question{child, obstacles[j]});
-        }
-      }
-      if (!batch.empty()) oracle->AskMany(batch);
+      AskChildren(oracle, prefix, used, feasible, obstacles, target);
       report();
     }
     monotone.Enter(prefix, used, feasible);
