@@ -237,6 +237,23 @@ class FingerHold {
   std::set<int> held_;
 };
 
+// MuJoCo's no-slip pass only while the hand holds the object, from the closing of the fingers
+// to their opening: that is where friction must not creep (a grip); in the approach, the
+// retreat and the joint-space moves the arm touches nothing it may push, and the pass is most
+// of a step's cost (its constraint projection). On again when the move ends, however it ends.
+class NoSlipWhileHolding {
+ public:
+  explicit NoSlipWhileHolding(sim::World& world) : world_(world) { world_.SetNoSlip(false); }
+  ~NoSlipWhileHolding() { world_.SetNoSlip(true); }
+  NoSlipWhileHolding(const NoSlipWhileHolding&) = delete;
+  NoSlipWhileHolding& operator=(const NoSlipWhileHolding&) = delete;
+  void Hold() { world_.SetNoSlip(true); }
+  void Release() { world_.SetNoSlip(false); }
+
+ private:
+  sim::World& world_;
+};
+
 // Closes the fingers in `seconds`; with `hold`, holds them (`stiffness`). Finger 1, the single
 // finger facing the pair 2 and 3, is then held as soon as its proximal phalanx touches the
 // object: the pair, together twice its force, would push it back to its open stop with the
@@ -316,6 +333,7 @@ void RunMove(sim::World& world, control::Stpik& loop, const sim::ArmVector& home
              const std::vector<sim::ObstacleShape>& all, const MovePlan& plan, const RelocationOptions& o,
              double* top, Phase* phase, GripMonitor* grip, PhysicsRun* run) {
   const std::string& object = plan.object;
+  NoSlipWhileHolding noslip(world);
   *phase = Phase::kApproach;
   world.SetFingerTargets(0.0);
   loop.SetObstacles(all, {object});
@@ -326,6 +344,7 @@ void RunMove(sim::World& world, control::Stpik& loop, const sim::ArmVector& home
   if (!Follow(loop, world, plan.approach->phases[0].path, {object}, "approach", run)) return;
   // close the fingers gently, then let the hand hold what they hold
   *phase = Phase::kGrasp;
+  noslip.Hold();
   FingerHold hold(world);
   const bool weld = world.HasWeld(object);
   CloseFingers(world, object, o.finger_close, o.close_time, o.finger_hold,
@@ -362,6 +381,7 @@ void RunMove(sim::World& world, control::Stpik& loop, const sim::ArmVector& home
   world.SetWeld(object, false);
   hold.Release();
   OpenFingers(world, o.close_time);
+  noslip.Release();
   // the retreat starts with the open fingers around the object: it is left out of the
   // clearance tasks, and any contact with it still fails the move
   loop.SetObstacles(Without(sim::ArmKinematics::Obstacles(world), o.unperceived), {object});

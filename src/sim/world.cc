@@ -101,6 +101,7 @@ void World::Init(const scene::ComposedModel& model) {
   mj_deleteVFS(vfs.get());
   if (m_ == nullptr) throw SimError(std::string("MuJoCo cannot compile the model: ") + error);
   m_->nstack = StackSize(m_);
+  noslip_iterations_ = m_->opt.noslip_iterations;
   d_ = mj_makeData(m_);
   if (d_ == nullptr) {
     mj_deleteModel(m_);

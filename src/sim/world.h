@@ -83,6 +83,12 @@ class World {
   // Whether the arm's dofs get bias compensation at each step (default on).
   void set_gravity_compensation(bool on) { gravity_compensation_ = on; }
 
+  // MuJoCo's no-slip pass (the model's noslip_iterations) on or off for the steps to come;
+  // the world starts with it as the model says. It removes the creep of friction contacts,
+  // which only a grip needs; off, a step costs less and nothing else changes.
+  void SetNoSlip(bool on) { m_->opt.noslip_iterations = on ? noslip_iterations_ : 0; }
+  bool has_noslip() const { return noslip_iterations_ > 0; }
+
   // The whole state, mjData's buffer included, so that a restored world steps on exactly as
   // the saved one would.
   Snapshot Save() const;
@@ -150,6 +156,7 @@ class World {
   void SetFingerServo(int actuator, double kp, double force_low, double force_high);
 
   mjModel* m_ = nullptr;
+  int noslip_iterations_ = 0;  // the model's
   mjData* d_ = nullptr;
   uint64_t id_ = 0;
   int home_key_ = -1;
