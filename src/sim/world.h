@@ -85,7 +85,7 @@ class World {
 
   // MuJoCo's no-slip pass (the model's noslip_iterations) on or off for the steps to come;
   // the world starts with it as the model says. It removes the creep of friction contacts,
-  // which only a grip needs; off, a step costs less and nothing else changes.
+  // which a grip needs; off, a step costs less (and friction contacts may creep a little).
   void SetNoSlip(bool on) { m_->opt.noslip_iterations = on ? noslip_iterations_ : 0; }
   bool has_noslip() const { return noslip_iterations_ > 0; }
 

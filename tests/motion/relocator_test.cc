@@ -65,6 +65,8 @@ TEST_F(FreeTest, AFreeObstacleIsRelocatedInPhysics) {
 // moment the fingers closed to the moment they opened.
 TEST_F(FreeTest, AFrictionGraspHoldsTheObjectThroughTheCarry) {
   sim::World world(scene_);
+  const int noslip = world.model()->opt.noslip_iterations;
+  ASSERT_GT(noslip, 0);  // the grip needs MuJoCo's no-slip pass
   int welds = 0;
   for (int e = 0; e < world.model()->neq; ++e) welds += world.model()->eq_type[e] == mjEQ_WELD;
   EXPECT_EQ(welds, 0);
@@ -79,6 +81,8 @@ TEST_F(FreeTest, AFrictionGraspHoldsTheObjectThroughTheCarry) {
   EXPECT_LT(r.grip.tilt_deg, 3.0);
   EXPECT_LT(r.grip.placed_tilt_deg, 3.0);
   EXPECT_NEAR(r.grip.placed_tilt_deg, world.BodyTilt(world.BodyId("B")) * 180.0 / M_PI, 0.5);
+  // the move ran it only while holding; the world has it back as its model says
+  EXPECT_EQ(world.model()->opt.noslip_iterations, noslip);
   // the same move judged with a tighter hold is refused as a slip: the check can fail
   sim::World again(scene_);
   RelocationOptions strict;

@@ -61,6 +61,28 @@ TEST(World, SnapshotRestoreIsBitIdentical) {
   EXPECT_GT(std::abs(a.qpos[1] - start.qpos[1]), 0.05);
 }
 
+// The no-slip pass is switched for the steps to come and comes back as the model has it; off,
+// the same steps give another state (the pass does work on resting contacts).
+TEST(World, TheNoSlipPassIsSwitchedAndRestored) {
+  const scene::SceneSpec s = scene::LoadScene(DataPath("scenes/scenario1.yaml"));
+  World world(s);
+  const int loaded = world.model()->opt.noslip_iterations;
+  ASSERT_GT(loaded, 0);
+  EXPECT_TRUE(world.has_noslip());
+  world.mutable_data()->ctrl[1] += 0.3;
+  const Snapshot start = world.Save();
+  world.Step(200);
+  const Snapshot with = world.Save();
+  world.Restore(start);
+  world.SetNoSlip(false);
+  EXPECT_EQ(world.model()->opt.noslip_iterations, 0);
+  world.Step(200);
+  const Snapshot without = world.Save();
+  world.SetNoSlip(true);
+  EXPECT_EQ(world.model()->opt.noslip_iterations, loaded);
+  EXPECT_NE(0, std::memcmp(with.qvel.data(), without.qvel.data(), sizeof(mjtNum) * with.qvel.size()));
+}
+
 // The kinematic layer's snapshot (the state vectors alone) restores the positions an object
 // was set down at and the contacts they make, as the whole snapshot does, in a tiny fraction
 // of its bytes.
