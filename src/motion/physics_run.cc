@@ -383,10 +383,11 @@ void RunMove(sim::World& world, control::Stpik& loop, const sim::ArmVector& home
   OpenFingers(world, o.close_time);
   noslip.Release();
   // the retreat starts with the open fingers around the object: it is left out of the
-  // clearance tasks, and any contact with it still fails the move
+  // clearance tasks, and a finger may brush it on the way out; where it then stands is judged
+  // after the move (on its place, upright), and a contact with anything else fails the move
   loop.SetObstacles(Without(sim::ArmKinematics::Obstacles(world), o.unperceived), {object});
   *phase = Phase::kRetreat;
-  if (Follow(loop, world, Shifted(plan.transfer->phases[1].path, shift, false), {}, "retreat", run)) {
+  if (Follow(loop, world, Shifted(plan.transfer->phases[1].path, shift, false), {object}, "retreat", run)) {
     *phase = Phase::kHome;
     GoHome(world, home, o.homing_speed, run);
   }

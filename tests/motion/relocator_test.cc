@@ -585,14 +585,15 @@ TEST(WidthProfile, FollowsTheShapeBandByBand) {
 namespace {
 
 // A box standing alone in front of the arm (household packaging: low, deep and narrow).
-scene::SceneSpec LoneBox(double sx, double sy, double sz, double yaw, std::array<double, 2> at = {0.68, 0.05}) {
+scene::SceneSpec LoneBox(double sx, double sy, double sz, double yaw, std::array<double, 2> at = {0.68, 0.05},
+                         double mass = 0.3) {
   const std::string text =
       "name: box\ntable: {size: [1.1, 1.7], center: [0.45, 0.0], height: 0.7}\nrobot: {base: [0.0, 0.0]}\n"
       "target: {name: target, shape: cylinder, radius: 0.03, height: 0.14, position: [0.6, -0.45], "
       "place: [0.5, -0.55], mass: 0.2}\nobstacles:\n  - {name: B, shape: box, size: [" + std::to_string(sx) + ", " +
       std::to_string(sy) + ", " + std::to_string(sz) + "], position: [" + std::to_string(at[0]) + ", " +
       std::to_string(at[1]) + "], yaw: " + std::to_string(yaw) +
-      ", mass: 0.3}\nrelocation_zone:\n  slots: [[0.46, 0.55], [0.36, 0.62]]\n";
+      ", mass: " + std::to_string(mass) + "}\nrelocation_zone:\n  slots: [[0.46, 0.55], [0.36, 0.62]]\n";
   return scene::LoadSceneText(text, "box.yaml", ".");
 }
 
@@ -660,6 +661,24 @@ namespace {
 double OffSquare(double heading, double yaw) { return std::abs(std::remainder(heading - yaw, 0.5 * M_PI)); }
 
 }  // namespace
+
+// A finger may brush the object it has just let go on the way out: the mustard bottle's box
+// (5.8 x 9.5 x 19 cm, its published 0.603 kg) at (0.68, 0.05) turned 1.2 rad stands against
+// finger 1 once the fingers open, and the retreat slides past it. That contact failed the move
+// ("retreat: the arm touched finger_1/B"); now where the box ends is what is judged: on its
+// slot, upright, and nothing else touched.
+TEST(Relocator, AFingerBrushingTheReleasedObjectOnTheWayOutIsJudgedByWhereItEnds) {
+  const scene::SceneSpec s = LoneBox(0.058, 0.095, 0.19, 1.2, {0.68, 0.05}, 0.603);
+  sim::World world(s);
+  const auto start = ObjectPositions(world, s);
+  const Relocation r = Relocator(s, RelocationOptions{}).Relocate(world, "B", s.zone.slots);
+  ASSERT_TRUE(r.feasible) << StatusName(r.status) << ": " << r.detail;
+  const std::array<double, 3> p = world.BodyPosition(world.BodyId("B"));
+  EXPECT_LT(std::hypot(p[0] - r.destination[0], p[1] - r.destination[1]), RelocationOptions{}.place_tolerance);
+  EXPECT_LT(world.BodyTilt(world.BodyId("B")) * 180.0 / M_PI, 3.0);
+  const std::array<double, 3> t = world.BodyPosition(world.BodyId("target"));
+  EXPECT_LT(std::hypot(t[0] - start.at("target")[0], t[1] - start.at("target")[1]), 0.005);
+}
 
 // Closed fingers hold where they stopped (finger_hold): the pudding box at (0.6, -0.25) turned
 // 1.2 rad, taken 12 degrees off its sides. With plain force-limited servos the two fingers on one
