@@ -238,9 +238,9 @@ class FingerHold {
 };
 
 // MuJoCo's no-slip pass only while the hand holds the object, from the closing of the fingers
-// to their opening: that is where friction must not creep (a grip); in the approach, the
-// retreat and the joint-space moves the arm touches nothing it may push, and the pass is most
-// of a step's cost (its constraint projection). On again when the move ends, however it ends.
+// to their opening: that is where friction must not creep (a grip). In the approach, the
+// retreat and the joint-space moves the arm may at most brush the object, and the pass costs
+// about a fifth of a physics call there. On again when the move ends, however it ends.
 class NoSlipWhileHolding {
  public:
   explicit NoSlipWhileHolding(sim::World& world) : world_(world) { world_.SetNoSlip(false); }
