@@ -87,7 +87,6 @@ class World {
   // the world starts with it as the model says. It removes the creep of friction contacts,
   // which a grip needs; off, a step costs less (and friction contacts may creep a little).
   void SetNoSlip(bool on) { m_->opt.noslip_iterations = on ? noslip_iterations_ : 0; }
-  bool has_noslip() const { return noslip_iterations_ > 0; }
 
   // The whole state, mjData's buffer included, so that a restored world steps on exactly as
   // the saved one would.

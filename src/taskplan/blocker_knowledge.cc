@@ -1,11 +1,11 @@
 // What the answers prove, and the shortest sequences they allow.
 #include "taskplan/blocker_knowledge.h"
 
-#include "common/interrupt.h"
-
 #include <queue>
 #include <tuple>
 #include <unordered_set>
+
+#include "common/interrupt.h"
 
 namespace qtree::taskplan {
 

@@ -68,7 +68,6 @@ TEST(World, TheNoSlipPassIsSwitchedAndRestored) {
   World world(s);
   const int loaded = world.model()->opt.noslip_iterations;
   ASSERT_GT(loaded, 0);
-  EXPECT_TRUE(world.has_noslip());
   world.mutable_data()->ctrl[1] += 0.3;
   const Snapshot start = world.Save();
   world.Step(200);
