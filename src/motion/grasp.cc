@@ -80,11 +80,8 @@ std::vector<GraspCandidate> SideGrasps(const scene::SceneSpec& scene, const scen
   // headings square to a flat-sided footprint's sides first, then those symmetric about the
   // bearing: 0, +step, -step, +2 step, ...
   std::vector<std::pair<double, bool>> offsets;  // off the bearing; square to the sides
-  if (world != nullptr) {
-    for (const double yaw : SquareHeadings(*world, object.name)) {
-      offsets.push_back({std::remainder(yaw - bearing, 2.0 * M_PI), true});
-    }
-  }
+  const std::vector<double> squares = world != nullptr ? SquareHeadings(*world, object.name) : std::vector<double>{};
+  for (const double yaw : squares) offsets.push_back({std::remainder(yaw - bearing, 2.0 * M_PI), true});
   for (int k = 0; k < o.headings; ++k) {
     const double step = 2.0 * M_PI / o.headings;
     const int m = (k + 1) / 2;
@@ -99,6 +96,10 @@ std::vector<GraspCandidate> SideGrasps(const scene::SceneSpec& scene, const scen
     if (std::abs(off) > o.max_off_bearing + 1e-9) continue;
     GraspCandidate g;
     g.yaw = bearing + off;
+    for (const double yaw : squares) {
+      const double d = square ? 0.0 : std::abs(std::remainder(g.yaw - yaw, 2.0 * M_PI));
+      g.off_square = g.off_square < 0.0 ? d : std::min(g.off_square, d);
+    }
     const double height = world != nullptr ? HeightByShape(*world, scene, object, g.yaw, fallback, o, widths) : fallback;
     if (height < 0.0) continue;  // no height of the object fits the hand across this heading
     g.grasp_height = height;

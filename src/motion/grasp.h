@@ -22,6 +22,9 @@ struct GraspCandidate {
   Eigen::Vector3d grasp;          // tool centre on the object's axis
   Eigen::Vector3d lift;           // tool centre after lifting
   double grasp_height = 0.0;      // above the table (m)
+  // angle from the nearest heading square to a flat-sided footprint's sides (rad): 0 for a
+  // square one; -1 when the footprint is round or its shape unknown
+  double off_square = -1.0;
 };
 
 // Options of the grasp generator.

@@ -6,6 +6,8 @@
 #include <cmath>
 #include <optional>
 
+#include "common/format.h"
+
 namespace qtree::motion {
 
 namespace {
@@ -28,6 +30,13 @@ struct Refusals {
   std::optional<Refusal> physics;  // a planned and checked move that the physics refused
   std::vector<std::vector<std::string>> blockers;
   int at_the_table = 0;  // grasps whose hand would touch the table
+  std::string square_refused;  // why the first grasp square to the object's sides was refused
+
+  // Adds a refusal of grasp `g` before the physics.
+  void AddBefore(const GraspCandidate& g, const Refusal& r) {
+    if (g.off_square == 0.0 && square_refused.empty()) square_refused = r.detail;
+    Add(r);
+  }
 
   void Add(const Refusal& r) {
     last = r;
@@ -88,6 +97,16 @@ bool GripFailure(RelocationStatus s) {
          s == RelocationStatus::kMisplaced;
 }
 
+// A grip that failed with a grasp turned off square to a flat-sided object's sides (the
+// fingers then meet its edges) says so, and why the square grasps were not taken.
+Refusal OffSquareNoted(Refusal r, const GraspCandidate& g, const std::string& square_refused) {
+  constexpr double kNoted = 2.0 * M_PI / 180.0;
+  if (!GripFailure(r.status) || g.off_square < kNoted) return r;
+  r.detail += Format(" (taken %.0f deg off square to its sides", g.off_square * 180.0 / M_PI);
+  r.detail += square_refused.empty() ? ")" : "; square to them: " + square_refused + ")";
+  return r;
+}
+
 // The carry to `d` planned and checked, or (when refused) the one round the base; nullopt when
 // neither passes. Only the first carry's refusal is added to *seen: it says why the place failed.
 std::optional<CheckedMove> PlanAndCheckTransfer(RelocationStages& stages, const GraspCandidate& g,
@@ -137,12 +156,12 @@ Relocation SearchRelocation(RelocationStages& stages, const std::vector<Destinat
     }
     const StageResult<ToolPaths> to_grasp = Timed(&timing.planning, [&] { return stages.PlanApproach(g); });
     if (!to_grasp.ok()) {
-      seen.Add(to_grasp.refusal);
+      seen.AddBefore(g, to_grasp.refusal);
       continue;
     }
     const StageResult<CheckedMove> approach = Timed(&timing.check, [&] { return stages.CheckApproach(*to_grasp.value); });
     if (!approach.ok()) {
-      seen.Add(approach.refusal);
+      seen.AddBefore(g, approach.refusal);
       continue;
     }
     for (const Destination& d : destinations) {
@@ -167,7 +186,7 @@ Relocation SearchRelocation(RelocationStages& stages, const std::vector<Destinat
         done.detail = "relocated";
         return answer(done);
       }
-      seen.Add(*failed);
+      seen.Add(OffSquareNoted(*failed, g, seen.square_refused));
       if (executions >= limits.physics_attempts) return answer(Refused(seen, settled));
       // a grip that failed (slipped, lost, or left the object off its place) fails at every
       // destination: the next attempt takes another grasp

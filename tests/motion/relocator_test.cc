@@ -776,6 +776,10 @@ TEST(Relocator, ABoxIsTakenSquareToItsSides) {
   ASSERT_GE(grasps.size(), 2u);
   EXPECT_LT(OffSquare(grasps[0].yaw, 0.8), 0.03);
   EXPECT_LT(OffSquare(grasps[1].yaw, 0.8), 0.03);
+  EXPECT_EQ(grasps[0].off_square, 0.0);
+  EXPECT_EQ(grasps[1].off_square, 0.0);
+  // the others say how far off the sides they meet the box (within the 3-degree sampling)
+  for (size_t k = 2; k < grasps.size(); ++k) EXPECT_NEAR(grasps[k].off_square, OffSquare(grasps[k].yaw, 0.8), 0.03);
   const Relocation r = Relocator(s, defaults).Relocate(world, "B", s.zone.slots);
   ASSERT_TRUE(r.feasible) << StatusName(r.status) << ": " << r.detail;
   EXPECT_LT(OffSquare(r.approach_yaw, 0.8), 0.03);
@@ -791,6 +795,26 @@ TEST(Relocator, ABoxIsTakenSquareToItsSides) {
       SideGrasps(round, *round.Find("can"), {0.74, 0.0}, defaults.grasp, &round_world);
   ASSERT_FALSE(drum.empty());
   EXPECT_NEAR(drum[0].yaw, 0.0, 1e-9);  // the bearing of (0.74, 0)
+  EXPECT_EQ(drum[0].off_square, -1.0);  // round: no side to be square to
+}
+
+// A grip lost with a grasp off square to a box's sides says so, and why no square grasp was
+// taken: the pudding box (3.5 x 11 x 8.9 cm) at (0.75, 0.25) turned 0.6 rad can be taken square
+// only from 76 degrees off the base's bearing, where the arm cannot follow the approach; taken
+// 15 degrees off its sides, the fingers lose it in the carry.
+TEST(Relocator, AGripLostOffSquareSaysWhyNoSquareGraspWasTaken) {
+  const scene::SceneSpec s = LoneBox(0.035, 0.11, 0.089, 0.6, {0.75, 0.25});
+  sim::World world(s);
+  const auto start = ObjectPositions(world, s);
+  const Relocation r = Relocator(s, RelocationOptions{}).Relocate(world, "B", s.zone.slots);
+  ASSERT_FALSE(r.feasible);
+  EXPECT_EQ(r.status, RelocationStatus::kGraspSlipped) << r.detail;
+  EXPECT_EQ(r.refused_at, Stage::kPhysics);
+  EXPECT_NE(r.detail.find("deg off square to its sides; square to them: STPIK check, approach"), std::string::npos)
+      << r.detail;
+  // refused, the world is as it was
+  const std::array<double, 3> p = world.BodyPosition(world.BodyId("B"));
+  EXPECT_LT(std::hypot(p[0] - start.at("B")[0], p[1] - start.at("B")[1]), 1e-9);
 }
 
 // Grasps by the shape: the bottle is taken by its body; the box only from headings where it is
