@@ -77,6 +77,7 @@ SceneReport CheckScene(const Scene& scene) {
     out.distance_from_base = o.distance_from_base;
     out.moved = o.moved;
     out.tilt_deg = o.tilt * kRadToDeg;
+    out.levelled_deg = objects[i]->mesh_levelled_deg;
     out.touching = o.touching;
     r.objects.push_back(std::move(out));
   }
@@ -98,6 +99,7 @@ std::string SceneReport::ToJson() const {
                             {"distance_from_base", o.distance_from_base},
                             {"moved", o.moved},
                             {"tilt_deg", o.tilt_deg},
+                            {"levelled_deg", o.levelled_deg},
                             {"touching", o.touching}});
   }
   j["arm_contacts"] = arm_contacts;
@@ -115,6 +117,12 @@ std::string SceneReport::ToText() const {
     for (const std::string& b : o.touching) touching += (touching.empty() ? "" : ", ") + (b == "world" ? std::string("table") : b);
     t += Format("  %-10s %-8s %10.3f %10.2f %9.2f  %s\n", o.name.c_str(), o.shape.c_str(), o.distance_from_base,
                 o.moved * 1e3, o.tilt_deg, touching.c_str());
+  }
+  for (const RestingObject& o : objects) {
+    if (o.levelled_deg > 0.0) {
+      t += Format("  %s: its file's down is %.2f deg off the hull face it rests on: stood on that face\n", o.name.c_str(),
+                  o.levelled_deg);
+    }
   }
   t += Format("arm contacts with objects or table: %zu\n", arm_contacts);
   return t;

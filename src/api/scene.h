@@ -52,6 +52,8 @@ struct RestingObject {
   double distance_from_base = 0.0;   // horizontal distance of its axis from the arm base (m)
   double moved = 0.0;                // displacement of its centre during settling (m)
   double tilt_deg = 0.0;             // tilt of its axis from vertical after settling (deg)
+  double levelled_deg = 0.0;         // a mesh: how far its file's down was turned at loading to
+                                     // stand it on the hull face it rests on (deg)
   std::vector<std::string> touching; // bodies it touches at the end ("world": the table)
 };
 

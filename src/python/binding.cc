@@ -266,6 +266,7 @@ void BindScenes(py::module_& m) {
       .def_readonly("distance_from_base", &api::RestingObject::distance_from_base)
       .def_readonly("moved", &api::RestingObject::moved)
       .def_readonly("tilt_deg", &api::RestingObject::tilt_deg)
+      .def_readonly("levelled_deg", &api::RestingObject::levelled_deg)
       .def_readonly("touching", &api::RestingObject::touching);
   py::class_<api::SceneReport> report(m, "SceneReport", "how a scene settled");
   report.def_readonly("scene", &api::SceneReport::scene)

@@ -136,6 +136,76 @@ std::string Hull(const std::vector<Point>& points, std::vector<std::array<Point,
   return problem;
 }
 
+// The angle (rad) and the turn that bring the hull's resting face nearest the file's down
+// straight down: of the hull's faces within kMaxLevel of the down, those the hull can stand on
+// (the centroid straight above the face, along its normal), the nearest. A scan whose bottom is
+// a little off its file's axes then stands as it will rest; none within reach: no turn.
+constexpr double kMaxLevel = 20.0 * M_PI / 180.0;
+
+struct Levelling {
+  double angle = 0.0;
+  Point axis = {0.0, 0.0, 1.0};  // unit, horizontal
+};
+
+Point Sub(const Point& a, const Point& b) { return {a[0] - b[0], a[1] - b[1], a[2] - b[2]}; }
+Point Cross(const Point& a, const Point& b) {
+  return {a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]};
+}
+double Dot(const Point& a, const Point& b) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; }
+
+Levelling RestingFace(const std::vector<std::array<Point, 3>>& hull) {
+  // the solid's centroid: the tetrahedra from one corner to each outward-wound triangle
+  const Point o = hull.front()[0];
+  double volume = 0.0;
+  Point centroid = {0.0, 0.0, 0.0};
+  for (const auto& t : hull) {
+    const double v = Dot(Sub(t[0], o), Cross(Sub(t[1], o), Sub(t[2], o))) / 6.0;
+    volume += v;
+    for (int k = 0; k < 3; ++k) centroid[k] += v * (o[k] + t[0][k] + t[1][k] + t[2][k]) / 4.0;
+  }
+  Levelling best;
+  if (!(volume > 0.0)) return best;
+  for (double& c : centroid) c /= volume;
+  double nearest = kMaxLevel;
+  bool found = false;
+  for (const auto& t : hull) {
+    Point n = Cross(Sub(t[1], t[0]), Sub(t[2], t[0]));
+    const double area2 = std::sqrt(Dot(n, n));
+    if (!(area2 > 0.0)) continue;
+    for (double& c : n) c /= area2;
+    const double angle = std::acos(std::clamp(-n[2], -1.0, 1.0));
+    if (angle > nearest) continue;
+    // the centroid projected on the face's plane lies inside it (barycentric, with a margin of
+    // a millionth of its area for the edges two triangles of one face share)
+    const double h = Dot(Sub(centroid, t[0]), n);
+    const Point p = {centroid[0] - h * n[0], centroid[1] - h * n[1], centroid[2] - h * n[2]};
+    bool inside = true;
+    for (int k = 0; k < 3 && inside; ++k) {
+      inside = Dot(Cross(Sub(t[(k + 1) % 3], t[k]), Sub(p, t[k])), n) >= -1e-6 * area2;
+    }
+    if (!inside) continue;
+    nearest = angle;
+    found = true;
+    // the turn taking n to -z: about n x (-z), horizontal
+    const Point axis = {-n[1], n[0], 0.0};
+    const double s = std::hypot(axis[0], axis[1]);
+    best.angle = s > 1e-12 ? angle : 0.0;
+    if (s > 1e-12) best.axis = {axis[0] / s, axis[1] / s, 0.0};
+  }
+  if (!found) best.angle = 0.0;
+  return best;
+}
+
+// p turned by `angle` about the unit `axis` (Rodrigues).
+Point Turned(const Point& p, const Point& axis, double angle) {
+  const double c = std::cos(angle), s = std::sin(angle);
+  const Point kxp = Cross(axis, p);
+  const double kdp = Dot(axis, p);
+  Point out;
+  for (int k = 0; k < 3; ++k) out[k] = p[k] * c + kxp[k] * s + axis[k] * kdp * (1.0 - c);
+  return out;
+}
+
 // A size in words with a hint at the usual unit mistakes.
 std::string SizeProblem(double largest, double smallest) {
   if (largest > kMaxExtent) {
@@ -225,6 +295,23 @@ bool ImportMesh(const std::string& path, double scale, UpAxis up, ImportedMesh* 
     *error = "mesh '" + path + "' " + SizeProblem(largest, smallest);
     return false;
   }
+  // stood on the hull face it rests on (a scan a little off its file's axes)
+  {
+    std::vector<std::array<Point, 3>> first;
+    double unused = 0.0;
+    if (Hull(soup.points, &first, &unused).empty() && !first.empty()) {
+      const Levelling level = RestingFace(first);
+      if (level.angle > 1e-9) {
+        for (Point& p : soup.points) p = Turned(p, level.axis, level.angle);
+        mesh->levelled_deg = level.angle * 180.0 / M_PI;
+        lo = {std::numeric_limits<double>::max(), std::numeric_limits<double>::max(), std::numeric_limits<double>::max()};
+        hi = {-lo[0], -lo[1], -lo[2]};
+        for (const Point& p : soup.points) {
+          for (int k = 0; k < 3; ++k) lo[k] = std::min(lo[k], p[k]), hi[k] = std::max(hi[k], p[k]);
+        }
+      }
+    }
+  }
   // the axis at the box's xy centre, the base at z = 0
   const double cx = 0.5 * (lo[0] + hi[0]), cy = 0.5 * (lo[1] + hi[1]);
   mesh->radius = 0.0;
@@ -244,9 +331,9 @@ bool ImportMesh(const std::string& path, double scale, UpAxis up, ImportedMesh* 
     return false;
   }
   mesh->stl = Stl(hull);
-  mesh->size_x = size[0];
-  mesh->size_y = size[1];
-  mesh->height = size[2];
+  mesh->size_x = hi[0] - lo[0];
+  mesh->size_y = hi[1] - lo[1];
+  mesh->height = hi[2] - lo[2];
   mesh->hull_triangles = static_cast<int>(hull.size());
   std::map<Point, int> corners;
   for (const auto& t : hull) {

@@ -25,10 +25,14 @@ struct ImportedMesh {
   int hull_triangles = 0;
   int open_edges = 0;       // of the file's surface: shared by one triangle (a hole)
   int nonmanifold_edges = 0;  // shared by three or more
+  // how far the file's down was turned to stand the hull on the face it rests on (deg; 0 when
+  // that face already faced straight down, or none did within 20 deg)
+  double levelled_deg = 0.0;
 };
 
 // Reads a mesh in any format assimp knows, merges its meshes, turns `up` to z, scales it and
-// takes its convex hull; refuses, with a sentence in *error, what cannot mean a solid (fewer
+// takes its convex hull, stood on the hull face nearest the file's down that it can rest on;
+// refuses, with a sentence in *error, what cannot mean a solid (fewer
 // than 4 points, a flat hull), a size outside 1 cm .. 1 m (with a hint when it looks like
 // millimetres), or more than 1 000 000 vertices.
 bool ImportMesh(const std::string& path, double scale, UpAxis up, ImportedMesh* mesh, std::string* error);

@@ -93,6 +93,7 @@ void ReadMesh(MapReader& r, const fs::path& scene_dir, ObjectSpec* o_ptr) {
       o.radius = mesh.radius;
       o.box = {mesh.size_x, mesh.size_y, mesh.height};
       o.height = mesh.height;
+      o.mesh_levelled_deg = mesh.levelled_deg;
     }
   }
 }
