@@ -7,8 +7,12 @@ and a can, as primitives or (--stl) as binary STL scans in millimetres written b
 (every face cut in 6 x 6 squares, vertices moved by up to 0.3 mm of seeded noise). Each weighs
 0.3 kg, or (--published-masses) what the item weighs as published.
 
+Your own objects: --mesh FILE[:MASS] (repeatable; any mesh format qtree reads, z up, in metres;
+MASS in kg, 0.3 unless given) sweeps each file the same way, named by its file name, with the
+second slot farther off (objects up to 25 cm long).
+
 Usage: grip_sweep.py [--shapes can,mustard,sugar,potted,pudding] [--stl] [--published-masses]
-                     [--qtree build/qtree] [--dir DIR]
+                     [--mesh FILE[:MASS] ...] [--qtree build/qtree] [--dir DIR]
 Progress on stderr, the table on stdout. Exit codes: 0 done, 2 bad input.
 """
 import argparse
@@ -70,6 +74,8 @@ def write_stl(path, tris, seed):
 
 
 def object_line(name, kind, size, stl):
+    if kind == "mesh":
+        return f"shape: mesh, mesh: {json.dumps(stl)}"
     if stl and kind == "box":
         return f"shape: mesh, mesh: {stl}, scale: 0.001"
     if kind == "cylinder":
@@ -84,25 +90,40 @@ def main():
     ap.add_argument("--published-masses", action="store_true", help="each item's published mass (default 0.3 kg)")
     ap.add_argument("--qtree", default=os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "build", "qtree"))
     ap.add_argument("--dir", help="where the scenes go (default: a temporary folder)")
+    ap.add_argument("--mesh", action="append", default=[], metavar="FILE[:MASS]",
+                    help="a mesh file of your own to sweep (repeatable), its mass in kg after a colon")
     args = ap.parse_args()
-    shapes = [s for s in args.shapes.split(",") if s]
+    # with --mesh and no --shapes, only the meshes
+    shapes = [s for s in args.shapes.split(",") if s] if not args.mesh or args.shapes != ",".join(SHAPES) else []
     unknown = [s for s in shapes if s not in SHAPES]
-    if unknown or not shapes:
+    if unknown or (not shapes and not args.mesh):
         fail(f"--shapes: expected some of {','.join(SHAPES)}, got '{args.shapes}'")
+    meshes = []  # (name, absolute path, mass)
+    for entry in args.mesh:
+        path, _, mass_text = entry.rpartition(":") if ":" in entry else (entry, "", "")
+        try:
+            mass = float(mass_text) if mass_text else 0.3
+        except ValueError:
+            fail(f"--mesh {entry}: expected FILE or FILE:MASS with MASS in kg, got mass '{mass_text}'")
+        if not 0.001 <= mass <= 5.0:
+            fail(f"--mesh {entry}: expected a mass of 0.001 to 5 kg, got {mass}")
+        if not os.path.isfile(path):
+            fail(f"--mesh {entry}: no such file: {path}")
+        meshes.append((os.path.splitext(os.path.basename(path))[0], os.path.abspath(path), mass))
     if not os.access(args.qtree, os.X_OK):
         fail(f"--qtree: {args.qtree} is not an executable")
     folder = args.dir or tempfile.mkdtemp(prefix="qtree_grip_")
     os.makedirs(folder, exist_ok=True)
     print(f"{'shape':8} {'held':>6}  refusals (x, y, yaw: reason)")
-    for name in shapes:
-        kind, size = SHAPES[name]
-        mass = MASSES[name] if args.published_masses else 0.3
-        stl = None
+    entries = [(name, *SHAPES[name], None, MASSES[name] if args.published_masses else 0.3) for name in shapes]
+    entries += [(name, "mesh", None, path, mass) for name, path, mass in meshes]
+    for name, kind, size, stl, mass in entries:
         if args.stl and kind == "box":
             stl = os.path.join(folder, f"{name}.stl")
             write_stl(stl, box_triangles(*size), seed=1)
         held, asked, refusals = 0, 0, []
         yaws = [0.0] if kind == "cylinder" else YAWS
+        second_slot = "[0.12, 0.76]" if kind == "mesh" else "[0.36, 0.62]"
         for (x, y), yaw in itertools.product(PLACES, yaws):
             scene = os.path.join(folder, f"{name}_{x}_{y}_{yaw}.yaml")
             with open(scene, "w") as f:
@@ -111,7 +132,7 @@ def main():
                     "target: {name: target, shape: cylinder, radius: 0.03, height: 0.14, position: [0.45, -0.5], "
                     "place: [0.35, -0.6], mass: 0.2}\nobstacles:\n"
                     f"  - {{name: B, {object_line(name, kind, size, stl)}, position: [{x}, {y}], yaw: {yaw}, mass: {mass}}}\n"
-                    "relocation_zone:\n  slots: [[0.46, 0.55], [0.36, 0.62]]\n")
+                    f"relocation_zone:\n  slots: [[0.46, 0.55], {second_slot}]\n")
             out = subprocess.run([args.qtree, "relocate", scene, "--object", "B", "--json"], capture_output=True, text=True)
             if out.returncode != 0:
                 fail(f"{scene}: qtree relocate exited {out.returncode}: {out.stderr.strip()[:300]}")

@@ -20,6 +20,34 @@ def test_bad_input_is_refused_with_exit_2(tmp_path):
     assert_refused(run("--shapes", "can,bogus"),
                    "--shapes: expected some of can,mustard,sugar,potted,pudding, got 'can,bogus'")
     assert_refuses_a_missing_qtree(TOOL, tmp_path)
+    assert_refused(run("--mesh", str(tmp_path / "none.obj")), f"--mesh {tmp_path / 'none.obj'}: no such file")
+    (tmp_path / "box.obj").write_text("v 0 0 0\n")
+    assert_refused(run("--mesh", f"{tmp_path / 'box.obj'}:heavy"), "expected FILE or FILE:MASS with MASS in kg")
+    assert_refused(run("--mesh", f"{tmp_path / 'box.obj'}:9"), "expected a mass of 0.001 to 5 kg, got 9.0")
+
+
+def test_a_mesh_of_your_own_is_swept(tmp_path):
+    """An OBJ triangle soup of the sugar box's size (3.8 x 8.9 x 17.5 cm, in metres, 0.514 kg),
+    given with --mesh, is swept at the 3 places and 4 yaws: held and placed at every one; a
+    drum too wide for the hand (12 cm) is refused no_grasp_width at every one."""
+    sys.path.insert(0, os.path.join(TOP, "tools"))
+    import grip_sweep
+
+    def obj(path, tris):
+        with open(path, "w") as f:
+            for t in tris:
+                for p in t:
+                    f.write("v %.6f %.6f %.6f\n" % tuple(p))
+            f.write("".join(f"f {3 * i + 1} {3 * i + 2} {3 * i + 3}\n" for i in range(len(tris))))
+    obj(tmp_path / "sugar.obj", grip_sweep.box_triangles(0.038, 0.089, 0.175))
+    obj(tmp_path / "drum.obj", grip_sweep.box_triangles(0.12, 0.12, 0.10))
+    r = run("--mesh", f"{tmp_path / 'sugar.obj'}:0.514", "--mesh", str(tmp_path / "drum.obj"), "--dir", str(tmp_path))
+    assert r.returncode == 0, r.stderr
+    rows = {line.split()[0]: line.split()[1:] for line in r.stdout.splitlines()[1:]}
+    assert set(rows) == {"sugar", "drum"}  # only the meshes: no --shapes given
+    assert rows["sugar"] == ["12/12"]
+    assert rows["drum"][0] == "0/12"
+    assert all(cell.endswith("no_grasp_width)") for cell in rows["drum"][1:][3::4]), rows["drum"]
 
 
 def test_the_can_and_the_scanned_sugar_box_are_held(tmp_path):
