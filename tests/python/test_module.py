@@ -214,3 +214,16 @@ def test_a_lazy_training_explores_on_the_kinematic_layer_and_executes_its_sequen
     assert lazy["physics_calls"] <= 3 < lazy["kinematic_calls"] + 1  # the moves (and an audit) in physics
     with pytest.raises(qtree.SceneError, match="--lazy"):
         qtree.plan(qtree.Scene.load(FREE), policy="search", lazy=True)
+
+
+def test_a_scene_check_is_the_cli_json_object_for_object():
+    """qtree.check reports what `qtree scene check --json` does, how far each mesh was stood on
+    the hull face it rests on included (0 for the bundled meshes, whose bases are flat)."""
+    mesh_test = os.path.join(TOP, "scenes", "mesh_test.yaml")
+    report = qtree.check(qtree.Scene.load(mesh_test))
+    cli = json.loads(cli_json("scene", "check", mesh_test))
+    assert [o.name for o in report.objects] == [o["name"] for o in cli["objects"]]
+    for o, c in zip(report.objects, cli["objects"]):
+        assert o.levelled_deg == c["levelled_deg"] == 0.0
+        assert o.tilt_deg == pytest.approx(c["tilt_deg"], abs=1e-9)
+        assert o.tilt_deg < 2.0
