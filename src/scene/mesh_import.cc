@@ -154,6 +154,8 @@ Point Cross(const Point& a, const Point& b) {
 double Dot(const Point& a, const Point& b) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; }
 
 Levelling RestingFace(const std::vector<std::array<Point, 3>>& hull) {
+  Levelling best;
+  if (hull.empty()) return best;
   // the solid's centroid: the tetrahedra from one corner to each outward-wound triangle
   const Point o = hull.front()[0];
   double volume = 0.0;
@@ -163,11 +165,9 @@ Levelling RestingFace(const std::vector<std::array<Point, 3>>& hull) {
     volume += v;
     for (int k = 0; k < 3; ++k) centroid[k] += v * (o[k] + t[0][k] + t[1][k] + t[2][k]) / 4.0;
   }
-  Levelling best;
   if (!(volume > 0.0)) return best;
   for (double& c : centroid) c /= volume;
   double nearest = kMaxLevel;
-  bool found = false;
   for (const auto& t : hull) {
     Point n = Cross(Sub(t[1], t[0]), Sub(t[2], t[0]));
     const double area2 = std::sqrt(Dot(n, n));
@@ -185,14 +185,11 @@ Levelling RestingFace(const std::vector<std::array<Point, 3>>& hull) {
     }
     if (!inside) continue;
     nearest = angle;
-    found = true;
-    // the turn taking n to -z: about n x (-z), horizontal
-    const Point axis = {-n[1], n[0], 0.0};
-    const double s = std::hypot(axis[0], axis[1]);
+    // the turn taking n to -z: about n x (-z), horizontal (none when n already is -z)
+    const double s = std::hypot(n[0], n[1]);
     best.angle = s > 1e-12 ? angle : 0.0;
-    if (s > 1e-12) best.axis = {axis[0] / s, axis[1] / s, 0.0};
+    if (s > 1e-12) best.axis = {-n[1] / s, n[0] / s, 0.0};
   }
-  if (!found) best.angle = 0.0;
   return best;
 }
 
@@ -204,6 +201,26 @@ Point Turned(const Point& p, const Point& axis, double angle) {
   Point out;
   for (int k = 0; k < 3; ++k) out[k] = p[k] * c + kxp[k] * s + axis[k] * kdp * (1.0 - c);
   return out;
+}
+
+// The corners of the points' bounding box.
+void Extents(const std::vector<Point>& points, Point* lo, Point* hi) {
+  *lo = {std::numeric_limits<double>::max(), std::numeric_limits<double>::max(), std::numeric_limits<double>::max()};
+  *hi = {-(*lo)[0], -(*lo)[1], -(*lo)[2]};
+  for (const Point& p : points) {
+    for (int k = 0; k < 3; ++k) (*lo)[k] = std::min((*lo)[k], p[k]), (*hi)[k] = std::max((*hi)[k], p[k]);
+  }
+}
+
+// Moves the points so that the axis stands at their box's xy centre and the base at z = 0;
+// *radius gets their largest distance from the axis.
+void Centre(std::vector<Point>* points, const Point& lo, const Point& hi, double* radius) {
+  const double cx = 0.5 * (lo[0] + hi[0]), cy = 0.5 * (lo[1] + hi[1]);
+  *radius = 0.0;
+  for (Point& p : *points) {
+    p = {p[0] - cx, p[1] - cy, p[2] - lo[2]};
+    *radius = std::max(*radius, std::hypot(p[0], p[1]));
+  }
 }
 
 // A size in words with a hint at the usual unit mistakes.
@@ -280,45 +297,19 @@ bool ImportMesh(const std::string& path, double scale, UpAxis up, ImportedMesh* 
     }
   }
   // the extents first: a unit mistake is the likeliest problem, and its hint the most useful
-  Point lo = {std::numeric_limits<double>::max(), std::numeric_limits<double>::max(), std::numeric_limits<double>::max()};
-  Point hi = {-lo[0], -lo[1], -lo[2]};
-  for (const Point& p : soup.points) {
-    for (int k = 0; k < 3; ++k) lo[k] = std::min(lo[k], p[k]), hi[k] = std::max(hi[k], p[k]);
-  }
   if (soup.points.empty()) {
     *error = "mesh '" + path + "' has no vertices";
     return false;
   }
+  Point lo, hi;
+  Extents(soup.points, &lo, &hi);
   const Point size = {hi[0] - lo[0], hi[1] - lo[1], hi[2] - lo[2]};
   const double largest = std::max({size[0], size[1], size[2]}), smallest = std::min({size[0], size[1], size[2]});
   if (soup.points.size() >= 4 && (largest > kMaxExtent || (smallest < kMinExtent && smallest > 1e-9 * largest))) {
     *error = "mesh '" + path + "' " + SizeProblem(largest, smallest);
     return false;
   }
-  // stood on the hull face it rests on (a scan a little off its file's axes)
-  {
-    std::vector<std::array<Point, 3>> first;
-    double unused = 0.0;
-    if (Hull(soup.points, &first, &unused).empty() && !first.empty()) {
-      const Levelling level = RestingFace(first);
-      if (level.angle > 1e-9) {
-        for (Point& p : soup.points) p = Turned(p, level.axis, level.angle);
-        mesh->levelled_deg = level.angle * 180.0 / M_PI;
-        lo = {std::numeric_limits<double>::max(), std::numeric_limits<double>::max(), std::numeric_limits<double>::max()};
-        hi = {-lo[0], -lo[1], -lo[2]};
-        for (const Point& p : soup.points) {
-          for (int k = 0; k < 3; ++k) lo[k] = std::min(lo[k], p[k]), hi[k] = std::max(hi[k], p[k]);
-        }
-      }
-    }
-  }
-  // the axis at the box's xy centre, the base at z = 0
-  const double cx = 0.5 * (lo[0] + hi[0]), cy = 0.5 * (lo[1] + hi[1]);
-  mesh->radius = 0.0;
-  for (Point& p : soup.points) {
-    p = {p[0] - cx, p[1] - cy, p[2] - lo[2]};
-    mesh->radius = std::max(mesh->radius, std::hypot(p[0], p[1]));
-  }
+  Centre(&soup.points, lo, hi, &mesh->radius);
   WeldAndCount(soup, std::max(1e-9, 1e-6 * largest), mesh);
   std::vector<std::array<Point, 3>> hull;
   if (const std::string problem = Hull(soup.points, &hull, &mesh->volume); !problem.empty()) {
@@ -329,6 +320,18 @@ bool ImportMesh(const std::string& path, double scale, UpAxis up, ImportedMesh* 
     *error = Format("mesh '%s' encloses %.3g m^3 (its hull); expected a solid of at least %.3g m^3", path.c_str(),
                     mesh->volume, kMinVolume);
     return false;
+  }
+  // stood on the hull face it rests on (a scan a little off its file's axes), then centred again
+  if (const Levelling level = RestingFace(hull); level.angle > 1e-9) {
+    for (Point& p : soup.points) p = Turned(p, level.axis, level.angle);
+    mesh->levelled_deg = level.angle * 180.0 / M_PI;
+    Extents(soup.points, &lo, &hi);
+    Centre(&soup.points, lo, hi, &mesh->radius);
+    hull.clear();
+    if (const std::string problem = Hull(soup.points, &hull, &mesh->volume); !problem.empty()) {
+      *error = "mesh '" + path + "' " + problem;
+      return false;
+    }
   }
   mesh->stl = Stl(hull);
   mesh->size_x = hi[0] - lo[0];
