@@ -7,12 +7,14 @@ and a can, as primitives or (--stl) as binary STL scans in millimetres written b
 (every face cut in 6 x 6 squares, vertices moved by up to 0.3 mm of seeded noise). Each weighs
 0.3 kg, or (--published-masses) what the item weighs as published.
 
-Your own objects: --mesh FILE[:MASS] (repeatable; any mesh format qtree reads, z up, in metres;
-MASS in kg, 0.3 unless given) sweeps each file the same way, named by its file name, with the
-second slot farther off (objects up to 25 cm long).
+Your own objects: --mesh FILE[:MASS] (repeatable; any mesh format qtree reads; MASS in kg, 0.3
+unless given) sweeps each file the same way, named by its file name, with the second slot
+farther off (objects up to 25 cm long); --mesh-scale (0.001 for millimetres) and --mesh-up
+(y for most CAD and glTF files) say how the files are written, as the scene keys scale and up.
 
 Usage: grip_sweep.py [--shapes can,mustard,sugar,potted,pudding] [--stl] [--published-masses]
-                     [--mesh FILE[:MASS] ...] [--qtree build/qtree] [--dir DIR]
+                     [--mesh FILE[:MASS] ...] [--mesh-scale S] [--mesh-up z|y|x]
+                     [--qtree build/qtree] [--dir DIR]
 Progress on stderr, the table on stdout. Exit codes: 0 done, 2 bad input.
 """
 import argparse
@@ -73,9 +75,9 @@ def write_stl(path, tris, seed):
             f.write(b"\0\0")
 
 
-def object_line(name, kind, size, stl):
+def object_line(name, kind, size, stl, scale=1.0, up="z"):
     if kind == "mesh":
-        return f"shape: mesh, mesh: {json.dumps(stl)}"
+        return f"shape: mesh, mesh: {json.dumps(stl)}, scale: {scale}, up: {up}"
     if stl and kind == "box":
         return f"shape: mesh, mesh: {stl}, scale: 0.001"
     if kind == "cylinder":
@@ -92,7 +94,13 @@ def main():
     ap.add_argument("--dir", help="where the scenes go (default: a temporary folder)")
     ap.add_argument("--mesh", action="append", default=[], metavar="FILE[:MASS]",
                     help="a mesh file of your own to sweep (repeatable), its mass in kg after a colon")
+    ap.add_argument("--mesh-scale", type=float, default=1.0, help="the --mesh files' scale (0.001: millimetres)")
+    ap.add_argument("--mesh-up", default="z", help="the --mesh files' up axis: z, y or x")
     args = ap.parse_args()
+    if not 1e-4 <= args.mesh_scale <= 1e4:
+        fail(f"--mesh-scale: expected 0.0001 to 10000, got {args.mesh_scale}")
+    if args.mesh_up not in ("z", "y", "x"):
+        fail(f"--mesh-up: expected z, y or x, got '{args.mesh_up}'")
     # with --mesh and no --shapes, only the meshes
     shapes = [s for s in args.shapes.split(",") if s] if not args.mesh or args.shapes != ",".join(SHAPES) else []
     unknown = [s for s in shapes if s not in SHAPES]
@@ -131,7 +139,7 @@ def main():
                     "name: grip\ntable: {size: [1.1, 1.7], center: [0.45, 0.0], height: 0.7}\nrobot: {base: [0.0, 0.0]}\n"
                     "target: {name: target, shape: cylinder, radius: 0.03, height: 0.14, position: [0.45, -0.5], "
                     "place: [0.35, -0.6], mass: 0.2}\nobstacles:\n"
-                    f"  - {{name: B, {object_line(name, kind, size, stl)}, position: [{x}, {y}], yaw: {yaw}, mass: {mass}}}\n"
+                    f"  - {{name: B, {object_line(name, kind, size, stl, args.mesh_scale, args.mesh_up)}, position: [{x}, {y}], yaw: {yaw}, mass: {mass}}}\n"
                     f"relocation_zone:\n  slots: [[0.46, 0.55], {second_slot}]\n")
             out = subprocess.run([args.qtree, "relocate", scene, "--object", "B", "--json"], capture_output=True, text=True)
             if out.returncode != 0:

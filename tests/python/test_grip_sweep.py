@@ -24,24 +24,28 @@ def test_bad_input_is_refused_with_exit_2(tmp_path):
     (tmp_path / "box.obj").write_text("v 0 0 0\n")
     assert_refused(run("--mesh", f"{tmp_path / 'box.obj'}:heavy"), "expected FILE or FILE:MASS with MASS in kg")
     assert_refused(run("--mesh", f"{tmp_path / 'box.obj'}:9"), "expected a mass of 0.001 to 5 kg, got 9.0")
+    assert_refused(run("--mesh", str(tmp_path / "box.obj"), "--mesh-scale", "0"), "--mesh-scale: expected 0.0001 to 10000")
+    assert_refused(run("--mesh", str(tmp_path / "box.obj"), "--mesh-up", "w"), "--mesh-up: expected z, y or x, got 'w'")
 
 
 def test_a_mesh_of_your_own_is_swept(tmp_path):
-    """An OBJ triangle soup of the sugar box's size (3.8 x 8.9 x 17.5 cm, in metres, 0.514 kg),
-    given with --mesh, is swept at the 3 places and 4 yaws: held and placed at every one; a
-    drum too wide for the hand (12 cm) is refused no_grasp_width at every one."""
+    """An OBJ triangle soup of the sugar box's size (3.8 x 8.9 x 17.5 cm, 0.514 kg) written as CAD
+    files are (millimetres, y up), given with --mesh, --mesh-scale 0.001 and --mesh-up y, is
+    swept at the 3 places and 4 yaws: held and placed at every one; a drum too wide for the hand
+    (12 cm) is refused no_grasp_width at every one."""
     sys.path.insert(0, os.path.join(TOP, "tools"))
     import grip_sweep
 
     def obj(path, tris):
         with open(path, "w") as f:
             for t in tris:
-                for p in t:
-                    f.write("v %.6f %.6f %.6f\n" % tuple(p))
+                for x, y, z in t:  # y up, in millimetres
+                    f.write("v %.4f %.4f %.4f\n" % (1000 * y, 1000 * z, 1000 * x))
             f.write("".join(f"f {3 * i + 1} {3 * i + 2} {3 * i + 3}\n" for i in range(len(tris))))
     obj(tmp_path / "sugar.obj", grip_sweep.box_triangles(0.038, 0.089, 0.175))
     obj(tmp_path / "drum.obj", grip_sweep.box_triangles(0.12, 0.12, 0.10))
-    r = run("--mesh", f"{tmp_path / 'sugar.obj'}:0.514", "--mesh", str(tmp_path / "drum.obj"), "--dir", str(tmp_path))
+    r = run("--mesh", f"{tmp_path / 'sugar.obj'}:0.514", "--mesh", str(tmp_path / "drum.obj"), "--mesh-scale", "0.001",
+            "--mesh-up", "y", "--dir", str(tmp_path))
     assert r.returncode == 0, r.stderr
     rows = {line.split()[0]: line.split()[1:] for line in r.stdout.splitlines()[1:]}
     assert set(rows) == {"sugar", "drum"}  # only the meshes: no --shapes given
