@@ -91,7 +91,7 @@ def main():
     ap.add_argument("--stl", action="store_true", help="the boxes as STL scans (the can stays a cylinder)")
     ap.add_argument("--published-masses", action="store_true", help="each item's published mass (default 0.3 kg)")
     ap.add_argument("--qtree", default=os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "build", "qtree"))
-    ap.add_argument("--dir", help="where the scenes go (default: a temporary folder)")
+    ap.add_argument("--dir", help="where the scenes go (default: a temporary folder, removed at the end)")
     ap.add_argument("--mesh", action="append", default=[], metavar="FILE[:MASS]",
                     help="a mesh file of your own to sweep (repeatable), its mass in kg after a colon")
     ap.add_argument("--mesh-scale", type=float, default=1.0, help="the --mesh files' scale (0.001: millimetres)")
@@ -120,8 +120,15 @@ def main():
         meshes.append((os.path.splitext(os.path.basename(path))[0], os.path.abspath(path), mass))
     if not os.access(args.qtree, os.X_OK):
         fail(f"--qtree: {args.qtree} is not an executable")
-    folder = args.dir or tempfile.mkdtemp(prefix="qtree_grip_")
-    os.makedirs(folder, exist_ok=True)
+    if args.dir:
+        os.makedirs(args.dir, exist_ok=True)
+        return sweep(args, shapes, meshes, args.dir)
+    with tempfile.TemporaryDirectory(prefix="qtree_grip_") as folder:  # removed when done
+        return sweep(args, shapes, meshes, folder)
+
+
+def sweep(args, shapes, meshes, folder):
+    """Asks every move and prints the table; 0."""
     print(f"{'shape':8} {'held':>6}  refusals (x, y, yaw: reason)")
     entries = [(name, *SHAPES[name], None, MASSES[name] if args.published_masses else 0.3) for name in shapes]
     entries += [(name, "mesh", None, path, mass) for name, path, mass in meshes]
