@@ -30,11 +30,11 @@ struct ImportedMesh {
   double levelled_deg = 0.0;
 };
 
-// Reads a mesh in any format assimp knows, merges its meshes, turns `up` to z, scales it and
-// takes its convex hull, stood on the hull face nearest the file's down that it can rest on;
-// refuses, with a sentence in *error, what cannot mean a solid (fewer
-// than 4 points, a flat hull), a size outside 1 cm .. 1 m (with a hint when it looks like
-// millimetres), or more than 1 000 000 vertices.
+// Reads a mesh in any format assimp knows, merges its meshes, turns `up` to z, scales it, takes
+// its convex hull and stands it on the hull face nearest the file's down that it can rest on.
+// Refuses, with a sentence in *error, what cannot mean a solid (fewer than 4 points, a flat
+// hull), a size outside 1 cm .. 1 m (with a hint when it looks like millimetres), or more than
+// 1 000 000 vertices.
 bool ImportMesh(const std::string& path, double scale, UpAxis up, ImportedMesh* mesh, std::string* error);
 
 }  // namespace qtree::scene
