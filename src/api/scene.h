@@ -32,7 +32,8 @@ class Scene {
   std::string target() const;        // the target's name
   std::vector<std::string> obstacles() const;  // relocatable objects, in file order
   std::vector<std::string> fixtures() const;   // objects never relocated
-  // The scene as the YAML text LoadScene reads back to the same scene (cylinders and boxes).
+  // The scene as the YAML text LoadScene reads back to the same scene (every key; numbers to 6
+  // significant digits).
   std::string ToYaml(const std::string& comment = "") const;
 
   const scene::SceneSpec& spec() const { return *spec_; }

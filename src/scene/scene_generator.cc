@@ -31,6 +31,8 @@ void WriteObject(std::ostringstream& y, const ObjectSpec& o, const std::string& 
   } else if (o.shape == Shape::kMesh) {
     y << indent << "mesh: " << o.mesh_file << "\n";
     if (o.mesh_scale != 1.0) y << indent << "scale: " << F(o.mesh_scale) << "\n";
+    if (o.mesh_up != 'z') y << indent << "up: " << o.mesh_up << "\n";
+    if (o.mesh_bound_is_box) y << indent << "bound: box\n";
   } else {
     y << indent << "radius: " << F(o.radius) << "\n" << indent << "height: " << F(o.height) << "\n";
   }
@@ -39,6 +41,18 @@ void WriteObject(std::ostringstream& y, const ObjectSpec& o, const std::string& 
   y << indent << "mass: " << F(o.mass) << "\n";
   y << indent << "friction: " << F(o.friction) << "\n";
   y << indent << "color: " << Color(o.rgba) << "\n";
+}
+
+// A list of objects under `key`, each a map.
+void WriteObjectList(std::ostringstream& y, const char* key, const std::vector<ObjectSpec>& objects) {
+  y << key << ":\n";
+  for (const ObjectSpec& o : objects) {
+    std::ostringstream one;
+    WriteObject(one, o, "    ");
+    std::string text = one.str();
+    text.replace(0, 4, "  - ");
+    y << text;
+  }
 }
 
 }  // namespace
@@ -268,19 +282,40 @@ std::string SceneToYaml(const SceneSpec& s, const std::string& header_comment) {
     << "  center: [" << F(s.table.center[0]) << ", " << F(s.table.center[1]) << "]\n"
     << "  height: " << F(s.table.height) << "\n";
   y << "robot:\n  base: [" << F(s.robot_xy[0]) << ", " << F(s.robot_xy[1]) << "]\n";
+  if (s.robot_yaw != 0.0) y << "  yaw: " << F(s.robot_yaw) << "\n";
   y << "target:\n";
   WriteObject(y, s.target, "  ");
   y << "  place: [" << F(s.target_place[0]) << ", " << F(s.target_place[1]) << "]\n";
-  y << "obstacles:\n";
-  for (const ObjectSpec& o : s.obstacles) {
-    std::ostringstream one;
-    WriteObject(one, o, "    ");
-    std::string text = one.str();
-    text.replace(0, 4, "  - ");
-    y << text;
-  }
-  y << "relocation_zone:\n  slots:\n";
+  WriteObjectList(y, "obstacles", s.obstacles);
+  if (!s.fixtures.empty()) WriteObjectList(y, "fixtures", s.fixtures);
+  y << "relocation_zone:\n";
+  if (s.zone.keep_ways) y << "  placement: keep_ways\n";
+  y << "  slots:\n";
   for (const auto& p : s.zone.slots) y << "    - [" << F(p[0]) << ", " << F(p[1]) << "]\n";
+  if (!s.cameras.empty()) {
+    y << "cameras:\n";
+    for (const CameraSpec& c : s.cameras) {
+      y << "  - name: " << c.name << "\n    position: [" << F(c.position[0]) << ", " << F(c.position[1]) << ", "
+        << F(c.position[2]) << "]\n    lookat: [" << F(c.lookat[0]) << ", " << F(c.lookat[1]) << ", " << F(c.lookat[2])
+        << "]\n    fovy: " << F(c.fovy) << "\n";
+    }
+  }
+  // the physics and render options that differ from the defaults
+  const PhysicsSpec d;
+  std::ostringstream physics;
+  if (s.physics.timestep != d.timestep) physics << "  timestep: " << F(s.physics.timestep) << "\n";
+  if (s.physics.integrator != d.integrator) physics << "  integrator: " << s.physics.integrator << "\n";
+  if (s.physics.impratio != d.impratio) physics << "  impratio: " << F(s.physics.impratio) << "\n";
+  if (s.physics.noslip_iterations != d.noslip_iterations) {
+    physics << "  noslip_iterations: " << s.physics.noslip_iterations << "\n";
+  }
+  if (s.physics.gravity != d.gravity) physics << "  gravity: " << F(s.physics.gravity) << "\n";
+  if (s.physics.weld_grasp) physics << "  grasp: weld\n";
+  if (!physics.str().empty()) y << "physics:\n" << physics.str();
+  const SceneSpec defaults;
+  if (s.render_width != defaults.render_width || s.render_height != defaults.render_height) {
+    y << "render:\n  width: " << s.render_width << "\n  height: " << s.render_height << "\n";
+  }
   return y.str();
 }
 

@@ -37,7 +37,9 @@ constexpr double kMaxRightRowBearing = 1.1;
 // Throws InputError unless 1 <= level <= kMaxChainLevel and level - 1 <= obstacles <= 60.
 void CheckChainCounts(int obstacles, int level);
 
-// The scene as a YAML file that LoadScene reads back to the same spec (cylinders and boxes).
+// The scene as a YAML file that LoadScene reads back to the same spec: every key the loader
+// reads (objects of every shape, fixtures, the zone's placement, cameras, the physics and render
+// options that differ from the defaults), numbers to 6 significant digits.
 std::string SceneToYaml(const SceneSpec& scene, const std::string& header_comment);
 
 // The layout with about half its cylinders made household meshes from the folder `assets` (a

@@ -70,6 +70,7 @@ void ReadMesh(MapReader& r, const fs::path& scene_dir, ObjectSpec* o_ptr) {
   const std::string up = r.String("up", "z", true);
   if (up != "z" && up != "y" && up != "x") r.Problem("up", "expected z, y or x (the file's up axis)");
   const UpAxis up_axis = up == "y" ? UpAxis::kY : up == "x" ? UpAxis::kX : UpAxis::kZ;
+  o.mesh_up = up_axis == UpAxis::kY ? 'y' : up_axis == UpAxis::kX ? 'x' : 'z';
   const std::string bound = r.String("bound", "cylinder", true);
   if (bound != "cylinder" && bound != "box") r.Problem("bound", "expected cylinder or box");
   o.mesh_bound_is_box = bound == "box";

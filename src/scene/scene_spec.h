@@ -23,6 +23,7 @@ struct ObjectSpec {
   std::string mesh_stl;                 // binary STL bytes (written as <name>.stl), kMesh only
   double mesh_scale = 1.0;              // factor applied to the mesh's vertices
   bool mesh_bound_is_box = false;       // kMesh: planning bound is a box (else a cylinder)
+  char mesh_up = 'z';                   // kMesh: the file's up axis (z, y or x)
   double mesh_z_offset = 0.0;           // kMesh: mesh-frame z of the mesh's lowest point (m)
   double mesh_levelled_deg = 0.0;       // kMesh: the file's down turned to the hull face it rests on
   std::array<double, 2> xy = {0, 0};    // position of the axis on the table, world frame (m)
