@@ -96,6 +96,7 @@ std::vector<GraspCandidate> SideGrasps(const scene::SceneSpec& scene, const scen
     if (std::abs(off) > o.max_off_bearing + 1e-9) continue;
     GraspCandidate g;
     g.yaw = bearing + off;
+    g.off_bearing = std::abs(off);
     for (const double yaw : squares) {
       const double d = square ? 0.0 : std::abs(std::remainder(g.yaw - yaw, 2.0 * M_PI));
       g.off_square = g.off_square < 0.0 ? d : std::min(g.off_square, d);

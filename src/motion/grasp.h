@@ -25,6 +25,7 @@ struct GraspCandidate {
   // angle from the nearest heading square to a flat-sided footprint's sides (rad): 0 for a
   // square one; -1 when the footprint is round or its shape unknown
   double off_square = -1.0;
+  double off_bearing = 0.0;       // |yaw - the bearing from the base| (rad)
 };
 
 // Options of the grasp generator.

@@ -798,6 +798,37 @@ TEST(Relocator, ABoxIsTakenSquareToItsSides) {
   EXPECT_EQ(drum[0].off_square, -1.0);  // round: no side to be square to
 }
 
+// A box whose narrow side faces the base (a cracker box's 6 x 16 x 21 cm, square to it straight
+// ahead) can be taken square only from the side, 90 deg off the bearing, where the arm meets
+// joint 6's limit: refused no_ik with no blockers, and the answer says how far off the bearing
+// its square grasps come.
+TEST(Relocator, ABoxTakenSquareOnlyFromAsideSaysHowFarOffTheBearing) {
+  auto cracker = [](double yaw) {
+    return scene::LoadSceneText(
+        "name: cracker\ntable: {size: [1.1, 1.7], center: [0.45, 0.0], height: 0.7}\nrobot: {base: [0.0, 0.0]}\n"
+        "target: {name: target, shape: cylinder, radius: 0.03, height: 0.14, position: [0.45, -0.5], "
+        "place: [0.35, -0.6]}\nobstacles:\n  - {name: B, shape: box, size: [0.06, 0.16, 0.21], position: [0.65, 0.0], "
+        "yaw: " + std::to_string(yaw) + ", mass: 0.411}\nrelocation_zone:\n  slots: [[0.46, 0.55], [0.12, 0.76]]\n",
+        "cracker.yaml", ".");
+  };
+  RelocationOptions kinematic;
+  kinematic.physics = false;
+  const scene::SceneSpec s = cracker(0.0);
+  sim::World world(s);
+  const Relocation r = Relocator(s, kinematic).Relocate(world, "B", s.zone.slots);
+  ASSERT_FALSE(r.feasible);
+  EXPECT_EQ(r.status, RelocationStatus::kNoIk) << r.detail;
+  EXPECT_TRUE(r.blockers.empty());
+  EXPECT_NE(r.detail.find("(square to its sides the hand comes 90 deg or more off the bearing from the base)"),
+            std::string::npos)
+      << r.detail;
+  // turned 20 deg, its square grasps come 70 deg off the bearing, and the arm takes it
+  const scene::SceneSpec turned = cracker(0.35);
+  sim::World turned_world(turned);
+  const Relocation t = Relocator(turned, kinematic).Relocate(turned_world, "B", turned.zone.slots);
+  EXPECT_TRUE(t.feasible) << StatusName(t.status) << ": " << t.detail;
+}
+
 // A grip lost with a grasp off square to a box's sides says so, and why no square grasp was
 // taken: the pudding box (3.5 x 11 x 8.9 cm) at (0.75, 0.25) turned 0.6 rad can be taken square
 // only from 76 degrees off the base's bearing, where the arm cannot follow the approach; taken
