@@ -1,6 +1,7 @@
 // Helpers shared by the tests: paths into the source tree and running the qtree executable.
 #pragma once
 
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
@@ -44,6 +45,21 @@ inline std::string ReadText(const std::string& path) {
 inline std::string WriteFile(const std::string& path, const std::string& text) {
   std::ofstream(path) << text;
   return path;
+}
+
+// A 6 x 4 x 10 cm box turned by `angle` (rad) about x, as an indexed OBJ: a scan a little off
+// its file's axes.
+inline std::string TiltedBoxObj(double angle) {
+  const double box[8][3] = {{0, 0, 0}, {0.06, 0, 0}, {0.06, 0.04, 0}, {0, 0.04, 0},
+                            {0, 0, 0.1}, {0.06, 0, 0.1}, {0.06, 0.04, 0.1}, {0, 0.04, 0.1}};
+  std::string obj;
+  for (const auto& v : box) {
+    char line[96];
+    std::snprintf(line, sizeof line, "v %.9f %.9f %.9f\n", v[0], std::cos(angle) * v[1] - std::sin(angle) * v[2],
+                  std::sin(angle) * v[1] + std::cos(angle) * v[2]);
+    obj += line;
+  }
+  return obj + "f 1 3 2\nf 1 4 3\nf 5 6 7\nf 5 7 8\nf 1 2 6\nf 1 6 5\nf 2 3 7\nf 2 7 6\nf 3 4 8\nf 3 8 7\nf 4 1 5\nf 4 5 8\n";
 }
 
 inline std::string ReadFile(const std::string& path) {

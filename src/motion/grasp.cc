@@ -98,9 +98,10 @@ std::vector<GraspCandidate> SideGrasps(const scene::SceneSpec& scene, const scen
     g.yaw = bearing + off;
     g.off_bearing = std::abs(off);
     for (const double yaw : squares) {
-      const double d = square ? 0.0 : std::abs(std::remainder(g.yaw - yaw, 2.0 * M_PI));
+      const double d = std::abs(std::remainder(g.yaw - yaw, 2.0 * M_PI));
       g.off_square = g.off_square < 0.0 ? d : std::min(g.off_square, d);
     }
+    if (square) g.off_square = 0.0;
     const double height = world != nullptr ? HeightByShape(*world, scene, object, g.yaw, fallback, o, widths) : fallback;
     if (height < 0.0) continue;  // no height of the object fits the hand across this heading
     g.grasp_height = height;

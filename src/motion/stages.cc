@@ -31,13 +31,13 @@ struct Refusals {
   std::vector<std::vector<std::string>> blockers;
   int at_the_table = 0;  // grasps whose hand would touch the table
   std::string square_refused;  // why the first grasp square to the object's sides was refused
-  double square_off_bearing = 1e9;  // the least angle off the bearing of those refused (rad)
+  double square_off_bearing = -1.0;  // the least angle off the bearing of those refused (rad; -1: none)
 
   // Adds a refusal of grasp `g` before the physics.
   void AddBefore(const GraspCandidate& g, const Refusal& r) {
     if (g.off_square == 0.0) {
       if (square_refused.empty()) square_refused = r.detail;
-      square_off_bearing = std::min(square_off_bearing, g.off_bearing);
+      square_off_bearing = square_off_bearing < 0.0 ? g.off_bearing : std::min(square_off_bearing, g.off_bearing);
     }
     Add(r);
   }
@@ -73,8 +73,7 @@ Relocation Refused(const Refusals& seen, const std::set<std::string>& settled) {
   // the arm could not take a flat-sided object square to its sides, every such heading far off
   // the bearing from the base (its narrow side facing the base: the hand would come from aside)
   constexpr double kFarOff = 60.0 * M_PI / 180.0;
-  if (out.status == RelocationStatus::kNoIk && seen.blockers.empty() && !seen.square_refused.empty() &&
-      seen.square_off_bearing > kFarOff && seen.square_off_bearing < 1e9) {
+  if (out.status == RelocationStatus::kNoIk && seen.blockers.empty() && seen.square_off_bearing > kFarOff) {
     out.detail += Format(" (square to its sides the hand comes %.0f deg or more off the bearing from the base)",
                          seen.square_off_bearing * 180.0 / M_PI);
   }

@@ -334,15 +334,6 @@ std::string BoxStl() {
   return out;
 }
 
-// The box turned by `angle` about x, as an indexed OBJ (a scan a little off its file's axes).
-std::string TiltedBoxObj(double angle) {
-  std::string t;
-  const double c = std::cos(angle), s = std::sin(angle);
-  for (const auto& v : kBox) t += Format("v %.9g %.9g %.9g\n", v[0], c * v[1] - s * v[2], s * v[1] + c * v[2]);
-  for (const auto& f : kBoxFaces) t += Format("f %d %d %d\n", f[0] + 1, f[1] + 1, f[2] + 1);
-  return t;
-}
-
 // A mesh stands on the hull face it rests on: the box turned 3 deg about x in its file is turned
 // back (its own footprint and height); upright, it is not turned; turned 30 deg, no face it can
 // rest on is within the 20 deg levelled, and it is taken as the file has it.
@@ -352,7 +343,7 @@ TEST(MeshImport, AMeshIsStoodOnTheHullFaceItRestsOn) {
   std::string error;
   ASSERT_TRUE(ImportMesh(WriteFile(dir + "/upright.obj", BoxObj()), 1.0, UpAxis::kZ, &upright, &error)) << error;
   EXPECT_EQ(upright.levelled_deg, 0.0);
-  ASSERT_TRUE(ImportMesh(WriteFile(dir + "/tilted.obj", TiltedBoxObj(3.0 * M_PI / 180.0)), 1.0, UpAxis::kZ, &tilted,
+  ASSERT_TRUE(ImportMesh(WriteFile(dir + "/tilted.obj", qtree::testing::TiltedBoxObj(3.0 * M_PI / 180.0)), 1.0, UpAxis::kZ, &tilted,
                          &error))
       << error;
   EXPECT_NEAR(tilted.levelled_deg, 3.0, 1e-4);  // the file's floats
@@ -360,7 +351,7 @@ TEST(MeshImport, AMeshIsStoodOnTheHullFaceItRestsOn) {
   EXPECT_NEAR(tilted.size_y, 0.04, 1e-6);
   EXPECT_NEAR(tilted.height, 0.1, 1e-6);
   EXPECT_NEAR(tilted.volume, upright.volume, 1e-10);
-  ASSERT_TRUE(ImportMesh(WriteFile(dir + "/far.obj", TiltedBoxObj(30.0 * M_PI / 180.0)), 1.0, UpAxis::kZ, &far, &error))
+  ASSERT_TRUE(ImportMesh(WriteFile(dir + "/far.obj", qtree::testing::TiltedBoxObj(30.0 * M_PI / 180.0)), 1.0, UpAxis::kZ, &far, &error))
       << error;
   EXPECT_EQ(far.levelled_deg, 0.0);
   EXPECT_NEAR(far.height, 0.04 * std::sin(M_PI / 6) + 0.1 * std::cos(M_PI / 6), 1e-6);

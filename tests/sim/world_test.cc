@@ -3,8 +3,8 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
-#include <cstdio>
 #include <cstring>
 #include <string>
 #include <vector>
@@ -45,18 +45,7 @@ INSTANTIATE_TEST_SUITE_P(Scenes, BundledScene,
 // file would rock onto its base.
 TEST(World, AMeshOffItsFileAxesSettlesUpright) {
   const std::string dir = qtree::testing::TempDir("tilted_scene");
-  std::string obj;
-  const double a = 3.0 * M_PI / 180.0;
-  const double box[8][3] = {{-0.03, -0.02, 0}, {0.03, -0.02, 0}, {0.03, 0.02, 0}, {-0.03, 0.02, 0},
-                            {-0.03, -0.02, 0.1}, {0.03, -0.02, 0.1}, {0.03, 0.02, 0.1}, {-0.03, 0.02, 0.1}};
-  for (const auto& v : box) {
-    char line[96];
-    std::snprintf(line, sizeof line, "v %.9f %.9f %.9f\n", v[0], std::cos(a) * v[1] - std::sin(a) * v[2],
-                  std::sin(a) * v[1] + std::cos(a) * v[2]);
-    obj += line;
-  }
-  obj += "f 1 3 2\nf 1 4 3\nf 5 6 7\nf 5 7 8\nf 1 2 6\nf 1 6 5\nf 2 3 7\nf 2 7 6\nf 3 4 8\nf 3 8 7\nf 4 1 5\nf 4 5 8\n";
-  qtree::testing::WriteFile(dir + "/tilted.obj", obj);
+  qtree::testing::WriteFile(dir + "/tilted.obj", qtree::testing::TiltedBoxObj(3.0 * M_PI / 180.0));
   std::string text = "name: tilted\ntable: {size: [1.1, 1.7], center: [0.45, 0.0], height: 0.7}\nrobot: {base: [0.0, 0.0]}\n"
                      "target: {name: target, shape: cylinder, radius: 0.03, height: 0.14, position: [0.45, -0.5], "
                      "place: [0.35, -0.6]}\nobstacles:\n  - {name: B, shape: mesh, mesh: tilted.obj, position: [0.68, 0.05]}\n"
@@ -67,11 +56,10 @@ TEST(World, AMeshOffItsFileAxesSettlesUpright) {
   EXPECT_NEAR(s.obstacles[0].height, 0.1, 1e-6);
   World world(s);
   const SettleReport report = Settle(world, s, 1.0);
-  for (const RestingObject& o : report.objects) {
-    if (o.name != "B") continue;
-    EXPECT_LT(o.tilt * 180.0 / M_PI, 0.2);
-    EXPECT_LT(o.moved, 0.001);
-  }
+  const auto b = std::find_if(report.objects.begin(), report.objects.end(), [](const RestingObject& o) { return o.name == "B"; });
+  ASSERT_NE(b, report.objects.end());
+  EXPECT_LT(b->tilt * 180.0 / M_PI, 0.2);
+  EXPECT_LT(b->moved, 0.001);
 }
 
 TEST(World, SnapshotRestoreIsBitIdentical) {
