@@ -377,9 +377,7 @@ std::optional<Refusal> PhysicalStages::Execute(const GraspCandidate& g, const Ch
     world_.SetWeld(object_.name, false);
     world_.Restore(*before_);
     scene::SceneSpec reference = scene_;
-    reference.physics.timestep = options_.reference_timestep;
-    reference.physics.noslip_iterations = 2 * std::max(1, scene_.physics.noslip_iterations);
-    reference.physics.tolerance = 1e-10;
+    reference.physics = scene_.physics.AtReference(options_.reference_timestep);
     const std::string first = run.ok() ? "held" : StatusName(run.status);
     run = ExecuteInPhysics(reference, options_, world_, kin_, all_, plan, true);
     simulated_ += run.simulated;

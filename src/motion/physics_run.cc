@@ -336,33 +336,88 @@ control::StpikOptions AlongPathsLoosened(control::StpikOptions options) {
   return options;
 }
 
+namespace {
+
+// The world a move runs in: `world` itself, or a copy with the objects out of the arm's reach
+// fixed (fewer bodies to step) or one of its own (`own`, another fidelity's physics).
+class RunWorld {
+ public:
+  RunWorld(const scene::SceneSpec& scene, const RelocationOptions& o, sim::World& world, sim::ArmKinematics& kin,
+           const MovePlan& plan, bool own) {
+    const scene::ObjectSpec& spec = *plan.spec;
+    std::vector<const control::TrackResult*> checked = {&plan.transfer->homing, &plan.approach->transit};
+    for (const CheckedMove* part : {plan.approach, plan.transfer}) {
+      for (const CheckedPhase& phase : part->phases) checked.push_back(&phase.check);
+    }
+    std::vector<std::string> far;
+    if (o.freeze_margin > 0.0) {
+      far = OutOfReach(world, kin, plan.object, spec.FootprintRadius(), plan.grasp_height,
+                       spec.height - plan.grasp_height, checked, o.freeze_margin);
+    }
+    if (!far.empty() || own) {
+      reduced_ = std::make_unique<sim::World>(WithFixed(scene, world, far));
+      reduced_->CopyStateFrom(world);
+      reduced_kin_ = std::make_unique<sim::ArmKinematics>(*reduced_);
+    }
+    world_ = reduced_ ? reduced_.get() : &world;
+    kin_ = reduced_ ? reduced_kin_.get() : &kin;
+    kin_->SyncPositions(*world_);
+  }
+  sim::World& world() { return *world_; }
+  sim::ArmKinematics& kin() { return *kin_; }
+  bool copy() const { return reduced_ != nullptr; }
+
+ private:
+  std::unique_ptr<sim::World> reduced_;
+  std::unique_ptr<sim::ArmKinematics> reduced_kin_;
+  sim::World* world_;
+  sim::ArmKinematics* kin_;
+};
+
+// Held by friction: no more than a little slip and turn in the hand from closing to opening
+// (a weld's figures are reported, not judged).
+void JudgeGrip(const RelocationOptions& o, PhysicsRun* run) {
+  if (run->grip.measured && !run->grip.weld) {
+    run->margins.slip.Set(run->grip.slip, o.max_slip);
+    run->margins.hand_turn.Set(run->grip.tilt_deg, o.max_hand_tilt_deg);
+  }
+  if (!run->ok() || run->grip.weld) return;
+  if (run->grip.slip > o.max_slip) {
+    run->status = RelocationStatus::kGraspSlipped;
+    run->detail = Format("the object slipped %.1f mm in the hand (at most %.1f)", 1e3 * run->grip.slip, 1e3 * o.max_slip);
+  } else if (run->grip.tilt_deg > o.max_hand_tilt_deg) {
+    run->status = RelocationStatus::kGraspSlipped;
+    run->detail = Format("the object turned %.1f deg in the hand (at most %.1f)", run->grip.tilt_deg, o.max_hand_tilt_deg);
+  }
+}
+
+// Contacts decide: nobody else moved, no unplanned contact, lifted, placed upright.
+void JudgeEnd(sim::World& phys, const MovePlan& plan, const std::map<std::string, std::array<double, 3>>& start_pos,
+              double top, const RelocationOptions& o, PhysicsRun* run) {
+  if (run->ok() || run->status == RelocationStatus::kCollision) {
+    phys.Step(250);  // let whatever was touched come to rest
+    std::string detail;
+    const RelocationStatus verdict =
+        JudgeOutcome(phys, plan.object, start_pos, top, plan.destination, o, &detail, &run->margins);
+    if (verdict == RelocationStatus::kDisturbedOthers || (run->ok() && verdict != RelocationStatus::kFeasible)) {
+      run->status = verdict;
+      run->detail = detail + (run->detail.empty() ? "" : " (" + run->detail + ")");
+    }
+  }
+  run->grip.placed_tilt_deg = phys.BodyTilt(phys.BodyId(plan.object)) * 180.0 / M_PI;
+}
+
+}  // namespace
+
 PhysicsRun ExecuteInPhysics(const scene::SceneSpec& scene, const RelocationOptions& o, sim::World& world,
                             sim::ArmKinematics& kin, const std::vector<sim::ObstacleShape>& all,
                             const MovePlan& plan, bool own_world) {
   control::StpikOptions loop_options = AlongPathsLoosened(o.stpik);
   loop_options.position_tolerance = std::max(loop_options.position_tolerance, 0.004);
   loop_options.orientation_tolerance = std::max(loop_options.orientation_tolerance, 2.0);
-  const scene::ObjectSpec& spec = *plan.spec;
-  std::vector<const control::TrackResult*> checked = {&plan.transfer->homing, &plan.approach->transit};
-  for (const CheckedMove* part : {plan.approach, plan.transfer}) {
-    for (const CheckedPhase& phase : part->phases) checked.push_back(&phase.check);
-  }
-  std::vector<std::string> far;
-  if (o.freeze_margin > 0.0) {
-    far = OutOfReach(world, kin, plan.object, spec.FootprintRadius(), plan.grasp_height,
-                     spec.height - plan.grasp_height, checked, o.freeze_margin);
-  }
-  std::unique_ptr<sim::World> reduced;
-  std::unique_ptr<sim::ArmKinematics> reduced_kin;
-  if (!far.empty() || own_world) {
-    reduced = std::make_unique<sim::World>(WithFixed(scene, world, far));
-    reduced->CopyStateFrom(world);
-    reduced_kin = std::make_unique<sim::ArmKinematics>(*reduced);
-  }
-  sim::World& phys = reduced ? *reduced : world;
-  sim::ArmKinematics& kin_phys = reduced ? *reduced_kin : kin;
-  kin_phys.SyncPositions(phys);
-  control::Stpik loop(&kin_phys, loop_options);
+  RunWorld where(scene, o, world, kin, plan, own_world);
+  sim::World& phys = where.world();
+  control::Stpik loop(&where.kin(), loop_options);
   const std::map<std::string, std::array<double, 3>> start_pos = ObjectPositions(phys, scene);
   PhysicsRun run;
   const double t_start = phys.data()->time;
@@ -379,45 +434,20 @@ PhysicsRun ExecuteInPhysics(const scene::SceneSpec& scene, const RelocationOptio
     if (outer) outer(p);
   });
   try {
-    RunMove(phys, loop, kin_phys.home(), all, plan, o, &top, &recorder.phase, &grip, &run);
+    RunMove(phys, loop, where.kin().home(), all, plan, o, &top, &recorder.phase, &grip, &run);
   } catch (const sim::SimError& e) {
     run.status = RelocationStatus::kUnstable;
     run.detail = e.what();
   }
   run.grip = grip.figures();
-  if (run.grip.measured && !run.grip.weld) {
-    run.margins.slip.Set(run.grip.slip, o.max_slip);
-    run.margins.hand_turn.Set(run.grip.tilt_deg, o.max_hand_tilt_deg);
-  }
-  // held by friction: no more than a little slip and turn in the hand from closing to opening
-  // (a weld's figures are reported, not judged)
-  if (run.ok() && !run.grip.weld) {
-    if (run.grip.slip > o.max_slip) {
-      run.status = RelocationStatus::kGraspSlipped;
-      run.detail = Format("the object slipped %.1f mm in the hand (at most %.1f)", 1e3 * run.grip.slip, 1e3 * o.max_slip);
-    } else if (run.grip.tilt_deg > o.max_hand_tilt_deg) {
-      run.status = RelocationStatus::kGraspSlipped;
-      run.detail = Format("the object turned %.1f deg in the hand (at most %.1f)", run.grip.tilt_deg, o.max_hand_tilt_deg);
-    }
-  }
-  // contacts decide: nobody else moved, no unplanned contact, lifted, placed upright
-  if (run.ok() || run.status == RelocationStatus::kCollision) {
-    phys.Step(250);  // let whatever was touched come to rest
-    std::string detail;
-    const RelocationStatus verdict =
-        JudgeOutcome(phys, plan.object, start_pos, top, plan.destination, o, &detail, &run.margins);
-    if (verdict == RelocationStatus::kDisturbedOthers || (run.ok() && verdict != RelocationStatus::kFeasible)) {
-      run.status = verdict;
-      run.detail = detail + (run.detail.empty() ? "" : " (" + run.detail + ")");
-    }
-  }
-  run.grip.placed_tilt_deg = phys.BodyTilt(phys.BodyId(plan.object)) * 180.0 / M_PI;
+  JudgeGrip(o, &run);
+  JudgeEnd(phys, plan, start_pos, top, o, &run);
   solver.Into(&run.margins);
   run.margins.held = run.ok();
-  phys.set_step_observer(reduced ? nullptr : outer);
+  phys.set_step_observer(where.copy() ? nullptr : outer);
   run.simulated = phys.data()->time - t_start;
   if (run.ok() && recorder.on()) run.record = recorder.Finish(phys);
-  if (run.ok() && reduced) world.CopyStateFrom(phys);
+  if (run.ok() && where.copy()) world.CopyStateFrom(phys);
   if (!run.ok()) run.trajectory.clear();
   return run;
 }

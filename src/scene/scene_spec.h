@@ -1,6 +1,7 @@
 // SceneSpec: a checked description of a cluttered-table scene (units: m, kg, rad).
 #pragma once
 
+#include <algorithm>
 #include <array>
 #include <string>
 #include <vector>
@@ -74,6 +75,17 @@ struct PhysicsSpec {
   // or, as an explicit choice, also by a weld switched on once two fingers touch the object
   // (the composed model has weld equalities only then).
   bool weld_grasp = false;
+
+  // This physics at the reference fidelity of a step: the solver's tolerance tightened to 1e-10
+  // and twice the no-slip iterations (at least 2). The fidelity study's last rung and the
+  // oracle's second judgement of a move that came close to a limit.
+  PhysicsSpec AtReference(double step) const {
+    PhysicsSpec out = *this;
+    out.timestep = step;
+    out.noslip_iterations = 2 * std::max(1, noslip_iterations);
+    out.tolerance = 1e-10;
+    return out;
+  }
 };
 
 // Where relocated obstacles are put down.
