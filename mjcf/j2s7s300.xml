@@ -23,7 +23,7 @@
       </default>
       <default class="finger">
         <joint range="0 1.51" damping="0.05" armature="0.001"/>
-        <geom condim="4" friction="2 0.05 0.001" solref="0.01 1" rgba="0.42 0.42 0.45 1"/>
+        <geom condim="4" friction="2 0.05 0.001" solref="0.005 1" rgba="0.42 0.42 0.45 1"/>
         <default class="finger_tip">
           <joint range="0 2"/>
         </default>

@@ -65,12 +65,10 @@ std::vector<taskplan::Question> QuestionsOf(const std::string& cache) {
   return out;
 }
 
-// The scene at one rung's physics.
-scene::SceneSpec AtFidelity(const scene::SceneSpec& s, double timestep, int noslip, double tolerance) {
+// The scene with other physics.
+scene::SceneSpec WithPhysics(const scene::SceneSpec& s, const scene::PhysicsSpec& physics) {
   scene::SceneSpec out = s;
-  out.physics.timestep = timestep;
-  out.physics.noslip_iterations = noslip;
-  out.physics.tolerance = tolerance;
+  out.physics = physics;
   return out;
 }
 
@@ -141,100 +139,122 @@ void Extrapolate(FidelityTrend* t, size_t steps) {
   t->extrapolated = f3 - d2 / (std::pow(2.0, t->order) - 1.0);
 }
 
-FidelityResult StudyFidelity(const Scene& scene, const FidelityOptions& options) {
-  options.Validate();
-  const scene::SceneSpec& s = scene.spec();
-  if (options.finest > s.physics.timestep) {
-    throw InputError(Format("--finest: %g s is coarser than the scene's step (%g s)", options.finest, s.physics.timestep));
-  }
-  // the questions: what the production fidelity's lazy analysis (or plan) asked of physics
-  const ScratchCache cache;
+namespace {
+
+// The questions the production fidelity's lazy analysis (or plan) asked of physics; its
+// answers stay in `cache`.
+std::vector<taskplan::Question> QuestionsAsked(const Scene& scene, const FidelityOptions& options,
+                                               const std::string& cache) {
   PlanOptions production;
-  production.cache = cache.path();
+  production.cache = cache;
   production.quiet = true;
   production.oracle_threads = options.oracle_threads;
   production.adjudicate_band = options.adjudicate_band;
   production.reference_step = options.reference_step;
-  const Stopwatch clock;
   if (!options.quiet) {
     std::fprintf(stderr, "fidelity: the %s at the scene's physics (%s)\n", options.plan ? "plan" : "lazy analysis",
-                 StepText(s.physics.timestep).c_str());
+                 StepText(scene.spec().physics.timestep).c_str());
   }
   if (options.plan) {
     Plan(Problem::OfScene(scene), production);
   } else {
     Analyze(Problem::OfScene(scene), production);
   }
-  const std::vector<taskplan::Question> questions = QuestionsOf(cache.path());
+  std::vector<taskplan::Question> questions = QuestionsOf(cache);
   if (questions.empty()) throw InputError(scene.file() + ": no question was asked of physics: nothing to study");
+  return questions;
+}
 
-  // the ladder: the scene's step, halved down to the finest, then the reference
-  struct Fidelity {
-    double timestep;
-    int noslip;
-    double tolerance;
-  };
-  std::vector<Fidelity> ladder;
-  for (double h = s.physics.timestep; h >= options.finest * (1.0 - 1e-9); h *= 0.5) {
-    ladder.push_back({h, s.physics.noslip_iterations, s.physics.tolerance});
+// The ladder: the scene's step, halved down to `finest` (or `finest` alone after it, with
+// `ends_only`), then the reference at the finest.
+std::vector<scene::PhysicsSpec> Ladder(const scene::PhysicsSpec& production, double finest, bool ends_only) {
+  std::vector<scene::PhysicsSpec> ladder;
+  for (double h = production.timestep; h >= finest * (1.0 - 1e-9); h *= 0.5) {
+    scene::PhysicsSpec rung = production;
+    rung.timestep = h;
+    if (ends_only && h != production.timestep) rung.timestep = finest;
+    ladder.push_back(rung);
+    if (ends_only && h != production.timestep) break;
   }
-  const size_t steps = ladder.size();
-  ladder.push_back({ladder.back().timestep, 2 * std::max(1, s.physics.noslip_iterations), 1e-10});
+  ladder.push_back(production.AtReference(ladder.back().timestep));
+  return ladder;
+}
 
+// One rung: its physics, its answers' count and largest slip, its time.
+FidelityRung RungOf(const scene::PhysicsSpec& physics, const RungAnswers& answers, double seconds) {
+  FidelityRung rung;
+  rung.timestep = physics.timestep;
+  rung.noslip_iterations = physics.noslip_iterations;
+  rung.tolerance = physics.tolerance;
+  rung.seconds = seconds;
+  for (size_t i = 0; i < answers.answers.size(); ++i) {
+    if (!answers.answers[i].feasible) continue;
+    ++rung.feasible;
+    for (const MarginFigure& m : answers.margins[i]) {
+      if (m.name == "slip_mm") rung.max_slip_mm = std::max(rung.max_slip_mm, m.value);
+    }
+  }
+  return rung;
+}
+
+// Each question's verdicts along the ladder against the reference (the last rung), counted
+// into `r`'s rungs and flips.
+void JudgeAlongTheLadder(const std::vector<taskplan::Question>& questions, const std::vector<RungAnswers>& answers,
+                         size_t steps, FidelityResult* r) {
+  const size_t reference = answers.size() - 1;
+  for (size_t i = 0; i < questions.size(); ++i) {
+    FidelityQuestion q;
+    q.prefix = questions[i].relocated;
+    q.object = questions[i].object;
+    for (size_t k = 0; k < answers.size(); ++k) {
+      q.feasible.push_back(answers[k].answers[i].feasible);
+      q.reason.push_back(answers[k].answers[i].reason);
+      if (q.feasible[k] != answers[reference].answers[i].feasible) ++r->rungs[k].differs;
+    }
+    const long held = std::count(q.feasible.begin(), q.feasible.end(), true);
+    q.flips = held != 0 && held != static_cast<long>(answers.size());
+    q.unadjudicated = q.feasible.front() != q.feasible.back();
+    q.trends = TrendsOf(answers, i, steps);
+    r->flips += q.flips;
+    r->unadjudicated_flips += q.unadjudicated;
+    r->questions.push_back(std::move(q));
+  }
+}
+
+}  // namespace
+
+FidelityResult StudyFidelity(const Scene& scene, const FidelityOptions& options) {
+  options.Validate();
+  const scene::SceneSpec& s = scene.spec();
+  if (options.finest > s.physics.timestep) {
+    throw InputError(Format("--finest: %g s is coarser than the scene's step (%g s)", options.finest, s.physics.timestep));
+  }
+  const ScratchCache cache;
+  const Stopwatch clock;
+  const std::vector<taskplan::Question> questions = QuestionsAsked(scene, options, cache.path());
+  const std::vector<scene::PhysicsSpec> ladder = Ladder(s.physics, options.finest, options.ends_only);
   FidelityResult r;
   r.scene = scene.file();
   r.questions_from = options.plan ? "plan" : "analysis";
   std::vector<RungAnswers> answers;
   for (size_t k = 0; k < ladder.size(); ++k) {
     const Stopwatch rung_clock;
-    const Fidelity& f = ladder[k];
     // the production rung with the production's options (its cache's key), the finer ones plain
     motion::RelocationOptions relocation;
-    if (k == 0) {
-      relocation.adjudicate_band = options.adjudicate_band;
-      relocation.reference_timestep = options.reference_step;
-    }
-    oracle::PhysicsOracle oracle(AtFidelity(s, f.timestep, f.noslip, f.tolerance), relocation, options.oracle_threads);
+    relocation.adjudicate_band = k == 0 ? options.adjudicate_band : 0.0;
+    relocation.reference_timestep = options.reference_step;
+    oracle::PhysicsOracle oracle(WithPhysics(s, ladder[k]), relocation, options.oracle_threads);
     if (k == 0) oracle.LoadCache(cache.path());  // production: the answers the analysis computed
     answers.push_back(Ask(&oracle, questions));
-    FidelityRung rung;
-    rung.timestep = f.timestep;
-    rung.noslip_iterations = f.noslip;
-    rung.tolerance = f.tolerance;
-    rung.seconds = rung_clock.Seconds();
-    for (size_t i = 0; i < questions.size(); ++i) {
-      if (!answers.back().answers[i].feasible) continue;
-      ++rung.feasible;
-      for (const MarginFigure& m : answers.back().margins[i]) {
-        if (m.name == "slip_mm") rung.max_slip_mm = std::max(rung.max_slip_mm, m.value);
-      }
-    }
-    r.rungs.push_back(rung);
+    r.rungs.push_back(RungOf(ladder[k], answers.back(), rung_clock.Seconds()));
     if (!options.quiet) {
       std::fprintf(stderr, "fidelity: rung %zu/%zu, step %s%s: %zu questions, %d feasible, %.1f s (%.1f s in all)\n",
-                   k + 1, ladder.size(), StepText(f.timestep).c_str(), k + 1 == ladder.size() ? " (reference)" : "",
-                   questions.size(), rung.feasible, rung.seconds, clock.Seconds());
+                   k + 1, ladder.size(), StepText(ladder[k].timestep).c_str(),
+                   k + 1 == ladder.size() ? " (reference)" : "", questions.size(), r.rungs.back().feasible,
+                   r.rungs.back().seconds, clock.Seconds());
     }
   }
-  // the verdicts along the ladder, against the reference
-  const size_t reference = ladder.size() - 1;
-  for (size_t i = 0; i < questions.size(); ++i) {
-    FidelityQuestion q;
-    q.prefix = questions[i].relocated;
-    q.object = questions[i].object;
-    for (size_t k = 0; k < ladder.size(); ++k) {
-      q.feasible.push_back(answers[k].answers[i].feasible);
-      q.reason.push_back(answers[k].answers[i].reason);
-      if (q.feasible[k] != answers[reference].answers[i].feasible) ++r.rungs[k].differs;
-    }
-    const long held = std::count(q.feasible.begin(), q.feasible.end(), true);
-    q.flips = held != 0 && held != static_cast<long>(ladder.size());
-    q.unadjudicated = q.feasible.front() != q.feasible.back();
-    q.trends = TrendsOf(answers, i, steps);
-    r.flips += q.flips;
-    r.unadjudicated_flips += q.unadjudicated;
-    r.questions.push_back(std::move(q));
-  }
+  JudgeAlongTheLadder(questions, answers, ladder.size() - 1, &r);
   return r;
 }
 

@@ -28,7 +28,7 @@ struct PlanOptions {
   std::string proof = "lazy";
   bool lazy = false;            // a Q-Tree policy on a scene with physics: explore on the kinematic layer
   int oracle_threads = 2;       // scene oracle: physics worlds answering a batch at once
-  double adjudicate_band = 0.0; // scene oracle: a verdict within this share of a limit is run again at reference_step
+  double adjudicate_band = 0.15; // scene oracle: a verdict within this share of a limit is run again at reference_step
   double reference_step = 0.0005;  // s: the step of those runs
   // analysis: "level" (every feasible prefix of a length in one batch: wide batches for threads
   // and workers), "prefix" (a batch per prefix, the freshest states), "children" (a prefix's
@@ -137,8 +137,9 @@ struct RenderOptions {
 struct FidelityOptions {
   bool plan = false;         // the plan's moves only (else every physics question of the lazy analysis)
   double finest = 0.00025;   // s: the ladder halves the scene's step down to this
+  bool ends_only = false;    // the ladder's ends only: the scene's step and the finest (then the reference)
   int oracle_threads = 2;    // physics worlds answering at each rung
-  double adjudicate_band = 0.0;    // the production rung's (PlanOptions::adjudicate_band)
+  double adjudicate_band = 0.15;   // the production rung's (PlanOptions::adjudicate_band)
   double reference_step = 0.0005;  // s
   bool quiet = false;        // no progress on stderr
 
@@ -146,6 +147,8 @@ struct FidelityOptions {
   static void Fields(V& v) {
     v("plan", &FidelityOptions::plan, "the plan's moves only (default: every physics question of the analysis)");
     v("finest", &FidelityOptions::finest, "the finest step of the ladder (s): the scene's step halved down to it");
+    v("ends_only", &FidelityOptions::ends_only,
+      "the ladder's two ends only: the scene's step and --finest, then the reference (no order, no extrapolation)");
     v("oracle_threads", &FidelityOptions::oracle_threads, "physics worlds answering at each rung");
     v("adjudicate_band", &FidelityOptions::adjudicate_band,
       "the production rung judges a move within this share of a limit again at --reference-step (0: off)");
@@ -159,7 +162,7 @@ struct FidelityOptions {
 struct RelocateOptions {
   bool no_physics = false;  // plan and STPIK-check only, no MuJoCo run
   int record_fps = 0;       // keep the motion's frames at this rate (0: none)
-  double adjudicate_band = 0.0;    // a verdict within this share of a limit is judged again at reference_step
+  double adjudicate_band = 0.15;   // a verdict within this share of a limit is judged again at reference_step
   double reference_step = 0.0005;  // s
 
   template <class V>

@@ -15,7 +15,7 @@ namespace qtree::motion {
 
 // Changes whenever the relocation logic changes its answers (persistent oracle caches made
 // before are then rebuilt).
-constexpr int kAnswersRevision = 6;
+constexpr int kAnswersRevision = 7;
 
 // Options of a relocation; defaults suit the bundled scenes.
 struct RelocationOptions {
@@ -84,8 +84,10 @@ struct RelocationOptions {
   // A move whose verdict came within this share of one of its limits (a margin's headroom
   // under it, on either side) is run again at `reference_timestep` (the solver tightened to
   // 1e-10, twice the no-slip iterations) and answered with that run's verdict: the band where
-  // `qtree scene fidelity` finds the step deciding. 0: every move answered at the scene's physics.
-  double adjudicate_band = 0.0;
+  // `qtree scene fidelity` finds the step deciding (its margins moved by at most 0.12 of a limit
+  // from 2 to 0.5 ms on scenarios 1, 2 and the kitchen: tests/README.md). 0: every move answered
+  // at the scene's physics.
+  double adjudicate_band = 0.15;
   double reference_timestep = 0.0005;  // s
   // Objects farther than this from every part of the arm, the fingers and the carried object
   // along the checked paths are held still in physics, their contacts with the table and

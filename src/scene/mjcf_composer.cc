@@ -384,7 +384,7 @@ bool Neighbours(const SceneSpec& s, const ObjectSpec& a, const ObjectSpec& b, do
 
 // One explicit contact pair: the sliding friction from both surfaces (SurfaceFriction), the
 // torsional and rolling coefficients the larger of the two (MuJoCo's own rule), condim 6 as an
-// object's contacts have, solref the mean of the two as MuJoCo mixes it.
+// object's contacts have, and the contact's time constant `solref` (see AddContactPairs).
 void AddPair(XMLElement* contact, const std::string& g1, const std::string& g2, double mu1, double mu2,
              double torsion, double roll, double solref) {
   XMLElement* pair = contact->InsertNewChildElement("pair");
@@ -403,6 +403,11 @@ void AddPair(XMLElement* contact, const std::string& g1, const std::string& g2, 
 // pair of two bodies that never move (the table, fixed objects) is left out. Contacts not
 // paired here (the arm's links, two objects meeting in a carry) keep MuJoCo's rule, the larger
 // coefficient: each of them fails the move whatever its friction.
+// A contact's time constant: at the pads the pads' own (the hand's rubber is what yields in a
+// grip; the held object is far stiffer), elsewhere the mean of the two surfaces' as MuJoCo
+// mixes them. A grip as soft as MuJoCo's default lets a carried object ratchet along the
+// fingers a little at every acceleration (4.8 mm over scenario 2's longest carry at 0.015 s,
+// more at finer steps); at the pads' 0.005 s it stays near 1 mm at every step (motion/README.md).
 void AddContactPairs(XMLElement* root, const SceneSpec& s) {
   constexpr double kObjectTorsion = 0.005, kObjectRoll = 0.001, kObjectSolref = 0.02;
   constexpr double kTableTorsion = 0.005, kTableRoll = 0.0001, kTableSolref = 0.02;
@@ -416,7 +421,7 @@ void AddContactPairs(XMLElement* root, const SceneSpec& s) {
     const ObjectSpec& o = *objects[i];
     for (const Pad& pad : pads) {
       AddPair(contact, o.name, pad.geom, o.friction, pad.friction[0], std::max(kObjectTorsion, pad.friction[1]),
-              std::max(kObjectRoll, pad.friction[2]), 0.5 * (kObjectSolref + pad.solref[0]));
+              std::max(kObjectRoll, pad.friction[2]), pad.solref[0]);
     }
     if (!o.fixed) {
       AddPair(contact, o.name, "table_top", o.friction, s.table.friction, std::max(kObjectTorsion, kTableTorsion),

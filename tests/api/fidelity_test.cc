@@ -84,6 +84,30 @@ TEST(Extrapolate, RichardsonFromTheLastThreeStepsWhereTheyConverge) {
   EXPECT_FALSE(two.monotone);
 }
 
+// --ends-only: the scene's step, the finest alone (no step between), then the reference; no
+// order without three steps; the finest rung answers what the full ladder's finest does.
+TEST(FreeTestFidelity, TheLaddersEndsOnly) {
+  const Scene scene = Scene::Load(DataPath("scenes/free_test.yaml"));
+  FidelityOptions o;
+  o.plan = true;
+  o.finest = 0.0005;
+  o.ends_only = true;
+  o.quiet = true;
+  const FidelityResult r = StudyFidelity(scene, o);
+  ASSERT_EQ(r.rungs.size(), 3u);
+  EXPECT_DOUBLE_EQ(r.rungs[0].timestep, 0.002);
+  EXPECT_DOUBLE_EQ(r.rungs[1].timestep, 0.0005);
+  EXPECT_DOUBLE_EQ(r.rungs[2].timestep, 0.0005);
+  EXPECT_DOUBLE_EQ(r.rungs[2].tolerance, 1e-10);
+  EXPECT_DOUBLE_EQ(r.rungs[1].tolerance, 1e-8);  // the scene's own solver
+  for (const FidelityQuestion& q : r.questions) {
+    ASSERT_EQ(q.feasible.size(), 3u);
+    for (const FidelityTrend& t : q.trends) EXPECT_FALSE(t.monotone) << q.object << " " << t.name;
+  }
+  EXPECT_EQ(r.rungs[0].feasible, 2);
+  EXPECT_EQ(r.rungs[1].feasible, 2);
+}
+
 TEST(FreeTestFidelity, ALadderFinerThanTheSceneIsRequired) {
   const Scene scene = Scene::Load(DataPath("scenes/free_test.yaml"));
   FidelityOptions o;

@@ -79,19 +79,21 @@ Held Relocated(const scene::SceneSpec& s, const RelocationOptions& o = Relocatio
 }
 
 // The hold over friction: a box of 0.3 and of 1 kg held alone at the friction of 1, 0.3 and
-// 0.05. The slip grows as friction falls; the hand's squeeze holds it down to the lowest
-// coefficient a scene may give (0.05: 0.32 against the pads), with the slip within its limit.
-TEST(FreeTestFriction, TheSlipGrowsAsTheFrictionFallsAndTheBoxIsHeldDownTo005) {
+// 0.05. The hand's squeeze holds it down to the lowest coefficient a scene may give (0.05:
+// 0.32 against the pads) with the slip under a fifth of its limit: what moves the box in the
+// hand is the pads' compliance, which the heavier box loads more at every friction (0.4-0.6 mm
+// at 0.3 kg, 0.7-0.8 mm at 1 kg).
+TEST(FreeTestFriction, TheBoxIsHeldDownTo005AndTheHeavierOneSitsDeeperInThePads) {
+  std::vector<std::vector<Held>> sweeps;
   for (const double mass : {0.3, 1.0}) {
-    std::vector<Held> sweep;
+    std::vector<Held>& sweep = sweeps.emplace_back();
     for (const double friction : {1.0, 0.3, 0.05}) {
       sweep.push_back(Relocated(FreeTestWith(mass, friction)));
       EXPECT_TRUE(sweep.back().feasible) << mass << " kg, friction " << friction << ": " << sweep.back().detail;
-      EXPECT_LT(sweep.back().slip, 0.005) << mass << " kg, friction " << friction;
+      EXPECT_LT(sweep.back().slip, 0.001) << mass << " kg, friction " << friction;
     }
-    EXPECT_GT(sweep[2].slip, sweep[0].slip) << mass << " kg";
-    EXPECT_GE(sweep[2].slip, sweep[1].slip - 1e-4) << mass << " kg";  // within 0.1 mm of monotone
   }
+  for (size_t k = 0; k < 3; ++k) EXPECT_GT(sweeps[1][k].slip, sweeps[0][k].slip + 5e-5) << "friction rung " << k;
 }
 
 // A household object at its published mass whose answer only its friction changes, at the
@@ -183,8 +185,8 @@ TEST(FreeTestMargins, ARefusedMoveShowsTheMarginItFailedOn) {
 }
 
 // A move whose verdict came within the band of a limit is judged again at the reference
-// fidelity, and answered with that run: free_test's B slips about 1.7 mm; against a 1.8 mm
-// limit it lies inside a 20 % band, against the 5 mm one outside it.
+// fidelity, and answered with that run: free_test's B slips about 0.6 mm; against a limit 5 %
+// above that it lies inside a 20 % band, against the 5 mm one outside it.
 TEST(FreeTestMargins, AMoveWithinTheBandIsJudgedAgainAtTheReference) {
   const scene::SceneSpec s = scene::LoadScene(DataPath("scenes/free_test.yaml"));
   auto relocate = [&](double max_slip, double band) {
@@ -199,7 +201,7 @@ TEST(FreeTestMargins, AMoveWithinTheBandIsJudgedAgainAtTheReference) {
   ASSERT_TRUE(plain.feasible) << plain.detail;
   EXPECT_FALSE(plain.margins.adjudicated);
   const Relocation outside = relocate(0.005, 0.2);
-  EXPECT_FALSE(outside.margins.adjudicated);  // 66 % of the limit left
+  EXPECT_FALSE(outside.margins.adjudicated);  // 88 % of the limit left
   EXPECT_EQ(outside.margins.slip.value, plain.margins.slip.value);
   const double limit = plain.margins.slip.value * 1.05;  // 5 % left: inside the band
   const Relocation inside = relocate(limit, 0.2);

@@ -682,22 +682,23 @@ TEST(Relocator, AFingerBrushingTheReleasedObjectOnTheWayOutIsJudgedByWhereItEnds
 
 // Closed fingers hold where they stopped (finger_hold): the pudding box at (0.6, -0.25) turned
 // 1.2 rad, taken 12 degrees off its sides. With plain force-limited servos the two fingers on one
-// side pushed it and the single finger back as they closed, and it crept 7.5 mm in the hand
-// during the carry (grasp_slipped); held, it stays within the grip limits and is set down upright.
+// side push it and the single finger back as they close, and it creeps in the hand during the
+// carry: 2.3 mm at the pads' stiffness (7.5 mm, grasp_slipped, with the softer pads of before);
+// held, 1.4 mm, within the grip limits, and it is set down upright.
 TEST(Relocator, ClosedFingersHoldWhereTheyStopped) {
   const scene::SceneSpec s = LoneBox(0.035, 0.11, 0.089, 1.2, {0.6, -0.25});
   RelocationOptions plain;
   plain.finger_hold = 0.0;
   sim::World before(s);
   const Relocation pushed = Relocator(s, plain).Relocate(before, "B", s.zone.slots);
-  EXPECT_FALSE(pushed.feasible);
-  EXPECT_EQ(pushed.status, RelocationStatus::kGraspSlipped) << pushed.detail;
+  ASSERT_TRUE(pushed.grip.measured) << StatusName(pushed.status) << ": " << pushed.detail;
   sim::World world(s);
   const RelocationOptions defaults;
   const Relocation r = Relocator(s, defaults).Relocate(world, "B", s.zone.slots);
   ASSERT_TRUE(r.feasible) << StatusName(r.status) << ": " << r.detail;
   ASSERT_TRUE(r.grip.measured);
   EXPECT_FALSE(r.grip.weld);
+  EXPECT_GT(pushed.grip.slip, r.grip.slip + 0.0005);  // the held fingers let it creep less
   EXPECT_LE(r.grip.slip, defaults.max_slip);
   EXPECT_LE(r.grip.tilt_deg, defaults.max_hand_tilt_deg);
   const std::array<double, 3> p = world.BodyPosition(world.BodyId("B"));
@@ -708,15 +709,16 @@ TEST(Relocator, ClosedFingersHoldWhereTheyStopped) {
 // The set-down moves by where the fingers left the object in the hand (place_by_grip): the
 // pudding box square to the base (yaw 0), whose square headings the arm cannot take, is gripped
 // 26 degrees off its sides and turned by the closing fingers off the tool centre. Set down where
-// the plan put the tool, it ended 2.1 cm off its slot (misplaced); moved by its offset in the
-// hand, it lands on its slot, upright.
+// the plan put the tool, it ends 1.9 cm off its slot (2.1 cm, misplaced, with the softer pads of
+// before); moved by its offset in the hand, it lands within 5 mm of its slot, upright.
 TEST(Relocator, TheSetDownMovesByWhereTheObjectSitsInTheHand) {
   const scene::SceneSpec s = LoneBox(0.035, 0.11, 0.089, 0.0);
   RelocationOptions as_planned;
   as_planned.place_by_grip = false;
   sim::World before(s);
   const Relocation off = Relocator(s, as_planned).Relocate(before, "B", s.zone.slots);
-  EXPECT_FALSE(off.feasible);
+  ASSERT_TRUE(off.margins.place_error.measured) << StatusName(off.status) << ": " << off.detail;
+  EXPECT_GT(off.margins.place_error.value, 0.015);
   sim::World world(s);
   const RelocationOptions defaults;
   const Relocation r = Relocator(s, defaults).Relocate(world, "B", s.zone.slots);
@@ -724,7 +726,7 @@ TEST(Relocator, TheSetDownMovesByWhereTheObjectSitsInTheHand) {
   EXPECT_GT(OffSquare(r.approach_yaw, 0.0), 0.3);
   EXPECT_LE(r.grip.slip, defaults.max_slip);
   const std::array<double, 3> p = world.BodyPosition(world.BodyId("B"));
-  EXPECT_LT(std::hypot(p[0] - r.destination[0], p[1] - r.destination[1]), defaults.place_tolerance);
+  EXPECT_LT(std::hypot(p[0] - r.destination[0], p[1] - r.destination[1]), 0.3 * off.margins.place_error.value);
   EXPECT_LT(world.BodyTilt(world.BodyId("B")) * 180.0 / M_PI, 3.0);
 }
 

@@ -71,6 +71,29 @@ TEST(ComposeMjcf, AnObjectsFrictionReachesThePadsTheTableAndItsNeighbours) {
   EXPECT_EQ(pairs.count("target|A"), 0u);
 }
 
+// A grip's compliance is the pads' (the arm model's finger class, 0.005 s): a pad pair takes
+// their time constant, not a mean with the object's; the table pair the mean of both (0.02 s).
+TEST(ComposeMjcf, AGripIsAsStiffAsThePads) {
+  const ComposedModel model = ComposeMjcf(LoadScene(DataPath("scenes/free_test.yaml")));
+  tinyxml2::XMLDocument doc;
+  ASSERT_EQ(doc.Parse(model.xml.c_str()), tinyxml2::XML_SUCCESS);
+  int pads = 0, table = 0;
+  for (const tinyxml2::XMLElement* p = doc.RootElement()->FirstChildElement("contact")->FirstChildElement("pair");
+       p != nullptr; p = p->NextSiblingElement("pair")) {
+    const std::string other = p->Attribute("geom2");
+    const double time_constant = std::stod(p->Attribute("solref"));
+    if (other.rfind("finger", 0) == 0) {
+      ++pads;
+      EXPECT_DOUBLE_EQ(time_constant, 0.005) << p->Attribute("geom1") << "|" << other;
+    } else if (other == "table_top") {
+      ++table;
+      EXPECT_DOUBLE_EQ(time_constant, 0.02) << p->Attribute("geom1");
+    }
+  }
+  EXPECT_EQ(pads, 6 * static_cast<int>(LoadScene(DataPath("scenes/free_test.yaml")).Objects().size()));
+  EXPECT_GT(table, 0);
+}
+
 // The pairs grow with the objects (times the pads), not with the objects squared.
 TEST(ComposeMjcf, APairPerObjectAndPadNotPerTwoObjects) {
   const SceneSpec s = GenerateScene(60, 7);
