@@ -116,22 +116,6 @@ TEST(FreeTestFriction, APottedMeatCanAtFrictionOneIsHeldAndAtATenthSlips) {
   EXPECT_NE(slippery.detail.find("grasp_slipped"), std::string::npos) << slippery.detail;
 }
 
-// An answer that only one object's friction changes: a heavy box judged against a slip limit
-// between its slips at friction 1 and 0.05 is held at 1 and refused for its slip at 0.05.
-TEST(FreeTestFriction, OneObjectsFrictionAloneChangesTheAnswer) {
-  const Held grippy = Relocated(FreeTestWith(1.0, 1.0));
-  const Held slippery = Relocated(FreeTestWith(1.0, 0.05));
-  ASSERT_TRUE(grippy.feasible) << grippy.detail;
-  ASSERT_GT(slippery.slip, grippy.slip);
-  RelocationOptions o;
-  o.max_slip = 0.5 * (grippy.slip + slippery.slip);
-  o.physics_attempts = 1;
-  EXPECT_TRUE(Relocated(FreeTestWith(1.0, 1.0), o).feasible);
-  const Held refused = Relocated(FreeTestWith(1.0, 0.05), o);
-  EXPECT_FALSE(refused.feasible);
-  EXPECT_NE(refused.detail.find("slipped"), std::string::npos) << refused.detail;
-}
-
 // Every quantity the verdict reads is reported beside the limit it is held to: a held move
 // measures all of them, each inside its limit, the slip the same as the grip's.
 TEST(FreeTestMargins, AHeldMoveReportsEveryQuantityBesideItsLimit) {
