@@ -340,9 +340,10 @@ class ScenarioChain : public ::testing::TestWithParam<Chain> {};
 // feasible after the whole; every object ends upright where the answer says it was put.
 TEST_P(ScenarioChain, TargetIsOccludedUntilItsOptimalSequenceIsRelocated) {
   const scene::SceneSpec s = scene::LoadScene(DataPath(std::string("scenes/") + GetParam().scene + ".yaml"));
+  const std::string& target = s.target.name;
   sim::World world(s);
   const Relocator relocator(s, RelocationOptions{});
-  const Relocation first = relocator.Relocate(world, "target", FreeDestinations(world, s, "target"));
+  const Relocation first = relocator.Relocate(world, target, FreeDestinations(world, s, target));
   EXPECT_FALSE(first.feasible);
   EXPECT_EQ(first.status, RelocationStatus::kOccluded);
   EXPECT_FALSE(first.blockers.empty());
@@ -355,21 +356,61 @@ TEST_P(ScenarioChain, TargetIsOccludedUntilItsOptimalSequenceIsRelocated) {
     EXPECT_LT(std::hypot(p[0] - r.destination[0], p[1] - r.destination[1]), 0.02) << optimum[k];
     EXPECT_LT(world.BodyTilt(body) * 180.0 / M_PI, 10.0) << optimum[k];
     if (k + 1 < optimum.size()) {
-      const Relocation early = relocator.Relocate(world, "target", s.target_place);
+      const Relocation early = relocator.Relocate(world, target, s.target_place);
       EXPECT_FALSE(early.feasible) << "after " << k + 1 << " of the chain";
       EXPECT_EQ(early.status, RelocationStatus::kOccluded) << "after " << k + 1 << " of the chain";
     }
   }
-  const Relocation last = relocator.Relocate(world, "target", FreeDestinations(world, s, "target"));
+  const Relocation last = relocator.Relocate(world, target, FreeDestinations(world, s, target));
   ASSERT_TRUE(last.feasible) << StatusName(last.status) << ": " << last.detail;
-  const auto t = world.BodyPosition(world.BodyId("target"));
+  const auto t = world.BodyPosition(world.BodyId(target));
   EXPECT_LT(std::hypot(t[0] - s.target_place[0], t[1] - s.target_place[1]), 0.02);
+}
+
+// The chain's verdicts do not depend on the step: each move of the optimum and then the target,
+// run at the scene's physics (2 ms, nothing judged again) and at the reference fidelity (0.5 ms,
+// the solver's tolerance 1e-10, twice the no-slip iterations), is held at both, with a slip
+// under half its limit at both and within a tenth of the limit between them.
+TEST_P(ScenarioChain, ItsVerdictsAreTheSameAtTheReferenceFidelity) {
+  const scene::SceneSpec production = scene::LoadScene(DataPath(std::string("scenes/") + GetParam().scene + ".yaml"));
+  scene::SceneSpec reference = production;
+  reference.physics = production.physics.AtReference(0.0005);
+  RelocationOptions o;
+  o.adjudicate_band = 0.0;  // each fidelity answers alone
+  std::vector<std::string> chain = GetParam().optimum;
+  chain.push_back(production.target.name);
+  std::vector<std::vector<Relocation>> runs;
+  for (const scene::SceneSpec* s : std::vector<const scene::SceneSpec*>{&production, &reference}) {
+    sim::World world(*s);
+    const Relocator relocator(*s, o);
+    std::vector<Relocation>& moves = runs.emplace_back();
+    for (const std::string& object : chain) {
+      const bool target = object == s->target.name;
+      moves.push_back(relocator.Relocate(world, object,
+                                         target ? std::vector<std::array<double, 2>>{s->target_place}
+                                                : FreeDestinations(world, *s, object)));
+      if (!moves.back().feasible) break;
+    }
+  }
+  ASSERT_EQ(runs[0].size(), chain.size());
+  ASSERT_EQ(runs[1].size(), chain.size());
+  for (size_t k = 0; k < chain.size(); ++k) {
+    for (const std::vector<Relocation>& moves : runs) {
+      const Relocation& r = moves[k];
+      EXPECT_TRUE(r.feasible) << chain[k] << ": " << StatusName(r.status) << ": " << r.detail;
+      ASSERT_TRUE(r.margins.slip.measured) << chain[k];
+      EXPECT_LT(r.margins.slip.value, 0.5 * r.margins.slip.limit) << chain[k];
+    }
+    EXPECT_LT(std::abs(runs[0][k].margins.slip.value - runs[1][k].margins.slip.value), 0.1 * runs[0][k].margins.slip.limit)
+        << chain[k];
+  }
 }
 
 INSTANTIATE_TEST_SUITE_P(Bundled, ScenarioChain,
                          ::testing::Values(Chain{"scenario1", {"O3", "O5", "O4"}},
                                            Chain{"scenario2", {"O9", "O7", "O5", "O1"}},
-                                           Chain{"scenario3", {"O2", "O5", "O11", "O7", "O14"}}),
+                                           Chain{"scenario3", {"O2", "O5", "O11", "O7", "O14"}},
+                                           Chain{"kitchen", {"beans", "jam", "salt"}}),
                          [](const auto& info) { return std::string(info.param.scene); });
 
 // With placement keep_ways the free slots that cross the way in to an object not yet moved
