@@ -10,6 +10,7 @@
 #include <map>
 #include <memory>
 #include <mutex>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -200,6 +201,13 @@ py::array_t<double> Matrix(const std::vector<Row>& rows, size_t width) {
   return a;
 }
 
+// Margins as a dict by name (slip_mm, ...), in the order the verdict reads them.
+py::dict MarginsDict(const std::vector<api::MarginFigure>& margins) {
+  py::dict d;
+  for (const api::MarginFigure& f : margins) d[py::str(f.name)] = f;
+  return d;
+}
+
 // to_json / to_dict / __str__ of a result with ToJson() and ToText().
 template <class Result, class Class>
 void BindPrinting(Class& c) {
@@ -314,6 +322,18 @@ void BindRelocation(py::module_& m) {
       .def_readonly("phases", &api::Motion::phases)
       .def_property_readonly("times", [](const api::Motion& mo) { return py::array_t<double>(mo.times.size(), mo.times.data()); })
       .def_property_readonly("frames", [](const api::Motion& mo) { return Matrix(mo.frames, mo.qpos_index.size()); });
+  py::class_<api::MarginFigure>(m, "Margin", "one quantity a physics verdict read, beside the limit it held it to")
+      .def_readonly("name", &api::MarginFigure::name)
+      .def_readonly("value", &api::MarginFigure::value)
+      .def_readonly("limit", &api::MarginFigure::limit)
+      .def_readonly("at_least", &api::MarginFigure::at_least)
+      .def_readonly("headroom", &api::MarginFigure::headroom)
+      .def("__repr__", [](const api::MarginFigure& f) {
+        std::ostringstream out;
+        out << "Margin(" << f.name << "=" << f.value << (f.at_least ? ", at_least=" : ", limit=") << f.limit
+            << ", headroom=" << f.headroom << ")";
+        return out.str();
+      });
   py::class_<api::RelocationAnswer> answer(m, "RelocationAnswer", "the motion layer's answer to one relocation");
   answer.def_readonly("object", &api::RelocationAnswer::object)
       .def_readonly("after", &api::RelocationAnswer::after)
@@ -327,6 +347,8 @@ void BindRelocation(py::module_& m) {
       .def_readonly("grip", &api::RelocationAnswer::grip)
       .def_readonly("timing", &api::RelocationAnswer::timing)
       .def_readonly("motion", &api::RelocationAnswer::motion)
+      .def_readonly("adjudicated", &api::RelocationAnswer::adjudicated)
+      .def_property_readonly("margins", [](const api::RelocationAnswer& a) { return MarginsDict(a.margins); })
       .def_property_readonly("destination",
                              [](const api::RelocationAnswer& a) { return py::array_t<double>(2, a.destination.data()); })
       .def_property_readonly("trajectory", [](const api::RelocationAnswer& a) { return Matrix(a.trajectory, 7); });
@@ -424,6 +446,8 @@ void BindPlans(py::module_& m) {
       .def_readonly("stopped", &taskplan::Certificate::stopped);
   py::class_<api::PlanStep>(m, "PlanStep")
       .def_readonly("object", &api::PlanStep::object)
+      .def_readonly("adjudicated", &api::PlanStep::adjudicated)
+      .def_property_readonly("margins", [](const api::PlanStep& s) { return MarginsDict(s.margins); })
       .def_property_readonly("positions", [](const api::PlanStep& s) {
         py::dict d;
         for (const auto& [name, p] : s.positions) d[py::str(name)] = py::array_t<double>(3, p.data());
@@ -464,6 +488,8 @@ void BindPlans(py::module_& m) {
       .def_readonly("proof", &api::AnalysisResult::proof)
       .def_readonly("physics_questions", &api::AnalysisResult::physics_questions)
       .def_readonly("kinematic_refusals", &api::AnalysisResult::kinematic_refusals)
+      .def_readonly("adjudicated", &api::AnalysisResult::adjudicated)
+      .def_property_readonly("worst_margins", [](const api::AnalysisResult& r) { return MarginsDict(r.worst_margins); })
       .def_property_readonly("optimal_sequences", [](const api::AnalysisResult& r) {
         return r.optimal_sequences ? py::object(py::float_(static_cast<double>(*r.optimal_sequences))) : py::none();
       })

@@ -147,6 +147,16 @@ def test_a_second_thread_runs_while_a_plan_runs():
     frames = answer.motion.frames
     assert frames.shape == (len(answer.motion.times), len(answer.motion.qpos_index)) and frames.shape[0] > 10
     assert answer.motion.phases[0] == "approach" and answer.motion.phases[-1] == "home"
+    # each quantity the verdict read, beside its limit, as the JSON gives it
+    margins = answer.margins
+    as_json = answer.to_dict()["margins"]
+    assert list(margins) == list(as_json) and "slip_mm" in margins and "place_error_mm" in margins
+    for name, m in margins.items():
+        assert m.name == name and m.value == pytest.approx(as_json[name]["value"], abs=1e-3)
+        assert m.limit == as_json[name].get("limit", as_json[name].get("at_least"))
+        assert m.at_least == ("at_least" in as_json[name])
+    assert margins["slip_mm"].value == pytest.approx(answer.grip.slip_mm, abs=0.06) and margins["slip_mm"].headroom > 0.5
+    assert answer.adjudicated is False and "slip_mm=" in repr(margins["slip_mm"])
     during = [x for x in ticks if start < x < end]
     assert len(during) >= 0.5 * (end - start) / 0.01 * 0.5  # ticked through the call
 
