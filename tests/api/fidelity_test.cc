@@ -15,20 +15,32 @@ namespace {
 
 using qtree::testing::DataPath;
 
-TEST(FreeTestFidelity, ThePlansQuestionsAtEachRungWithTheirMarginsAndFlips) {
-  const Scene scene = Scene::Load(DataPath("scenes/free_test.yaml"));
+// The fidelity options of a study of free_test's plan down to `finest`.
+FidelityOptions PlanDownTo(double finest, bool ends_only = false) {
   FidelityOptions o;
   o.plan = true;
-  o.finest = 0.001;
+  o.finest = finest;
+  o.ends_only = ends_only;
   o.quiet = true;
-  const FidelityResult r = StudyFidelity(scene, o);
-  // 2 ms, 1 ms, then 1 ms with the solver tightened (the reference)
+  return o;
+}
+
+// Three rungs: 2 ms, then `finer`, then `finer` with the solver tightened (the reference).
+void ExpectThreeRungs(const FidelityResult& r, double finer) {
   ASSERT_EQ(r.rungs.size(), 3u);
   EXPECT_DOUBLE_EQ(r.rungs[0].timestep, 0.002);
-  EXPECT_DOUBLE_EQ(r.rungs[1].timestep, 0.001);
-  EXPECT_DOUBLE_EQ(r.rungs[2].timestep, 0.001);
+  EXPECT_DOUBLE_EQ(r.rungs[1].timestep, finer);
+  EXPECT_DOUBLE_EQ(r.rungs[1].tolerance, 1e-8);  // the scene's own solver
+  EXPECT_DOUBLE_EQ(r.rungs[2].timestep, finer);
   EXPECT_DOUBLE_EQ(r.rungs[2].tolerance, 1e-10);
   EXPECT_EQ(r.rungs[2].noslip_iterations, 6);
+}
+
+TEST(FreeTestFidelity, ThePlansQuestionsAtEachRungWithTheirMarginsAndFlips) {
+  const Scene scene = Scene::Load(DataPath("scenes/free_test.yaml"));
+  const FidelityOptions o = PlanDownTo(0.001);
+  const FidelityResult r = StudyFidelity(scene, o);
+  ExpectThreeRungs(r, 0.001);
   // the lazy proof asked physics the plan's two moves and one audit question
   ASSERT_EQ(r.questions.size(), 3u);
   int flips = 0, unadjudicated = 0;
@@ -85,21 +97,10 @@ TEST(Extrapolate, RichardsonFromTheLastThreeStepsWhereTheyConverge) {
 }
 
 // --ends-only: the scene's step, the finest alone (no step between), then the reference; no
-// order without three steps; the finest rung answers what the full ladder's finest does.
+// order without three steps.
 TEST(FreeTestFidelity, TheLaddersEndsOnly) {
-  const Scene scene = Scene::Load(DataPath("scenes/free_test.yaml"));
-  FidelityOptions o;
-  o.plan = true;
-  o.finest = 0.0005;
-  o.ends_only = true;
-  o.quiet = true;
-  const FidelityResult r = StudyFidelity(scene, o);
-  ASSERT_EQ(r.rungs.size(), 3u);
-  EXPECT_DOUBLE_EQ(r.rungs[0].timestep, 0.002);
-  EXPECT_DOUBLE_EQ(r.rungs[1].timestep, 0.0005);
-  EXPECT_DOUBLE_EQ(r.rungs[2].timestep, 0.0005);
-  EXPECT_DOUBLE_EQ(r.rungs[2].tolerance, 1e-10);
-  EXPECT_DOUBLE_EQ(r.rungs[1].tolerance, 1e-8);  // the scene's own solver
+  const FidelityResult r = StudyFidelity(Scene::Load(DataPath("scenes/free_test.yaml")), PlanDownTo(0.0005, true));
+  ExpectThreeRungs(r, 0.0005);
   for (const FidelityQuestion& q : r.questions) {
     ASSERT_EQ(q.feasible.size(), 3u);
     for (const FidelityTrend& t : q.trends) EXPECT_FALSE(t.monotone) << q.object << " " << t.name;
