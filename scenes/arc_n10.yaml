@@ -5,9 +5,9 @@
 # and O6 continue the arc. O1, O2 and O7 .. O9 crowd the left and stay put; O10, at the left
 # end, can be moved at any time (the alternatives).
 # Measured with the motion layer, physics on (`qtree scene analyze scenes/arc_n10.yaml`):
-#   unique optimum O6 -> O3 -> O5 -> O4 -> target (tree level 5, as in the paper), 2 feasible
-#   sequences of xi_t = 9864100 (the paper: 20), 395 oracle calls.
-#   Every move held by friction alone (no weld); in the hand at most 4.0 mm, 0.4 deg (slip, turn);
+#   unique optimum O6 -> O3 -> O5 -> O4 -> target (tree level 5, as in the paper), 1 feasible
+#   sequence of xi_t = 9864100 (the paper: 20), 343 oracle calls.
+#   Every move held by friction alone (no weld); in the hand at most 0.72 mm, 0.1 deg (slip, turn);
 #   placed upright within 0.1 deg.
 name: arc_n10
 table:

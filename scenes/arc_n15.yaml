@@ -7,7 +7,7 @@
 # Measured with the motion layer, physics on (`qtree scene analyze scenes/arc_n15.yaml`):
 #   unique optimum O7 -> O6 -> O3 -> O5 -> O4 -> target (tree level 6, as in the paper),
 #   1 feasible sequence of xi_t = 3.55e12 (the paper: 20), 266 oracle calls.
-#   Every move held by friction alone (no weld); in the hand at most 2.7 mm, 0.2 deg (slip, turn);
+#   Every move held by friction alone (no weld); in the hand at most 0.58 mm, 0.1 deg (slip, turn);
 #   placed upright within 0.1 deg.
 name: arc_n15
 table:

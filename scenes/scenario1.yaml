@@ -7,8 +7,8 @@
 # Ten slots at the sides and behind the arm (+-74 to +-138 deg), p_t,f inside the ring at -35 deg.
 # Measured with the motion layer, physics on (`qtree scene analyze scenes/scenario1.yaml`):
 #   unique optimum O3 -> O5 -> O4 -> target (tree level 4, as in the paper), 15 feasible
-#   sequences of xi_t = 325 (the paper: 10), 83 oracle calls (48 feasible), 67 s.
-#   Every move held by friction alone (no weld); in the hand at most 2.6 mm, 0.5 deg (slip, turn);
+#   sequences of xi_t = 325 (the paper: 10), 83 oracle calls (48 feasible).
+#   Every move held by friction alone (no weld); in the hand at most 0.95 mm, 0.2 deg (slip, turn);
 #   placed upright within 0.1 deg.
 name: scenario1
 table:

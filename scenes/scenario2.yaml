@@ -7,9 +7,9 @@
 # the mug behind the left arc (0.82 m). Ten slots at the sides and behind the arm (+-74 to
 # +-132 deg), p_t,f inside the ring past the chain's end.
 # Measured with the motion layer, physics on (`qtree scene analyze scenes/scenario2.yaml`):
-#   unique optimum O9 -> O7 -> O5 -> O1 -> target (tree level 5, as in the paper), 56 feasible
-#   sequences of xi_t = 9864100 (the paper: 20), 701 oracle calls (180 feasible), 608 s.
-#   Every move held by friction alone (no weld); in the hand at most 2.4 mm, 0.4 deg (slip, turn);
+#   unique optimum O9 -> O7 -> O5 -> O1 -> target (tree level 5, as in the paper), 126 feasible
+#   sequences of xi_t = 9864100 (the paper: 20), 1163 oracle calls (376 asked of physics, all feasible).
+#   Every move held by friction alone (no weld); in the hand at most 1.1 mm, 0.2 deg (slip, turn);
 #   placed upright within 0.1 deg.
 name: scenario2
 table:
