@@ -73,7 +73,7 @@ target_link_libraries(qtree_sim PUBLIC qtree_scene mujoco::mujoco Eigen3::Eigen)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(OSMESA REQUIRED osmesa)
 # render without GL (images, PNG, framed cameras): shared by the off-screen renderer and the viewer
-add_library(qtree_render_core STATIC src/render/image.cc src/render/camera.cc src/render/framing.cc)
+add_library(qtree_render_core STATIC src/render/image.cc src/render/png_pool.cc src/render/camera.cc src/render/framing.cc)
 target_link_libraries(qtree_render_core PUBLIC qtree_sim qtree_motion PNG::PNG)
 add_library(qtree_render STATIC
   src/render/renderer.cc)
@@ -136,9 +136,16 @@ add_library(qtree_api STATIC
   src/api/scene.cc
   src/api/problem.cc
   src/api/relocate.cc
+  src/api/plan_support.cc
   src/api/plan.cc
+  src/api/plan_result.cc
+  src/api/analyze.cc
+  src/api/compare.cc
+  src/api/bench.cc
   src/api/fidelity.cc
-  src/api/render.cc)
+  src/api/render.cc
+  src/api/report.cc
+  src/api/run.cc)
 target_link_libraries(qtree_api PUBLIC qtree_generate qtree_oracle qtree_plan_file qtree_render nlohmann_json::nlohmann_json ${CMAKE_DL_LIBS})
 
 # libqtree.so: every module in one shared library, the one a program links (qtree::qtree)
@@ -191,7 +198,8 @@ if(QTREE_PYTHON)
   endif()
   find_package(pybind11 CONFIG REQUIRED)
   set(QTREE_PYTHON_DIR ${CMAKE_BINARY_DIR}/python/qtree)
-  pybind11_add_module(qtree_python NO_EXTRAS src/python/binding.cc)  # no LTO: a quick link
+  pybind11_add_module(qtree_python NO_EXTRAS src/python/binding.cc src/python/binding_oracle.cc src/python/binding_scenes.cc
+  src/python/binding_plans.cc)  # no LTO: a quick link
   # the commit a result came from (results from mixed builds are never merged silently)
   execute_process(COMMAND git -C ${CMAKE_SOURCE_DIR} rev-parse --short=12 HEAD OUTPUT_VARIABLE QTREE_COMMIT
     OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
@@ -226,7 +234,7 @@ install(FILES ${CMAKE_BINARY_DIR}/qtreeConfig.cmake ${CMAKE_BINARY_DIR}/qtreeCon
   DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/qtree)
 foreach(dir api common taskplan)
   install(DIRECTORY src/${dir} DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/qtree FILES_MATCHING PATTERN "*.h"
-    PATTERN "internal.h" EXCLUDE PATTERN "yaml_reader.h" EXCLUDE)
+    PATTERN "internal.h" EXCLUDE PATTERN "plan_support.h" EXCLUDE PATTERN "yaml_reader.h" EXCLUDE)
 endforeach()
 set(QTREE_PY_INSTALL lib/python3/dist-packages/qtree)
 if(QTREE_PYTHON)
@@ -236,15 +244,34 @@ endif()
 install(DIRECTORY mjcf assets scenes DESTINATION ${CMAKE_INSTALL_DATADIR}/qtree)
 install(FILES tools/plot_bench.py DESTINATION ${CMAKE_INSTALL_DATADIR}/qtree/tools)
 
-# tests: one executable per module, every case registered with ctest
+# tests: one executable per module, every case registered with ctest and labelled by its tier:
+# unit (quick: `tools/test --quick`, and what the sanitized build runs), physics (whole moves and
+# chains in MuJoCo, analyses of scenes), cli (the qtree executable run as a user runs it); the
+# tests that draw are labelled TIER-render ("unit-render": ctest -L selects by regular
+# expression, so -L unit takes them and -L render finds them; OSMesa keeps allocations to the
+# end: they run without leak checks).
 enable_testing()
 include(GoogleTest)
-# a test executable links only the module it tests: qtree_test(NAME MODULE SOURCES...)
+# a test executable links only the module it tests:
+#   qtree_test(NAME MODULE SOURCES... [TIER unit|cli] [PHYSICS gtest-pattern:...])
+# the cases the PHYSICS patterns name are labelled physics, the others TIER (default unit)
 function(qtree_test name module)
-  add_executable(${name} ${ARGN})
+  cmake_parse_arguments(T "" "TIER;PHYSICS" "" ${ARGN})
+  if(NOT T_TIER)
+    set(T_TIER unit)
+  endif()
+  add_executable(${name} ${T_UNPARSED_ARGUMENTS})
   target_link_libraries(${name} PRIVATE ${module} GTest::gtest GTest::gtest_main)
   target_include_directories(${name} PRIVATE ${CMAKE_SOURCE_DIR}/tests)
-  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES ENVIRONMENT "QTREE_BIN=$<TARGET_FILE:qtree>")
+  set(env ENVIRONMENT "QTREE_BIN=$<TARGET_FILE:qtree>")
+  if(T_PHYSICS)
+    gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 TEST_FILTER "-${T_PHYSICS}:*Render*" PROPERTIES ${env} LABELS ${T_TIER})
+    gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 TEST_FILTER "*Render*-${T_PHYSICS}" PROPERTIES ${env} LABELS ${T_TIER}-render)
+    gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 TEST_FILTER "${T_PHYSICS}" PROPERTIES ${env} LABELS physics)
+  else()
+    gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 TEST_FILTER "-*Render*" PROPERTIES ${env} LABELS ${T_TIER})
+    gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 TEST_FILTER "*Render*" PROPERTIES ${env} LABELS ${T_TIER}-render)
+  endif()
 endfunction()
 qtree_test(common_tests qtree_common tests/common/json_position_test.cc)
 qtree_test(mjcf_tests qtree_sim tests/mjcf/j2s7s300_test.cc)
@@ -254,18 +281,22 @@ qtree_test(sim_tests qtree_sim tests/sim/world_test.cc)
 qtree_test(taskplan_tests qtree_taskplan tests/taskplan/synthetic_oracle_test.cc tests/taskplan/qtree_test.cc
   tests/taskplan/oracle_test.cc tests/taskplan/exact_solver_test.cc
   tests/taskplan/blocker_search_test.cc tests/taskplan/set_count_test.cc
-  tests/taskplan/synthetic_generator_test.cc tests/taskplan/lazy_search_test.cc)
+  tests/taskplan/synthetic_generator_test.cc tests/taskplan/lazy_search_test.cc
+  PHYSICS "*PaperShaped*:*BlockerInformedPolicy*")
 qtree_test(control_tests qtree_control tests/control/check_memo_test.cc tests/control/geometry_test.cc
-           tests/control/stpik_test.cc)
+           tests/control/stpik_test.cc PHYSICS "ArmOnly.*")
 qtree_test(motion_search_tests qtree_motion tests/motion/relocation_search_test.cc)
 qtree_test(motion_tests qtree_motion tests/motion/relocator_test.cc tests/motion/cartesian_planner_test.cc
-           tests/motion/physics_run_test.cc tests/motion/run_watch_test.cc)
+           tests/motion/physics_run_test.cc tests/motion/run_watch_test.cc
+           PHYSICS "*ScenarioChain*:*BlockerSoundness*:Relocator.*:FreeTest*:Workspace.*:*MeshBesideTheTarget*")
 qtree_test(render_tests qtree_render tests/render/renderer_test.cc)
-qtree_test(generate_tests qtree_generate tests/generate/solvable_scene_test.cc)
-qtree_test(oracle_tests qtree_oracle tests/oracle/physics_oracle_test.cc tests/oracle/record_json_test.cc)
+qtree_test(generate_tests qtree_generate tests/generate/solvable_scene_test.cc PHYSICS "SolvableScene.*")
+qtree_test(oracle_tests qtree_oracle tests/oracle/physics_oracle_test.cc tests/oracle/record_json_test.cc
+           PHYSICS "PhysicsOracle.*")
 qtree_test(api_tests qtree_api tests/api/render_test.cc tests/api/options_test.cc tests/api/plan_test.cc
-           tests/api/fidelity_test.cc)
-qtree_test(cli_tests qtree_cli tests/cli/commands_test.cc tests/cli/interrupt_test.cc)
+           tests/api/fidelity_test.cc
+           PHYSICS "RenderRecords.ARender*:RenderRecords.Recorded*:FreeTest*:BenchPlot.*")
+qtree_test(cli_tests qtree_cli tests/cli/commands_test.cc tests/cli/interrupt_test.cc TIER cli)
 target_link_libraries(control_tests PRIVATE qtree_scene)
 target_link_libraries(motion_tests PRIVATE qtree_scene)
 

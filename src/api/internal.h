@@ -1,6 +1,7 @@
 // What the API's own operations share beyond the public headers (not installed).
 #pragma once
 
+#include <string>
 #include <vector>
 
 #include "api/plan.h"
@@ -27,6 +28,15 @@ PlanResult PlanLazily(const Problem& problem, const PlanOptions& options, taskpl
 
 // Lays `dot` out with Graphviz into `path` (.svg or .png; .dot: the text itself), atomically.
 void WriteTreePicture(const std::string& dot, const std::string& path);
+
+// Draws `sequence` (its steps checked against `steps` where they say) into `out_dir`, the moves
+// `oracle` recorded (null: simulated again); `label` names the plan in messages.
+RenderResult RenderSteps(const Scene& scene, const taskplan::Sequence& sequence, const std::vector<PlanStep>& steps,
+                         const std::string& label, const std::string& out_dir, const RenderOptions& options,
+                         const oracle::PhysicsOracle* oracle);
+
+// The report page (index.html) of a main job.
+std::string ReportPage(const RunResult& r, const oracle::PhysicsOracle& oracle);
 
 // Render() drawing the moves `oracle` recorded (null: simulated again).
 RenderResult RenderWithOracle(const Scene& scene, const std::string& plan_path, const std::string& out_dir,

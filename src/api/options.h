@@ -7,6 +7,8 @@
 #include <string>
 #include <vector>
 
+#include "api/progress.h"
+
 namespace qtree::api {
 
 // Options of a plan, an analysis or a relocation question on a problem: the oracle, the
@@ -41,6 +43,8 @@ struct PlanOptions {
   bool quiet = false;           // no progress on stderr
   std::string tree;             // also draw the tree (Q-Tree, or the search's questions): .svg, .png, .dot
   int tree_depth = 4;           // levels of the tree drawn (deeper nodes counted)
+  // hears every progress event (the lines are then not printed); not an option of the files
+  ProgressFn progress;
 
   // Each field: visit(name, member, help).
   template <class V>

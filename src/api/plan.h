@@ -96,8 +96,8 @@ struct PlanResult {
 
 // Plans on the problem with options.policy: a Q-Tree training followed by the certifying
 // search (for the optimality flag and 1st*), or the blocker-guided search alone. Loads and
-// saves options.cache; progress on stderr unless options.quiet. Throws InputError on bad
-// options, Interrupted on Ctrl-C (the cache kept).
+// saves options.cache; progress to options.progress, else on stderr unless options.quiet.
+// Throws InputError on bad options, Interrupted on Ctrl-C (the cache kept).
 PlanResult Plan(const Problem& problem, const PlanOptions& options);
 
 // The exhaustive analysis: the optimum, how many sequences are optimal (xi*) and feasible (xi)
@@ -193,13 +193,5 @@ struct SyntheticText {
   int tries = 0;
 };
 SyntheticText GenerateSynthetic(int objects, int level, uint64_t seed);
-
-// The blocker-guided planner on an oracle, with a progress line per round on stderr when
-// `show`.
-taskplan::SearchResult Certified(taskplan::FeasibilityOracle* oracle, bool lookahead, bool show,
-                                 bool count_optimal = false);
-
-// Whether Plan proves lazily: the search on a scene with physics and options.proof "lazy".
-bool UsesLazyProof(const Problem& problem, const PlanOptions& options);
 
 }  // namespace qtree::api

@@ -1,4 +1,4 @@
-// Drawing plans (frames, keyframes, overview, video) and the main job.
+// Drawing plans: frames, keyframes, the overview, a video.
 #include "api/render.h"
 
 #include <nlohmann/json.hpp>
@@ -8,15 +8,11 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
-#include <map>
 #include <memory>
-#include <condition_variable>
-#include <deque>
-#include <mutex>
-#include <thread>
 
 #include "api/plan.h"
 #include "api/internal.h"
+#include "api/plan_support.h"
 #include "api/plan_file.h"
 #include "api/util.h"
 #include "common/error.h"
@@ -26,6 +22,7 @@
 #include "oracle/physics_oracle.h"
 #include "oracle/plan_records.h"
 #include "render/framing.h"
+#include "render/png_pool.h"
 #include "render/renderer.h"
 #include "scene/mjcf_composer.h"
 #include "scene/scene_loader.h"
@@ -38,8 +35,6 @@ namespace {
 namespace fs = std::filesystem;
 using nlohmann::ordered_json;
 using oracle::PhysicsOracle;
-
-constexpr int kMainJobFps = 10;
 
 // What one drawing is given: the options, where the plan came from, where it goes.
 struct RenderArgs : RenderOptions {
@@ -183,7 +178,7 @@ render::Image DrawFrame(render::OffscreenRenderer& renderer, const sim::World& w
 
 // Draws the frames on one OSMesa context (llvmpipe spreads each frame over the cores itself;
 // two contexts drawing at once crash Mesa's OSMesa) while `threads` - 1 others encode them
-// (at least one): frame i goes to frame_%05d.png whoever encoded it.
+// (at least one).
 void DrawFrames(const scene::SceneSpec& s, const taskplan::Sequence& sequence,
                 const std::vector<motion::MotionRecord>& moves, const std::vector<std::vector<float>>& before,
                 const RenderArgs& args, const std::string& camera, const render::Framing* framing, const Scratch& scratch,
@@ -194,72 +189,26 @@ void DrawFrames(const scene::SceneSpec& s, const taskplan::Sequence& sequence,
   }
   jobs.push_back({moves.size(), nullptr});
   *frames = static_cast<int>(jobs.size());
-  // the drawn frames waiting for an encoder (a few at most: memory stays bounded)
-  std::mutex mutex;
-  std::condition_variable changed;
-  std::deque<std::pair<size_t, render::Image>> queue;
-  bool done = false;
-  std::exception_ptr failed;
-  const size_t kMaxQueued = 8;
-  std::vector<std::thread> encoders;
-  for (int t = 0; t < std::max(1, args.threads - 1); ++t) {
-    encoders.emplace_back([&] {
-      for (;;) {
-        std::unique_lock<std::mutex> lock(mutex);
-        changed.wait(lock, [&] { return !queue.empty() || done; });
-        if (queue.empty()) return;
-        auto [i, image] = std::move(queue.front());
-        queue.pop_front();
-        changed.notify_all();
-        lock.unlock();
-        try {
-          render::WritePng(image, scratch.File(Format("frame_%05zu.png", i)), 1);
-        } catch (...) {
-          lock.lock();
-          if (!failed) failed = std::current_exception();
-          done = true;
-          changed.notify_all();
-          return;
-        }
-      }
-    });
+  // the drawn frames wait for an encoder (a few at most: memory stays bounded)
+  render::PngPool encoders(std::max(1, args.threads - 1), 8, 1);
+  sim::World w(s);
+  render::OffscreenRenderer renderer(w, args.width, args.height);
+  // shadows cost half a frame, the floor's reflection draws the scene again: the keyframes
+  // have both
+  renderer.set_shadows(false);
+  renderer.set_reflections(false);
+  render::FreeView start;
+  for (size_t i = 0; i < jobs.size(); ++i) {
+    ThrowIfInterrupted();
+    Pose(w, before, moves, jobs[i]);
+    const size_t k = jobs[i].step;
+    render::Decorations d = Highlights(s, k < sequence.size() ? sequence[k] : "");
+    d.caption = RenderCaption(k, sequence.size(), k < sequence.size() ? sequence[k] : "",
+                              jobs[i].frame != nullptr ? motion::PhaseName(jobs[i].frame->phase) : "start");
+    render::Image image = DrawFrame(renderer, w, camera, framing, moves, jobs[i], i == 0, &start, d);
+    if (!encoders.Write(std::move(image), scratch.File(Format("frame_%05zu.png", i)))) break;
   }
-  auto finish = [&] {
-    {
-      std::lock_guard<std::mutex> lock(mutex);
-      done = true;
-    }
-    changed.notify_all();
-    for (std::thread& e : encoders) e.join();
-  };
-  try {
-    sim::World w(s);
-    render::OffscreenRenderer renderer(w, args.width, args.height);
-    // shadows cost half a frame, the floor's reflection draws the scene again: the keyframes
-    // have both
-    renderer.set_shadows(false);
-    renderer.set_reflections(false);
-    render::FreeView start;
-    for (size_t i = 0; i < jobs.size(); ++i) {
-      ThrowIfInterrupted();
-      Pose(w, before, moves, jobs[i]);
-      const size_t k = jobs[i].step;
-      render::Decorations d = Highlights(s, k < sequence.size() ? sequence[k] : "");
-      d.caption = RenderCaption(k, sequence.size(), k < sequence.size() ? sequence[k] : "",
-                                jobs[i].frame != nullptr ? motion::PhaseName(jobs[i].frame->phase) : "start");
-      render::Image image = DrawFrame(renderer, w, camera, framing, moves, jobs[i], i == 0, &start, d);
-      std::unique_lock<std::mutex> lock(mutex);
-      changed.wait(lock, [&] { return queue.size() < kMaxQueued || done; });
-      if (done) break;
-      queue.emplace_back(i, std::move(image));
-      changed.notify_all();
-    }
-  } catch (...) {
-    finish();
-    throw;
-  }
-  finish();
-  if (failed) std::rethrow_exception(failed);
+  encoders.Finish();
 }
 
 // The top view: where each moved object went, numbered in the plan's order, on the final state.
@@ -409,235 +358,28 @@ RenderResult Render(const Scene& scene, const std::string& plan_path, const std:
   return RenderWithOracle(scene, plan_path, out_dir, options, cached.get());
 }
 
+RenderResult RenderSteps(const Scene& scene, const taskplan::Sequence& sequence, const std::vector<PlanStep>& steps,
+                         const std::string& label, const std::string& out_dir, const RenderOptions& options,
+                         const PhysicsOracle* oracle) {
+  const RenderArgs args = ArgsOf(scene, label, out_dir, options);
+  CheckRenderArgs(args);
+  return RenderPlan(scene.spec(), sequence, {{"steps", StepsJson(steps)}}, args, oracle);
+}
+
 RenderResult Render(const Scene& scene, const PlanResult& plan, const std::string& out_dir,
                     const RenderOptions& options) {
   if (!plan.scene.empty() && plan.scene != scene.file()) {
     throw InputError("render: the plan was made on " + plan.scene + ", not on " + scene.file());
   }
   if (!plan.found) throw InputError("render: the plan reaches no target; there is nothing to draw");
-  const ordered_json json = ordered_json::parse(plan.ToJson());
   for (const std::string& name : plan.sequence) {
     const scene::ObjectSpec* o = scene.spec().Find(name);
     if (o == nullptr || o->is_fixture) throw InputError("render: the plan names '" + name + "', not an object of " + scene.file());
   }
-  const RenderArgs args = ArgsOf(scene, "the plan of " + plan.source, out_dir, options);
-  CheckRenderArgs(args);
+  CheckRenderArgs(ArgsOf(scene, "the plan of " + plan.source, out_dir, options));
   const std::unique_ptr<PhysicsOracle> cached = CachedOracle(scene.spec(), options);
-  return RenderPlan(scene.spec(), plan.sequence, json, args, cached.get());
+  return RenderSteps(scene, plan.sequence, plan.steps, "the plan of " + plan.source, out_dir, options, cached.get());
 }
 
-namespace {
-
-// Text made safe inside HTML.
-std::string Html(const std::string& s) {
-  std::string out;
-  for (char c : s) {
-    switch (c) {
-      case '<': out += "&lt;"; break;
-      case '>': out += "&gt;"; break;
-      case '&': out += "&amp;"; break;
-      case '"': out += "&quot;"; break;
-      default: out += c;
-    }
-  }
-  return out;
-}
-
-// The report's timing: planning, the motion layer's calls by outcome, the drawing.
-std::string ReportTiming(const RunResult& r, const PhysicsOracle& oracle) {
-  std::map<std::string, std::pair<int, double>> by;
-  for (const PhysicsOracle::CallRecord& c : oracle.calls()) {
-    by[c.OutcomeName()].first += 1;
-    by[c.OutcomeName()].second += c.seconds;
-  }
-  std::string h = "<h2>Timing</h2>\n<table><tr><th>stage</th><th>calls</th><th>wall time [s]</th><th>per call [s]</th></tr>\n";
-  h += Format("<tr><td>planning (search and proof)</td><td>%d</td><td>%.2f</td><td></td></tr>\n",
-              r.plan.kinematic_calls + r.plan.physics_calls, r.plan.seconds);
-  for (const auto& [name, n] : by) {
-    h += Format("<tr><td>physics oracle: %s</td><td>%d</td><td>%.2f</td><td>%.3f</td></tr>\n", Html(name).c_str(),
-                n.first, n.second, n.second / std::max(1, n.first));
-  }
-  h += Format("<tr><td>drawing (%d frames, %.0f frames/s)</td><td></td><td>%.2f</td><td></td></tr>\n</table>\n",
-              r.render.frames, r.render.frames / std::max(1e-9, r.render.seconds), r.render.seconds);
-  return h;
-}
-
-// The refusals the search met: what was refused after what, why, and what would open it.
-std::string ReportRefused(const PlanResult& p) {
-  if (p.refused.empty()) return "";
-  std::string h = "<h2>Refused moves</h2>\n<table><tr><th>object</th><th>after</th><th>reason</th><th>blocked until relocated</th></tr>\n";
-  const size_t shown = std::min<size_t>(p.refused.size(), 200);
-  for (size_t i = 0; i < shown; ++i) {
-    const PlanResult::Refusal& x = p.refused[i];
-    std::vector<std::string> sets;
-    for (const auto& set : x.blockers) sets.push_back(Html(Joined(set, " + ")));
-    h += "<tr><td>" + Html(x.object) + "</td><td>" + Html(x.prefix.empty() ? "(start)" : Joined(x.prefix, ", ")) +
-         "</td><td>" + Html(x.reason) + "</td><td>" + (sets.empty() ? "nothing helps" : Joined(sets, " or ")) +
-         "</td></tr>\n";
-  }
-  h += "</table>\n";
-  if (shown < p.refused.size()) h += Format("<p>and %zu more in the plan JSON.</p>\n", p.refused.size() - shown);
-  return h;
-}
-
-// The report page of a main job: static, no script, no server; the pictures beside it.
-// Each move's margins in physics: every quantity the verdict read against its limit, the one
-// that came closest to turning it in bold.
-std::string ReportMargins(const PlanResult& p) {
-  if (std::none_of(p.steps.begin(), p.steps.end(), [](const PlanStep& s) { return !s.margins.empty(); })) return "";
-  std::vector<std::string> names;
-  for (const PlanStep& s : p.steps) {
-    for (const MarginFigure& m : s.margins) {
-      if (std::find(names.begin(), names.end(), m.name) == names.end()) names.push_back(m.name);
-    }
-  }
-  std::string h = "<h2>Margins</h2>\n<p>Each move in physics: the value the verdict read, its limit (&ge; a lower "
-                  "bound), the closest to its limit in bold.</p>\n<table><tr><th>move</th>";
-  for (const std::string& n : names) h += "<th>" + Html(n) + "</th>";
-  h += "</tr>\n";
-  for (const PlanStep& s : p.steps) {
-    const MarginFigure* closest = nullptr;
-    for (const MarginFigure& m : s.margins) {
-      if (m.name.rfind("solver_", 0) != 0 && (closest == nullptr || m.headroom < closest->headroom)) closest = &m;
-    }
-    h += "<tr><td>" + Html(s.object) + (s.adjudicated ? " (judged at the reference)" : "") + "</td>";
-    for (const std::string& n : names) {
-      const auto m = std::find_if(s.margins.begin(), s.margins.end(), [&](const MarginFigure& x) { return x.name == n; });
-      if (m == s.margins.end()) {
-        h += "<td></td>";
-        continue;
-      }
-      const std::string cell = Format("%g / %s%g", m->value, m->at_least ? "&ge;" : "", m->limit);
-      h += "<td>" + (&*m == closest ? "<b>" + cell + "</b>" : cell) + "</td>";
-    }
-    h += "</tr>\n";
-  }
-  return h + "</table>\n";
-}
-
-std::string ReportPage(const RunResult& r, const PhysicsOracle& oracle) {
-  const PlanResult& p = r.plan;
-  std::string h = "<!DOCTYPE html>\n<html lang=\"en\"><head><meta charset=\"utf-8\"><title>qtree: " + Html(r.check.scene) +
-                  "</title>\n<style>body{font-family:sans-serif;max-width:1000px;margin:2em auto;color:#222}"
-                  "img{max-width:100%;border:1px solid #ccc}table{border-collapse:collapse}"
-                  "td,th{border:1px solid #ccc;padding:2px 8px;text-align:right}th{background:#eee}"
-                  "code{background:#f4f4f4}</style></head><body>\n";
-  h += "<h1>" + Html(r.check.scene) + "</h1>\n<p>Scene <code>" + Html(r.check.file) + "</code>: " +
-       std::to_string(r.check.obstacles) + " obstacles, " + std::to_string(r.check.fixtures) + " fixtures, target <b>" +
-       Html(r.check.target) + "</b>.</p>\n";
-  std::vector<std::string> names;
-  for (const std::string& n : p.sequence) names.push_back(Html(n));
-  h += "<h2>Plan</h2>\n<p><b>" + Joined(names, " &rarr; ") + "</b></p>\n<ul>";
-  h += "<li>certificate: " + std::string(p.certificate.proven ? "proven optimal (" + Html(p.certificate.method) + ")" : "not proven") +
-       (p.certificate.assumptions.empty() ? "" : ", assuming " + Html(Joined(p.certificate.assumptions, ", "))) + "</li>";
-  h += "<li>lower bound: level " + std::to_string(p.certificate.lower_bound) + "</li>";
-  h += Format("<li>%d kinematic calls, %d physics calls (%zu refused, %d audit) in %.1f s</li>", p.kinematic_calls,
-              p.physics_calls, p.physics_refusals.size(), p.physics_audit_calls, p.seconds);
-  for (const std::string& v : p.certificate.violations) h += "<li>assumption broken: " + Html(v) + "</li>";
-  h += "</ul>\n<p><a href=\"plan_result.json\">plan JSON</a> &middot; <a href=\"plan.json\">render summary</a></p>\n";
-  h += "<h2>Keyframes</h2>\n<img src=\"keyframes.png\" alt=\"keyframes\">\n";
-  h += "<h2>Overview</h2>\n<img src=\"overview.png\" alt=\"overview\">\n";
-  if (r.tree_drawn) h += "<h2>The search</h2>\n<img src=\"tree.svg\" alt=\"search tree\">\n";
-  if (!r.render.video.empty()) h += "<h2>Video</h2>\n<video src=\"plan.mp4\" controls></video>\n";
-  h += "<h2>Motion-layer calls</h2>\n<table><tr><th>#</th><th>outcome</th><th>wall time [s]</th><th>slip [mm]</th>"
-       "<th>turn in hand [deg]</th><th>placed tilt [deg]</th></tr>\n";
-  int k = 0;
-  for (const PhysicsOracle::CallRecord& c : oracle.calls()) {
-    h += Format("<tr><td>%d</td><td>%s</td><td>%.3f</td>", ++k, c.OutcomeName().c_str(), c.seconds);
-    h += c.grip.measured ? Format("<td>%.1f</td><td>%.1f</td><td>%.1f</td></tr>\n", 1e3 * c.grip.slip, c.grip.tilt_deg,
-                                  c.grip.placed_tilt_deg)
-                         : std::string("<td></td><td></td><td></td></tr>\n");
-  }
-  h += "</table>\n";
-  h += ReportMargins(p) + ReportTiming(r, oracle) + ReportRefused(p);
-  h += "<p>Play it in the viewer: <code>qtree view " + Html(r.check.file) + " --plan " +
-       Html((fs::path(r.out_dir) / "plan_result.json").string()) + "</code></p>\n";
-  return h + "</body></html>\n";
-}
-
-}  // namespace
-
-RunResult Run(const Scene& scene, const RunOptions& options) {
-  RunResult r;
-  r.check = CheckScene(scene);
-  if (options.on_checked) options.on_checked(r.check);
-  const scene::SceneSpec& s = scene.spec();
-  motion::RelocationOptions relocation;
-  relocation.record_fps = kMainJobFps;  // the moves' frames, drawn by the render below
-  PhysicsOracle oracle(s, relocation, 2);
-  PlanOptions plan_options;
-  plan_options.policy = "search";
-  plan_options.quiet = options.quiet;
-  r.out_dir = !options.out.empty() ? options.out : (fs::path("renders") / s.name).string();
-  fs::create_directories(r.out_dir);
-  const bool graphviz = !FindProgram("dot").empty();
-  if (graphviz) plan_options.tree = (fs::path(r.out_dir) / "tree.dot").string();
-  r.plan = PlanLazily(Problem::OfScene(scene), plan_options, &oracle);
-  r.tree_drawn = graphviz;
-  if (graphviz) {
-    // the search's questions as a picture, beside the keyframes
-    const std::string dot = ReadFile(plan_options.tree);
-    WriteTreePicture(dot, (fs::path(r.out_dir) / "tree.svg").string());
-    WriteTreePicture(dot, (fs::path(r.out_dir) / "tree.png").string());
-  }
-  if (!r.plan.found) {
-    const taskplan::Answer t = oracle.Ask({}, s.target.name);
-    r.target_reason = t.reason;
-    r.target_blockers = t.blockers;
-    return r;
-  }
-  // render the plan (frames, keyframes, plan.json) by replaying it in physics
-  ordered_json plan_json;
-  plan_json["sequence"] = r.plan.sequence;
-  plan_json["certificate"] = ordered_json::parse(r.plan.ToJson())["certificate"];
-  plan_json["steps"] = ordered_json::parse(r.plan.ToJson())["steps"];
-  const std::string plan_path = (fs::path(r.out_dir) / "plan_trained.json").string();
-  WriteText(plan_path, plan_json.dump(2) + "\n");
-  RenderArgs ra;
-  ra.scene = scene.file();
-  ra.plan = plan_path;
-  ra.out_dir = r.out_dir;
-  ra.fps = kMainJobFps;
-  ra.width = 480;
-  ra.height = 360;
-  ra.quiet = options.quiet;
-  if (!FindProgram("ffmpeg").empty()) ra.video = (fs::path(r.out_dir) / "plan.mp4").string();
-  r.render = RenderPlan(s, r.plan.sequence, plan_json, ra, &oracle);
-  WriteText((fs::path(r.out_dir) / "plan_result.json").string(), r.plan.ToJson() + "\n");
-  WriteText((fs::path(r.out_dir) / "index.html").string(), ReportPage(r, oracle));
-  return r;
-}
-
-std::string RunResult::ToText() const {
-  const std::string seq = Joined(plan.sequence, " -> ");
-  std::string proof = !plan.found ? "not found" : plan.certificate.proven ? "proven (" + plan.certificate.method : "not proven";
-  if (plan.found && plan.certificate.proven) {
-    if (!plan.certificate.assumptions.empty()) proof += ", assuming " + Joined(plan.certificate.assumptions, " and ");
-    proof += ")";
-  }
-  if (!plan.found && plan.no_solution && plan.certificate.proven) proof = "none exists (proven)";
-  std::string t = Format("sequence: %s\noracle calls %d in %d rounds, %.1f s; optimum %s\n",
-                         seq.empty() ? "(none)" : seq.c_str(), plan.oracle_calls, plan.rounds, plan.seconds,
-                         proof.c_str());
-  for (const std::string& v : plan.certificate.violations) t += "  assumption broken: " + v + "\n";
-  if (plan.lazy) {
-    t += Format("proven on the kinematic layer (%d calls), verified in physics: %d physics calls, %zu refused, %d audit\n",
-                plan.kinematic_calls, plan.physics_calls, plan.physics_refusals.size(), plan.physics_audit_calls);
-  }
-  if (!plan.found && plan.no_solution && plan.certificate.proven) {
-    t += "proven: no sequence reaches the target";
-    t += plan.explanation.found ? ", because\n" + plan.explanation.ToText() : "\n";
-    return t;
-  }
-  if (!plan.found) {
-    t += "the target from the start: " + target_reason;
-    for (const auto& set : target_blockers) t += "; blocked until " + Joined(set, " + ");
-    t += "\n";
-    return t;
-  }
-  t += Format("rendered: %s (index.html, frames, keyframes.png, overview.png, plan.json%s%s)\n", out_dir.c_str(),
-              render.video.empty() ? "" : ", plan.mp4", tree_drawn ? ", tree.svg, tree.png" : "");
-  return t;
-}
 
 }  // namespace qtree::api

@@ -39,6 +39,7 @@ struct RunOptions {
   // Hears the scene check before planning starts (the CLI prints it).
   std::function<void(const SceneReport&)> on_checked;
   bool quiet = false;  // no progress on stderr
+  ProgressFn progress;  // hears the planning's progress (the lines are then not printed)
 };
 
 // What the main job did.

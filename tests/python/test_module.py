@@ -52,6 +52,44 @@ def test_the_printed_plan_is_what_qtree_plan_prints():
     assert mine.optimal is True and mine.oracle_calls == 7
 
 
+def test_progress_hears_the_search_rounds_the_cli_prints():
+    events = []
+    quiet = qtree.plan(qtree.load_synthetic(PAPER_N5), policy="search")
+    heard = qtree.plan(qtree.load_synthetic(PAPER_N5), policy="search", progress=events.append)
+    assert without_timing(heard.to_json()) == without_timing(quiet.to_json())  # telling changes nothing
+    rounds = [e for e in events if e.stage == "search" and not e.done]
+    assert [e.round for e in rounds] == list(range(0, heard.rounds + 1))  # one per round, in order
+    assert rounds[-1].oracle_calls <= heard.oracle_calls
+    assert events[-1].done and events[-1].oracle_calls == heard.oracle_calls == 7
+    # each event's line is the one qtree plan prints on stderr, wall time aside
+    err = subprocess.run([QTREE, "plan", "--synthetic", PAPER_N5, "--policy", "search"],
+                         capture_output=True, text=True).stderr.splitlines()
+    strip = lambda line: line.rsplit(" ", 2)[0]  # noqa: E731
+    assert [strip(e.text) for e in events] == [strip(line) for line in err[: len(events)]]
+
+
+def test_progress_hears_a_trainings_episodes_and_a_bar_draws_them():
+    events = []
+    r = qtree.plan(qtree.load_synthetic(PAPER_N5), policy="heg", seed=3, progress=events.append)
+    episodes = [e.episode for e in events if e.stage == "training"]
+    assert episodes and episodes == sorted(episodes) and episodes[-1] <= r.episodes
+    assert all(0.0 <= e.epsilon <= 1.0 for e in events if e.stage == "training")
+    import io
+    stream = io.StringIO()
+    qtree.plan(qtree.load_synthetic(PAPER_N5), policy="search", progress=qtree.ProgressBar(stream))
+    text = stream.getvalue()
+    assert "\r" in text and "round" in text and text.endswith("\n")
+    with pytest.raises(TypeError, match="progress"):
+        qtree.plan(qtree.load_synthetic(PAPER_N5), progress=3)
+
+
+def test_an_error_in_progress_reaches_the_caller():
+    def fail(event):
+        raise RuntimeError("progress refused")
+    with pytest.raises(RuntimeError, match="progress refused"):
+        qtree.plan(qtree.load_synthetic(PAPER_N5), policy="search", progress=fail)
+
+
 def test_a_relocation_is_the_cli_json_and_carries_arrays():
     scene = qtree.Scene.load(FREE)
     a = scene.relocate("B", no_physics=True)

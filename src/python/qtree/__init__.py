@@ -26,7 +26,7 @@ except ImportError:
 from . import _qtree
 from ._qtree import (  # noqa: F401
     AnalysisResult, BenchOptions, BenchResult, Certificate, FeasibilityOracle, LimitReached, PlanOptions,
-    PlanResult, PlanStep, Problem, RelocateOptions, RelocationAnswer, RenderOptions, RenderResult, RunResult,
+    PlanResult, PlanStep, Problem, Progress, RelocateOptions, RelocationAnswer, RenderOptions, RenderResult, RunResult,
     SceneError, SceneReport, Stage, build_info, data_dir, __version__,
 )
 
@@ -150,23 +150,68 @@ def _quiet(options):
     return {"quiet": True, **options}
 
 
-def plan(problem, **options):
+class ProgressBar:
+    """Shows a long call's progress on one line of a stream (stderr by default), rewritten in
+    place: the stage, its figures and the elapsed time. ``qtree.plan(scene, progress=True)``
+    uses one; any callable taking a ``qtree.Progress`` does as well."""
+
+    def __init__(self, stream=None, width=72):
+        self.stream = stream if stream is not None else sys.stderr
+        self.width = width
+        self.events = 0
+
+    def __call__(self, event):
+        self.events += 1
+        if event.stage == "training":
+            figures = f"episode {event.episode}  calls {event.oracle_calls}  eps {event.epsilon:.3f}"
+        elif event.stage == "search":
+            figures = f"round {event.round}  calls {event.oracle_calls}  bound {event.lower_bound}"
+        elif event.stage == "analyze":
+            figures = f"calls {event.oracle_calls}  sequences {event.feasible_sequences}  best {event.best_level}"
+        else:
+            figures = event.text.strip()
+        line = f"{event.stage:>8} |{'=' * min(20, self.events % 21):<20}| {figures}  {event.seconds:.1f} s"
+        self.stream.write("\r" + line[: self.width].ljust(self.width))
+        if event.done:
+            self.stream.write("\n")
+        self.stream.flush()
+
+
+def _with_progress(o, progress):
+    """Options `o` telling `progress`: a callable, True (a ProgressBar on stderr) or None."""
+    if progress is True:
+        progress = ProgressBar()
+    if progress is not None and progress is not False:
+        if not callable(progress):
+            raise TypeError(f"progress: expected a callable taking a qtree.Progress, or True, got {type(progress).__name__}")
+        o.progress = progress
+    return o
+
+
+def plan(problem, progress=None, **options):
     """Plans on a scene, a synthetic problem or an oracle (PlanResult).
 
     Keywords are PlanOptions' fields: policy ("search", "heg", "hlrnd", "lrnd", "rnd", "bheg"),
-    seed, max_episodes, no_physics, cache, time_limit, ...
+    seed, max_episodes, no_physics, cache, time_limit, ... ``progress``: a callable hearing each
+    progress event (a ``qtree.Progress``: the search's rounds, the training's episodes), or True
+    for a ``ProgressBar``.
     """
-    return _qtree.plan(_problem(problem), _options(PlanOptions, _quiet(options), "plan"))
+    o = _with_progress(_options(PlanOptions, _quiet(options), "plan"), progress)
+    return _qtree.plan(_problem(problem), o)
 
 
-def analyze(problem, **options):
-    """The exhaustive analysis: the optimum, xi*, xi and xi_t (AnalysisResult)."""
-    return _qtree.analyze(_problem(problem), _options(PlanOptions, _quiet(options), "analyze"))
+def analyze(problem, progress=None, **options):
+    """The exhaustive analysis: the optimum, xi*, xi and xi_t (AnalysisResult); ``progress`` as
+    for plan."""
+    o = _with_progress(_options(PlanOptions, _quiet(options), "analyze"), progress)
+    return _qtree.analyze(_problem(problem), o)
 
 
-def bench(problem, **options):
-    """Repeated trainings per policy (BenchResult; str() is qtree bench's table)."""
-    return _qtree.bench(_problem(problem), _options(BenchOptions, _quiet(options), "bench"))
+def bench(problem, progress=None, **options):
+    """Repeated trainings per policy (BenchResult; str() is qtree bench's table); ``progress``
+    as for plan."""
+    o = _with_progress(_options(BenchOptions, _quiet(options), "bench"), progress)
+    return _qtree.bench(_problem(problem), o)
 
 
 def check(scene):
@@ -182,7 +227,9 @@ def render(scene, plan, out, **options):
     return _qtree.render_file(scene._native, os.fspath(plan), os.fspath(out), o)
 
 
-def run(scene, out="", quiet=True):
+def run(scene, out="", quiet=True, progress=None):
     """The main job: check, plan with the blocker-guided search on physics, render into `out`
-    (progress on stderr with quiet=False)."""
-    return _qtree.run(scene._native, os.fspath(out), quiet)
+    (progress on stderr with quiet=False; the planning's events to ``progress``, as for plan)."""
+    if progress is True:
+        progress = ProgressBar()
+    return _qtree.run(scene._native, os.fspath(out), quiet, progress)

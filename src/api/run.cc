@@ -1,0 +1,109 @@
+// The main job: check the scene, plan with physics by the blocker-guided search, draw the plan
+// and its report page.
+#include <nlohmann/json.hpp>
+
+#include <filesystem>
+
+#include "api/internal.h"
+#include "api/plan_support.h"
+#include "api/render.h"
+#include "api/util.h"
+#include "common/files.h"
+#include "common/format.h"
+#include "oracle/physics_oracle.h"
+
+namespace qtree::api {
+
+namespace fs = std::filesystem;
+using nlohmann::ordered_json;
+using oracle::PhysicsOracle;
+
+namespace {
+
+// The frame rate of the main job's drawing.
+constexpr int kMainJobFps = 10;
+
+}  // namespace
+
+RunResult Run(const Scene& scene, const RunOptions& options) {
+  RunResult r;
+  r.check = CheckScene(scene);
+  if (options.on_checked) options.on_checked(r.check);
+  const scene::SceneSpec& s = scene.spec();
+  motion::RelocationOptions relocation;
+  relocation.record_fps = kMainJobFps;  // the moves' frames, drawn by the render below
+  PhysicsOracle oracle(s, relocation, 2);
+  PlanOptions plan_options;
+  plan_options.policy = "search";
+  plan_options.quiet = options.quiet;
+  plan_options.progress = options.progress;
+  r.out_dir = !options.out.empty() ? options.out : (fs::path("renders") / s.name).string();
+  fs::create_directories(r.out_dir);
+  const bool graphviz = !FindProgram("dot").empty();
+  if (graphviz) plan_options.tree = (fs::path(r.out_dir) / "tree.dot").string();
+  r.plan = PlanLazily(Problem::OfScene(scene), plan_options, &oracle);
+  r.tree_drawn = graphviz;
+  if (graphviz) {
+    // the search's questions as a picture, beside the keyframes
+    const std::string dot = ReadFile(plan_options.tree);
+    WriteTreePicture(dot, (fs::path(r.out_dir) / "tree.svg").string());
+    WriteTreePicture(dot, (fs::path(r.out_dir) / "tree.png").string());
+  }
+  if (!r.plan.found) {
+    const taskplan::Answer t = oracle.Ask({}, s.target.name);
+    r.target_reason = t.reason;
+    r.target_blockers = t.blockers;
+    return r;
+  }
+  // render the plan (frames, keyframes, plan.json) by replaying it in physics
+  ordered_json plan_json;
+  plan_json["sequence"] = r.plan.sequence;
+  plan_json["certificate"] = CertificateJson(r.plan.certificate);
+  plan_json["steps"] = StepsJson(r.plan.steps);
+  const std::string plan_path = (fs::path(r.out_dir) / "plan_trained.json").string();
+  WriteText(plan_path, plan_json.dump(2) + "\n");
+  RenderOptions ro;
+  ro.fps = kMainJobFps;
+  ro.width = 480;
+  ro.height = 360;
+  ro.quiet = options.quiet;
+  if (!FindProgram("ffmpeg").empty()) ro.video = (fs::path(r.out_dir) / "plan.mp4").string();
+  r.render = RenderSteps(scene, r.plan.sequence, r.plan.steps, plan_path, r.out_dir, ro, &oracle);
+  WriteText((fs::path(r.out_dir) / "plan_result.json").string(), r.plan.ToJson() + "\n");
+  WriteText((fs::path(r.out_dir) / "index.html").string(), ReportPage(r, oracle));
+  return r;
+}
+
+std::string RunResult::ToText() const {
+  const std::string seq = Joined(plan.sequence, " -> ");
+  std::string proof = !plan.found ? "not found" : plan.certificate.proven ? "proven (" + plan.certificate.method : "not proven";
+  if (plan.found && plan.certificate.proven) {
+    if (!plan.certificate.assumptions.empty()) proof += ", assuming " + Joined(plan.certificate.assumptions, " and ");
+    proof += ")";
+  }
+  if (!plan.found && plan.no_solution && plan.certificate.proven) proof = "none exists (proven)";
+  std::string t = Format("sequence: %s\noracle calls %d in %d rounds, %.1f s; optimum %s\n",
+                         seq.empty() ? "(none)" : seq.c_str(), plan.oracle_calls, plan.rounds, plan.seconds,
+                         proof.c_str());
+  for (const std::string& v : plan.certificate.violations) t += "  assumption broken: " + v + "\n";
+  if (plan.lazy) {
+    t += Format("proven on the kinematic layer (%d calls), verified in physics: %d physics calls, %zu refused, %d audit\n",
+                plan.kinematic_calls, plan.physics_calls, plan.physics_refusals.size(), plan.physics_audit_calls);
+  }
+  if (!plan.found && plan.no_solution && plan.certificate.proven) {
+    t += "proven: no sequence reaches the target";
+    t += plan.explanation.found ? ", because\n" + plan.explanation.ToText() : "\n";
+    return t;
+  }
+  if (!plan.found) {
+    t += "the target from the start: " + target_reason;
+    for (const auto& set : target_blockers) t += "; blocked until " + Joined(set, " + ");
+    t += "\n";
+    return t;
+  }
+  t += Format("rendered: %s (index.html, frames, keyframes.png, overview.png, plan.json%s%s)\n", out_dir.c_str(),
+              render.video.empty() ? "" : ", plan.mp4", tree_drawn ? ", tree.svg, tree.png" : "");
+  return t;
+}
+
+}  // namespace qtree::api
