@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <type_traits>
 
 #include "common/error.h"
 #include "common/yaml_reader.h"
@@ -50,36 +51,33 @@ void StpikOptions::Validate() const {
   }
 }
 
+namespace {
+
+// Reads each field StpikOptions::Fields lists from a YAML map: numbers and flags.
+struct FieldReader {
+  StpikOptions* o;
+  MapReader* r;
+  template <class T>
+  void operator()(const char* key, T StpikOptions::*member, const char* /*help*/) {
+    T& field = o->*member;
+    if constexpr (std::is_same_v<T, bool>) {
+      field = r->Bool(key, field);
+    } else {
+      field = r->Number(key, field, true);
+    }
+  }
+};
+
+}  // namespace
+
 StpikOptions StpikOptions::FromYaml(const YAML::Node& node, const std::string& file) {
   ProblemList problems(file);
   MapReader r(node, "stpik", &problems);
   StpikOptions o;
   if (r.ok()) {
-    for (auto [key, field] : std::initializer_list<std::pair<const char*, double*>>{
-             {"rate", &o.rate},
-             {"k_position", &o.k_position},
-             {"k_orientation", &o.k_orientation},
-             {"k_posture", &o.k_posture},
-             {"k_set", &o.k_set},
-             {"joint_margin", &o.joint_margin},
-             {"continuous_range", &o.continuous_range},
-             {"self_threshold", &o.self_threshold},
-             {"self_minimum", &o.self_minimum},
-             {"obstacle_threshold", &o.obstacle_threshold},
-             {"obstacle_minimum", &o.obstacle_minimum},
-             {"table_threshold", &o.table_threshold},
-             {"table_minimum", &o.table_minimum},
-             {"singular_threshold", &o.singular_threshold},
-             {"damping_max", &o.damping_max},
-             {"position_tolerance", &o.position_tolerance},
-             {"orientation_tolerance", &o.orientation_tolerance},
-             {"path_position_tolerance", &o.path_position_tolerance},
-             {"path_orientation_tolerance", &o.path_orientation_tolerance},
-             {"settle_time", &o.settle_time}}) {
-      *field = r.Number(key, *field, true);
-    }
-    o.limit_speed = r.Bool("limit_speed", o.limit_speed);
-    o.pose_one_level = r.Bool("pose_one_level", o.pose_one_level);
+    // every field from its one list, by its type
+    FieldReader read{&o, &r};
+    StpikOptions::Fields(read);
     r.Finish();
   }
   problems.ThrowIfAny();

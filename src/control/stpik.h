@@ -39,6 +39,33 @@ struct StpikOptions {
   double path_orientation_tolerance = 5.0;  // along the path (deg)
   double settle_time = 3.0;            // time allowed after the path to converge (s)
 
+
+  // Each field once: visit(name, member, help); the cache key and the checks come from it.
+  template <class V>
+  static void Fields(V& v) {
+    v("rate", &StpikOptions::rate, "control rate (Hz)");
+    v("k_position", &StpikOptions::k_position, "end-effector position gain (1/s)");
+    v("k_orientation", &StpikOptions::k_orientation, "end-effector orientation gain (1/s)");
+    v("k_posture", &StpikOptions::k_posture, "joint-posture gain toward home (1/s)");
+    v("k_set", &StpikOptions::k_set, "gain holding an active set-based task at its threshold (1/s)");
+    v("joint_margin", &StpikOptions::joint_margin, "activation threshold inside each limited joint's range (rad)");
+    v("continuous_range", &StpikOptions::continuous_range, "soft range on the continuous joints (rad)");
+    v("self_threshold", &StpikOptions::self_threshold, "activation distance between non-adjacent links (m)");
+    v("self_minimum", &StpikOptions::self_minimum, "below this the check reports a self-hit (m)");
+    v("obstacle_threshold", &StpikOptions::obstacle_threshold, "activation clearance to objects and the table (m)");
+    v("obstacle_minimum", &StpikOptions::obstacle_minimum, "below this the check reports a collision (m)");
+    v("table_threshold", &StpikOptions::table_threshold, "activation clearance to the table top (m)");
+    v("table_minimum", &StpikOptions::table_minimum, "below this the check reports a collision with the table (m)");
+    v("singular_threshold", &StpikOptions::singular_threshold, "singular value under which damping grows");
+    v("damping_max", &StpikOptions::damping_max, "largest damping of the pseudo-inverse");
+    v("limit_speed", &StpikOptions::limit_speed, "scale joint velocities to the published joint speeds");
+    v("pose_one_level", &StpikOptions::pose_one_level, "position and orientation share one priority level");
+    v("position_tolerance", &StpikOptions::position_tolerance, "end of path: reached when within (m)");
+    v("orientation_tolerance", &StpikOptions::orientation_tolerance, "end of path: reached when within (deg)");
+    v("path_position_tolerance", &StpikOptions::path_position_tolerance, "along the path (m)");
+    v("path_orientation_tolerance", &StpikOptions::path_orientation_tolerance, "along the path (deg)");
+    v("settle_time", &StpikOptions::settle_time, "time allowed after the path to converge (s)");
+  }
   // Throws InputError naming the first bad field.
   void Validate() const;
   // Reads the keys present in a YAML map (unknown keys are refused), then validates.

@@ -37,6 +37,21 @@ struct HandVolume {
   double object_radius = 0.0;
   double object_below = 0.0;    // from the tool centre down to the object's base (m)
   double object_above = 0.0;    // up to its top (m)
+
+  // Each field once: visit(name, member, help); the cache key and the checks come from it.
+  template <class V>
+  static void Fields(V& v) {
+    v("hand_radius", &HandVolume::hand_radius, "fingers and palm (m)");
+    v("hand_front", &HandVolume::hand_front, "from the tool centre forward (m)");
+    v("grasp_reach", &HandVolume::grasp_reach, "how far the fingers reach past the tool centre (m)");
+    v("hand_back", &HandVolume::hand_back, "to the wrist (m)");
+    v("wrist_radius", &HandVolume::wrist_radius, "the wrist's radius (m)");
+    v("wrist_back", &HandVolume::wrist_back, "the wrist's length behind the hand (m)");
+    v("carrying", &HandVolume::carrying, "an object is in the hand");
+    v("object_radius", &HandVolume::object_radius, "the carried object's radius (m)");
+    v("object_below", &HandVolume::object_below, "from the tool centre down to the object's base (m)");
+    v("object_above", &HandVolume::object_above, "up to its top (m)");
+  }
 };
 
 // Options of a plan.
@@ -47,6 +62,18 @@ struct PlannerOptions {
   uint64_t seed = 1;
   double table_height = 0.0;        // z of the table top
   Eigen::Vector3d lo = Eigen::Vector3d(-1, -1, 0), hi = Eigen::Vector3d(1, 1, 2);  // bounds
+
+  // Each field once: visit(name, member, help); the cache key and the checks come from it.
+  template <class V>
+  static void Fields(V& v) {
+    v("clearance", &PlannerOptions::clearance, "required gap to objects and the table (m)");
+    v("max_iterations", &PlannerOptions::max_iterations, "planner iterations (deterministic budget)");
+    v("range", &PlannerOptions::range, "RRTConnect step (m)");
+    v("seed", &PlannerOptions::seed, "the planner's random seed");
+    v("table_height", &PlannerOptions::table_height, "z of the table top (m)");
+    v("lo", &PlannerOptions::lo, "the tool's workspace bounds, low corner (m)");
+    v("hi", &PlannerOptions::hi, "the tool's workspace bounds, high corner (m)");
+  }
 };
 
 // Status of a planning call.

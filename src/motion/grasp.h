@@ -39,6 +39,18 @@ struct GraspOptions {
   // by friction from 1.5 to 10 cm (wider, the pads meet the object with their tips)
   double min_width = 0.015;
   double max_width = 0.10;
+
+  // Each field once: visit(name, member, help); the cache key and the checks come from it.
+  template <class V>
+  static void Fields(V& v) {
+    v("headings", &GraspOptions::headings, "candidate headings around the object's axis");
+    v("max_off_bearing", &GraspOptions::max_off_bearing, "largest angle between heading and the base's bearing (rad)");
+    v("standoff", &GraspOptions::standoff, "pre-grasp distance back along the approach (m)");
+    v("lift", &GraspOptions::lift, "lift height (m)");
+    v("min_height", &GraspOptions::min_height, "lowest grasp height above the table (m)");
+    v("min_width", &GraspOptions::min_width, "narrowest width across the fingers held by friction (m)");
+    v("max_width", &GraspOptions::max_width, "widest width across the fingers held by friction (m)");
+  }
 };
 
 // Candidates for an object at (x, y): headings that the arm can come from (within

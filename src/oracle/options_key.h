@@ -9,9 +9,8 @@
 namespace qtree::oracle {
 
 // Every field of the relocation options (grasps, hand volume, planner, STPIK, timing,
-// tolerances, physics) and the relocator's answers revision, as one JSON text. A changed value
-// or default of any field gives another text; a field added to one of these structs fails to
-// compile here until it is written too.
+// tolerances, physics) and the relocator's answers revision, as one JSON text written from the
+// structs' Fields() lists: a changed value or default of any listed field gives another text.
 std::string SerializeOptions(const motion::RelocationOptions& options);
 
 }  // namespace qtree::oracle

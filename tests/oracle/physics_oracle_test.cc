@@ -8,7 +8,12 @@
 #include <fstream>
 #include <functional>
 #include <iterator>
+#include <map>
 #include <set>
+#include <string>
+#include <type_traits>
+#include <utility>
+#include <vector>
 
 #include <nlohmann/json.hpp>
 
@@ -122,30 +127,69 @@ scene::SceneSpec Scene(const char* name) {
   return scene::LoadScene(DataPath(std::string("scenes/") + name + ".yaml"));
 }
 
-// The cache key covers every option: changing any one, nested or not, gives another key, and
-// a cache written under one set of options is not read under another.
+// One change to a value, whatever its type.
+void Change(double& x) { x = x * 1.5 + 0.01; }
+void Change(int& x) { x += 1; }
+void Change(uint64_t& x) { x += 1; }
+void Change(bool& x) { x = !x; }
+void Change(Eigen::Vector3d& x) { x.x() += 0.01; }
+void Change(std::set<std::string>& x) { x.insert("B"); }
+
+using Changes = std::vector<std::pair<std::string, std::function<void(motion::RelocationOptions&)>>>;
+
+// One change per field the relocation options list (Fields), each field of a nested struct its
+// own, named by its path ("stpik.rate").
+template <class S>
+struct ChangeEach {
+  std::function<S&(motion::RelocationOptions&)> get;
+  Changes* out;
+  std::string prefix;
+  template <class T>
+  void operator()(const char* name, T S::*member, const char* /*help*/) {
+    auto outer = get;
+    if constexpr (std::is_class_v<T> && !std::is_same_v<T, Eigen::Vector3d> && !std::is_same_v<T, std::set<std::string>>) {
+      ChangeEach<T> inner{[outer, member](motion::RelocationOptions& o) -> T& { return outer(o).*member; }, out,
+                          prefix + name + "."};
+      T::Fields(inner);
+    } else {
+      out->push_back({prefix + name, [outer, member](motion::RelocationOptions& o) { Change(outer(o).*member); }});
+    }
+  }
+};
+
+// The cache key covers every option: changing any one the options list, nested or not, gives
+// another key (recording frames, which changes no answer, excepted), and a cache written under
+// one set of options is not read under another.
 TEST(PhysicsOracle, ACacheKeyChangesWithEveryOption) {
   const scene::SceneSpec s = Scene("free_test");
   const motion::RelocationOptions base = OptionsOf(/*no_physics=*/true);
-  std::vector<std::function<void(motion::RelocationOptions&)>> changes = {
-      [](auto& o) { o.grasp.headings = 8; },
-      [](auto& o) { o.hand.wrist_back = 0.31; },
-      [](auto& o) { o.planner.max_iterations = 3000; },
-      [](auto& o) { o.stpik.path_orientation_tolerance = 6.0; },
-      [](auto& o) { o.stpik.limit_speed = false; },
-      [](auto& o) { o.place_tolerance = 0.03; },
-      [](auto& o) { o.freeze_margin = 0.1; },
-      [](auto& o) { o.unperceived = {"B"}; },
-      [](auto& o) { o.physics = true; }};
+  Changes changes;
+  ChangeEach<motion::RelocationOptions> each{[](motion::RelocationOptions& o) -> motion::RelocationOptions& { return o; },
+                                             &changes, ""};
+  motion::RelocationOptions::Fields(each);
+  ASSERT_GE(changes.size(), 78u);  // every field of the five structs, nested ones each on its own
   const std::string key = PhysicsOracle(s, base).ContentHash();
   EXPECT_EQ(PhysicsOracle(s, base, 2).ContentHash(), key);  // threads change no answer
-  std::set<std::string> keys = {key};
-  for (const auto& change : changes) {
+  std::map<std::string, std::string> by_key = {{key, "(the defaults)"}};
+  for (const auto& [name, change] : changes) {
     motion::RelocationOptions o = base;
     change(o);
-    keys.insert(PhysicsOracle(s, o).ContentHash());
+    const std::string changed = PhysicsOracle(s, o).ContentHash();
+    if (name == "record_fps") {
+      EXPECT_EQ(changed, key) << name;
+      continue;
+    }
+    const auto [at, inserted] = by_key.insert({changed, name});
+    EXPECT_TRUE(inserted) << name << " gives the key of " << at->second;
   }
-  EXPECT_EQ(keys.size(), changes.size() + 1);
+  EXPECT_EQ(by_key.size(), changes.size());  // every change but record_fps its own key
+  // the bands' step counts only while adjudication is on
+  motion::RelocationOptions off = base, off_finer = base;
+  off.adjudicate_band = 0.0;
+  off_finer.adjudicate_band = 0.0;
+  off_finer.reference_timestep = 0.00025;
+  EXPECT_EQ(PhysicsOracle(s, off).ContentHash(), PhysicsOracle(s, off_finer).ContentHash());
+  EXPECT_NE(PhysicsOracle(s, off).ContentHash(), key);
 
   const std::string path = qtree::testing::TempDir("oracle_cache") + "/cache.json";
   {
