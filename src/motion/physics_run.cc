@@ -293,7 +293,9 @@ void RunMove(sim::World& world, control::Stpik& loop, const sim::ArmVector& home
   Eigen::Vector3d shift =
       o.place_by_grip && !world.HasWeld(object) ? SetDownShift(world, plan, 2.0 * o.place_tolerance) : Eigen::Vector3d::Zero();
   if (!lifted) return;
+  run->grip.set_down_wanted = shift.norm();
   const control::CartesianPath carry = CheckedShift(loop, world, plan.transfer->phases[0].path, &shift);
+  run->grip.set_down_shift = shift.norm();
   if (!Follow(loop, world, carry, {object}, "carry", run)) return;
   if (FingersOn(world, object).size() < 2) {
     run->status = RelocationStatus::kGraspSlipped;
@@ -439,7 +441,10 @@ PhysicsRun ExecuteInPhysics(const scene::SceneSpec& scene, const RelocationOptio
     run.status = RelocationStatus::kUnstable;
     run.detail = e.what();
   }
+  const GripFigures set_down = run.grip;  // what RunMove wrote of the set-down
   run.grip = grip.figures();
+  run.grip.set_down_wanted = set_down.set_down_wanted;
+  run.grip.set_down_shift = set_down.set_down_shift;
   JudgeGrip(o, &run);
   JudgeEnd(phys, plan, start_pos, top, o, &run);
   solver.Into(&run.margins);

@@ -100,6 +100,48 @@ struct RelocationOptions {
   // Objects that planning and the STPIK check do not know about (as when perception misses
   // them); the physics still has them, and the contacts judge what the arm did to them.
   std::set<std::string> unperceived;
+
+  // Each field once: visit(name, member, help), in the order of the cache key written from it
+  // (oracle/options_key.cc); the comments above give each its meaning and unit.
+  template <class V>
+  static void Fields(V& v) {
+    v("grasp", &RelocationOptions::grasp, "");
+    v("hand", &RelocationOptions::hand, "");
+    v("planner", &RelocationOptions::planner, "");
+    v("stpik", &RelocationOptions::stpik, "");
+    v("fast_linear_speed", &RelocationOptions::fast_linear_speed, "");
+    v("fast_angular_speed", &RelocationOptions::fast_angular_speed, "");
+    v("linear_speed", &RelocationOptions::linear_speed, "");
+    v("angular_speed", &RelocationOptions::angular_speed, "");
+    v("careful_linear_speed", &RelocationOptions::careful_linear_speed, "");
+    v("careful_angular_speed", &RelocationOptions::careful_angular_speed, "");
+    v("homing_speed", &RelocationOptions::homing_speed, "");
+    v("check_rate", &RelocationOptions::check_rate, "");
+    v("fast_timing_error_share", &RelocationOptions::fast_timing_error_share, "");
+    v("safe_height", &RelocationOptions::safe_height, "");
+    v("turn_beyond", &RelocationOptions::turn_beyond, "");
+    v("near_place", &RelocationOptions::near_place, "");
+    v("near_place_turn", &RelocationOptions::near_place_turn, "");
+    v("arc_carry_beyond", &RelocationOptions::arc_carry_beyond, "");
+    v("arc_carry_clearance", &RelocationOptions::arc_carry_clearance, "");
+    v("finger_close", &RelocationOptions::finger_close, "");
+    v("close_time", &RelocationOptions::close_time, "");
+    v("finger_hold", &RelocationOptions::finger_hold, "");
+    v("lift_min", &RelocationOptions::lift_min, "");
+    v("others_tolerance", &RelocationOptions::others_tolerance, "");
+    v("place_tolerance", &RelocationOptions::place_tolerance, "");
+    v("place_by_grip", &RelocationOptions::place_by_grip, "");
+    v("max_tilt_deg", &RelocationOptions::max_tilt_deg, "");
+    v("max_slip", &RelocationOptions::max_slip, "");
+    v("max_hand_tilt_deg", &RelocationOptions::max_hand_tilt_deg, "");
+    v("physics_attempts", &RelocationOptions::physics_attempts, "");
+    v("adjudicate_band", &RelocationOptions::adjudicate_band, "");
+    v("reference_timestep", &RelocationOptions::reference_timestep, "");
+    v("freeze_margin", &RelocationOptions::freeze_margin, "");
+    v("physics", &RelocationOptions::physics, "");
+    v("record_fps", &RelocationOptions::record_fps, "");
+    v("unperceived", &RelocationOptions::unperceived, "");
+  }
 };
 
 // How a relocation attempt ended (its JSON name: StatusName).
@@ -187,6 +229,10 @@ struct GripFigures {
   double slip = 0.0;             // largest displacement of the object's centre in the hand (m)
   double tilt_deg = 0.0;         // largest turn of its axis in the hand (deg)
   double placed_tilt_deg = 0.0;  // its tilt from upright where it was put (deg)
+  // place_by_grip: how far the set-down was to move by where the object sat in the hand (m),
+  // and how far it moved (all of it, half where the check refused all, none where it refused both)
+  double set_down_wanted = 0.0;
+  double set_down_shift = 0.0;
 };
 
 // One quantity a physics verdict reads, against the limit it holds it to.

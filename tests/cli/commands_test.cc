@@ -6,6 +6,8 @@
 
 #include <filesystem>
 #include <fstream>
+#include <set>
+#include <string>
 
 #include "test_util.h"
 
@@ -25,8 +27,16 @@ TEST(Cli, SceneCheckSummarisesAndExitsZero) {
 
 TEST(Cli, SceneCheckJsonListsObjects) {
   const auto r = RunQtree("scene check --json " + DataPath("scenes/scenario1.yaml"), "json");
-  EXPECT_EQ(r.exit_code, 0) << r.err;
-  EXPECT_NE(r.out.find("\"objects\""), std::string::npos);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const nlohmann::json j = nlohmann::json::parse(r.out);
+  // every object of the scene, the fixture too, each settled where it stands: a few mm at most
+  std::set<std::string> names;
+  for (const nlohmann::json& o : j.at("objects")) {
+    names.insert(o.at("name").get<std::string>());
+    EXPECT_LT(o.at("moved").get<double>(), 0.005) << o.dump();  // m
+    EXPECT_LT(o.at("tilt_deg").get<double>(), 3.0) << o.dump();
+  }
+  EXPECT_EQ(names, (std::set<std::string>{"target", "O1", "O2", "O3", "O4", "O5", "crate"}));
 }
 
 TEST(Cli, BadSceneExitsTwoNamingFileAndLine) {

@@ -195,7 +195,9 @@ TEST(FreeTestMargins, AMoveWithinTheBandIsJudgedAgainAtTheReference) {
   EXPECT_GT(inside.timing.simulated, plain.timing.simulated);     // both runs simulated
   // the answer is the reference run's verdict on its own slip
   EXPECT_EQ(inside.feasible, inside.margins.slip.value <= limit) << inside.detail;
-  if (!inside.feasible) EXPECT_NE(inside.detail.find("judged again at a 0.5 ms step"), std::string::npos) << inside.detail;
+  if (!inside.feasible) {
+    EXPECT_NE(inside.detail.find("judged again at a 0.5 ms step"), std::string::npos) << inside.detail;
+  }
 }
 
 }  // namespace

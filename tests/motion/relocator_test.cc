@@ -773,26 +773,39 @@ TEST(Relocator, TheSetDownMovesByWhereTheObjectSitsInTheHand) {
 
 // Relocates `names` in turn with physics and the default options, each to its first free place:
 // every move feasible, the object within the place tolerance of its destination and upright.
-void RelocateInTurnAndPlace(const scene::SceneSpec& s, const std::vector<std::string>& names, sim::World* world) {
+// Returns each move's relocation.
+std::vector<Relocation> RelocateInTurnAndPlace(const scene::SceneSpec& s, const std::vector<std::string>& names,
+                                               sim::World* world) {
   const RelocationOptions defaults;
   const Relocator relocator(s, defaults);
+  std::vector<Relocation> out;
   for (const std::string& name : names) {
     const Relocation r = relocator.Relocate(*world, name, FreeDestinations(*world, s, name));
-    ASSERT_TRUE(r.feasible) << name << ": " << StatusName(r.status) << ": " << r.detail;
+    EXPECT_TRUE(r.feasible) << name << ": " << StatusName(r.status) << ": " << r.detail;
     const std::array<double, 3> p = world->BodyPosition(world->BodyId(name));
     EXPECT_LT(std::hypot(p[0] - r.destination[0], p[1] - r.destination[1]), defaults.place_tolerance) << name;
     EXPECT_LT(world->BodyTilt(world->BodyId(name)) * 180.0 / M_PI, 3.0) << name;
+    out.push_back(r);
+    if (!r.feasible) break;
   }
+  return out;
 }
 
-// A set-down shift the STPIK check refuses is not made: arc_n10's target, gripped 1.8 cm off the
-// tool centre, would be set down that much nearer O6, already in its slot 17 cm from p_t,f, and
-// the controller lost the carry there (finger 3 held off O6); carried as planned, it is placed.
+// A set-down shift the STPIK check refuses is not made: arc_n10's target, gripped 1.6 cm off the
+// tool centre, would be set down that much nearer O6, already in its slot 17 cm from p_t,f, where
+// the controller lost the carry (finger 3 held off O6); the check refuses the whole shift, half
+// of it is made, and the target is placed.
 TEST(Relocator, ASetDownShiftTheCheckRefusesIsNotMade) {
   const scene::SceneSpec s = scene::LoadScene(DataPath("scenes/arc_n10.yaml"));
   sim::World world(s);
   const RelocationOptions defaults;
-  RelocateInTurnAndPlace(s, {"O6", "O3", "O5", "O4", "target"}, &world);
+  const std::vector<Relocation> moves = RelocateInTurnAndPlace(s, {"O6", "O3", "O5", "O4", "target"}, &world);
+  ASSERT_EQ(moves.size(), 5u);
+  const GripFigures& target = moves.back().grip;
+  ASSERT_TRUE(target.measured);
+  EXPECT_GT(target.set_down_wanted, 0.01);  // a shift was wanted
+  EXPECT_LT(target.set_down_shift, target.set_down_wanted - 0.005);  // the whole, refused, not made
+  EXPECT_NEAR(target.set_down_shift, 0.5 * target.set_down_wanted, 1e-9);  // half of it
   const std::array<double, 3> t = world.BodyPosition(world.BodyId("target"));
   EXPECT_LT(std::hypot(t[0] - s.target_place[0], t[1] - s.target_place[1]), defaults.place_tolerance);
 }
@@ -804,7 +817,12 @@ TEST(Relocator, ASetDownShiftTheCheckRefusesIsNotMade) {
 TEST(Relocator, AHalfShiftIsMadeWhereTheWholeOneIsRefused) {
   const scene::SceneSpec s = scene::GenerateChainScene(40, 6, 2);
   sim::World world(s);
-  RelocateInTurnAndPlace(s, {"O9", "O27", "O32", "O22"}, &world);
+  const std::vector<Relocation> moves = RelocateInTurnAndPlace(s, {"O9", "O27", "O32", "O22"}, &world);
+  ASSERT_EQ(moves.size(), 4u);
+  const GripFigures& o22 = moves.back().grip;
+  ASSERT_TRUE(o22.measured);
+  EXPECT_GT(o22.set_down_wanted, 0.01);
+  EXPECT_NEAR(o22.set_down_shift, 0.5 * o22.set_down_wanted, 1e-9);  // half of it, exactly
 }
 
 // A box is taken square to its sides first, its fingers on two flat faces: a sugar box (3.8 x

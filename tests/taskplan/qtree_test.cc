@@ -154,7 +154,14 @@ TEST_P(PaperShaped, LearningPoliciesFindTheOptimum) {
   const std::vector<BenchRun> runs = RunBench(
       [&] { return std::make_unique<SyntheticOracle>(proto); },
       {Policy::kLrnd, Policy::kHlrnd, Policy::kHeg}, 50, QTreeOptions{}, exact.optimal_level, 2);
-  for (const PolicySummary& s : Summarize(runs)) {
+  ASSERT_EQ(runs.size(), 150u);
+  const std::vector<PolicySummary> summary = Summarize(runs);
+  // one summary per policy trained, in the order asked: none may be missing
+  ASSERT_EQ(summary.size(), 3u);
+  EXPECT_EQ(summary[0].policy, Policy::kLrnd);
+  EXPECT_EQ(summary[1].policy, Policy::kHlrnd);
+  EXPECT_EQ(summary[2].policy, Policy::kHeg);
+  for (const PolicySummary& s : summary) {
     EXPECT_GE(s.optimal_share * 50, 49.0) << PolicyName(s.policy) << " on N = " << n;
     ::testing::Test::RecordProperty(std::string(PolicyName(s.policy)) + "_optimal_share",
                                     std::to_string(s.optimal_share));
@@ -177,11 +184,14 @@ TEST(QTree, RandomPolicyFindsTheOptimumLessOften) {
   EXPECT_LT(s[0].optimal_share, s[1].optimal_share);
   EXPECT_GT(s[0].optimal_share, 0.0);  // but it does find it sometimes
   // every RND run reaches the target (the walk always ends at a feasible sequence here)
+  int rnd_runs = 0;
   for (const BenchRun& r : runs) {
     if (r.policy == Policy::kRnd) {
       EXPECT_TRUE(r.result.found) << r.seed;
+      ++rnd_runs;
     }
   }
+  EXPECT_EQ(rnd_runs, 50);
 }
 
 // The two readings of RND's "Breadth First Search ... randomly choosing actions" on paper_n5's
