@@ -91,6 +91,9 @@ add_library(qtree_motion STATIC
   src/motion/cartesian_planner.cc
   src/motion/stages.cc
   src/motion/physics_run.cc
+  src/motion/hand.cc
+  src/motion/run_world.cc
+  src/motion/physics_verdict.cc
   src/motion/physical_stages.cc
   src/motion/relocator.cc)
 target_include_directories(qtree_motion PUBLIC ${OMPL_INCLUDE_DIRS})

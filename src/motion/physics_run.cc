@@ -1,4 +1,6 @@
-// Executing a checked move in MuJoCo.
+// Executing a checked move in MuJoCo: the move's script (approach, grasp, lift, carry, place,
+// retreat, home) and the run that watches it; the hand's control is in hand.cc, the world of
+// the move in run_world.cc, the verdict in physics_verdict.cc.
 #include "motion/physics_run.h"
 
 #include <algorithm>
@@ -8,100 +10,18 @@
 #include "common/format.h"
 #include "control/geometry.h"
 #include "control/tracker.h"
+#include "motion/hand.h"
+#include "motion/physics_verdict.h"
 #include "motion/relocator.h"
 #include "motion/run_watch.h"
+#include "motion/run_world.h"
 #include "sim/settle.h"
 
 namespace qtree::motion {
 
 namespace {
 
-// Finger bodies touching the object.
-std::set<std::string> FingersOn(const sim::World& world, const std::string& object) {
-  std::set<std::string> fingers;
-  for (const sim::Contact& c : world.Contacts()) {
-    if (c.body1 == object && c.body2.rfind("finger", 0) == 0) fingers.insert(c.body2);
-    if (c.body2 == object && c.body1.rfind("finger", 0) == 0) fingers.insert(c.body1);
-  }
-  return fingers;
-}
 
-// The objects other than `object` that no arm capsule (fingers included) and no carried
-// object (a vertical capsule around the tool: `below` and `above` it, `radius` wide) comes
-// within `margin` of, at any configuration of the checked joint paths sampled every `stride`
-// steps. Physics fixes them in place (WithFixed): they cannot take part in the move.
-std::vector<std::string> OutOfReach(const sim::World& world, sim::ArmKinematics& kin, const std::string& object,
-                                    double radius, double below, double above,
-                                    const std::vector<const control::TrackResult*>& paths, double margin,
-                                    int stride = 5) {
-  std::vector<sim::ObstacleShape> shapes;
-  for (const sim::ObstacleShape& o : sim::ArmKinematics::Obstacles(world)) {
-    if (o.kind != sim::ObstacleShape::Kind::kPlane && o.name != object) shapes.push_back(o);
-  }
-  std::vector<bool> near(shapes.size(), false);
-  const sim::ArmVector q_saved = kin.q();
-  auto visit = [&](const sim::ArmVector& q) {
-    kin.SetQ(q);
-    const Eigen::Vector3d tool = kin.ToolPosition();
-    const Eigen::Vector3d carried_a = tool - below * Eigen::Vector3d::UnitZ();
-    const Eigen::Vector3d carried_b = tool + above * Eigen::Vector3d::UnitZ();
-    for (size_t k = 0; k < shapes.size(); ++k) {
-      if (near[k]) continue;
-      near[k] = control::CapsuleObstacle(carried_a, carried_b, radius, shapes[k]).distance < margin;
-      for (size_t c = 0; c < kin.capsules().size() && !near[k]; ++c) {
-        Eigen::Vector3d a, b;
-        kin.CapsuleWorld(kin.capsules()[c], &a, &b);
-        near[k] = control::CapsuleObstacle(a, b, kin.capsules()[c].radius, shapes[k]).distance < margin;
-      }
-    }
-  };
-  for (const control::TrackResult* path : paths) {
-    for (size_t i = 0; i < path->q.size(); i += stride) visit(path->q[i]);
-    if (!path->q.empty()) visit(path->q.back());
-  }
-  kin.SetQ(q_saved);
-  std::vector<std::string> far;
-  for (size_t k = 0; k < shapes.size(); ++k) {
-    if (!near[k]) far.push_back(shapes[k].name);
-  }
-  return far;
-}
-
-// The scene with the named objects fixed where they stand in `world` (no free joint).
-scene::SceneSpec WithFixed(const scene::SceneSpec& scene, const sim::World& world,
-                           const std::vector<std::string>& names) {
-  scene::SceneSpec out = scene;
-  for (scene::ObjectSpec* o : out.MutableObjects()) {
-    if (std::find(names.begin(), names.end(), o->name) == names.end()) continue;
-    const int b = world.BodyId(o->name);
-    const std::array<double, 3> p = world.BodyPosition(b);
-    const std::array<double, 4> q = world.BodyQuat(b);
-    o->fixed = true;
-    o->fixed_pose = {p[0], p[1], p[2], q[0], q[1], q[2], q[3]};
-  }
-  return out;
-}
-
-
-// After the fingers closed: steps until the object stops moving in the hand (the fingers
-// centre it between them on the table), 0.2 s at least and 2 s at most.
-void SettleGrip(sim::World& world, const std::string& object) {
-  const int hand = world.BodyId(kHandBody), body = world.BodyId(object);
-  const double dt = world.model()->opt.timestep;
-  auto offset = [&] {
-    const std::array<double, 3> h = world.BodyPosition(hand), b = world.BodyPosition(body);
-    return Eigen::Vector3d(b[0] - h[0], b[1] - h[1], b[2] - h[2]);
-  };
-  const int window = static_cast<int>(0.1 / dt);
-  Eigen::Vector3d last = offset();
-  for (int i = 1; i <= static_cast<int>(2.0 / dt); ++i) {
-    world.Step(1);
-    if (i % window != 0) continue;
-    const Eigen::Vector3d now = offset();
-    if (i * dt >= 0.2 - 1e-9 && (now - last).norm() < 0.0002) return;  // under 2 mm/s
-    last = now;
-  }
-}
 
 // Tracks a path in closed loop; on failure records the reason under `phase`. True when it held.
 bool Follow(control::Stpik& loop, sim::World& world, const control::CartesianPath& path,
@@ -142,25 +62,6 @@ void GoHome(sim::World& world, const sim::ArmVector& home, double speed, Physics
   }
 }
 
-// Fingers held from the grip to the release, released on every way out of the move.
-class FingerHold {
- public:
-  explicit FingerHold(sim::World& world) : world_(world) {}
-  ~FingerHold() { Release(); }
-  void Hold(int k, double stiffness) {
-    if (held_.insert(k).second) world_.HoldFinger(k, stiffness);
-  }
-  bool held(int k) const { return held_.count(k) > 0; }
-  void Release() {
-    if (!held_.empty()) world_.ReleaseFingers();
-    held_.clear();
-  }
-
- private:
-  sim::World& world_;
-  std::set<int> held_;
-};
-
 // MuJoCo's no-slip pass only while the hand holds the object, from the closing of the fingers
 // to their opening: that is where friction must not creep (a grip). In the approach, the
 // retreat and the joint-space moves the arm may at most brush the object, and the pass costs
@@ -177,37 +78,6 @@ class NoSlipWhileHolding {
  private:
   sim::World& world_;
 };
-
-// Closes the fingers in `seconds`; with `hold`, holds them (`stiffness`). Finger 1, the single
-// finger facing the pair 2 and 3, is then held as soon as its proximal phalanx touches the
-// object: the pair, together twice its force, would push it back to its open stop with the
-// object against it (off the tool centre, and still touching the open hand at the retreat).
-void CloseFingers(sim::World& world, const std::string& object, double to, double seconds, double stiffness,
-                  FingerHold* hold) {
-  const int steps = static_cast<int>(seconds / world.model()->opt.timestep);
-  for (int i = 0; i < steps; ++i) {
-    if (hold != nullptr && !hold->held(0) && FingersOn(world, object).count("finger_1") > 0) hold->Hold(0, stiffness);
-    for (int k = 0; k < 3; ++k) {
-      if (hold == nullptr || !hold->held(k)) world.SetFingerTarget(k, to * (i + 1) / steps);
-    }
-    world.Step(1);
-  }
-  if (hold == nullptr) return;
-  for (int k = 0; k < 3; ++k) hold->Hold(k, stiffness);
-}
-
-// Opens the fingers from where they are to fully open in `seconds` (a ramp from the closing
-// target would first squeeze the object, and push it out of the hand along the approach).
-void OpenFingers(sim::World& world, double seconds) {
-  const std::vector<double> from = world.FingerQ();
-  const int steps = static_cast<int>(seconds / world.model()->opt.timestep);
-  for (int i = 0; i < steps; ++i) {
-    for (int k = 0; k < static_cast<int>(from.size()); ++k) {
-      world.SetFingerTarget(k, from[k] * (1.0 - static_cast<double>(i + 1) / steps));
-    }
-    world.Step(1);
-  }
-}
 
 // A path moved by `shift`: every waypoint by all of it, or (`ramp`) by the share of the path's
 // time that has passed at it, so that the path starts where it did.
@@ -269,16 +139,15 @@ void RunMove(sim::World& world, control::Stpik& loop, const sim::ArmVector& home
   // close the fingers gently, then let the hand hold what they hold
   *phase = Phase::kGrasp;
   noslip.Hold();
-  FingerHold hold(world);
+  Hand hand(world);
   const bool weld = world.HasWeld(object);
-  CloseFingers(world, object, o.finger_close, o.close_time, o.finger_hold,
-               !weld && o.finger_hold > 0.0 ? &hold : nullptr);
+  hand.Close(object, o.finger_close, o.close_time, !weld && o.finger_hold > 0.0 ? o.finger_hold : 0.0);
   if (weld) {
     world.Step(100);
   } else {
-    SettleGrip(world, object);
+    hand.Settle(object);
   }
-  const std::set<std::string> fingers = FingersOn(world, object);
+  const std::set<std::string> fingers = hand.On(object);
   if (fingers.size() < 2) {
     run->status = RelocationStatus::kGraspFailed;
     run->detail = std::to_string(fingers.size()) + " finger(s) touch the object";
@@ -297,7 +166,7 @@ void RunMove(sim::World& world, control::Stpik& loop, const sim::ArmVector& home
   const control::CartesianPath carry = CheckedShift(loop, world, plan.transfer->phases[0].path, &shift);
   run->grip.set_down_shift = shift.norm();
   if (!Follow(loop, world, carry, {object}, "carry", run)) return;
-  if (FingersOn(world, object).size() < 2) {
+  if (hand.On(object).size() < 2) {
     run->status = RelocationStatus::kGraspSlipped;
     run->detail = "the fingers lost the object during the carry";
     return;
@@ -305,8 +174,7 @@ void RunMove(sim::World& world, control::Stpik& loop, const sim::ArmVector& home
   *phase = Phase::kPlace;
   grip->Stop();
   world.SetWeld(object, false);
-  hold.Release();
-  OpenFingers(world, o.close_time);
+  hand.Open(o.close_time);
   noslip.Release();
   // the retreat starts with the open fingers around the object: it is left out of the
   // clearance tasks, and a finger may brush it on the way out; where it then stands is judged
@@ -338,78 +206,6 @@ control::StpikOptions AlongPathsLoosened(control::StpikOptions options) {
   return options;
 }
 
-namespace {
-
-// The world a move runs in: `world` itself, or a copy with the objects out of the arm's reach
-// fixed (fewer bodies to step) or one of its own (`own`, another fidelity's physics).
-class RunWorld {
- public:
-  RunWorld(const scene::SceneSpec& scene, const RelocationOptions& o, sim::World& world, sim::ArmKinematics& kin,
-           const MovePlan& plan, bool own) {
-    const scene::ObjectSpec& spec = *plan.spec;
-    std::vector<const control::TrackResult*> checked = {&plan.transfer->homing, &plan.approach->transit};
-    for (const CheckedMove* part : {plan.approach, plan.transfer}) {
-      for (const CheckedPhase& phase : part->phases) checked.push_back(&phase.check);
-    }
-    std::vector<std::string> far;
-    if (o.freeze_margin > 0.0) {
-      far = OutOfReach(world, kin, plan.object, spec.FootprintRadius(), plan.grasp_height,
-                       spec.height - plan.grasp_height, checked, o.freeze_margin);
-    }
-    if (!far.empty() || own) {
-      reduced_ = std::make_unique<sim::World>(WithFixed(scene, world, far));
-      reduced_->CopyStateFrom(world);
-      reduced_kin_ = std::make_unique<sim::ArmKinematics>(*reduced_);
-    }
-    world_ = reduced_ ? reduced_.get() : &world;
-    kin_ = reduced_ ? reduced_kin_.get() : &kin;
-    kin_->SyncPositions(*world_);
-  }
-  sim::World& world() { return *world_; }
-  sim::ArmKinematics& kin() { return *kin_; }
-  bool copy() const { return reduced_ != nullptr; }
-
- private:
-  std::unique_ptr<sim::World> reduced_;
-  std::unique_ptr<sim::ArmKinematics> reduced_kin_;
-  sim::World* world_;
-  sim::ArmKinematics* kin_;
-};
-
-// Held by friction: no more than a little slip and turn in the hand from closing to opening
-// (a weld's figures are reported, not judged).
-void JudgeGrip(const RelocationOptions& o, PhysicsRun* run) {
-  if (run->grip.measured && !run->grip.weld) {
-    run->margins.slip.Set(run->grip.slip, o.max_slip);
-    run->margins.hand_turn.Set(run->grip.tilt_deg, o.max_hand_tilt_deg);
-  }
-  if (!run->ok() || run->grip.weld) return;
-  if (run->grip.slip > o.max_slip) {
-    run->status = RelocationStatus::kGraspSlipped;
-    run->detail = Format("the object slipped %.1f mm in the hand (at most %.1f)", 1e3 * run->grip.slip, 1e3 * o.max_slip);
-  } else if (run->grip.tilt_deg > o.max_hand_tilt_deg) {
-    run->status = RelocationStatus::kGraspSlipped;
-    run->detail = Format("the object turned %.1f deg in the hand (at most %.1f)", run->grip.tilt_deg, o.max_hand_tilt_deg);
-  }
-}
-
-// Contacts decide: nobody else moved, no unplanned contact, lifted, placed upright.
-void JudgeEnd(sim::World& phys, const MovePlan& plan, const std::map<std::string, std::array<double, 3>>& start_pos,
-              double top, const RelocationOptions& o, PhysicsRun* run) {
-  if (run->ok() || run->status == RelocationStatus::kCollision) {
-    phys.Step(250);  // let whatever was touched come to rest
-    std::string detail;
-    const RelocationStatus verdict =
-        JudgeOutcome(phys, plan.object, start_pos, top, plan.destination, o, &detail, &run->margins);
-    if (verdict == RelocationStatus::kDisturbedOthers || (run->ok() && verdict != RelocationStatus::kFeasible)) {
-      run->status = verdict;
-      run->detail = detail + (run->detail.empty() ? "" : " (" + run->detail + ")");
-    }
-  }
-  run->grip.placed_tilt_deg = phys.BodyTilt(phys.BodyId(plan.object)) * 180.0 / M_PI;
-}
-
-}  // namespace
 
 PhysicsRun ExecuteInPhysics(const scene::SceneSpec& scene, const RelocationOptions& o, sim::World& world,
                             sim::ArmKinematics& kin, const std::vector<sim::ObstacleShape>& all,
