@@ -14,6 +14,7 @@
 #include <nlohmann/json.hpp>
 
 #include "api/internal.h"
+#include "api/plan_support.h"
 #include "api/plan.h"
 #include "api/problem.h"
 #include "api/util.h"
@@ -151,10 +152,12 @@ std::vector<taskplan::Question> QuestionsAsked(const Scene& scene, const Fidelit
   production.oracle_threads = options.oracle_threads;
   production.adjudicate_band = options.adjudicate_band;
   production.reference_step = options.reference_step;
-  if (!options.quiet) {
-    std::fprintf(stderr, "fidelity: the %s at the scene's physics (%s)\n", options.plan ? "plan" : "lazy analysis",
-                 StepText(scene.spec().physics.timestep).c_str());
-  }
+  production.progress = options.progress;  // the analysis's own events too, when heard
+  Progress p;
+  p.stage = "fidelity";
+  p.text = Format("fidelity: the %s at the scene's physics (%s)", options.plan ? "plan" : "lazy analysis",
+                  StepText(scene.spec().physics.timestep).c_str());
+  Tell(options.progress, options.quiet, p);
   if (options.plan) {
     Plan(Problem::OfScene(scene), production);
   } else {
@@ -247,12 +250,16 @@ FidelityResult StudyFidelity(const Scene& scene, const FidelityOptions& options)
     if (k == 0) oracle.LoadCache(cache.path());  // production: the answers the analysis computed
     answers.push_back(Ask(&oracle, questions));
     r.rungs.push_back(RungOf(ladder[k], answers.back(), rung_clock.Seconds()));
-    if (!options.quiet) {
-      std::fprintf(stderr, "fidelity: rung %zu/%zu, step %s%s: %zu questions, %d feasible, %.1f s (%.1f s in all)\n",
-                   k + 1, ladder.size(), StepText(ladder[k].timestep).c_str(),
-                   k + 1 == ladder.size() ? " (reference)" : "", questions.size(), r.rungs.back().feasible,
-                   r.rungs.back().seconds, clock.Seconds());
-    }
+    Progress p;
+    p.stage = "fidelity";
+    p.round = static_cast<int>(k + 1);
+    p.oracle_calls = static_cast<int>(questions.size());
+    p.done = k + 1 == ladder.size();
+    p.seconds = clock.Seconds();
+    p.text = Format("fidelity: rung %zu/%zu, step %s%s: %zu questions, %d feasible, %.1f s (%.1f s in all)", k + 1,
+                    ladder.size(), StepText(ladder[k].timestep).c_str(), k + 1 == ladder.size() ? " (reference)" : "",
+                    questions.size(), r.rungs.back().feasible, r.rungs.back().seconds, p.seconds);
+    Tell(options.progress, options.quiet, p);
   }
   JudgeAlongTheLadder(questions, answers, ladder.size() - 1, &r);
   return r;

@@ -122,6 +122,7 @@ struct RenderOptions {
   int threads = 2;         // one draws the frames, the others (at least one) encode them
   std::string cache;       // an oracle cache (plan --cache) whose motion records are drawn
   bool quiet = false;      // no progress on stderr
+  ProgressFn progress;     // hears the drawing's end (its line then not printed)
 
   template <class V>
   static void Fields(V& v) {
@@ -146,6 +147,7 @@ struct FidelityOptions {
   double adjudicate_band = 0.15;   // the production rung's (PlanOptions::adjudicate_band)
   double reference_step = 0.0005;  // s
   bool quiet = false;        // no progress on stderr
+  ProgressFn progress;       // hears the rungs and the analysis under them (the lines not printed)
 
   template <class V>
   static void Fields(V& v) {

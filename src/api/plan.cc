@@ -90,14 +90,16 @@ void Finish(const Problem& problem, taskplan::FeasibilityOracle* oracle, PlanRes
   }
 }
 
-// Draws the questions a search asked into options.tree.
-void DrawSearch(const PlanOptions& o, const taskplan::FeasibilityOracle& oracle, const Sequence& plan,
-                const std::string& title) {
-  if (o.tree.empty()) return;
+// The questions a search asked as Graphviz DOT (options.tree_depth levels), also drawn into
+// options.tree when set.
+std::string DrawSearch(const PlanOptions& o, const taskplan::FeasibilityOracle& oracle, const Sequence& plan,
+                       const std::string& title) {
   taskplan::TreeDrawing d;
   d.max_depth = o.tree_depth;
   d.title = title;
-  WriteTreePicture(taskplan::SearchDot(oracle.Answered(), plan, oracle.Target(), d), o.tree);
+  const std::string dot = taskplan::SearchDot(oracle.Answered(), plan, oracle.Target(), d);
+  if (!o.tree.empty()) WriteTreePicture(dot, o.tree);
+  return dot;
 }
 
 // What a search's result says, into a plan's.
@@ -120,10 +122,10 @@ void TakeSearch(const taskplan::SearchResult& s, const PlanOptions& o, PlanResul
 PlanResult PlanBySearch(const Problem& problem, const PlanOptions& o, taskplan::FeasibilityOracle* oracle) {
   const Stopwatch clock;
   const taskplan::SearchResult s = Certified(oracle, o, true, o.count_optimal);
-  DrawSearch(o, *oracle, s.sequence,
-             "blocker-guided search on " + problem.source() + ": " + std::to_string(s.oracle_calls) +
-                 " questions; the plan in green, refusals in red");
   PlanResult r;
+  r.tree_dot = DrawSearch(o, *oracle, s.sequence,
+                          "blocker-guided search on " + problem.source() + ": " + std::to_string(s.oracle_calls) +
+                              " questions; the plan in green, refusals in red");
   r.seconds = clock.Seconds();
   r.limited = CallLimitPassed();
   CheckWithoutCache(problem, o, s.sequence);
@@ -205,15 +207,14 @@ PlanResult PlanByTraining(const Problem& problem, const PlanOptions& o, taskplan
   if (o.lazy && problem.scene() != nullptr && !o.no_physics) return TrainLazily(problem, o, oracle, options, show);
   taskplan::QTree tree(oracle, options);
   const taskplan::TrainingResult t = tree.Train(show);
-  if (!o.tree.empty()) {
-    taskplan::TreeDrawing d;
-    d.max_depth = o.tree_depth;
-    d.title = "Q-Tree of " + o.policy + " (seed " + std::to_string(o.seed) + ") on " + problem.source() + ": " +
-              std::to_string(t.tree_nodes) + " nodes after " + std::to_string(t.episodes) +
-              " episodes; Eq. 19's branch in green, refused edges in red";
-    WriteTreePicture(taskplan::QTreeDot(tree, oracle, d), o.tree);
-  }
+  taskplan::TreeDrawing d;
+  d.max_depth = o.tree_depth;
+  d.title = "Q-Tree of " + o.policy + " (seed " + std::to_string(o.seed) + ") on " + problem.source() + ": " +
+            std::to_string(t.tree_nodes) + " nodes after " + std::to_string(t.episodes) +
+            " episodes; Eq. 19's branch in green, refused edges in red";
   PlanResult r;
+  r.tree_dot = taskplan::QTreeDot(tree, oracle, d);
+  if (!o.tree.empty()) WriteTreePicture(r.tree_dot, o.tree);
   r.seconds = clock.Seconds();
   r.limited = CallLimitPassed();  // a partial result: the tree as the limit left it
   // the certified optimum, for 1st* and the optimality flag: on the same oracle after training,
@@ -311,10 +312,10 @@ PlanResult PlanLazily(const Problem& problem, const PlanOptions& o, taskplan::Fe
   const taskplan::LazyResult l = taskplan::LazySearch(kinematic.get(), physics, lazy, [&](const taskplan::SearchProgress& s) {
     Tell(o, SearchRound(s, clock.Seconds(), "kinematic calls"));
   });
-  DrawSearch(o, *kinematic, l.sequence,
-             "lazy search on " + problem.source() + ": " + std::to_string(l.search.oracle_calls) +
-                 " kinematic questions, the plan (green) verified in physics; refusals in red");
   PlanResult r;
+  r.tree_dot = DrawSearch(o, *kinematic, l.sequence,
+                          "lazy search on " + problem.source() + ": " + std::to_string(l.search.oracle_calls) +
+                              " kinematic questions, the plan (green) verified in physics; refusals in red");
   r.seconds = clock.Seconds();
   r.limited = CallLimitPassed();
   if (!o.cache.empty()) physics->SaveCache(o.cache);

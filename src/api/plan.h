@@ -86,6 +86,9 @@ struct PlanResult {
   std::vector<PlanStep> steps;     // on a scene, when found: the objects after each step
   double seconds = 0.0;            // wall time of the search or the training
   bool limited = false;            // cut by the time limit: partial
+  // the search's questions (or the learned Q-Tree) as Graphviz DOT, tree_depth levels: what
+  // --tree draws (not in the JSON)
+  std::string tree_dot;
 
   // The JSON of `qtree plan --json`.
   std::string ToJson() const;

@@ -13,13 +13,15 @@ namespace qtree::api {
 
 using nlohmann::ordered_json;
 
-void Tell(const PlanOptions& options, const Progress& event) {
-  if (options.progress) {
-    options.progress(event);
-  } else if (!options.quiet) {
+void Tell(const ProgressFn& progress, bool quiet, const Progress& event) {
+  if (progress) {
+    progress(event);
+  } else if (!quiet) {
     std::fprintf(stderr, "%s\n", event.text.c_str());
   }
 }
+
+void Tell(const PlanOptions& options, const Progress& event) { Tell(options.progress, options.quiet, event); }
 
 void Tell(const PlanOptions& options, const std::string& stage, const std::string& text) {
   Progress p;

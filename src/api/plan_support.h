@@ -23,8 +23,9 @@ namespace qtree::api {
 // The exhaustive search's default bound on feasible sequences.
 inline constexpr int64_t kUnbounded = 10000000;
 
-// Sends a progress event: to options.progress when set, else its text to stderr unless
-// options.quiet.
+// Sends a progress event: to `progress` when set, else its text to stderr unless `quiet`.
+void Tell(const ProgressFn& progress, bool quiet, const Progress& event);
+// The same with options.progress and options.quiet.
 void Tell(const PlanOptions& options, const Progress& event);
 // The same for a line that carries no figures.
 void Tell(const PlanOptions& options, const std::string& stage, const std::string& text);

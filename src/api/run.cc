@@ -67,6 +67,7 @@ RunResult Run(const Scene& scene, const RunOptions& options) {
   ro.width = 480;
   ro.height = 360;
   ro.quiet = options.quiet;
+  ro.progress = options.progress;
   if (!FindProgram("ffmpeg").empty()) ro.video = (fs::path(r.out_dir) / "plan.mp4").string();
   r.render = RenderSteps(scene, r.plan.sequence, r.plan.steps, plan_path, r.out_dir, ro, &oracle);
   WriteText((fs::path(r.out_dir) / "plan_result.json").string(), r.plan.ToJson() + "\n");

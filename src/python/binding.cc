@@ -110,6 +110,8 @@ void BindOptions(py::module_& m) {
   py::class_<api::RenderOptions> render_options(m, "RenderOptions", "options of render");
   render_options.def(py::init<>());
   BindFields<api::RenderOptions>(render_options);
+  render_options.def_readwrite("progress", &api::RenderOptions::progress,
+                               "a callable hearing the drawing's progress (a qtree.Progress); None: none");
   py::class_<api::RelocateOptions> relocate_options(m, "RelocateOptions", "options of relocate");
   relocate_options.def(py::init<>());
   BindFields<api::RelocateOptions>(relocate_options);

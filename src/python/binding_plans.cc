@@ -50,6 +50,7 @@ void BindPlans(py::module_& m) {
       .def_readonly("final_epsilon", &api::PlanResult::final_epsilon)
       .def_readonly("optimum", &api::PlanResult::optimum)
       .def_readonly("steps", &api::PlanResult::steps)
+      .def_readonly("tree_dot", &api::PlanResult::tree_dot, "the search's questions (or the Q-Tree) as Graphviz DOT")
       .def_readonly("seconds", &api::PlanResult::seconds);
   BindPrinting<api::PlanResult>(plan);
   m.def("plan", &api::Plan, py::arg("problem"), py::arg("options"), "plans on the problem",

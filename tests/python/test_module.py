@@ -83,6 +83,22 @@ def test_progress_hears_a_trainings_episodes_and_a_bar_draws_them():
         qtree.plan(qtree.load_synthetic(PAPER_N5), progress=3)
 
 
+def test_in_a_notebook_a_plan_shows_its_search_as_svg_and_an_answer_its_verdict():
+    plan = qtree.plan(qtree.load_synthetic(PAPER_N5), policy="search")
+    assert plan.tree_dot.startswith("digraph") and "T" in plan.tree_dot
+    html = plan._repr_html_()
+    assert "<svg" in html and "</svg>" in html  # Graphviz laid the search out
+    assert " &rarr; ".join(plan.sequence) in html and "proven optimal" in html
+    trained = qtree.plan(qtree.load_synthetic(PAPER_N5), policy="heg", seed=2)
+    assert "<svg" in trained._repr_html_()  # the learned Q-Tree
+    answer = qtree.Scene.load(FREE).relocate("target", after=[], no_physics=True)
+    assert not answer.feasible
+    shown = answer._repr_html_()
+    assert "refused" in shown and all(" + ".join(b) in shown for b in answer.blockers)
+    analysis = qtree.analyze(qtree.load_synthetic(PAPER_N5))
+    assert " &rarr; ".join(analysis.optimal) in analysis._repr_html_()
+
+
 def test_an_error_in_progress_reaches_the_caller():
     def fail(event):
         raise RuntimeError("progress refused")

@@ -150,6 +150,78 @@ def _quiet(options):
     return {"quiet": True, **options}
 
 
+def _html(text):
+    return (str(text).replace("&", "&amp;").replace("<", "&lt;").replace(">", "&gt;"))
+
+
+def _svg_of_dot(dot):
+    """The DOT text laid out by Graphviz as inline SVG, or the text itself when dot is missing."""
+    import shutil
+    import subprocess
+    if not dot:
+        return ""
+    exe = shutil.which("dot")
+    if exe is not None:
+        out = subprocess.run([exe, "-Tsvg"], input=dot, capture_output=True, text=True)
+        if out.returncode == 0 and "<svg" in out.stdout:
+            return out.stdout[out.stdout.index("<svg"):]
+    return "<pre>" + _html(dot) + "</pre>"
+
+
+def _plan_html(plan):
+    """A plan in a notebook: its sequence, its certificate, the search as its SVG."""
+    c = plan.certificate
+    proof = f"proven optimal ({_html(c.method)})" if plan.found and c.proven else "not proven"
+    if c.assumptions:
+        proof += ", assuming " + _html(", ".join(c.assumptions))
+    rows = [("sequence", " &rarr; ".join(_html(n) for n in plan.sequence) or "(none)"),
+            ("found", str(plan.found)), ("certificate", proof),
+            ("lower bound", str(c.lower_bound)), ("oracle calls", str(plan.oracle_calls))]
+    table = "".join(f"<tr><th style='text-align:left'>{k}</th><td>{v}</td></tr>" for k, v in rows)
+    return f"<div><table>{table}</table>{_svg_of_dot(plan.tree_dot)}</div>"
+
+
+def _answer_html(answer):
+    """A relocation answer in a notebook: the verdict, why, the blockers, the margins."""
+    head = f"<b>{_html(answer.object)}</b> after {_html(', '.join(answer.after) or 'nothing')}: "
+    head += "feasible" if answer.feasible else f"refused ({_html(answer.reason)}: {_html(answer.detail)})"
+    blockers = "".join(f"<li>blocked until {_html(' + '.join(b))}</li>" for b in answer.blockers)
+    margins = "".join(f"<tr><td>{_html(n)}</td><td>{m.value:g}</td><td>{'&ge;' if m.at_least else ''}{m.limit:g}</td></tr>"
+                      for n, m in answer.margins.items())
+    if margins:
+        margins = "<table><tr><th>margin</th><th>value</th><th>limit</th></tr>" + margins + "</table>"
+    return f"<div><p>{head}</p><ul>{blockers}</ul>{margins}</div>"
+
+
+def _analysis_html(analysis):
+    """An analysis in a notebook: the optimum and the counts of Eq. 7."""
+    rows = [("optimum", " &rarr; ".join(_html(n) for n in analysis.optimal) or "(none)"),
+            ("level", str(analysis.optimal_level)), ("optimal sequences (xi*)", str(analysis.optimal_sequences)),
+            ("feasible sequences (xi)", str(analysis.feasible_sequences)), ("xi_t", f"{analysis.xi_t:g}"),
+            ("method", _html(analysis.method)), ("oracle", _html(analysis.oracle))]
+    table = "".join(f"<tr><th style='text-align:left'>{k}</th><td>{v}</td></tr>" for k, v in rows)
+    return f"<div><table>{table}</table></div>"
+
+
+def _keyframes_html(result):
+    """A drawing in a notebook: its keyframes sheet, inline."""
+    import base64
+    folder = getattr(result, "out_dir", "") or getattr(getattr(result, "render", None), "out_dir", "")
+    path = os.path.join(folder, "keyframes.png")
+    if not folder or not os.path.exists(path):
+        return f"<p>{_html(str(result))}</p>"
+    with open(path, "rb") as f:
+        data = base64.b64encode(f.read()).decode("ascii")
+    return f"<div><p>{_html(folder)}</p><img src='data:image/png;base64,{data}' alt='keyframes'></div>"
+
+
+PlanResult._repr_html_ = _plan_html
+RelocationAnswer._repr_html_ = _answer_html
+AnalysisResult._repr_html_ = _analysis_html
+RenderResult._repr_html_ = _keyframes_html
+RunResult._repr_html_ = lambda r: _keyframes_html(r) if r.plan.found else _plan_html(r.plan)
+
+
 class ProgressBar:
     """Shows a long call's progress on one line of a stream (stderr by default), rewritten in
     place: the stage, its figures and the elapsed time. ``qtree.plan(scene, progress=True)``
@@ -219,9 +291,10 @@ def check(scene):
     return scene.check()
 
 
-def render(scene, plan, out, **options):
-    """Draws a plan (a PlanResult made on this scene, or a plan file) into the folder `out`."""
-    o = _options(RenderOptions, _quiet(options), "render")
+def render(scene, plan, out, progress=None, **options):
+    """Draws a plan (a PlanResult made on this scene, or a plan file) into the folder `out`;
+    ``progress`` as for plan."""
+    o = _with_progress(_options(RenderOptions, _quiet(options), "render"), progress)
     if isinstance(plan, PlanResult):
         return _qtree.render_plan(scene._native, plan, os.fspath(out), o)
     return _qtree.render_file(scene._native, os.fspath(plan), os.fspath(out), o)
