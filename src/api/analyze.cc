@@ -7,6 +7,7 @@
 #include <memory>
 
 #include "api/internal.h"
+#include "api/analyze.h"
 #include "api/plan.h"
 #include "api/plan_support.h"
 #include "api/util.h"

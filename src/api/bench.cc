@@ -3,6 +3,7 @@
 #include <filesystem>
 #include <memory>
 
+#include "api/bench.h"
 #include "api/plan.h"
 #include "api/plan_support.h"
 #include "api/util.h"

@@ -3,6 +3,7 @@
 
 #include <memory>
 
+#include "api/analyze.h"
 #include "api/plan.h"
 #include "api/plan_support.h"
 #include "api/util.h"

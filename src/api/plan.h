@@ -1,5 +1,5 @@
-// Planning on a problem: a plan by any policy with its certificate, the exhaustive analysis,
-// benches of repeated trainings, synthetic problems.
+// Planning on a problem: a plan by any policy with its certificate (the analysis is in
+// analyze.h, benches and synthetic problems in bench.h).
 #pragma once
 
 #include <nlohmann/json.hpp>
@@ -14,7 +14,6 @@
 #include "api/options.h"
 #include "api/problem.h"
 #include "api/relocate.h"
-#include "taskplan/bench.h"
 #include "taskplan/blocker_search.h"
 #include "taskplan/explain.h"
 
@@ -102,99 +101,5 @@ struct PlanResult {
 // saves options.cache; progress to options.progress, else on stderr unless options.quiet.
 // Throws InputError on bad options, Interrupted on Ctrl-C (the cache kept).
 PlanResult Plan(const Problem& problem, const PlanOptions& options);
-
-// The exhaustive analysis: the optimum, how many sequences are optimal (xi*) and feasible (xi)
-// of xi_t (Eq. 7), by sets on a set-dependent oracle, else by enumeration.
-struct AnalysisResult {
-  std::string source;
-  size_t obstacles = 0;
-  std::string method;                // "sets" or "enumeration"
-  std::string oracle;                // what the counts rest on: physics, kinematic, synthetic, custom
-  std::optional<bool> solvable;      // none: cut short before any sequence reached the target
-  Sequence optimal;                  // a shortest feasible sequence, target last
-  int optimal_level = 0;
-  std::optional<long double> optimal_sequences;  // xi* (none: out of reach)
-  std::optional<long double> feasible_sequences; // xi (none: out of reach)
-  double xi_t = 0.0;
-  std::optional<long double> oracle_calls;       // none: out of reach
-  bool truncated = false;
-  std::string count_out_of_reach;    // sets: why the count is out of reach
-  std::optional<Certificate> certificate;  // sets: the certified search's
-  // enumeration: answers that broke monotonicity (refused after a prefix extending one where
-  // it was feasible), and the first few
-  std::optional<int64_t> monotonicity_violations;
-  std::vector<std::string> violation_examples;
-  std::string stopped;               // the limit that cut it, or ""
-  bool limited = false;
-  // with physics: "lazy" (physics asked only what the kinematic layer allows, its refusals
-  // taken as physics's, assuming the relaxation) or "physics" (every question asked of physics)
-  std::string proof;
-  int physics_questions = 0;         // lazy: questions asked of physics
-  int kinematic_refusals = 0;        // lazy: questions the kinematic layer refused
-  int kinematic_unreached = 0;       // lazy: of physics's, behind a prefix the kinematic layer refused
-  // with physics: per quantity, the feasible move that came closest to its limit
-  std::vector<MarginFigure> worst_margins;
-  int adjudicated = 0;               // with physics: moves judged again at the reference fidelity
-
-  std::string ToJson() const;  // `qtree analyze --json`
-  std::string ToText() const;  // `qtree analyze`
-  Outcome outcome() const;
-
- private:
-  // A count over xi_t as JSON (null when out of reach).
-  nlohmann::ordered_json RatioJson(const std::optional<long double>& count) const;
-};
-
-AnalysisResult Analyze(const Problem& problem, const PlanOptions& options);
-
-// The two layers of a scene asked the same questions (`scene analyze --compare`): the lazy
-// proof assumes physics refuses every move the kinematic layer refuses.
-struct LayerComparison {
-  std::string source;
-  int questions = 0;          // the kinematic layer's exhaustive analysis asked these
-  int compared = 0;           // also asked of physics (their prefix executed in physics)
-  int prefix_unreached = 0;   // physics refused a step of their prefix
-  int agree = 0;
-  struct Case {
-    Sequence prefix;
-    std::string object, kinematic_reason, physics_reason;
-  };
-  std::vector<Case> kinematic_yes_physics_no;  // expected, harmless to the proof
-  std::vector<Case> kinematic_no_physics_yes;  // breaks the lazy proof's assumption
-  bool truncated = false;
-
-  std::string ToJson() const;
-  std::string ToText() const;
-  // The relaxation holds on every question compared.
-  bool relaxation_holds() const { return kinematic_no_physics_yes.empty(); }
-};
-
-LayerComparison CompareLayers(const Scene& scene, const PlanOptions& options);
-
-// A bench: every run, the per-policy summary and its table.
-struct BenchResult {
-  std::vector<taskplan::BenchRun> runs;  // the finished ones
-  size_t planned = 0;                    // runs asked for
-  std::vector<taskplan::PolicySummary> summary;
-  int optimal_level = 0;                 // of the certified optimum
-  bool optimum_proven = false;
-  double seconds = 0.0;
-  std::map<std::string, std::array<double, 3>> published;  // the paper's figures, when a paper fit
-
-  std::string Table() const;  // the paper's table, as `qtree bench` prints it
-  std::string Csv() const;    // every run
-  bool limited() const { return runs.size() < planned; }
-};
-
-// Trains options.runs times per policy (seeds 1..runs); writes options.csv and options.plot.
-BenchResult Bench(const Problem& problem, const BenchOptions& options);
-
-// A random synthetic problem whose unique optimum has `level` relocations; its YAML text.
-struct SyntheticText {
-  std::string yaml;
-  Sequence optimum;
-  int tries = 0;
-};
-SyntheticText GenerateSynthetic(int objects, int level, uint64_t seed);
 
 }  // namespace qtree::api

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "api/options.h"
+#include "api/analyze.h"
 #include "api/plan.h"
 #include "api/problem.h"
 #include "api/util.h"

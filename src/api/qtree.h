@@ -23,6 +23,8 @@
 #include <string>
 #include <vector>
 
+#include "api/analyze.h"
+#include "api/bench.h"
 #include "api/fidelity.h"
 #include "api/options.h"
 #include "api/plan.h"
@@ -69,7 +71,7 @@ RelocationAnswer Relocate(const Scene& scene, const std::string& object, const s
 // Problem::OfScene(scene), Problem::LoadSynthetic(path), Problem::OfOracle(oracle): what a plan
 // is made on; the problem owns the scene and shares the oracle.
 
-// ---- Plans, analyses, benches (api/plan.h) -------------------------------------------------
+// ---- Plans, analyses, benches (api/plan.h, api/analyze.h, api/bench.h) ---------------------
 
 // A plan by options.policy with its certificate; loads and saves options.cache. Throws
 // InputError for bad options or a stale cache, Interrupted on Ctrl-C (the cache kept).

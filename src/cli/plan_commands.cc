@@ -5,6 +5,8 @@
 #include <iostream>
 #include <memory>
 
+#include "api/analyze.h"
+#include "api/bench.h"
 #include "api/fidelity.h"
 #include "api/plan.h"
 #include "api/util.h"

@@ -369,24 +369,8 @@ std::optional<Refusal> PhysicalStages::Execute(const GraspCandidate& g, const Ch
   plan.destination = d;
   plan.approach = &approach;
   plan.transfer = &transfer;
-  PhysicsRun run = ExecuteInPhysics(scene_, options_, world_, kin_, all_, plan);
+  PhysicsRun run = ExecuteAdjudicated(scene_, options_, world_, kin_, all_, plan, *before_);
   simulated_ += run.simulated;
-  if (options_.adjudicate_band > 0.0 && run.margins.WithinBand(options_.adjudicate_band)) {
-    // the verdict came close to a limit, where the step may decide it: the move again from
-    // where it started, at the reference fidelity, whose verdict is the answer
-    world_.SetWeld(object_.name, false);
-    world_.Restore(*before_);
-    scene::SceneSpec reference = scene_;
-    reference.physics = scene_.physics.AtReference(options_.reference_timestep);
-    const std::string first = run.ok() ? "held" : StatusName(run.status);
-    run = ExecuteInPhysics(reference, options_, world_, kin_, all_, plan, true);
-    simulated_ += run.simulated;
-    run.margins.adjudicated = true;
-    if (!run.ok()) {
-      run.detail += Format(" (judged again at a %g ms step: %s at the scene's)", 1e3 * options_.reference_timestep,
-                           first.c_str());
-    }
-  }
   margins_ = run.margins;
   if (run.ok()) {
     *trajectory = std::move(run.trajectory);

@@ -190,6 +190,27 @@ void RunMove(sim::World& world, control::Stpik& loop, const sim::ArmVector& home
 
 }  // namespace
 
+PhysicsRun ExecuteAdjudicated(const scene::SceneSpec& scene, const RelocationOptions& o, sim::World& world,
+                              sim::ArmKinematics& kin, const std::vector<sim::ObstacleShape>& all,
+                              const MovePlan& plan, const sim::Snapshot& before) {
+  PhysicsRun run = ExecuteInPhysics(scene, o, world, kin, all, plan);
+  if (!(o.adjudicate_band > 0.0 && run.margins.WithinBand(o.adjudicate_band))) return run;
+  // the move again from where it started, at the reference fidelity
+  world.SetWeld(plan.object, false);
+  world.Restore(before);
+  scene::SceneSpec reference = scene;
+  reference.physics = scene.physics.AtReference(o.reference_timestep);
+  const std::string first = run.ok() ? "held" : StatusName(run.status);
+  const double simulated = run.simulated;
+  run = ExecuteInPhysics(reference, o, world, kin, all, plan, true);
+  run.simulated += simulated;
+  run.margins.adjudicated = true;
+  if (!run.ok()) {
+    run.detail += Format(" (judged again at a %g ms step: %s at the scene's)", 1e3 * o.reference_timestep, first.c_str());
+  }
+  return run;
+}
+
 // The obstacles without the named ones.
 std::vector<sim::ObstacleShape> Without(const std::vector<sim::ObstacleShape>& all,
                                         const std::set<std::string>& names) {

@@ -49,6 +49,14 @@ PhysicsRun ExecuteInPhysics(const scene::SceneSpec& scene, const RelocationOptio
                             sim::ArmKinematics& kin, const std::vector<sim::ObstacleShape>& all,
                             const MovePlan& plan, bool own_world = false);
 
+// ExecuteInPhysics; where its verdict came within options.adjudicate_band of a limit (where the
+// step may decide it), the move again from `before` at the reference fidelity
+// (options.reference_timestep), whose verdict is the answer (margins.adjudicated, and said in
+// the detail of a refusal). `simulated` counts both runs.
+PhysicsRun ExecuteAdjudicated(const scene::SceneSpec& scene, const RelocationOptions& options, sim::World& world,
+                              sim::ArmKinematics& kin, const std::vector<sim::ObstacleShape>& all,
+                              const MovePlan& plan, const sim::Snapshot& before);
+
 // The controller's options with the path tolerances widened to the lag that the published joint
 // speeds cause in free space (clearance and joint limits are tasks, not tolerances; the end of
 // every path stays strict): the check and the closed loop share them.

@@ -6,6 +6,8 @@
 
 #include <memory>
 
+#include "api/analyze.h"
+#include "api/bench.h"
 #include "common/error.h"
 #include "test_util.h"
 

@@ -9,6 +9,7 @@
 #include <filesystem>
 #include <map>
 
+#include "api/bench.h"
 #include "api/internal.h"
 #include "api/plan.h"
 #include "common/files.h"
