@@ -50,6 +50,7 @@ add_library(qtree_common STATIC
   src/common/format.cc
   src/common/interrupt.cc
   src/common/json_position.cc
+  src/common/relocation_status.cc
   src/common/rng.cc
   src/common/yaml_reader.cc)
 target_link_libraries(qtree_common PUBLIC yaml-cpp)

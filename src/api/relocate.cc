@@ -44,14 +44,6 @@ Motion MotionOf(const motion::MotionRecord& r) {
 
 }  // namespace
 
-const char* StatusName(Status status) { return motion::StatusName(static_cast<motion::RelocationStatus>(status)); }
-const char* StageName(Stage stage) { return motion::StageName(static_cast<motion::Stage>(stage)); }
-
-static_assert(static_cast<int>(Status::kUnknownObject) == static_cast<int>(motion::RelocationStatus::kUnknownObject),
-              "api::Status mirrors motion::RelocationStatus");
-static_assert(static_cast<int>(Stage::kPhysics) == static_cast<int>(motion::Stage::kPhysics),
-              "api::Stage mirrors motion::Stage");
-
 std::vector<MarginFigure> MarginFiguresOf(const motion::Margins& margins) {
   std::vector<MarginFigure> out;
   auto visit = [&](const char* name, motion::Margin motion::Margins::*member, double factor) {
@@ -95,9 +87,9 @@ RelocationAnswer Relocate(const Scene& scene, const std::string& object, const s
   out.object = object;
   out.after = after;
   out.feasible = a.feasible;
-  out.status = static_cast<Status>(r.status);
+  out.status = r.status;
   out.reason = a.reason;
-  out.refused_at = static_cast<Stage>(r.refused_at);
+  out.refused_at = r.refused_at;
   out.detail = r.detail;
   out.blockers = a.blockers;
   out.destination = r.destination;
@@ -105,8 +97,12 @@ RelocationAnswer Relocate(const Scene& scene, const std::string& object, const s
   out.keep_ways = s.zone.keep_ways;
   out.physics = o.physics;
   if (r.grip.measured) {
-    out.grip = Grip{r.grip.weld, std::round(r.grip.slip * 1e4) / 10.0, std::round(r.grip.tilt_deg * 10.0) / 10.0,
-                    std::round(r.grip.placed_tilt_deg * 10.0) / 10.0};
+    Grip g;
+    g.weld = r.grip.weld;
+    g.slip_mm = std::round(r.grip.slip * 1e4) / 10.0;  // m to mm, to a tenth
+    g.tilt_in_hand_deg = std::round(r.grip.tilt_deg * 10.0) / 10.0;
+    g.placed_tilt_deg = std::round(r.grip.placed_tilt_deg * 10.0) / 10.0;
+    out.grip = g;
   }
   out.margins = MarginFiguresOf(r.margins);
   out.adjudicated = r.margins.adjudicated;
@@ -115,8 +111,12 @@ RelocationAnswer Relocate(const Scene& scene, const std::string& object, const s
     for (int i = 0; i < 7; ++i) row[i] = q[i];
     out.trajectory.push_back(row);
   }
-  out.timing = {r.timing.grasps, r.timing.planning, r.timing.check, r.timing.physics, r.timing.total,
-                r.timing.simulated};
+  out.timing.grasps = r.timing.grasps;
+  out.timing.planning = r.timing.planning;
+  out.timing.stpik_check = r.timing.check;
+  out.timing.physics = r.timing.physics;
+  out.timing.total = r.timing.total;
+  out.timing.simulated = r.timing.simulated;
   if (a.feasible && !r.record.empty()) out.motion = MotionOf(r.record);
   return out;
 }

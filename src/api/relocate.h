@@ -9,27 +9,18 @@
 #include <nlohmann/json.hpp>
 
 #include "api/options.h"
+#include "common/relocation_status.h"
 #include "api/scene.h"
 
 namespace qtree::api {
 
-// How a relocation ended (the JSON's "reason": StatusName).
-enum class Status {
-  kFeasible, kOccluded, kNoGrasp, kNoPath, kNoIk, kJointLimit, kSelfCollision, kCollision, kGraspFailed,
-  kGraspSlipped, kDisturbedOthers, kMisplaced, kUnstable, kNoPlace, kNoGraspWidth, kUnknownObject,
-};
-// "" for kFeasible, else "occluded", "no_grasp", ...
-const char* StatusName(Status status);
-
-// The stage of the motion layer that refused a relocation.
-enum class Stage {
-  kNone,      // not refused
-  kPlanning,  // grasp candidates, corridors and blockers, OMPL tool paths
-  kCheck,     // the STPIK check of the whole arm
-  kPhysics,   // execution in MuJoCo, judged by the contacts
-};
-// "none", "planning", "stpik_check", "physics".
-const char* StageName(Stage stage);
+// How a relocation ended (the JSON's "reason": StatusName: "" for kFeasible, else "occluded",
+// "no_grasp", ...) and the stage of the motion layer that refused it (StageName: "none",
+// "planning", "stpik_check", "physics"): the motion layer's own lists (common/relocation_status.h).
+using Status = qtree::RelocationStatus;
+using Stage = qtree::RelocationStage;
+using qtree::StageName;
+using qtree::StatusName;
 
 // How the hand held the object (physics only).
 struct Grip {

@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "common/relocation_status.h"
 #include "control/stpik.h"
 #include "motion/cartesian_planner.h"
 #include "motion/grasp.h"
@@ -144,37 +145,12 @@ struct RelocationOptions {
   }
 };
 
-// How a relocation attempt ended (its JSON name: StatusName).
-enum class RelocationStatus {
-  kFeasible,         // ""
-  kOccluded,         // "occluded": some approach is blocked by objects
-  kNoGrasp,          // "no_grasp": no side grasp can reach the object
-  kNoPath,           // "no_path": no collision-free tool path
-  kNoIk,             // "no_ik": the arm cannot follow the path (lost it, or never reached)
-  kJointLimit,       // "joint_limit"
-  kSelfCollision,    // "self_collision"
-  kCollision,        // "collision": the arm comes too close to, or touches, something else
-  kGraspFailed,      // "grasp_failed": fewer than two fingers on the object
-  kGraspSlipped,     // "grasp_slipped": the object left the hand, or was not lifted
-  kDisturbedOthers,  // "disturbed_others": another object moved
-  kMisplaced,        // "misplaced": off its place, or tilted there
-  kUnstable,         // "unstable": MuJoCo diverged
-  kNoPlace,          // "no_place": no free relocation slot
-  kNoGraspWidth,     // "no_grasp_width": no height of the object fits the hand's opening
-  kUnknownObject,    // "unknown_object"
-};
-// The name in JSON and messages ("" for kFeasible).
-const char* StatusName(RelocationStatus status);
-
-// The stage of a relocation attempt that refused it.
-enum class Stage {
-  kNone,      // not refused
-  kPlanning,  // grasp candidates, corridors and blockers, OMPL tool paths
-  kCheck,     // the STPIK check of the whole arm
-  kPhysics,   // execution in MuJoCo, judged by the contacts
-};
-// "none", "planning", "stpik_check", "physics".
-const char* StageName(Stage stage);
+// How a relocation attempt ended and the stage that refused it: one list, shared with the API
+// (common/relocation_status.h).
+using qtree::RelocationStatus;
+using Stage = qtree::RelocationStage;
+using qtree::StageName;
+using qtree::StatusName;
 
 // What the arm is doing in a recorded frame (its caption).
 enum class Phase { kApproach, kGrasp, kLift, kCarry, kPlace, kRetreat, kHome };

@@ -154,28 +154,6 @@ double Margin::Headroom() const {
   return at_least ? (value - limit) / limit : (limit - value) / limit;
 }
 
-const char* StatusName(RelocationStatus status) {
-  switch (status) {
-    case RelocationStatus::kFeasible: return "";
-    case RelocationStatus::kOccluded: return "occluded";
-    case RelocationStatus::kNoGrasp: return "no_grasp";
-    case RelocationStatus::kNoPath: return "no_path";
-    case RelocationStatus::kNoIk: return "no_ik";
-    case RelocationStatus::kJointLimit: return "joint_limit";
-    case RelocationStatus::kSelfCollision: return "self_collision";
-    case RelocationStatus::kCollision: return "collision";
-    case RelocationStatus::kGraspFailed: return "grasp_failed";
-    case RelocationStatus::kGraspSlipped: return "grasp_slipped";
-    case RelocationStatus::kDisturbedOthers: return "disturbed_others";
-    case RelocationStatus::kMisplaced: return "misplaced";
-    case RelocationStatus::kUnstable: return "unstable";
-    case RelocationStatus::kNoPlace: return "no_place";
-    case RelocationStatus::kNoGraspWidth: return "no_grasp_width";
-    case RelocationStatus::kUnknownObject: return "unknown_object";
-  }
-  return "?";
-}
-
 const char* PhaseName(Phase phase) {
   switch (phase) {
     case Phase::kApproach: return "approach";
@@ -185,16 +163,6 @@ const char* PhaseName(Phase phase) {
     case Phase::kPlace: return "place";
     case Phase::kRetreat: return "retreat";
     case Phase::kHome: return "home";
-  }
-  return "?";
-}
-
-const char* StageName(Stage stage) {
-  switch (stage) {
-    case Stage::kNone: return "none";
-    case Stage::kPlanning: return "planning";
-    case Stage::kCheck: return "stpik_check";
-    case Stage::kPhysics: return "physics";
   }
   return "?";
 }
