@@ -213,7 +213,9 @@ PlanResult PlanByTraining(const Problem& problem, const PlanOptions& o, taskplan
             std::to_string(t.tree_nodes) + " nodes after " + std::to_string(t.episodes) +
             " episodes; Eq. 19's branch in green, refused edges in red";
   PlanResult r;
-  r.tree_dot = taskplan::QTreeDot(tree, oracle, d);
+  // drawn when asked, or for the result when the call is within its limits (the drawing asks
+  // the oracle again for the refusals' reasons: past a limit that would stop the call)
+  if (!o.tree.empty() || !CallLimitPassed()) r.tree_dot = taskplan::QTreeDot(tree, oracle, d);
   if (!o.tree.empty()) WriteTreePicture(r.tree_dot, o.tree);
   r.seconds = clock.Seconds();
   r.limited = CallLimitPassed();  // a partial result: the tree as the limit left it
