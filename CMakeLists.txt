@@ -277,7 +277,7 @@ function(qtree_test name module)
     gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 TEST_FILTER "*Render*" PROPERTIES ${env} LABELS ${T_TIER}-render)
   endif()
 endfunction()
-qtree_test(common_tests qtree_common tests/common/json_position_test.cc)
+qtree_test(common_tests qtree_common tests/common/json_position_test.cc tests/common/yaml_reader_test.cc)
 qtree_test(mjcf_tests qtree_sim tests/mjcf/j2s7s300_test.cc)
 qtree_test(scene_tests qtree_scene tests/scene/scene_loader_test.cc tests/scene/scene_generator_test.cc
            tests/scene/mjcf_composer_test.cc)
