@@ -10,6 +10,7 @@ import subprocess
 import sys
 import textwrap
 import threading
+import time
 
 import pytest
 
@@ -101,6 +102,13 @@ def assert_unchanged(call, capfd):
     except (KeyboardInterrupt, RuntimeError, qtree.LimitReached):
         pass  # the ways out are part of what is checked
     after = process_state()
+    # a worker thread just joined may still be listed in /proc for a moment (the kernel wakes
+    # pthread_join before it has released the task): wait for it to go, a leaked one stays
+    for _ in range(100):
+        if after["tasks"] <= before["tasks"]:
+            break
+        time.sleep(0.01)
+        after = process_state()
     for key in before:
         assert after[key] == before[key], key
     assert hooks() == (ctypes.cast(_host_error, ctypes.c_void_p).value,
