@@ -119,66 +119,82 @@ struct JsonFieldWriter {
   }
 };
 
-void Check(bool ok, const char* message) {
-  if (!ok) throw InputError(message);
+// Throws OptionError naming `option` (a field) unless ok.
+void Check(bool ok, const char* option, const char* expected) {
+  if (!ok) throw OptionError(option, expected);
+}
+
+// The policy a name gives, as an option's error when it names none.
+taskplan::Policy PolicyOf(const char* option, const std::string& name) {
+  try {
+    return taskplan::ParsePolicy(name);
+  } catch (const InputError&) {
+    throw OptionError(option, "expected rnd, lrnd, hlrnd, heg, bheg or search, got '" + name.substr(0, 64) + "'");
+  }
+}
+
+void CheckFidelity(double adjudicate_band, double reference_step) {
+  Check(adjudicate_band >= 0.0 && adjudicate_band <= 1.0, "adjudicate_band", "expected 0 (off) to 1");
+  Check(reference_step >= 1e-5 && reference_step <= 0.01, "reference_step", "expected 1e-05 to 0.01 s");
 }
 
 }  // namespace
 
 void PlanOptions::Validate() const {
   taskplan::QTreeOptions o;
-  o.policy = taskplan::ParsePolicy(policy);
+  o.policy = PolicyOf("policy", policy);
+  Check(max_episodes >= 1, "max_episodes", "expected at least 1");
+  Check(beta >= 0.0, "beta", "expected a non-negative threshold");
+  Check(steady_episodes >= 1, "steady_episodes", "expected at least 1");
   o.seed = seed;
   o.max_episodes = max_episodes;
   o.beta = beta;
   o.steady_episodes = steady_episodes;
-  if (o.policy != taskplan::Policy::kSearch) o.Validate();
-  Check(steady_test == "nodes" || steady_test == "qbar", "--steady-test: expected nodes or qbar");
-  Check(rnd_reading == "frontier" || rnd_reading == "walk", "--rnd-reading: expected frontier or walk");
-  Check(update_order == "backward" || update_order == "forward", "--update-order: expected backward or forward");
+  if (o.policy != taskplan::Policy::kSearch) o.Validate();  // the paper's fixed figures (alpha, gamma, ...)
+  Check(steady_test == "nodes" || steady_test == "qbar", "steady_test", "expected nodes or qbar");
+  Check(rnd_reading == "frontier" || rnd_reading == "walk", "rnd_reading", "expected frontier or walk");
+  Check(update_order == "backward" || update_order == "forward", "update_order", "expected backward or forward");
   Check(analysis_batches == "auto" || analysis_batches == "level" || analysis_batches == "prefix" ||
             analysis_batches == "children",
-        "--analysis-batches: expected auto, level, children or prefix");
-  Check(tree_depth >= 1 && tree_depth <= 64, "--tree-depth: expected 1 to 64");
-  Check(!lazy || o.policy != taskplan::Policy::kSearch,
-        "--lazy: for the Q-Tree policies (the search proves lazily already: --proof)");
-  Check(proof == "lazy" || proof == "physics", "--proof: expected lazy or physics");
-  Check(oracle_threads >= 1 && oracle_threads <= 64, "--oracle-threads: expected 1 to 64");
-  Check(adjudicate_band >= 0.0 && adjudicate_band <= 1.0, "--adjudicate-band: expected 0 (off) to 1");
-  Check(reference_step >= 1e-5 && reference_step <= 0.01, "--reference-step: expected 1e-05 to 0.01 s");
-  Check(time_limit >= 0.0 && time_limit <= 1e7, "--time-limit: expected 0 (none) to 1e7 s");
-  Check(memory_limit == 0.0 || (memory_limit >= 1.0 && memory_limit <= 1e7),
-        "--memory-limit: expected 0 (none) or 1 to 1e7 MB");
-  Check(!count_optimal || o.policy == taskplan::Policy::kSearch, "--count-optimal: only with --policy search");
+        "analysis_batches", "expected auto, level, children or prefix");
+  Check(tree_depth >= 1 && tree_depth <= 64, "tree_depth", "expected 1 to 64");
+  Check(!lazy || o.policy != taskplan::Policy::kSearch, "lazy",
+        "for the Q-Tree policies (the search proves lazily already: proof)");
+  Check(proof == "lazy" || proof == "physics", "proof", "expected lazy or physics");
+  Check(oracle_threads >= 1 && oracle_threads <= 64, "oracle_threads", "expected 1 to 64");
+  CheckFidelity(adjudicate_band, reference_step);
+  Check(time_limit >= 0.0 && time_limit <= 1e7, "time_limit", "expected 0 (none) to 1e7 s");
+  Check(memory_limit == 0.0 || (memory_limit >= 1.0 && memory_limit <= 1e7), "memory_limit",
+        "expected 0 (none) or 1 to 1e7 MB");
+  Check(!count_optimal || o.policy == taskplan::Policy::kSearch, "count_optimal", "only with the search policy");
 }
 
 void BenchOptions::Validate() const {
   PlanOptions search = *this;
   search.count_optimal = false;
   search.Validate();
-  Check(runs >= 1 && runs <= 100000, "--runs: expected 1 to 100000");
-  Check(threads >= 0 && threads <= 256, "--threads: expected 0 (all cores) to 256");
-  Check(!policies.empty(), "--policies: expected at least one policy");
-  for (const std::string& p : policies) taskplan::ParsePolicy(p);
+  Check(runs >= 1 && runs <= 100000, "runs", "expected 1 to 100000");
+  Check(threads >= 0 && threads <= 256, "threads", "expected 0 (all cores) to 256");
+  Check(!policies.empty(), "policies", "expected at least one policy");
+  for (const std::string& p : policies) PolicyOf("policies", p);
 }
 
 void RenderOptions::Validate() const {
-  Check(fps >= 1 && fps <= 120, "--fps: expected 1 to 120");
-  Check(width >= 16 && height >= 16 && width <= 4096 && height <= 4096, "--width/--height: expected 16 to 4096 pixels");
-  Check(threads >= 1 && threads <= 16, "--threads: expected 1 to 16");
+  Check(fps >= 1 && fps <= 120, "fps", "expected 1 to 120");
+  Check(width >= 16 && width <= 4096, "width", "expected 16 to 4096 pixels");
+  Check(height >= 16 && height <= 4096, "height", "expected 16 to 4096 pixels");
+  Check(threads >= 1 && threads <= 16, "threads", "expected 1 to 16");
 }
 
 void FidelityOptions::Validate() const {
-  Check(finest >= 1e-5 && finest <= 0.01, "--finest: expected a step of 1e-05 to 0.01 s");
-  Check(oracle_threads >= 1 && oracle_threads <= 64, "--oracle-threads: expected 1 to 64");
-  Check(adjudicate_band >= 0.0 && adjudicate_band <= 1.0, "--adjudicate-band: expected 0 (off) to 1");
-  Check(reference_step >= 1e-5 && reference_step <= 0.01, "--reference-step: expected 1e-05 to 0.01 s");
+  Check(finest >= 1e-5 && finest <= 0.01, "finest", "expected a step of 1e-05 to 0.01 s");
+  Check(oracle_threads >= 1 && oracle_threads <= 64, "oracle_threads", "expected 1 to 64");
+  CheckFidelity(adjudicate_band, reference_step);
 }
 
 void RelocateOptions::Validate() const {
-  Check(record_fps >= 0 && record_fps <= 120, "record_fps: expected 0 to 120");
-  Check(adjudicate_band >= 0.0 && adjudicate_band <= 1.0, "--adjudicate-band: expected 0 (off) to 1");
-  Check(reference_step >= 1e-5 && reference_step <= 0.01, "--reference-step: expected 1e-05 to 0.01 s");
+  Check(record_fps >= 0 && record_fps <= 120, "record_fps", "expected 0 to 120");
+  CheckFidelity(adjudicate_band, reference_step);
 }
 
 template <class Options>
@@ -203,6 +219,13 @@ void ReadOptionsText(const std::string& text, const std::string& label, Options*
   problems.ThrowIfAny();
   try {
     read.Validate();
+  } catch (const OptionError& e) {
+    // named as the file names it, at its key when the file gave it
+    int line = -1, column = -1;
+    for (const auto& entry : root) {
+      if (entry.first.IsScalar() && entry.first.Scalar() == e.option()) MarkOf(entry.first, &line, &column);
+    }
+    throw InputError({InputProblem{label, line + 1, column + 1, e.option() + ": " + e.expected()}});
   } catch (const InputError& e) {
     throw InputError({InputProblem{label, 0, 0, e.what()}});
   }

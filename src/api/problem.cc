@@ -46,7 +46,7 @@ std::string Problem::source() const {
 }
 
 std::shared_ptr<taskplan::FeasibilityOracle> Problem::MakeOracle(const PlanOptions& options, double record_fps) const {
-  if (options.oracle_threads < 1 || options.oracle_threads > 64) throw InputError("--oracle-threads: expected 1 to 64");
+  if (options.oracle_threads < 1 || options.oracle_threads > 64) throw OptionError("oracle_threads", "expected 1 to 64");
   if (synthetic_) return std::make_shared<taskplan::SyntheticOracle>(*synthetic_);
   if (custom_) return custom_;
   motion::RelocationOptions o;

@@ -138,10 +138,9 @@ size_t WriteMjcf(const Scene& scene, const std::string& out) {
 void RenderScene(const Scene& scene, const std::string& out, const std::string& camera, int width, int height,
                  double settle) {
   scene::SceneSpec s = scene.spec();
-  if (width < 16 || height < 16 || width > 4096 || height > 4096) {
-    throw InputError("--width/--height: expected 16 to 4096 pixels");
-  }
-  if (!(settle >= 0.0 && settle <= 10.0)) throw InputError("--settle: expected 0 to 10 s");
+  if (width < 16 || width > 4096) throw OptionError("width", "expected 16 to 4096 pixels");
+  if (height < 16 || height > 4096) throw OptionError("height", "expected 16 to 4096 pixels");
+  if (!(settle >= 0.0 && settle <= 10.0)) throw OptionError("settle", "expected 0 to 10 s");
   s.render_width = std::max(s.render_width, width);
   s.render_height = std::max(s.render_height, height);
   sim::World world(s);

@@ -11,17 +11,11 @@
 #include <vector>
 
 #include "api/options.h"
+#include "common/error.h"
 
 namespace qtree::cli {
 
-// The flag of a field ("max_episodes": "--max-episodes").
-inline std::string FlagOf(const std::string& field) {
-  std::string flag = "--" + field;
-  for (char& c : flag) {
-    if (c == '_') c = '-';
-  }
-  return flag;
-}
+using qtree::FlagOf;  // the flag of a field ("max_episodes": "--max-episodes")
 
 // The flags of one command over an options struct it fills; fields in `skip` get none.
 template <class Options>

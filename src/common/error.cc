@@ -32,6 +32,17 @@ InputError::InputError(std::vector<InputProblem> problems)
 InputError::InputError(const std::string& message)
     : InputError(std::vector<InputProblem>{InputProblem{"", 0, 0, message}}) {}
 
+std::string FlagOf(const std::string& option) {
+  std::string flag = "--" + option;
+  for (char& c : flag) {
+    if (c == '_') c = '-';
+  }
+  return flag;
+}
+
+OptionError::OptionError(std::string option, std::string expected)
+    : InputError(FlagOf(option) + ": " + expected), option_(std::move(option)), expected_(std::move(expected)) {}
+
 void ProblemList::Add(int line0, int column0, const std::string& message) {
   const InputProblem p{file_, line0 + 1, column0 + 1, message};
   for (const InputProblem& q : problems_) {

@@ -31,6 +31,24 @@ class InputError : public std::runtime_error {
   std::vector<InputProblem> problems_;
 };
 
+// A bad value of a named option (a field of an options struct, api/options.h). what() names it
+// as the command line spells it ("--max-episodes: expected at least 1"); a caller that took it
+// another way names it its own way from option() and expected() (a Python keyword, a key of an
+// options file at its line).
+class OptionError : public InputError {
+ public:
+  OptionError(std::string option, std::string expected);
+
+  const std::string& option() const { return option_; }      // the field: "max_episodes"
+  const std::string& expected() const { return expected_; }  // "expected at least 1"
+
+ private:
+  std::string option_, expected_;
+};
+
+// The command-line flag of an option ("max_episodes": "--max-episodes").
+std::string FlagOf(const std::string& option);
+
 // Collects problems while a file is checked, then throws them all at once.
 class ProblemList {
  public:

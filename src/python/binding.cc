@@ -63,14 +63,22 @@ void BindErrors(py::module_& m) {
   static py::exception<InputError> scene_error(m, "SceneError", PyExc_ValueError);
   static py::exception<LimitReached> limit_error(m, "LimitReached", PyExc_TimeoutError);
   py::register_exception_translator([](std::exception_ptr p) {
-    try {
-      if (p) std::rethrow_exception(p);
-    } catch (const InputError& e) {
+    // a SceneError instance carrying its problems as (file, line, column, message)
+    auto raise = [](const std::string& message, const std::vector<InputProblem>& list) {
       py::list problems;
-      for (const InputProblem& q : e.problems()) problems.append(py::make_tuple(q.file, q.line, q.column, q.message));
-      py::object err = py::handle(scene_error.ptr())(e.what());  // an instance, with the problems
+      for (const InputProblem& q : list) problems.append(py::make_tuple(q.file, q.line, q.column, q.message));
+      py::object err = py::handle(scene_error.ptr())(message);
       err.attr("problems") = problems;
       PyErr_SetObject(scene_error.ptr(), err.ptr());
+    };
+    try {
+      if (p) std::rethrow_exception(p);
+    } catch (const OptionError& e) {
+      // named as Python spells it: the keyword argument
+      const std::string message = "keyword " + e.option() + ": " + e.expected();
+      raise(message, {InputProblem{"", 0, 0, message}});
+    } catch (const InputError& e) {
+      raise(e.what(), e.problems());
     } catch (const LimitReached& e) {
       limit_error(e.what());
     } catch (const Interrupted& e) {

@@ -3,6 +3,10 @@
 
 #include <gtest/gtest.h>
 
+#include <string>
+#include <utility>
+#include <vector>
+
 #include "common/error.h"
 
 namespace qtree::api {
@@ -45,17 +49,88 @@ TEST(Options, AnUnknownKeyAndAWrongTypeAreRefusedWithTheirLines) {
   EXPECT_EQ(o.seed, 1u);  // nothing taken from a refused file
 }
 
-TEST(Options, ValidateNamesTheBadField) {
-  PlanOptions o;
-  o.policy = "greedy";
-  EXPECT_THROW(o.Validate(), InputError);
-  o.policy = "heg";
-  o.count_optimal = true;
-  EXPECT_THROW(o.Validate(), InputError);
+// The option an error names, "" when Validate accepted the options.
+template <class Options>
+std::string BadOption(const Options& o) {
+  try {
+    o.Validate();
+  } catch (const OptionError& e) {
+    return e.option();
+  }
+  return "";
+}
+
+// Whether `name` is one of the struct's fields.
+template <class Options>
+bool IsField(const std::string& name) {
+  bool found = false;
+  auto visit = [&](const char* field, auto, const char*) { found = found || name == field; };
+  Options::Fields(visit);
+  return found;
+}
+
+TEST(Options, ValidateNamesTheBadFieldAsOneOfItsFields) {
+  const std::vector<std::pair<std::string, void (*)(PlanOptions&)>> plan = {
+      {"policy", [](PlanOptions& o) { o.policy = "greedy"; }},
+      {"max_episodes", [](PlanOptions& o) { o.policy = "heg", o.max_episodes = 0; }},
+      {"beta", [](PlanOptions& o) { o.beta = -1.0; }},
+      {"steady_episodes", [](PlanOptions& o) { o.steady_episodes = 0; }},
+      {"steady_test", [](PlanOptions& o) { o.steady_test = "x"; }},
+      {"rnd_reading", [](PlanOptions& o) { o.rnd_reading = "x"; }},
+      {"update_order", [](PlanOptions& o) { o.update_order = "x"; }},
+      {"analysis_batches", [](PlanOptions& o) { o.analysis_batches = "x"; }},
+      {"tree_depth", [](PlanOptions& o) { o.tree_depth = 0; }},
+      {"lazy", [](PlanOptions& o) { o.lazy = true; }},
+      {"proof", [](PlanOptions& o) { o.proof = "x"; }},
+      {"oracle_threads", [](PlanOptions& o) { o.oracle_threads = 65; }},
+      {"adjudicate_band", [](PlanOptions& o) { o.adjudicate_band = 2.0; }},
+      {"reference_step", [](PlanOptions& o) { o.reference_step = 1.0; }},
+      {"time_limit", [](PlanOptions& o) { o.time_limit = -1.0; }},
+      {"memory_limit", [](PlanOptions& o) { o.memory_limit = 0.5; }},
+      {"count_optimal", [](PlanOptions& o) { o.policy = "heg", o.count_optimal = true; }},
+  };
+  EXPECT_EQ(BadOption(PlanOptions()), "");
+  for (const auto& [name, spoil] : plan) {
+    PlanOptions o;
+    spoil(o);
+    EXPECT_EQ(BadOption(o), name);
+    EXPECT_TRUE(IsField<PlanOptions>(name)) << name;
+  }
+  BenchOptions b;
+  b.policies = {"heg", "nosuch"};
+  EXPECT_EQ(BadOption(b), "policies");
   RenderOptions r;
-  r.fps = 0;
-  EXPECT_THROW(r.Validate(), InputError);
-  EXPECT_THROW(ReadOptionsText("fps: 500\n", "r.yaml", &r), InputError);
+  r.height = 8;
+  EXPECT_EQ(BadOption(r), "height");
+  FidelityOptions f;
+  f.finest = 0.0;
+  EXPECT_EQ(BadOption(f), "finest");
+  RelocateOptions q;
+  q.record_fps = 500;
+  EXPECT_EQ(BadOption(q), "record_fps");
+  // the command line's spelling by default
+  PlanOptions o;
+  o.tree_depth = 0;
+  try {
+    o.Validate();
+    FAIL() << "expected OptionError";
+  } catch (const OptionError& e) {
+    EXPECT_STREQ(e.what(), "--tree-depth: expected 1 to 64");
+  }
+}
+
+TEST(Options, AFilesBadValueIsNamedAsItsKeyAtItsLine) {
+  RenderOptions r;
+  try {
+    ReadOptionsText("width: 320\n\nfps: 500\n", "r.yaml", &r);
+    FAIL() << "expected InputError";
+  } catch (const InputError& e) {
+    ASSERT_EQ(e.problems().size(), 1u);
+    EXPECT_EQ(e.problems()[0].file, "r.yaml");
+    EXPECT_EQ(e.problems()[0].line, 3);
+    EXPECT_EQ(e.problems()[0].message, "fps: expected 1 to 120");
+  }
+  EXPECT_EQ(r.width, RenderOptions().width);  // nothing taken from a refused file
 }
 
 }  // namespace

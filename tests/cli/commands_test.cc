@@ -510,6 +510,14 @@ TEST(Cli, AnOptionsFileGivesWhatItsFlagsWould) {
   EXPECT_EQ(refused.exit_code, 2);
   EXPECT_NE(refused.err.find(bad + ":2:1: unknown option 'sede'"), std::string::npos) << refused.err;
   EXPECT_TRUE(refused.out.empty());
+  // a bad value is named as the caller wrote it: the file's key at its line, or the flag
+  const std::string range = qtree::testing::WriteFile(dir + "/range.yaml", "policy: heg\nmax_episodes: 0\n");
+  const auto in_file = RunQtree("plan --synthetic " + problem + " --options " + range, "range");
+  EXPECT_EQ(in_file.exit_code, 2);
+  EXPECT_NE(in_file.err.find(range + ":2:1: max_episodes: expected at least 1"), std::string::npos) << in_file.err;
+  const auto by_flag = RunQtree("plan --synthetic " + problem + " --policy heg --max-episodes 0", "range_flag");
+  EXPECT_EQ(by_flag.exit_code, 2);
+  EXPECT_NE(by_flag.err.find("error: --max-episodes: expected at least 1"), std::string::npos) << by_flag.err;
 }
 
 }  // namespace

@@ -170,8 +170,11 @@ def test_bad_scenes_raise_scene_error_with_their_lines(tmp_path):
         qtree.Scene.from_string("a: [1, 2\n", "inline.yaml")
     with pytest.raises(qtree.SceneError):
         qtree.Scene.load(tmp_path / "missing.yaml")
-    with pytest.raises(qtree.SceneError, match="--policy"):
+    with pytest.raises(qtree.SceneError, match="^keyword policy: expected rnd") as e:
         qtree.plan(qtree.load_synthetic(PAPER_N5), policy="greedy")
+    assert "--" not in str(e.value)  # named as the caller wrote it, not as a flag
+    with pytest.raises(qtree.SceneError, match="^keyword max_episodes: expected at least 1$"):
+        qtree.plan(qtree.load_synthetic(PAPER_N5), policy="heg", max_episodes=0)
     with pytest.raises(TypeError, match="polcy"):
         qtree.plan(qtree.load_synthetic(PAPER_N5), polcy="search")
     with pytest.raises(qtree.SceneError, match="no object named"):
