@@ -49,6 +49,35 @@ struct AnalysisResult {
   std::vector<MarginFigure> worst_margins;
   int adjudicated = 0;               // with physics: moves judged again at the reference fidelity
 
+  // Each field: visit(name, member, help): the Python attributes come from it.
+  template <class V>
+  static void Fields(V& v) {
+    v("source", &AnalysisResult::source, "the problem's file or label");
+    v("obstacles", &AnalysisResult::obstacles, "obstacles of the problem");
+    v("method", &AnalysisResult::method, "sets or enumeration");
+    v("oracle", &AnalysisResult::oracle, "what the counts rest on: physics, kinematic, synthetic, custom");
+    v("solvable", &AnalysisResult::solvable, "None: cut short before any sequence reached the target");
+    v("optimal", &AnalysisResult::optimal, "a shortest feasible sequence, target last");
+    v("optimal_level", &AnalysisResult::optimal_level, "its length");
+    v("optimal_sequences", &AnalysisResult::optimal_sequences, "xi* (None: out of reach)");
+    v("feasible_sequences", &AnalysisResult::feasible_sequences, "xi (None: out of reach)");
+    v("xi_t", &AnalysisResult::xi_t, "xi_t of Eq. 7: every sequence");
+    v("oracle_calls", &AnalysisResult::oracle_calls, "questions asked (None: out of reach)");
+    v("truncated", &AnalysisResult::truncated, "the enumeration was cut");
+    v("count_out_of_reach", &AnalysisResult::count_out_of_reach, "sets: why the count is out of reach");
+    v("certificate", &AnalysisResult::certificate, "sets: the certified search's");
+    v("monotonicity_violations", &AnalysisResult::monotonicity_violations, "enumeration: answers that broke monotonicity");
+    v("violation_examples", &AnalysisResult::violation_examples, "the first few of them");
+    v("stopped", &AnalysisResult::stopped, "the limit that cut it, or ''");
+    v("limited", &AnalysisResult::limited, "cut by a limit: partial");
+    v("proof", &AnalysisResult::proof, "with physics: lazy or physics");
+    v("physics_questions", &AnalysisResult::physics_questions, "lazy: questions asked of physics");
+    v("kinematic_refusals", &AnalysisResult::kinematic_refusals, "lazy: questions the kinematic layer refused");
+    v("kinematic_unreached", &AnalysisResult::kinematic_unreached, "lazy: of physics's, behind a prefix the kinematic layer refused");
+    v("worst_margins", &AnalysisResult::worst_margins, "with physics: per quantity, the feasible move closest to its limit");
+    v("adjudicated", &AnalysisResult::adjudicated, "with physics: moves judged again at the reference fidelity");
+  }
+
   std::string ToJson() const;  // `qtree analyze --json`
   std::string ToText() const;  // `qtree analyze`
   Outcome outcome() const;

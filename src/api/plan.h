@@ -28,6 +28,15 @@ struct PlanStep {
   std::vector<std::pair<std::string, std::array<double, 3>>> positions;  // every object (m)
   std::vector<MarginFigure> margins;  // the move's in physics, beside their limits (when known)
   bool adjudicated = false;           // its verdict was the reference fidelity's (adjudicate_band)
+
+  // Each field: visit(name, member, help): the Python attributes come from it.
+  template <class V>
+  static void Fields(V& v) {
+    v("object", &PlanStep::object, "the object relocated");
+    v("positions", &PlanStep::positions, "every object's position after the step (m)");
+    v("margins", &PlanStep::margins, "the move's margins in physics (when known)");
+    v("adjudicated", &PlanStep::adjudicated, "its verdict was the reference fidelity's");
+  }
 };
 
 // How a run ended, as the executable's exit code says it.
@@ -76,6 +85,15 @@ struct PlanResult {
     Sequence prefix;
     std::string object, reason;
     std::vector<std::vector<std::string>> blockers;
+
+    // Each field: visit(name, member, help): the Python attributes come from it.
+    template <class V>
+    static void Fields(V& v) {
+      v("prefix", &Refusal::prefix, "the objects relocated before");
+      v("object", &Refusal::object, "the object refused");
+      v("reason", &Refusal::reason, "why (a RelocationStatus name)");
+      v("blockers", &Refusal::blockers, "the sets of objects in the way");
+    }
   };
   std::vector<Refusal> physics_refusals;  // kinematically allowed moves physics refused
   std::vector<Refusal> contradictions;    // the target, refused kinematically, allowed in physics
@@ -88,6 +106,49 @@ struct PlanResult {
   // the search's questions (or the learned Q-Tree) as Graphviz DOT, tree_depth levels: what
   // --tree draws (not in the JSON)
   std::string tree_dot;
+
+  // Each field: visit(name, member, help): the Python attributes come from it.
+  template <class V>
+  static void Fields(V& v) {
+    v("source", &PlanResult::source, "the scene file, the synthetic file or the oracle's label");
+    v("scene", &PlanResult::scene, "the scene file when the problem is a scene");
+    v("policy", &PlanResult::policy, "as asked: search, heg, ...");
+    v("search", &PlanResult::search, "the blocker-guided planner (else a Q-Tree training)");
+    v("seed", &PlanResult::seed, "the training's random seed");
+    v("sequence", &PlanResult::sequence, "the relocations, target last");
+    v("found", &PlanResult::found, "the sequence reaches the target");
+    v("optimal", &PlanResult::optimal, "proven optimal (True), proven not (False), unknown (None)");
+    v("no_solution", &PlanResult::no_solution, "search: proven that no sequence reaches the target");
+    v("certificate", &PlanResult::certificate, "search: what the optimum's proof rests on");
+    v("oracle_calls", &PlanResult::oracle_calls, "distinct questions asked (the paper's MP_call)");
+    v("rounds", &PlanResult::rounds, "search: batches of questions");
+    v("named_objects", &PlanResult::named_objects, "search: distinct objects the blockers named");
+    v("count_optimal", &PlanResult::count_optimal, "search: optimal_sequences was asked for");
+    v("optimal_sequences", &PlanResult::optimal_sequences, "search with count_optimal: xi* (0: not known)");
+    v("episodes", &PlanResult::episodes, "a training's episodes");
+    v("first_optimal_episode", &PlanResult::first_optimal_episode, "1st* (-1: never, or the optimum unproven)");
+    v("converged", &PlanResult::converged, "the training stopped at steady state");
+    v("stopped", &PlanResult::stopped, "the limit that cut it, or ''");
+    v("tree_nodes", &PlanResult::tree_nodes, "nodes of the learned Q-Tree");
+    v("final_epsilon", &PlanResult::final_epsilon, "the exploration's epsilon at the end");
+    v("qbar_final", &PlanResult::qbar_final, "Qbar at the end (Eq. 10)");
+    v("optimum", &PlanResult::optimum, "the certified optimum a training is judged against");
+    v("optimum_certificate", &PlanResult::optimum_certificate, "that optimum's certificate");
+    v("optimum_search_calls", &PlanResult::optimum_search_calls, "the oracle calls of the search that certified it");
+    v("lazy", &PlanResult::lazy, "proven on the kinematic layer, every move of the plan executed in physics");
+    v("physics_calls", &PlanResult::physics_calls, "lazy: moves asked of physics to verify candidate plans");
+    v("physics_audit_calls", &PlanResult::physics_audit_calls, "lazy: the target asked of physics after the plan's shorter prefixes");
+    v("kinematic_calls", &PlanResult::kinematic_calls, "lazy: questions the kinematic layer computed");
+    v("verifications", &PlanResult::verifications, "lazy: candidate plans sent to physics");
+    v("physics_refusals", &PlanResult::physics_refusals, "lazy: kinematically allowed moves physics refused");
+    v("contradictions", &PlanResult::contradictions, "lazy: the target, refused kinematically, allowed in physics");
+    v("refused", &PlanResult::refused, "search: every refusal its oracle answered");
+    v("explanation", &PlanResult::explanation, "a proven no: what closes the target off, what to move by hand");
+    v("steps", &PlanResult::steps, "on a scene, when found: the objects after each step");
+    v("seconds", &PlanResult::seconds, "wall time of the search or the training");
+    v("limited", &PlanResult::limited, "cut by the time limit: partial");
+    v("tree_dot", &PlanResult::tree_dot, "the search's questions (or the Q-Tree) as Graphviz DOT");
+  }
 
   // The JSON of `qtree plan --json`.
   std::string ToJson() const;

@@ -111,12 +111,7 @@ RelocationAnswer Relocate(const Scene& scene, const std::string& object, const s
     for (int i = 0; i < 7; ++i) row[i] = q[i];
     out.trajectory.push_back(row);
   }
-  out.timing.grasps = r.timing.grasps;
-  out.timing.planning = r.timing.planning;
-  out.timing.stpik_check = r.timing.check;
-  out.timing.physics = r.timing.physics;
-  out.timing.total = r.timing.total;
-  out.timing.simulated = r.timing.simulated;
+  out.timing = r.timing;
   if (a.feasible && !r.record.empty()) out.motion = MotionOf(r.record);
   return out;
 }
@@ -142,8 +137,9 @@ std::string RelocationAnswer::ToJson() const {
   if (!margins.empty()) j["margins"] = MarginsJson(margins);
   if (adjudicated) j["adjudicated"] = true;
   j["trajectory_steps"] = trajectory.size();
-  j["timing"] = {{"grasps", timing.grasps},   {"planning", timing.planning}, {"stpik_check", timing.stpik_check},
-                 {"physics", timing.physics}, {"total", timing.total},       {"simulated", timing.simulated}};
+  ordered_json& t = j["timing"] = ordered_json::object();
+  auto timed = [&](const char* name, double Timing::*member, const char*) { t[name] = timing.*member; };
+  Timing::Fields(timed);
   return j.dump(2);
 }
 

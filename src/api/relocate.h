@@ -28,6 +28,15 @@ struct Grip {
   double slip_mm = 0.0;          // largest displacement of its centre in the hand (mm)
   double tilt_in_hand_deg = 0.0; // largest turn of its axis in the hand (deg)
   double placed_tilt_deg = 0.0;  // its tilt from upright where it was put (deg)
+
+  // Each field: visit(name, member, help): the Python attributes come from it.
+  template <class V>
+  static void Fields(V& v) {
+    v("weld", &Grip::weld, "a weld held it too (else friction alone)");
+    v("slip_mm", &Grip::slip_mm, "largest displacement of its centre in the hand (mm)");
+    v("tilt_in_hand_deg", &Grip::tilt_in_hand_deg, "largest turn of its axis in the hand (deg)");
+    v("placed_tilt_deg", &Grip::placed_tilt_deg, "its tilt from upright where it was put (deg)");
+  }
 };
 
 // One quantity a physics verdict read, beside the limit it held it to: how close the verdict
@@ -39,13 +48,20 @@ struct MarginFigure {
   double limit = 0.0;
   bool at_least = false;  // the value must reach the limit (lift, clearance) rather than stay within it
   double headroom = 1.0;  // the share of the limit left (negative: past it)
+
+  // Each field: visit(name, member, help): the Python attributes come from it.
+  template <class V>
+  static void Fields(V& v) {
+    v("name", &MarginFigure::name, "the quantity, with its unit");
+    v("value", &MarginFigure::value, "what was measured");
+    v("limit", &MarginFigure::limit, "the verdict's limit");
+    v("at_least", &MarginFigure::at_least, "the value must reach the limit rather than stay within it");
+    v("headroom", &MarginFigure::headroom, "the share of the limit left (negative: past it)");
+  }
 };
 
-// Seconds spent by each stage.
-struct Timing {
-  double grasps = 0.0, planning = 0.0, stpik_check = 0.0, physics = 0.0, total = 0.0;
-  double simulated = 0.0;  // simulated seconds of the executions
-};
+// Seconds spent by each stage (the motion layer's own struct and field list).
+using Timing = qtree::RelocationTiming;
 
 // The recorded motion of an execution (RelocateOptions::record_fps): the scene world's joint
 // coordinates that moved, sampled at times k / fps.
@@ -55,6 +71,16 @@ struct Motion {
   std::vector<double> times;                 // per frame (s, the scene world's clock)
   std::vector<std::string> phases;           // per frame: approach, grasp, lift, carry, ...
   std::vector<std::vector<double>> frames;   // per frame, the coordinates of qpos_index
+
+  // Each field: visit(name, member, help): the Python attributes come from it.
+  template <class V>
+  static void Fields(V& v) {
+    v("fps", &Motion::fps, "frames per simulated second");
+    v("qpos_index", &Motion::qpos_index, "into the scene world's qpos");
+    v("times", &Motion::times, "per frame (s)");
+    v("phases", &Motion::phases, "per frame: approach, grasp, lift, carry, ...");
+    v("frames", &Motion::frames, "per frame, the coordinates of qpos_index");
+  }
 };
 
 // The motion layer's answer to "relocate `object` after `after`".
@@ -80,6 +106,29 @@ struct RelocationAnswer {
   std::vector<std::array<double, 7>> trajectory;  // the arm's joint positions per control step (rad)
   Timing timing;
   Motion motion;                   // empty unless recorded
+
+  // Each field: visit(name, member, help): the Python attributes come from it.
+  template <class V>
+  static void Fields(V& v) {
+    v("object", &RelocationAnswer::object, "the object asked");
+    v("after", &RelocationAnswer::after, "the objects relocated before it");
+    v("feasible", &RelocationAnswer::feasible, "the move was proven");
+    v("status", &RelocationAnswer::status, "how it ended (Status)");
+    v("reason", &RelocationAnswer::reason, "the status's name ('' when feasible)");
+    v("refused_at", &RelocationAnswer::refused_at, "the stage that refused it");
+    v("detail", &RelocationAnswer::detail, "a sentence on what happened");
+    v("blockers", &RelocationAnswer::blockers, "sets of objects: it stays refused until every object of one is relocated");
+    v("destination", &RelocationAnswer::destination, "where it was put (m)");
+    v("ways_closed", &RelocationAnswer::ways_closed, "an obstacle: the ways of the objects still to move it closes there");
+    v("keep_ways", &RelocationAnswer::keep_ways, "the scene's placement is keep_ways");
+    v("physics", &RelocationAnswer::physics, "executed in MuJoCo (else planned and checked only)");
+    v("grip", &RelocationAnswer::grip, "how the hand held it (physics)");
+    v("margins", &RelocationAnswer::margins, "the last move's margins in physics, by name");
+    v("adjudicated", &RelocationAnswer::adjudicated, "judged again at the reference fidelity");
+    v("trajectory", &RelocationAnswer::trajectory, "the arm's joint positions per control step (rad)");
+    v("timing", &RelocationAnswer::timing, "seconds per stage");
+    v("motion", &RelocationAnswer::motion, "the recorded motion (record_fps)");
+  }
 
   std::string ToJson() const;  // `qtree relocate --json`
   std::string ToText() const;  // `qtree relocate`

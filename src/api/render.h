@@ -18,6 +18,16 @@ struct RenderResult {
   int simulated = 0;    // moves simulated again (no recorded motion to draw)
   double seconds = 0.0;
   std::string video;    // the MP4 written, or ""
+
+  // Each field: visit(name, member, help): the Python attributes come from it.
+  template <class V>
+  static void Fields(V& v) {
+    v("out_dir", &RenderResult::out_dir, "the frames, keyframes.png, overview.png, plan.json");
+    v("frames", &RenderResult::frames, "frames drawn");
+    v("simulated", &RenderResult::simulated, "moves simulated again (no recorded motion to draw)");
+    v("seconds", &RenderResult::seconds, "wall time");
+    v("video", &RenderResult::video, "the MP4 written, or ''");
+  }
 };
 
 // Draws the plan file `plan_path` (qtree plan --out) into `out_dir`, all or nothing: numbered
@@ -51,6 +61,18 @@ struct RunResult {
   std::string out_dir;             // where the drawing went (a plan found)
   RenderResult render;
   bool tree_drawn = false;         // tree.svg and tree.png (the search's questions) beside them
+
+  // Each field: visit(name, member, help): the Python attributes come from it.
+  template <class V>
+  static void Fields(V& v) {
+    v("check", &RunResult::check, "how the scene settled");
+    v("plan", &RunResult::plan, "the blocker-guided search on the physics oracle");
+    v("target_reason", &RunResult::target_reason, "no plan: why the target cannot go first");
+    v("target_blockers", &RunResult::target_blockers, "no plan: the target's blockers");
+    v("out_dir", &RunResult::out_dir, "where the drawing went");
+    v("render", &RunResult::render, "the drawing");
+    v("tree_drawn", &RunResult::tree_drawn, "tree.svg and tree.png beside them");
+  }
 
   std::string ToText() const;      // what `qtree run` prints after the check
   Outcome outcome() const { return plan.found ? Outcome::kFound : Outcome::kNotFound; }

@@ -56,6 +56,20 @@ struct RestingObject {
   double levelled_deg = 0.0;         // a mesh: how far its file's down was turned at loading to
                                      // stand it on the hull face it rests on (deg)
   std::vector<std::string> touching; // bodies it touches at the end ("world": the table)
+
+  // Each field: visit(name, member, help): the Python attributes come from it.
+  template <class V>
+  static void Fields(V& v) {
+    v("name", &RestingObject::name, "the object");
+    v("shape", &RestingObject::shape, "cylinder, box, mesh or fixture");
+    v("target", &RestingObject::target, "it is the target");
+    v("fixture", &RestingObject::fixture, "it is a fixture");
+    v("distance_from_base", &RestingObject::distance_from_base, "horizontal distance of its axis from the arm base (m)");
+    v("moved", &RestingObject::moved, "displacement of its centre during settling (m)");
+    v("tilt_deg", &RestingObject::tilt_deg, "tilt of its axis from vertical after settling (deg)");
+    v("levelled_deg", &RestingObject::levelled_deg, "a mesh: how far its file's down was turned at loading (deg)");
+    v("touching", &RestingObject::touching, "bodies it touches at the end (world: the table)");
+  }
 };
 
 // What `scene check` reports: the compiled model and one second of settling with the arm at home.
@@ -68,6 +82,21 @@ struct SceneReport {
   int bodies = 0, dofs = 0;
   std::vector<RestingObject> objects;  // target first, then obstacles and fixtures
   size_t arm_contacts = 0;             // contacts of the arm with objects or the table
+
+  // Each field: visit(name, member, help): the Python attributes come from it.
+  template <class V>
+  static void Fields(V& v) {
+    v("scene", &SceneReport::scene, "the scene's name");
+    v("file", &SceneReport::file, "its file");
+    v("obstacles", &SceneReport::obstacles, "obstacles");
+    v("fixtures", &SceneReport::fixtures, "fixtures");
+    v("target", &SceneReport::target, "the target");
+    v("settle_seconds", &SceneReport::settle_seconds, "simulated seconds of settling");
+    v("bodies", &SceneReport::bodies, "bodies of the compiled model");
+    v("dofs", &SceneReport::dofs, "degrees of freedom");
+    v("objects", &SceneReport::objects, "target first, then obstacles and fixtures");
+    v("arm_contacts", &SceneReport::arm_contacts, "contacts of the arm with objects or the table");
+  }
 
   std::string ToJson() const;  // the JSON of `qtree scene check --json`
   std::string ToText() const;  // what `qtree scene check` prints

@@ -1,5 +1,6 @@
-// How a relocation ended and which stage of the motion layer refused it: the one list of each,
-// with its names, that the motion layer, the oracle's caches, the API and the Python module share.
+// How a relocation ended, which stage of the motion layer refused it and the seconds each stage
+// spent: the one list of each, with its names, that the motion layer, the oracle's caches, the
+// API and the Python module share.
 #pragma once
 
 namespace qtree {
@@ -35,5 +36,26 @@ enum class RelocationStage {
 };
 // "none", "planning", "stpik_check", "physics".
 const char* StageName(RelocationStage stage);
+
+// Seconds spent by each stage of a relocation (JSON "timing", Python .timing: Fields' names).
+struct RelocationTiming {
+  double grasps = 0.0;       // grasp candidates and their approach corridors
+  double planning = 0.0;     // OMPL tool paths
+  double stpik_check = 0.0;  // the STPIK check of the whole arm
+  double physics = 0.0;      // execution in MuJoCo and the verdict
+  double total = 0.0;
+  double simulated = 0.0;    // simulated seconds of the executions (not wall time)
+
+  // Each field: visit(name, member, help).
+  template <class V>
+  static void Fields(V& v) {
+    v("grasps", &RelocationTiming::grasps, "s: grasp candidates and their approach corridors");
+    v("planning", &RelocationTiming::planning, "s: OMPL tool paths");
+    v("stpik_check", &RelocationTiming::stpik_check, "s: the STPIK check of the whole arm");
+    v("physics", &RelocationTiming::physics, "s: execution in MuJoCo and the verdict");
+    v("total", &RelocationTiming::total, "s: the whole question");
+    v("simulated", &RelocationTiming::simulated, "simulated seconds of the executions (not wall time)");
+  }
+};
 
 }  // namespace qtree

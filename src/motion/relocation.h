@@ -177,17 +177,6 @@ struct MotionRecord {
   bool empty() const { return qpos_index.empty(); }
 };
 
-// Seconds spent by each stage of a relocation (JSON "timing": grasps, planning, stpik_check,
-// physics, total).
-struct RelocationTiming {
-  double grasps = 0.0;    // grasp candidates and their approach corridors
-  double planning = 0.0;  // OMPL tool paths
-  double check = 0.0;     // the STPIK check of the whole arm
-  double physics = 0.0;   // execution in MuJoCo and the verdict
-  double total = 0.0;
-  double simulated = 0.0;  // simulated seconds of the executions (not wall time)
-};
-
 // A stage's refusal of one way to relocate: why, where, and the objects whose relocation (all
 // of them) would open this way (empty: none known).
 struct Refusal {

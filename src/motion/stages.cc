@@ -125,7 +125,7 @@ std::optional<CheckedMove> PlanAndCheckTransfer(RelocationStages& stages, const 
                                                 RelocationTiming* timing, Refusals* seen) {
   const StageResult<ToolPaths> carry = Timed(&timing->planning, [&] { return stages.PlanTransfer(g, d); });
   if (carry.ok()) {
-    StageResult<CheckedMove> checked = Timed(&timing->check, [&] { return stages.CheckTransfer(approach, *carry.value, d); });
+    StageResult<CheckedMove> checked = Timed(&timing->stpik_check, [&] { return stages.CheckTransfer(approach, *carry.value, d); });
     if (checked.ok()) return std::move(checked.value);
     seen->Add(checked.refusal);
   } else {
@@ -133,7 +133,7 @@ std::optional<CheckedMove> PlanAndCheckTransfer(RelocationStages& stages, const 
   }
   const std::optional<ToolPaths> around = Timed(&timing->planning, [&] { return stages.PlanTransferAround(g, d); });
   if (!around) return std::nullopt;
-  return Timed(&timing->check, [&] { return stages.CheckTransfer(approach, *around, d); }).value;
+  return Timed(&timing->stpik_check, [&] { return stages.CheckTransfer(approach, *around, d); }).value;
 }
 
 }  // namespace
@@ -170,7 +170,7 @@ Relocation SearchRelocation(RelocationStages& stages, const std::vector<Destinat
       seen.AddBefore(g, to_grasp.refusal);
       continue;
     }
-    const StageResult<CheckedMove> approach = Timed(&timing.check, [&] { return stages.CheckApproach(*to_grasp.value); });
+    const StageResult<CheckedMove> approach = Timed(&timing.stpik_check, [&] { return stages.CheckApproach(*to_grasp.value); });
     if (!approach.ok()) {
       seen.AddBefore(g, approach.refusal);
       continue;

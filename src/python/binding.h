@@ -5,6 +5,7 @@
 #include <pybind11/numpy.h>
 #include <pybind11/pybind11.h>
 
+#include <set>
 #include <string>
 #include <vector>
 
@@ -30,6 +31,20 @@ inline py::dict MarginsDict(const std::vector<api::MarginFigure>& margins) {
   py::dict d;
   for (const api::MarginFigure& f : margins) d[py::str(f.name)] = f;
   return d;
+}
+
+// Every field of a result's one list (Result::Fields) as a read-only attribute with its help,
+// and the class's `fields`, their names in order; the fields named in `custom` the caller binds
+// itself (as numpy arrays or dicts).
+template <class Result, class Class>
+void BindFields(Class& c, const std::set<std::string>& custom = {}) {
+  py::list names;
+  auto visit = [&](const char* name, auto member, const char* help) {
+    names.append(name);
+    if (custom.count(name) == 0) c.def_readonly(name, member, help);
+  };
+  Result::Fields(visit);
+  c.attr("fields") = py::tuple(names);
 }
 
 // to_json / to_dict / __str__ of a result with ToJson() and ToText().

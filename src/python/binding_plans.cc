@@ -22,59 +22,34 @@ void BindPlans(py::module_& m) {
       .def_readonly("lower_bound", &taskplan::Certificate::lower_bound)
       .def_readonly("violations", &taskplan::Certificate::violations)
       .def_readonly("stopped", &taskplan::Certificate::stopped);
-  py::class_<api::PlanStep>(m, "PlanStep")
-      .def_readonly("object", &api::PlanStep::object)
-      .def_readonly("adjudicated", &api::PlanStep::adjudicated)
-      .def_property_readonly("margins", [](const api::PlanStep& s) { return MarginsDict(s.margins); })
+  py::class_<taskplan::Requirement>(m, "Requirement", "what an object waits for in a proven no")
+      .def_readonly("object", &taskplan::Requirement::object)
+      .def_readonly("after", &taskplan::Requirement::after)
+      .def_readonly("alternatives", &taskplan::Requirement::alternatives);
+  py::class_<taskplan::NoSolutionExplanation>(m, "NoSolutionExplanation", "why no sequence reaches the target")
+      .def_readonly("found", &taskplan::NoSolutionExplanation::found)
+      .def_readonly("requirements", &taskplan::NoSolutionExplanation::requirements)
+      .def_readonly("by_hand", &taskplan::NoSolutionExplanation::by_hand)
+      .def("__str__", &taskplan::NoSolutionExplanation::ToText);
+  py::class_<api::PlanStep> step(m, "PlanStep", "where every object stood after one step of a plan");
+  BindFields<api::PlanStep>(step, {"margins", "positions"});
+  step.def_property_readonly("margins", [](const api::PlanStep& s) { return MarginsDict(s.margins); })
       .def_property_readonly("positions", [](const api::PlanStep& s) {
         py::dict d;
         for (const auto& [name, p] : s.positions) d[py::str(name)] = py::array_t<double>(3, p.data());
         return d;
       });
   py::class_<api::PlanResult> plan(m, "PlanResult", "a plan: the sequence, its certificate, its cost");
-  plan.def_readonly("source", &api::PlanResult::source)
-      .def_readonly("policy", &api::PlanResult::policy)
-      .def_readonly("seed", &api::PlanResult::seed)
-      .def_readonly("sequence", &api::PlanResult::sequence)
-      .def_readonly("found", &api::PlanResult::found)
-      .def_readonly("optimal", &api::PlanResult::optimal)
-      .def_readonly("no_solution", &api::PlanResult::no_solution)
-      .def_readonly("certificate", &api::PlanResult::certificate)
-      .def_readonly("oracle_calls", &api::PlanResult::oracle_calls)
-      .def_readonly("rounds", &api::PlanResult::rounds)
-      .def_readonly("named_objects", &api::PlanResult::named_objects)
-      .def_readonly("episodes", &api::PlanResult::episodes)
-      .def_readonly("first_optimal_episode", &api::PlanResult::first_optimal_episode)
-      .def_readonly("converged", &api::PlanResult::converged)
-      .def_readonly("tree_nodes", &api::PlanResult::tree_nodes)
-      .def_readonly("final_epsilon", &api::PlanResult::final_epsilon)
-      .def_readonly("optimum", &api::PlanResult::optimum)
-      .def_readonly("steps", &api::PlanResult::steps)
-      .def_readonly("tree_dot", &api::PlanResult::tree_dot, "the search's questions (or the Q-Tree) as Graphviz DOT")
-      .def_readonly("seconds", &api::PlanResult::seconds);
+  py::class_<api::PlanResult::Refusal> refusal(plan, "Refusal", "a move refused after a prefix, and why");
+  BindFields<api::PlanResult::Refusal>(refusal);
+  BindFields<api::PlanResult>(plan);
   BindPrinting<api::PlanResult>(plan);
   m.def("plan", &api::Plan, py::arg("problem"), py::arg("options"), "plans on the problem",
         py::call_guard<py::gil_scoped_release>());
 
   py::class_<api::AnalysisResult> analysis(m, "AnalysisResult", "the exhaustive analysis: optimum, xi, xi_t");
-  analysis.def_readonly("method", &api::AnalysisResult::method)
-      .def_readonly("solvable", &api::AnalysisResult::solvable)
-      .def_readonly("optimal", &api::AnalysisResult::optimal)
-      .def_readonly("optimal_level", &api::AnalysisResult::optimal_level)
-      .def_readonly("xi_t", &api::AnalysisResult::xi_t)
-      .def_readonly("truncated", &api::AnalysisResult::truncated)
-      .def_readonly("oracle", &api::AnalysisResult::oracle)
-      .def_readonly("proof", &api::AnalysisResult::proof)
-      .def_readonly("physics_questions", &api::AnalysisResult::physics_questions)
-      .def_readonly("kinematic_refusals", &api::AnalysisResult::kinematic_refusals)
-      .def_readonly("adjudicated", &api::AnalysisResult::adjudicated)
-      .def_property_readonly("worst_margins", [](const api::AnalysisResult& r) { return MarginsDict(r.worst_margins); })
-      .def_property_readonly("optimal_sequences", [](const api::AnalysisResult& r) {
-        return r.optimal_sequences ? py::object(py::float_(static_cast<double>(*r.optimal_sequences))) : py::none();
-      })
-      .def_property_readonly("feasible_sequences", [](const api::AnalysisResult& r) {
-        return r.feasible_sequences ? py::object(py::float_(static_cast<double>(*r.feasible_sequences))) : py::none();
-      });
+  BindFields<api::AnalysisResult>(analysis, {"worst_margins"});
+  analysis.def_property_readonly("worst_margins", [](const api::AnalysisResult& r) { return MarginsDict(r.worst_margins); });
   BindPrinting<api::AnalysisResult>(analysis);
   m.def("analyze", &api::Analyze, py::arg("problem"), py::arg("options"), "the exhaustive analysis",
         py::call_guard<py::gil_scoped_release>());
@@ -92,12 +67,8 @@ void BindPlans(py::module_& m) {
 
 // Drawing and the main job.
 void BindRendering(py::module_& m) {
-  py::class_<api::RenderResult>(m, "RenderResult")
-      .def_readonly("out_dir", &api::RenderResult::out_dir)
-      .def_readonly("frames", &api::RenderResult::frames)
-      .def_readonly("simulated", &api::RenderResult::simulated)
-      .def_readonly("seconds", &api::RenderResult::seconds)
-      .def_readonly("video", &api::RenderResult::video);
+  py::class_<api::RenderResult> render(m, "RenderResult", "a drawing of a plan");
+  BindFields<api::RenderResult>(render);
   m.def("render_file",
         py::overload_cast<const api::Scene&, const std::string&, const std::string&, const api::RenderOptions&>(
             &api::Render),
@@ -108,12 +79,9 @@ void BindRendering(py::module_& m) {
             &api::Render),
         py::arg("scene"), py::arg("plan"), py::arg("out_dir"), py::arg("options"),
         py::call_guard<py::gil_scoped_release>());
-  py::class_<api::RunResult>(m, "RunResult")
-      .def_readonly("check", &api::RunResult::check)
-      .def_readonly("plan", &api::RunResult::plan)
-      .def_readonly("out_dir", &api::RunResult::out_dir)
-      .def_readonly("render", &api::RunResult::render)
-      .def("__str__", &api::RunResult::ToText);
+  py::class_<api::RunResult> run(m, "RunResult", "the main job: the check, the plan, the drawing");
+  BindFields<api::RunResult>(run);
+  run.def("__str__", &api::RunResult::ToText);
   m.def(
       "run",
       [](const api::Scene& scene, const std::string& out, bool quiet, const api::ProgressFn& progress) {

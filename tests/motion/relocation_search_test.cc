@@ -256,7 +256,7 @@ TEST(RelocationSearch, EveryStageIsTimed) {
   ScriptedStages stages(1);
   const Relocation r = SearchRelocation(stages, kThreeSlots, {}, {true, 2});
   ASSERT_TRUE(r.feasible);
-  EXPECT_GE(r.timing.total, r.timing.grasps + r.timing.planning + r.timing.check + r.timing.physics);
+  EXPECT_GE(r.timing.total, r.timing.grasps + r.timing.planning + r.timing.stpik_check + r.timing.physics);
   EXPECT_GT(r.timing.total, 0.0);
 }
 

@@ -262,13 +262,29 @@ def test_options_are_keywords_with_the_cpp_defaults():
     assert json.loads(o.to_json())["beta"] == 1e-3
 
 
-def test_every_json_field_is_an_attribute():
+def test_every_field_is_an_attribute_and_reads_as_the_json_does():
+    """Each result's one field list (C++ Fields) is bound whole: every field an attribute of its
+    class, typed (not read back from the JSON), and each key of the JSON reads the same."""
+    native = qtree._qtree
+    classes = [native.PlanResult, native.PlanResult.Refusal, native.PlanStep, native.AnalysisResult,
+               native.RelocationAnswer, native.Grip, native.Timing, native.Motion, native.Margin,
+               native.RenderResult, native.RunResult, native.SceneReport, native.RestingObject]
+    for cls in classes:
+        missing = [f for f in cls.fields if f not in dir(cls)]
+        assert cls.fields and not missing, (cls.__name__, missing)
+    assert len(native.PlanResult.fields) == 38 and "physics_audit_calls" in native.PlanResult.fields
+    assert native.Timing.fields == ("grasps", "planning", "stpik_check", "physics", "total", "simulated")
     r = qtree.plan(qtree.load_synthetic(PAPER_N5), policy="search", quiet=True)
-    for key, value in r.to_dict().items():
-        assert getattr(r, key) == value or key in ("certificate", "optimal"), key
-    assert r.rounds == r.to_dict()["rounds"]
+    d = r.to_dict()
+    for key, value in d.items():
+        if key not in ("certificate", "optimal", "refused"):
+            assert getattr(r, key) == value, key
+    assert r.refused and [(x.prefix, x.object, x.reason) for x in r.refused] == [
+        (x["after"], x["object"], x["reason"]) for x in d["refused"]]
+    assert r.certificate.proven == d["certificate"]["proven"] and r.seconds == d["timing"]["search_seconds"]
     a = qtree.analyze(qtree.load_synthetic(PAPER_N5), quiet=True)
     assert a.xi_over_xi_t == pytest.approx(10 / 325) and a.source == PAPER_N5 and a.oracle == "synthetic"
+    assert a.feasible_sequences == 10 and a.obstacles == 5 and a.certificate.proven
     with pytest.raises(AttributeError):
         r.no_such_field
 
@@ -279,8 +295,8 @@ def test_a_lazy_training_explores_on_the_kinematic_layer_and_executes_its_sequen
     lazy = r.to_dict()["lazy"]
     assert lazy["trainings"] == 1 and not lazy["physics_refusals"]
     assert lazy["physics_calls"] <= 3 < lazy["kinematic_calls"] + 1  # the moves (and an audit) in physics
-    with pytest.raises(qtree.SceneError, match="--lazy"):
-        qtree.plan(qtree.Scene.load(FREE), policy="search", lazy=True)
+    with pytest.raises(qtree.SceneError, match="^keyword lazy: "):
+        qtree.plan(qtree.Scene.load(FREE), policy="search", lazy=True)  # "keyword lazy: ..."
 
 
 def test_a_scene_check_is_the_cli_json_object_for_object():
