@@ -50,13 +50,9 @@ taskplan::ScenarioAnalysis Exhaustive(taskplan::FeasibilityOracle* oracle, int64
                         a.best_level, t);
         Tell(o, p);
       }, batches);
-  Progress p;
-  p.stage = "analyze";
-  p.done = true;
-  p.oracle_calls = x.oracle_calls;
-  p.seconds = clock.Seconds();
-  p.text = Format("  analyze: done, %d oracle calls, %.1f s", x.oracle_calls, p.seconds);
-  Tell(o, p);
+  const double seconds = clock.Seconds();
+  Tell(o, Progress::Done("analyze", seconds, Format("  analyze: done, %d oracle calls, %.1f s", x.oracle_calls, seconds),
+                         x.oracle_calls));
   return x;
 }
 

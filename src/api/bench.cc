@@ -93,12 +93,7 @@ BenchResult Bench(const Problem& problem, const BenchOptions& options) {
   r.summary = taskplan::Summarize(r.runs);
   r.published = problem.published();
   r.seconds = clock.Seconds();
-  Progress done;
-  done.stage = "bench";
-  done.done = true;
-  done.seconds = r.seconds;
-  done.text = Format("bench: %zu runs in %.3f s", r.runs.size(), r.seconds);
-  Tell(options, done);
+  Tell(options, Progress::Done("bench", r.seconds, Format("bench: %zu runs in %.3f s", r.runs.size(), r.seconds)));
   if (!options.csv.empty()) WriteText(options.csv, r.Csv());
   if (!options.plot.empty() && !r.runs.empty()) {
     PlotBench(r.Csv(), options.plot, fs::path(problem.source()).stem().string());

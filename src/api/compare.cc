@@ -59,13 +59,10 @@ LayerComparison CompareLayers(const Scene& scene, const PlanOptions& options) {
   for (const taskplan::Disagreement& d : c.cheap_no_expensive_yes) {
     r.kinematic_no_physics_yes.push_back({d.prefix, d.object, d.cheap.reason, d.expensive.reason});
   }
-  Progress done;
-  done.stage = "compare";
-  done.done = true;
-  done.oracle_calls = r.questions;
-  done.seconds = clock.Seconds();
-  done.text = Format("  compare: %d questions, %d asked of physics too, %.1f s", r.questions, r.compared, done.seconds);
-  Tell(o, done);
+  const double seconds = clock.Seconds();
+  Tell(o, Progress::Done("compare", seconds,
+                         Format("  compare: %d questions, %d asked of physics too, %.1f s", r.questions, r.compared, seconds),
+                         r.questions));
   return r;
 }
 

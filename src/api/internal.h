@@ -15,6 +15,11 @@ namespace qtree::api {
 // only where the physics did).
 std::vector<MarginFigure> MarginFiguresOf(const motion::Margins& margins);
 
+// The motion layer's options an API call asks with (the others the motion layer's defaults):
+// physics or not, the frames kept (physics only) and the fidelity's adjudication.
+motion::RelocationOptions MotionOptions(bool physics, double record_fps, double adjudicate_band,
+                                        double reference_step);
+
 // Per quantity, the margin of the moves that held in physics that came closest to its limit: a
 // physics oracle's own, else those the oracle's extra carries (a Dask oracle's workers').
 motion::Margins WorstHeldMargins(const taskplan::FeasibilityOracle& oracle);

@@ -346,15 +346,12 @@ PlanResult PlanLazily(const Problem& problem, const PlanOptions& o, taskplan::Fe
     for (const taskplan::LazyRefusal& x : l.refusals) answered.push_back({{x.prefix, x.object}, x.answer});
     r.explanation = taskplan::ExplainNoSolution(answered, kinematic->Obstacles(), kinematic->Target());
   }
-  Progress done;
-  done.stage = "lazy";
-  done.done = true;
-  done.oracle_calls = l.cheap_calls;
-  done.seconds = r.seconds;
-  done.text = Format("  lazy: %d candidate plans verified in physics, %d physics calls (%d refused), %d audit, "
-                     "%d kinematic calls, %.2f s", l.verifications, l.expensive_calls, static_cast<int>(l.refusals.size()),
-                     l.audit_calls, l.cheap_calls, r.seconds);
-  Tell(o, done);
+  Tell(o, Progress::Done("lazy", r.seconds,
+                         Format("  lazy: %d candidate plans verified in physics, %d physics calls (%d refused), %d audit, "
+                                "%d kinematic calls, %.2f s",
+                                l.verifications, l.expensive_calls, static_cast<int>(l.refusals.size()), l.audit_calls,
+                                l.cheap_calls, r.seconds),
+                         l.cheap_calls));
   Finish(problem, physics, &r);
   return r;
 }

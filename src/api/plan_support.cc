@@ -93,13 +93,11 @@ taskplan::SearchResult Certified(taskplan::FeasibilityOracle* oracle, const Plan
     if (show) Tell(o, SearchRound(s, clock.Seconds(), "oracle calls"));
   });
   if (show) {
-    Progress p;
-    p.stage = "search";
-    p.done = true;
+    const double seconds = clock.Seconds();
+    Progress p = Progress::Done(
+        "search", seconds, Format("  search: done, %d oracle calls, %d rounds, %.2f s", r.oracle_calls, r.rounds, seconds),
+        r.oracle_calls);
     p.round = r.rounds;
-    p.oracle_calls = r.oracle_calls;
-    p.seconds = clock.Seconds();
-    p.text = Format("  search: done, %d oracle calls, %d rounds, %.2f s", r.oracle_calls, r.rounds, p.seconds);
     Tell(o, p);
   }
   return r;

@@ -1,6 +1,7 @@
 // Planning problems and the oracle each run gets.
 #include "api/problem.h"
 
+#include "api/internal.h"
 #include "common/error.h"
 #include "oracle/physics_oracle.h"
 #include "taskplan/synthetic_oracle.h"
@@ -49,11 +50,8 @@ std::shared_ptr<taskplan::FeasibilityOracle> Problem::MakeOracle(const PlanOptio
   if (options.oracle_threads < 1 || options.oracle_threads > 64) throw OptionError("oracle_threads", "expected 1 to 64");
   if (synthetic_) return std::make_shared<taskplan::SyntheticOracle>(*synthetic_);
   if (custom_) return custom_;
-  motion::RelocationOptions o;
-  o.physics = !options.no_physics;
-  if (o.physics) o.record_fps = record_fps;
-  o.adjudicate_band = options.adjudicate_band;
-  o.reference_timestep = options.reference_step;
+  const motion::RelocationOptions o =
+      MotionOptions(!options.no_physics, record_fps, options.adjudicate_band, options.reference_step);
   return std::make_shared<oracle::PhysicsOracle>(scene_->spec(), o, options.oracle_threads);
 }
 

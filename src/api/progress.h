@@ -4,6 +4,7 @@
 #include <cstdint>
 #include <functional>
 #include <string>
+#include <utility>
 
 namespace qtree::api {
 
@@ -26,6 +27,17 @@ struct Progress {
   int best_level = 0;              // analyze: the shortest feasible sequence so far (0: none yet)
   double seconds = 0.0;            // since the stage began
   std::string text;                // the line printed
+
+  // A stage's last event: its figures beyond these are set after.
+  static Progress Done(std::string stage, double seconds, std::string text, int oracle_calls = 0) {
+    Progress p;
+    p.stage = std::move(stage);
+    p.done = true;
+    p.seconds = seconds;
+    p.text = std::move(text);
+    p.oracle_calls = oracle_calls;
+    return p;
+  }
 };
 
 // Hears a call's progress events, on the calling thread, in order.

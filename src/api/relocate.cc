@@ -68,17 +68,24 @@ nlohmann::ordered_json MarginsJson(const std::vector<MarginFigure>& margins) {
   return j;
 }
 
+motion::RelocationOptions MotionOptions(bool physics, double record_fps, double adjudicate_band,
+                                        double reference_step) {
+  motion::RelocationOptions o;
+  o.physics = physics;
+  o.record_fps = physics ? record_fps : 0.0;
+  o.adjudicate_band = adjudicate_band;
+  o.reference_timestep = reference_step;
+  return o;
+}
+
 RelocationAnswer Relocate(const Scene& scene, const std::string& object, const std::vector<std::string>& after,
                           const RelocateOptions& options) {
   options.Validate();
   const scene::SceneSpec& s = scene.spec();
   for (const std::string& name : after) CheckMovable(s, "--after", name);
   CheckMovable(s, "--object", object);
-  motion::RelocationOptions o;
-  o.physics = !options.no_physics;
-  o.record_fps = o.physics ? options.record_fps : 0.0;
-  o.adjudicate_band = options.adjudicate_band;
-  o.reference_timestep = options.reference_step;
+  const motion::RelocationOptions o =
+      MotionOptions(!options.no_physics, options.record_fps, options.adjudicate_band, options.reference_step);
   oracle::PhysicsOracle oracle(s, o, 1);
   const taskplan::Answer a = oracle.Ask(after, object);
   const motion::Relocation& r = oracle.last();

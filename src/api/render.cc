@@ -314,14 +314,11 @@ RenderResult RenderPlan(scene::SceneSpec s, const taskplan::Sequence& sequence, 
   r.simulated = simulated;
   r.seconds = clock.Seconds();
   r.video = args.video;
-  Progress done;
-  done.stage = "render";
-  done.done = true;
-  done.seconds = r.seconds;
-  done.text = Format("render: %d frames (%d moves simulated again) in %.1f s: %.1f frames/s; keyframes.png, "
-                     "overview.png, plan.json in %s",
-                     frames, simulated, r.seconds, frames / std::max(1e-9, r.seconds), args.out_dir.c_str());
-  Tell(args.progress, args.quiet, done);
+  Tell(args.progress, args.quiet,
+       Progress::Done("render", r.seconds,
+                      Format("render: %d frames (%d moves simulated again) in %.1f s: %.1f frames/s; keyframes.png, "
+                             "overview.png, plan.json in %s",
+                             frames, simulated, r.seconds, frames / std::max(1e-9, r.seconds), args.out_dir.c_str())));
   return r;
 }
 

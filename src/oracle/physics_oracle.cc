@@ -113,35 +113,18 @@ void PhysicsOracle::Store(const std::string& key, sim::Snapshot snapshot, motion
 
 nlohmann::json PhysicsOracle::MergeExtra(const nlohmann::json& on_disk) const {
   // the file's records, then this oracle's (the same moves: the same records), by key
-  std::map<std::string, nlohmann::json> merged;
-  if (on_disk.is_object() && on_disk.contains("records") && on_disk["records"].is_array()) {
-    for (const nlohmann::json& r : on_disk["records"]) {
-      if (r.is_object() && r.contains("sequence") && r["sequence"].is_array()) merged[r["sequence"].dump()] = r;
-    }
-  }
-  std::map<std::string, nlohmann::json> margins;
-  if (on_disk.is_object() && on_disk.contains("margins") && on_disk["margins"].is_array()) {
-    for (const nlohmann::json& m : on_disk["margins"]) {
-      if (m.is_object() && m.contains("sequence") && m["sequence"].is_array()) margins[m["sequence"].dump()] = m;
-    }
-  }
+  ExtraEntries merged;
+  merged.Take(on_disk);
   std::lock_guard<std::mutex> lock(snapshots_mutex_);
   for (const auto& [key, record] : records_) {
     const taskplan::Sequence sequence = SequenceOfKey(key);
-    merged[nlohmann::json(sequence).dump()] = RecordToJson(sequence, record);
+    merged.records[nlohmann::json(sequence).dump()] = RecordToJson(sequence, record);
   }
   for (const auto& [key, m] : margins_) {
     const taskplan::Sequence sequence = SequenceOfKey(key);
-    margins[nlohmann::json(sequence).dump()] = MarginsToJson(sequence, m);
+    merged.margins[nlohmann::json(sequence).dump()] = MarginsToJson(sequence, m);
   }
-  if (merged.empty() && margins.empty()) return nullptr;
-  nlohmann::json out = {{"records", nlohmann::json::array()}};
-  for (auto& [key, r] : merged) out["records"].push_back(std::move(r));
-  if (!margins.empty()) {
-    out["margins"] = nlohmann::json::array();
-    for (auto& [key, m] : margins) out["margins"].push_back(std::move(m));
-  }
-  return out;
+  return merged.ToJson();
 }
 
 nlohmann::json PhysicsOracle::ExtraOf(const std::vector<taskplan::Sequence>& sequences) const {

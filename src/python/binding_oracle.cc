@@ -50,27 +50,16 @@ class PythonOracle : public taskplan::FeasibilityOracle {
   // Records and margins given by add_extra (a worker's moves), written to the cache with the
   // file's own.
   nlohmann::json MergeExtra(const nlohmann::json& on_disk) const override {
-    std::map<std::string, nlohmann::json> merged, margins;
-    Take(on_disk, "records", &merged);
-    Take(on_disk, "margins", &margins);
-    {
-      std::lock_guard<std::mutex> lock(records_mutex_);
-      for (const auto& [key, r] : records_) merged[key] = r;
-      for (const auto& [key, m] : margins_) margins[key] = m;
-    }
-    if (merged.empty() && margins.empty()) return nullptr;
-    nlohmann::json out = {{"records", nlohmann::json::array()}};
-    for (auto& [key, r] : merged) out["records"].push_back(std::move(r));
-    if (!margins.empty()) {
-      out["margins"] = nlohmann::json::array();
-      for (auto& [key, m] : margins) out["margins"].push_back(std::move(m));
-    }
-    return out;
+    ExtraEntries merged;
+    merged.Take(on_disk);
+    std::lock_guard<std::mutex> lock(records_mutex_);
+    for (const auto& [key, r] : extra_.records) merged.records[key] = r;
+    for (const auto& [key, m] : extra_.margins) merged.margins[key] = m;
+    return merged.ToJson();
   }
   void LoadExtra(const nlohmann::json& extra) override {
     std::lock_guard<std::mutex> lock(records_mutex_);
-    Take(extra, "records", &records_);
-    Take(extra, "margins", &margins_);
+    extra_.Take(extra);
   }
   taskplan::Answer DoAsk(const taskplan::Sequence& relocated, const std::string& object) override {
     py::gil_scoped_acquire gil;
@@ -96,14 +85,6 @@ class PythonOracle : public taskplan::FeasibilityOracle {
   }
 
  private:
-  // The entries of an extra's list `key` ({"records": [{"sequence": [...], ...}]}) by sequence.
-  static void Take(const nlohmann::json& extra, const char* key, std::map<std::string, nlohmann::json>* into) {
-    if (!extra.is_object() || !extra.contains(key) || !extra[key].is_array()) return;
-    for (const nlohmann::json& r : extra[key]) {
-      if (r.is_object() && r.contains("sequence") && r["sequence"].is_array()) (*into)[r["sequence"].dump()] = r;
-    }
-  }
-
   static taskplan::Answer AnswerOf(const py::handle& r, const std::string& object) {
     taskplan::Answer a;
     py::object feasible, reason, blockers;
@@ -138,8 +119,7 @@ class PythonOracle : public taskplan::FeasibilityOracle {
   std::vector<std::string> obstacles_;
   std::string target_, name_, hash_;
   mutable std::mutex records_mutex_;
-  std::map<std::string, nlohmann::json> records_;
-  std::map<std::string, nlohmann::json> margins_;
+  ExtraEntries extra_;  // the records and margins add_extra gave
 };
 
 }  // namespace

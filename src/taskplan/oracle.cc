@@ -182,4 +182,25 @@ std::vector<std::pair<Question, Answer>> FeasibilityOracle::Answered() const {
   return out;
 }
 
+void FeasibilityOracle::ExtraEntries::Take(const nlohmann::json& extra) {
+  if (!extra.is_object()) return;
+  for (auto [key, into] : {std::pair{"records", &records}, std::pair{"margins", &margins}}) {
+    if (!extra.contains(key) || !extra[key].is_array()) continue;
+    for (const nlohmann::json& r : extra[key]) {
+      if (r.is_object() && r.contains("sequence") && r["sequence"].is_array()) (*into)[r["sequence"].dump()] = r;
+    }
+  }
+}
+
+nlohmann::json FeasibilityOracle::ExtraEntries::ToJson() const {
+  if (records.empty() && margins.empty()) return nullptr;
+  nlohmann::json out = {{"records", nlohmann::json::array()}};
+  for (const auto& [key, r] : records) out["records"].push_back(r);
+  if (!margins.empty()) {
+    out["margins"] = nlohmann::json::array();
+    for (const auto& [key, m] : margins) out["margins"].push_back(m);
+  }
+  return out;
+}
+
 }  // namespace qtree::taskplan

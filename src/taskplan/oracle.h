@@ -103,6 +103,15 @@ class FeasibilityOracle {
 
   static constexpr int kCacheVersion = 2;
 
+  // A cache's "extra" entries by sequence: {"records": [{"sequence": [...], ...}], "margins": [...]}.
+  struct ExtraEntries {
+    std::map<std::string, nlohmann::json> records, margins;  // keyed by the sequence's JSON
+    // Adds (over the same sequences') the well-formed entries of an extra (null: none).
+    void Take(const nlohmann::json& extra);
+    // The extra holding them, in key order (null when there are none).
+    nlohmann::json ToJson() const;
+  };
+
  protected:
   // What a kind of oracle keeps in its cache file beyond the answers (its "extra" field):
   // SaveCache writes MergeExtra(what the file holds, null when nothing); LoadCache hands the
