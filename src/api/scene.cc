@@ -155,26 +155,16 @@ Scene GenerateScene(int obstacles, uint64_t seed) { return Scene(scene::Generate
 
 GeneratedScene GenerateSolvable(const GenerateOptions& options,
                                 const std::function<void(const GenerateDraw&)>& progress) {
-  generate::SolvableOptions o;
-  o.obstacles = options.obstacles;
-  o.level = options.level;
-  o.seed = options.seed;
-  o.physics = options.physics;
-  o.max_draws = options.max_draws;
-  o.threads = options.threads;
-  if (options.meshes) o.meshes = scene::DataDir() + "/assets";
-  auto draw_of = [](const generate::DrawReport& d) {
-    return GenerateDraw{d.draw, d.layout_seed, d.kept, d.verdict, d.oracle_calls, d.seconds};
-  };
+  const GenerateOptions& o = options;
   const generate::SolvableScene g = generate::GenerateSolvableScene(o, [&](const generate::DrawReport& d) {
-    if (progress) progress(draw_of(d));
+    if (progress) progress(d);
   });
   GeneratedScene r;
   r.found = g.found;
   r.optimum = g.optimum;
   r.proof = g.proof;
   r.seconds = g.seconds;
-  for (const generate::DrawReport& d : g.draws) r.draws.push_back(draw_of(d));
+  r.draws = g.draws;
   if (!g.found) return r;
   const generate::DrawReport& kept = g.draws.back();
   const std::string header =
@@ -182,7 +172,7 @@ GeneratedScene GenerateSolvable(const GenerateOptions& options,
              "unique optimum %s (level %d), proof %s, %d oracle calls, %s\n"
              "kept draw %d of %d (layout seed %llu), %.1f s in all",
              o.obstacles, o.level, static_cast<unsigned long long>(o.seed), o.physics ? " --physics" : "",
-             options.meshes ? " --meshes" : "",
+             o.meshes.empty() ? "" : " --meshes",
              Joined(g.optimum, " -> ").c_str(), o.level, g.proof.c_str(), kept.oracle_calls,
              o.physics ? "every move run in physics" : "planned and STPIK-checked (no physics)", kept.draw,
              static_cast<int>(g.draws.size()), static_cast<unsigned long long>(kept.layout_seed), g.seconds);

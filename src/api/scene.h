@@ -8,6 +8,8 @@
 #include <string>
 #include <vector>
 
+#include "generate/solvable_scene.h"
+
 namespace qtree::scene {
 struct SceneSpec;
 }
@@ -120,26 +122,13 @@ Scene GenerateScene(int obstacles, uint64_t seed);
 // The deepest optimum `scene generate --level` lays out.
 int MaxGeneratedLevel();
 
-// What `scene generate --level` asks: a layout whose unique optimum has a level.
-struct GenerateOptions {
-  int obstacles = 8;     // N
-  int level = 4;         // relocations of the unique optimum, the target's included
-  uint64_t seed = 1;
-  bool physics = false;  // also run every move in MuJoCo (else planning and the STPIK check)
-  int max_draws = 20;    // layouts tried before giving up
-  int threads = 2;       // oracle worlds answering a batch at once
-  bool meshes = false;   // about half the cylinders made household meshes from assets/ (a can, a scanned can, a bottle)
-};
+// What `scene generate --level` asks: a layout whose unique optimum has a level (obstacles,
+// level, seed, physics, max_draws, threads, and `meshes`: a folder of household meshes, "" for
+// none, DataDir() + "/assets" for the bundled ones). The generator's own struct.
+using GenerateOptions = generate::SolvableOptions;
 
-// One drawn layout's fate.
-struct GenerateDraw {
-  int draw = 0;
-  uint64_t layout_seed = 0;
-  bool kept = false;
-  std::string verdict;
-  int oracle_calls = 0;
-  double seconds = 0.0;
-};
+// One drawn layout's fate (draw, layout_seed, kept, verdict, oracle_calls, seconds).
+using GenerateDraw = generate::DrawReport;
 
 // The kept layout (found) and every draw.
 struct GeneratedScene {
