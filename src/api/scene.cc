@@ -7,6 +7,7 @@
 #include <cmath>
 #include <filesystem>
 
+#include "api/fields_json.h"
 #include "api/util.h"
 #include "common/error.h"
 #include "common/format.h"
@@ -85,26 +86,7 @@ SceneReport CheckScene(const Scene& scene) {
   return r;
 }
 
-std::string SceneReport::ToJson() const {
-  ordered_json j;
-  j["scene"] = scene;
-  j["file"] = file;
-  j["settle_seconds"] = settle_seconds;
-  j["bodies"] = bodies;
-  j["dofs"] = dofs;
-  for (const RestingObject& o : objects) {
-    j["objects"].push_back({{"name", o.name},
-                            {"target", o.target},
-                            {"fixture", o.fixture},
-                            {"distance_from_base", o.distance_from_base},
-                            {"moved", o.moved},
-                            {"tilt_deg", o.tilt_deg},
-                            {"levelled_deg", o.levelled_deg},
-                            {"touching", o.touching}});
-  }
-  j["arm_contacts"] = arm_contacts;
-  return j.dump(2);
-}
+std::string SceneReport::ToJson() const { return FieldsJson(*this).dump(2); }
 
 std::string SceneReport::ToText() const {
   std::string t = Format("scene %s (%s): %zu obstacles, %zu fixtures, target '%s', %d bodies, %d dofs\n",

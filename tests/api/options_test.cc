@@ -1,6 +1,9 @@
 // Tests for options.
 #include "api/options.h"
 
+#include "api/fields_json.h"
+#include "api/scene.h"
+
 #include <gtest/gtest.h>
 
 #include <string>
@@ -131,6 +134,34 @@ TEST(Options, AFilesBadValueIsNamedAsItsKeyAtItsLine) {
     EXPECT_EQ(e.problems()[0].message, "fps: expected 1 to 120");
   }
   EXPECT_EQ(r.width, RenderOptions().width);  // nothing taken from a refused file
+}
+
+// A result's JSON from its field list: every field, in the list's order, nested lists of
+// structs as arrays of objects, and nothing else.
+TEST(FieldsJson, WritesEveryFieldOfTheListInItsOrder) {
+  SceneReport r;
+  r.scene = "s";
+  r.obstacles = 2;
+  r.objects.resize(2);
+  r.objects[1].name = "O1";
+  r.objects[1].touching = {"world"};
+  const nlohmann::ordered_json j = FieldsJson(r);
+  std::vector<std::string> names, keys;
+  auto visit = [&](const char* name, auto, const char*) { names.push_back(name); };
+  SceneReport::Fields(visit);
+  for (const auto& item : j.items()) keys.push_back(item.key());
+  EXPECT_EQ(keys, names);
+  EXPECT_EQ(j["scene"], "s");
+  EXPECT_EQ(j["obstacles"], 2);
+  ASSERT_TRUE(j["objects"].is_array());
+  ASSERT_EQ(j["objects"].size(), 2u);
+  EXPECT_EQ(j["objects"][1]["name"], "O1");
+  EXPECT_EQ(j["objects"][1]["touching"], nlohmann::ordered_json::array({"world"}));
+  size_t resting_fields = 0;
+  auto count = [&](const char*, auto, const char*) { ++resting_fields; };
+  RestingObject::Fields(count);
+  EXPECT_EQ(j["objects"][0].size(), resting_fields);
+  EXPECT_EQ(nlohmann::ordered_json::parse(r.ToJson()), j);  // what scene check --json prints
 }
 
 }  // namespace
