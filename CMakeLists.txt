@@ -60,6 +60,7 @@ add_library(qtree_scene STATIC
   src/scene/scene_loader.cc
   src/scene/mesh_import.cc
   src/scene/mjcf_composer.cc
+  src/scene/arm_description.cc
   src/scene/scene_generator.cc)
 
 target_link_libraries(qtree_scene PUBLIC qtree_common yaml-cpp tinyxml2::tinyxml2 assimp::assimp Qhull::qhull_r)
@@ -68,6 +69,7 @@ add_library(qtree_sim STATIC
   src/sim/world.cc
   src/sim/settle.cc
   src/sim/arm_kinematics.cc
+  src/sim/arm_check.cc
   src/sim/width_profile.cc)
 target_link_libraries(qtree_sim PUBLIC qtree_scene mujoco::mujoco Eigen3::Eigen)
 
@@ -138,6 +140,7 @@ add_library(qtree_api STATIC
   src/api/options.cc
   src/api/util.cc
   src/api/scene.cc
+  src/api/arm.cc
   src/api/problem.cc
   src/api/relocate.cc
   src/api/plan_support.cc
@@ -281,7 +284,7 @@ qtree_test(common_tests qtree_common tests/common/json_position_test.cc tests/co
 qtree_test(mjcf_tests qtree_sim tests/mjcf/j2s7s300_test.cc)
 qtree_test(scene_tests qtree_scene tests/scene/scene_loader_test.cc tests/scene/scene_generator_test.cc
            tests/scene/mjcf_composer_test.cc)
-qtree_test(sim_tests qtree_sim tests/sim/world_test.cc)
+qtree_test(sim_tests qtree_sim tests/sim/world_test.cc tests/sim/arm_check_test.cc)
 qtree_test(taskplan_tests qtree_taskplan tests/taskplan/synthetic_oracle_test.cc tests/taskplan/qtree_test.cc
   tests/taskplan/oracle_test.cc tests/taskplan/exact_solver_test.cc
   tests/taskplan/blocker_search_test.cc tests/taskplan/set_count_test.cc

@@ -5,6 +5,7 @@
 #include <iostream>
 #include <memory>
 
+#include "api/arm.h"
 #include "api/qtree.h"
 #include "api/relocate.h"
 #include "api/scene.h"
@@ -81,6 +82,17 @@ int Generate(const SceneArgs& a) {
 
 CLI::App* AddSceneCommands(CLI::App& app, int* code) {
   auto a = std::make_shared<SceneArgs>();
+  CLI::App* arm_cmd = app.add_subcommand("arm", "arms: check a description against its MJCF");
+  arm_cmd->require_subcommand(1);
+  CLI::App* arm_check = arm_cmd->add_subcommand("check", "read an arm's description (mjcf/<arm>.yaml), check it against its MJCF");
+  arm_check->add_option("DESCRIPTION", a->scene, "the arm's description (YAML)")->required();
+  arm_check->add_flag("--json", a->json, "print the report as JSON");
+  arm_check->callback([a, code] {
+    const api::ArmReport r = api::CheckArm(a->scene);
+    std::cout << (a->json ? r.ToJson() + "\n" : r.ToText());
+    *code = static_cast<int>(ExitCode::kOk);
+  });
+
   CLI::App* scene_cmd = app.add_subcommand("scene", "check, compose and generate scenes");
   scene_cmd->require_subcommand(1);
   CLI::App* check = scene_cmd->add_subcommand("check", "validate, compile, settle 1 s, summarise");

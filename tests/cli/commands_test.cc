@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <set>
@@ -46,6 +47,24 @@ TEST(Cli, BadSceneExitsTwoNamingFileAndLine) {
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_NE(r.err.find(path + ":2:"), std::string::npos) << r.err;
   EXPECT_FALSE(std::filesystem::exists(dir + "/out.xml"));  // nothing written
+}
+
+TEST(Cli, ArmCheckReportsTheBundledArmAndRefusesAMistakeAtItsLine) {
+  const auto good = RunQtree("arm check " + DataPath("mjcf/j2s7s300.yaml") + " --json", "arm_good");
+  ASSERT_EQ(good.exit_code, 0) << good.err;
+  const nlohmann::json j = nlohmann::json::parse(good.out);
+  EXPECT_EQ(j["name"], "jaco2");
+  ASSERT_EQ(j["joints"].size(), 7u);
+  EXPECT_NEAR(j["joints"][1]["range"][0].get<double>(), 47.0 * M_PI / 180.0, 1e-4);  // joint 2 from 47 deg (0.8203 rad in the MJCF)
+  const std::string dir = TempDir("cli_arm");
+  std::string text = qtree::testing::ReadText(DataPath("mjcf/j2s7s300.yaml"));
+  text.replace(text.find("mjcf: j2s7s300.xml"), 18, "mjcf: " + DataPath("mjcf/j2s7s300.xml"));
+  text.replace(text.find("tool_site: tcp"), 14, "tool_site: nosuch");
+  const std::string bad = qtree::testing::WriteFile(dir + "/arm.yaml", text);
+  const auto r = RunQtree("arm check " + bad, "arm_bad");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find(bad + ":12: tool_site: no site 'nosuch'"), std::string::npos) << r.err;
+  EXPECT_TRUE(r.out.empty());
 }
 
 TEST(Cli, UsageErrorsExitTwo) {

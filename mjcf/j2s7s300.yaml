@@ -1,0 +1,19 @@
+# The Kinova Jaco2 j2s7s300 as qtree reads it: the chain, the tool, the hand and the published
+# figures its MJCF does not hold (mjcf/README.md, "An arm's description"). Joint limits come from
+# the MJCF's joint ranges.
+name: jaco2
+mjcf: j2s7s300.xml
+joints: [joint_1, joint_2, joint_3, joint_4, joint_5, joint_6, joint_7]   # base to hand
+actuators: [act_joint_1, act_joint_2, act_joint_3, act_joint_4, act_joint_5, act_joint_6, act_joint_7]
+links: [j2s7s300_link_1, j2s7s300_link_2, j2s7s300_link_3, j2s7s300_link_4, j2s7s300_link_5,
+        j2s7s300_link_6, j2s7s300_link_7]                                 # the body each joint turns
+hand: j2s7s300_link_7
+body_prefix: j2s7s300
+tool_site: tcp
+max_speed_deg: [36, 36, 36, 36, 48, 48, 48]   # jaco2.md: joints 1-4, 5-7
+home_key: home
+fingers:
+  actuators: [act_finger_1, act_finger_2, act_finger_3]
+  body_prefix: finger
+  min_width: 0.015   # m: across the fingers, the narrowest and widest a grip holds by friction
+  max_width: 0.10

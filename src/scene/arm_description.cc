@@ -1,0 +1,146 @@
+// Reading an arm's description.
+#include "scene/arm_description.h"
+
+#include <cmath>
+#include <filesystem>
+
+#include "common/error.h"
+#include "common/yaml_reader.h"
+#include "scene/mjcf_composer.h"
+
+namespace qtree::scene {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+// A list of names under `key` (at least one, each a nonempty scalar), the key marked as read;
+// records problems.
+std::vector<std::string> Names(MapReader& r, const std::string& key) {
+  std::vector<std::string> out;
+  const YAML::Node list = r.Child(key, true);
+  if (!list.IsDefined()) return out;
+  if (!list.IsSequence() || list.size() == 0) {
+    r.Problem(key, "expected a list of names");
+    return out;
+  }
+  for (const YAML::Node& item : list) {
+    if (!item.IsScalar() || item.Scalar().empty() || item.Scalar().size() > 128) {
+      r.Problem(key, "expected a name at each place of the list");
+      return {};
+    }
+    out.push_back(item.Scalar());
+  }
+  return out;
+}
+
+// A list of numbers under `key` (absent: empty), the key marked as read; records problems.
+std::vector<double> NumberList(MapReader& r, const std::string& key) {
+  std::vector<double> out;
+  const YAML::Node list = r.Child(key, true);
+  if (!list.IsDefined()) return out;
+  if (!list.IsSequence()) {
+    r.Problem(key, "expected a list of numbers");
+    return out;
+  }
+  for (const YAML::Node& item : list) {
+    double x = 0.0;
+    try {
+      x = item.as<double>();
+    } catch (const YAML::Exception&) {
+      r.Problem(key, "expected a list of numbers");
+      return {};
+    }
+    out.push_back(x);
+  }
+  return out;
+}
+
+}  // namespace
+
+int ArmDescription::LineOf(const std::string& key) const {
+  auto it = lines.find(key);
+  return it == lines.end() ? 0 : it->second;
+}
+
+bool ArmDescription::IsArmBody(const std::string& body) const {
+  return body.rfind(body_prefix, 0) == 0 || body.rfind(finger_prefix, 0) == 0;
+}
+
+ArmDescription LoadArmDescription(const std::string& path) {
+  const YAML::Node root = LoadYamlFile(path);
+  ProblemList problems(path);
+  if (!root.IsMap()) {
+    problems.Add(root.Mark().line, root.Mark().column, "expected a map: an arm's description (mjcf/README.md)");
+    problems.ThrowIfAny();
+  }
+  ArmDescription d;
+  d.file = path;
+  for (const auto& entry : root) {
+    if (entry.first.IsScalar()) d.lines[entry.first.Scalar()] = entry.first.Mark().line + 1;
+  }
+  MapReader r(root, "arm", &problems);
+  d.name = r.String("name");
+  if (r.Has("name") && !IsValidName(d.name)) r.Problem("name", std::string("expected ") + kNameRule);
+  const std::string mjcf = r.String("mjcf");
+  if (!mjcf.empty()) {
+    std::error_code ec;
+    const fs::path p = fs::path(path).parent_path() / mjcf;
+    if (!fs::is_regular_file(p, ec)) {
+      r.Problem("mjcf", "no file '" + mjcf.substr(0, 128) + "' beside the description (expected the arm's MJCF)");
+    } else {
+      d.mjcf = fs::absolute(p, ec).lexically_normal().string();
+    }
+  }
+  d.joints = Names(r, "joints");
+  d.actuators = Names(r, "actuators");
+  d.links = Names(r, "links");
+  const size_t n = d.joints.size();
+  if (n != 0 && n != 6 && n != 7) r.Problem("joints", "expected 6 or 7 joints, got " + std::to_string(n));
+  if (n == 6) r.Problem("joints", "a 6-joint arm: not yet (qtree's STPIK and trajectories are sized for 7 joints)");
+  if (!d.actuators.empty() && d.actuators.size() != n) {
+    r.Problem("actuators", "expected one per joint (" + std::to_string(n) + "), got " + std::to_string(d.actuators.size()));
+  }
+  if (!d.links.empty() && d.links.size() != n) {
+    r.Problem("links", "expected one per joint (" + std::to_string(n) + "), got " + std::to_string(d.links.size()));
+  }
+  d.hand = r.String("hand");
+  d.body_prefix = r.String("body_prefix");
+  d.tool_site = r.String("tool_site");
+  d.home_key = r.String("home_key", "home", true);
+  const std::vector<double> speeds_deg = NumberList(r, "max_speed_deg");
+  if (r.Has("max_speed_deg") && speeds_deg.size() != n) {
+    r.Problem("max_speed_deg", "expected one speed per joint (" + std::to_string(n) + "), got " +
+                                   std::to_string(speeds_deg.size()));
+  }
+  for (double s : speeds_deg) {
+    if (!(s > 0.0 && s <= 1000.0)) r.Problem("max_speed_deg", "expected speeds in (0, 1000] deg/s");
+    d.max_speed.push_back(s * M_PI / 180.0);
+  }
+  const YAML::Node hand = r.Child("fingers", true);
+  if (hand.IsDefined()) {
+    if (!hand.IsMap()) {
+      r.ProblemAt(hand, "fingers: expected a map (actuators, body_prefix, min_width, max_width)");
+    } else {
+      MapReader f(hand, "fingers", &problems);
+      d.finger_actuators = Names(f, "actuators");
+      d.finger_prefix = f.String("body_prefix");
+      d.min_width = f.Number("min_width");
+      d.max_width = f.Number("max_width");
+      if (f.Has("min_width") && f.Has("max_width") && !(d.min_width > 0.0 && d.min_width < d.max_width && d.max_width <= 0.5)) {
+        f.Problem("max_width", "expected 0 < min_width < max_width <= 0.5 m");
+      }
+      f.Finish();
+    }
+  }
+  r.Finish();
+  problems.ThrowIfAny();
+  return d;
+}
+
+const ArmDescription& BundledArm() {
+  static const ArmDescription arm = LoadArmDescription((fs::path(DataDir()) / "mjcf" / "j2s7s300.yaml").string());
+  return arm;
+}
+
+}  // namespace qtree::scene

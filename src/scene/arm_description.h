@@ -1,0 +1,43 @@
+// An arm as qtree reads it: a small YAML file beside the arm's MJCF (mjcf/<arm>.yaml) naming the
+// chain, the tool, the hand and the published figures the MJCF does not hold. Read and checked
+// like a scene: every problem with its line.
+#pragma once
+
+#include <map>
+#include <string>
+#include <vector>
+
+namespace qtree::scene {
+
+struct ArmDescription {
+  std::string file;                    // the description's path, as given
+  std::string name;                    // "jaco2"
+  std::string mjcf;                    // the arm's MJCF, absolute (written relative to the description)
+  std::vector<std::string> joints;     // the arm's joints, base to hand (chain order)
+  std::vector<std::string> actuators;  // a position servo per joint, in the same order
+  std::vector<std::string> links;      // the body each joint turns, in the same order
+  std::string hand;                    // the body the tool and the fingers hang from
+  std::string body_prefix;             // every body of the arm's chain starts with it
+  std::string tool_site;               // the tool centre
+  std::vector<double> max_speed;       // rad/s per joint: the published joint speeds
+  std::string home_key;                // the MJCF keyframe of the home configuration
+  std::vector<std::string> finger_actuators;  // the hand's drives
+  std::string finger_prefix;           // every body of the fingers starts with it
+  double min_width = 0.0, max_width = 0.0;  // m: widths across the fingers a grip holds by friction
+  std::map<std::string, int> lines;    // each key's line in the file (1-based), for messages
+
+  // The line of a key (0 when the file did not give it).
+  int LineOf(const std::string& key) const;
+  // Whether a body belongs to the arm (its chain or its fingers).
+  bool IsArmBody(const std::string& body) const;
+};
+
+// Reads and checks a description (the keys, their types and counts, the MJCF file beside it);
+// throws InputError naming the file, the line and every problem. The model itself is checked by
+// sim::CheckArmModel.
+ArmDescription LoadArmDescription(const std::string& path);
+
+// The bundled Jaco2's description (mjcf/j2s7s300.yaml under DataDir()), read once.
+const ArmDescription& BundledArm();
+
+}  // namespace qtree::scene

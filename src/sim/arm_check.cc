@@ -1,0 +1,167 @@
+// Checking an arm's description against its MJCF.
+#include "sim/arm_check.h"
+
+#include <mujoco/mujoco.h>
+#include <nlohmann/json.hpp>
+
+#include <cmath>
+#include <memory>
+
+#include "common/error.h"
+#include "common/format.h"
+#include "sim/world.h"
+
+namespace qtree::sim {
+
+namespace {
+
+// Whether `body` is `ancestor` or hangs below it.
+bool Below(const mjModel* m, int body, int ancestor) {
+  for (int b = body; b > 0; b = m->body_parentid[b]) {
+    if (b == ancestor) return true;
+  }
+  return body == ancestor;
+}
+
+}  // namespace
+
+ArmCheckReport CheckArmModel(const scene::ArmDescription& arm) {
+  std::vector<InputProblem> problems;
+  auto problem = [&](const std::string& key, const std::string& message) {
+    problems.push_back(InputProblem{arm.file, arm.LineOf(key), 0, key + ": " + message});
+  };
+  const MujocoHooks hooks;
+  char error[1024] = "";
+  std::unique_ptr<mjModel, void (*)(mjModel*)> model(mj_loadXML(arm.mjcf.c_str(), nullptr, error, sizeof error),
+                                                     mj_deleteModel);
+  if (!model) {
+    problem("mjcf", std::string("MuJoCo cannot compile it: ") + error);
+    throw InputError(problems);
+  }
+  const mjModel* m = model.get();
+  ArmCheckReport r;
+  r.description = arm.file;
+  r.name = arm.name;
+  r.mjcf = arm.mjcf;
+  r.min_width = arm.min_width;
+  r.max_width = arm.max_width;
+  const int hand = mj_name2id(m, mjOBJ_BODY, arm.hand.c_str());
+  if (hand < 0) problem("hand", "no body '" + arm.hand + "' in the MJCF");
+  int previous = -1;
+  for (size_t k = 0; k < arm.joints.size(); ++k) {
+    const std::string& name = arm.joints[k];
+    const int j = mj_name2id(m, mjOBJ_JOINT, name.c_str());
+    if (j < 0) {
+      problem("joints", "no joint '" + name + "' in the MJCF");
+      continue;
+    }
+    ArmJointFigures f;
+    f.name = name;
+    const int type = m->jnt_type[j];
+    if (type != mjJNT_HINGE && type != mjJNT_SLIDE) {
+      problem("joints", "'" + name + "' is not a hinge or a slide");
+      continue;
+    }
+    f.type = type == mjJNT_HINGE ? "hinge" : "slide";
+    if (!m->jnt_limited[j]) problem("joints", "'" + name + "' has no range in the MJCF (qtree needs its limits)");
+    f.lo = m->jnt_range[2 * j];
+    f.hi = m->jnt_range[2 * j + 1];
+    f.max_speed = k < arm.max_speed.size() ? arm.max_speed[k] : 0.0;
+    const int body = m->jnt_bodyid[j];
+    if (k < arm.links.size()) {
+      const int link = mj_name2id(m, mjOBJ_BODY, arm.links[k].c_str());
+      if (link < 0) {
+        problem("links", "no body '" + arm.links[k] + "' in the MJCF");
+      } else if (link != body) {
+        problem("links", "'" + name + "' turns body '" + std::string(mj_id2name(m, mjOBJ_BODY, body)) + "', not '" +
+                             arm.links[k] + "'");
+      }
+      if (arm.links[k].rfind(arm.body_prefix, 0) != 0) {
+        problem("body_prefix", "link '" + arm.links[k] + "' does not start with '" + arm.body_prefix + "'");
+      }
+    }
+    if (previous >= 0 && !Below(m, body, previous)) {
+      problem("joints", "'" + name + "' does not hang below '" + arm.joints[k - 1] + "': not the chain's order");
+    }
+    previous = body;
+    for (int g = 0; g < m->ngeom; ++g) {
+      const bool collides = m->geom_contype[g] != 0 || m->geom_conaffinity[g] != 0;
+      const bool round = m->geom_type[g] == mjGEOM_CAPSULE || m->geom_type[g] == mjGEOM_CYLINDER;
+      if (collides && round && m->geom_bodyid[g] == body) ++f.capsules;
+    }
+    if (f.capsules == 0) problem("links", "'" + name + "''s body has no collision capsule: the STPIK would not see it");
+    if (k < arm.actuators.size()) {
+      const int a = mj_name2id(m, mjOBJ_ACTUATOR, arm.actuators[k].c_str());
+      if (a < 0) {
+        problem("actuators", "no actuator '" + arm.actuators[k] + "' in the MJCF");
+      } else if (m->actuator_trntype[a] != mjTRN_JOINT || m->actuator_trnid[2 * a] != j) {
+        problem("actuators", "'" + arm.actuators[k] + "' does not drive '" + name + "'");
+      }
+    }
+    r.joints.push_back(f);
+  }
+  if (hand >= 0 && previous >= 0 && !Below(m, hand, previous)) {
+    problem("hand", "'" + arm.hand + "' does not hang below the last joint");
+  }
+  const int site = mj_name2id(m, mjOBJ_SITE, arm.tool_site.c_str());
+  if (site < 0) {
+    problem("tool_site", "no site '" + arm.tool_site + "' in the MJCF");
+  } else if (hand >= 0 && !Below(m, m->site_bodyid[site], hand)) {
+    problem("tool_site", "'" + arm.tool_site + "' is not on the hand '" + arm.hand + "'");
+  }
+  for (const std::string& name : arm.finger_actuators) {
+    if (mj_name2id(m, mjOBJ_ACTUATOR, name.c_str()) < 0) problem("fingers", "no actuator '" + name + "' in the MJCF");
+  }
+  bool fingers = false;
+  for (int b = 1; b < m->nbody; ++b) {
+    const char* name = mj_id2name(m, mjOBJ_BODY, b);
+    if (name != nullptr && std::string(name).rfind(arm.finger_prefix, 0) == 0) fingers = fingers || (hand >= 0 && Below(m, b, hand));
+  }
+  if (!fingers) problem("fingers", "no body starting with '" + arm.finger_prefix + "' on the hand");
+  const int key = mj_name2id(m, mjOBJ_KEY, arm.home_key.c_str());
+  if (key < 0) problem("home_key", "no keyframe '" + arm.home_key + "' in the MJCF");
+  if (!problems.empty()) throw InputError(problems);
+  // the tool at home
+  std::unique_ptr<mjData, void (*)(mjData*)> data(mj_makeData(m), mj_deleteData);
+  if (!data) throw SimError("cannot allocate mjData for the arm's check");
+  mju_copy(data->qpos, m->key_qpos + key * m->nq, m->nq);
+  mj_kinematics(m, data.get());
+  for (int i = 0; i < 3; ++i) r.tool_at_home[i] = data->site_xpos[3 * site + i];
+  const int first = m->jnt_bodyid[mj_name2id(m, mjOBJ_JOINT, arm.joints.front().c_str())];
+  const double* base = data->xpos + 3 * first;
+  r.tool_reach_at_home = std::hypot(r.tool_at_home[0] - base[0], r.tool_at_home[1] - base[1]);
+  return r;
+}
+
+std::string ArmCheckReport::ToText() const {
+  std::string t = Format("arm %s (%s): %zu joints, model %s\n", name.c_str(), description.c_str(), joints.size(),
+                         mjcf.c_str());
+  for (const ArmJointFigures& j : joints) {
+    const bool hinge = j.type == "hinge";
+    const double unit = hinge ? 180.0 / M_PI : 1.0;
+    t += Format("  %-12s %s %8.1f .. %6.1f %s, %5.1f %s/s, %d collision capsule%s\n", j.name.c_str(), j.type.c_str(),
+                j.lo * unit, j.hi * unit, hinge ? "deg" : "m", j.max_speed * unit, hinge ? "deg" : "m",
+                j.capsules, j.capsules == 1 ? "" : "s");
+  }
+  t += Format("  tool at home (%.3f, %.3f, %.3f) m, %.3f m out from the first joint; grips %.0f to %.0f mm\n",
+              tool_at_home[0], tool_at_home[1], tool_at_home[2], tool_reach_at_home, min_width * 1e3, max_width * 1e3);
+  return t;
+}
+
+std::string ArmCheckReport::ToJson() const {
+  nlohmann::ordered_json j;
+  j["description"] = description;
+  j["name"] = name;
+  j["mjcf"] = mjcf;
+  j["joints"] = nlohmann::ordered_json::array();
+  for (const ArmJointFigures& f : joints) {
+    j["joints"].push_back({{"name", f.name}, {"type", f.type}, {"range", {f.lo, f.hi}}, {"max_speed", f.max_speed},
+                           {"capsules", f.capsules}});
+  }
+  j["tool_at_home"] = tool_at_home;
+  j["tool_reach_at_home"] = tool_reach_at_home;
+  j["grip_widths"] = {min_width, max_width};
+  return j.dump(2);
+}
+
+}  // namespace qtree::sim

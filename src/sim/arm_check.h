@@ -1,0 +1,38 @@
+// An arm's description checked against its MJCF: every name it gives found where it says, the
+// joints a chain in the order given, the tool on the hand, the links covered by collision
+// capsules; and what the arm is, read from the model (limits, speeds, the tool at home).
+#pragma once
+
+#include <array>
+#include <string>
+#include <vector>
+
+#include "scene/arm_description.h"
+
+namespace qtree::sim {
+
+struct ArmJointFigures {
+  std::string name;
+  std::string type;            // "hinge" or "slide"
+  double lo = 0.0, hi = 0.0;   // the MJCF's range (rad, m for a slide)
+  double max_speed = 0.0;      // the description's (rad/s)
+  int capsules = 0;            // collision capsules (or cylinders) on the body it turns
+};
+
+struct ArmCheckReport {
+  std::string description, name, mjcf;
+  std::vector<ArmJointFigures> joints;
+  std::array<double, 3> tool_at_home = {0.0, 0.0, 0.0};  // m, the MJCF's frame
+  double tool_reach_at_home = 0.0;  // m: horizontal distance of the tool from the first joint at home
+  double min_width = 0.0, max_width = 0.0;  // m: the hand's widths held by friction
+
+  std::string ToText() const;  // what `qtree arm check` prints
+  std::string ToJson() const;  // `qtree arm check --json`
+};
+
+// Checks the description against its MJCF; throws InputError naming the description's file and
+// the line of each key whose names the model contradicts (every problem found), or the MJCF's
+// own compile error at the `mjcf` key's line.
+ArmCheckReport CheckArmModel(const scene::ArmDescription& arm);
+
+}  // namespace qtree::sim

@@ -1,0 +1,121 @@
+// Tests for an arm's description and its check against the MJCF.
+#include "sim/arm_check.h"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "common/error.h"
+#include "scene/arm_description.h"
+#include "scene/scene_loader.h"
+#include "sim/arm_kinematics.h"
+#include "sim/world.h"
+#include "test_util.h"
+
+namespace qtree::sim {
+namespace {
+
+using qtree::testing::DataPath;
+using qtree::testing::ReadText;
+using qtree::testing::TempDir;
+using qtree::testing::WriteFile;
+
+// The bundled description with `from` replaced by `to`, the MJCF named by its absolute path.
+std::string Edited(const std::string& dir, const std::string& tag, const std::string& from, const std::string& to) {
+  std::string text = ReadText(DataPath("mjcf/j2s7s300.yaml"));
+  const std::string mjcf = "mjcf: j2s7s300.xml";
+  text.replace(text.find(mjcf), mjcf.size(), "mjcf: " + DataPath("mjcf/j2s7s300.xml"));
+  if (!from.empty()) {
+    const size_t at = text.find(from);
+    EXPECT_NE(at, std::string::npos) << from;
+    if (at != std::string::npos) text.replace(at, from.size(), to);
+  }
+  return WriteFile(dir + "/" + tag + ".yaml", text);
+}
+
+// The problem of reading and checking a description that says `says`: its line and message
+// ({0, ""}: none does; {0, "accepted"}: the description passed).
+std::pair<int, std::string> ProblemSaying(const std::string& path, const std::string& says) {
+  try {
+    CheckArmModel(scene::LoadArmDescription(path));
+  } catch (const InputError& e) {
+    for (const InputProblem& p : e.problems()) {
+      EXPECT_EQ(p.file, path);
+      if (p.message.find(says) != std::string::npos) return {p.line, p.message};
+    }
+    ADD_FAILURE() << path << ": no problem says '" << says << "': " << e.what();
+    return {0, ""};
+  }
+  return {0, "accepted"};
+}
+
+// The line of the first line of `path` holding `text` (1-based).
+int LineHolding(const std::string& path, const std::string& text) {
+  const std::string all = ReadText(path);
+  const size_t at = all.find(text);
+  if (at == std::string::npos) return 0;
+  return 1 + static_cast<int>(std::count(all.begin(), all.begin() + static_cast<long>(at), '\n'));
+}
+
+TEST(ArmDescription, TheBundledJaco2IsWhatTheKinematicsUse) {
+  const scene::ArmDescription& arm = scene::BundledArm();
+  const ArmCheckReport r = CheckArmModel(arm);
+  ASSERT_EQ(r.joints.size(), static_cast<size_t>(kArmDof));
+  World world(scene::LoadScene(DataPath("scenes/free_test.yaml")));
+  ArmKinematics kin(world);
+  for (int k = 0; k < kArmDof; ++k) {
+    EXPECT_EQ(r.joints[k].type, "hinge");
+    EXPECT_DOUBLE_EQ(r.joints[k].lo, kin.limits().lo[k]) << k;
+    EXPECT_DOUBLE_EQ(r.joints[k].hi, kin.limits().hi[k]) << k;
+    EXPECT_NEAR(r.joints[k].max_speed, kin.limits().max_speed[k], 1e-12) << k;  // 36 or 48 deg/s
+    EXPECT_GE(r.joints[k].capsules, 1);
+  }
+  EXPECT_NEAR(r.joints[0].max_speed * 180.0 / M_PI, 36.0, 1e-9);
+  EXPECT_NEAR(r.joints[6].max_speed * 180.0 / M_PI, 48.0, 1e-9);
+  EXPECT_GT(r.tool_reach_at_home, 0.3);
+  EXPECT_TRUE(arm.IsArmBody("j2s7s300_link_3"));
+  EXPECT_TRUE(arm.IsArmBody("finger_tip_2"));
+  EXPECT_FALSE(arm.IsArmBody("O1"));
+}
+
+TEST(ArmDescription, EachKindOfMistakeIsRefusedAtItsLine) {
+  const std::string dir = TempDir("arm_mistakes");
+  struct Mistake {
+    std::string tag, from, to, key, says;
+  };
+  const std::vector<Mistake> mistakes = {
+      {"unknown_key", "home_key: home", "home_key: home\nhome_ky: x", "home_ky", "home_ky"},
+      {"no_joint", "joint_4, joint_5", "joint_4, joint_9", "joints:", "no joint 'joint_9'"},
+      {"order", "joint_2, joint_3", "joint_3, joint_2", "joints:", "not the chain's order"},
+      {"link", "j2s7s300_link_1, j2s7s300_link_2", "j2s7s300_link_2, j2s7s300_link_1", "links:", "turns body"},
+      {"actuator", "act_joint_1, act_joint_2", "act_joint_2, act_joint_1", "actuators:", "does not drive"},
+      {"tool", "tool_site: tcp", "tool_site: tip", "tool_site:", "no site 'tip'"},
+      {"hand", "hand: j2s7s300_link_7", "hand: j2s7s300_link_3", "hand:", "does not hang below the last joint"},
+      {"speeds", "[36, 36, 36, 36, 48, 48, 48]", "[36, 36, 48]", "max_speed_deg:", "expected one speed per joint"},
+      {"home", "home_key: home", "home_key: ready", "home_key:", "no keyframe 'ready'"},
+      {"finger", "act_finger_1, act_finger_2", "act_finger_1, act_finger_9", "fingers:", "no actuator 'act_finger_9'"},
+      {"six", "joint_6, joint_7]", "joint_6]", "joints:", "6-joint arm: not yet"},
+      {"width", "max_width: 0.10", "max_width: 0.01", "max_width:", "expected 0 < min_width < max_width"},
+      {"mjcf", "", "", "mjcf:", "no file 'nosuch.xml'"},
+  };
+  for (const Mistake& m : mistakes) {
+    std::string path = Edited(dir, m.tag, m.from, m.to);
+    if (m.tag == "mjcf") {
+      std::string text = ReadText(path);
+      const size_t at = text.find("mjcf: ");
+      text.replace(at, text.find('\n', at) - at, "mjcf: nosuch.xml");
+      path = WriteFile(path, text);
+    }
+    const auto [line, message] = ProblemSaying(path, m.says);
+    EXPECT_NE(message.find(m.says), std::string::npos) << m.tag << ": " << message;
+    EXPECT_EQ(line, LineHolding(path, m.key)) << m.tag << ": " << message;
+  }
+  EXPECT_EQ(ProblemSaying(Edited(dir, "good", "", ""), "").second, "accepted");  // the unedited one passes
+}
+
+}  // namespace
+}  // namespace qtree::sim
