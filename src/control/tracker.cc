@@ -204,7 +204,7 @@ TrackResult Track(Stpik& stpik, sim::World& world, const CartesianPath& path,
     world.SetArmTargets(command);
     world.Step(substeps);
     for (const sim::Contact& c : world.Contacts()) {
-      const bool arm1 = sim::IsArmBody(c.body1), arm2 = sim::IsArmBody(c.body2);
+      const bool arm1 = world.arm().IsArmBody(c.body1), arm2 = world.arm().IsArmBody(c.body2);
       if (arm1 == arm2) continue;
       const std::string& other = arm1 ? c.body2 : c.body1;
       if (std::find(allowed.begin(), allowed.end(), other) != allowed.end()) continue;

@@ -12,9 +12,10 @@ namespace qtree::motion {
 
 std::set<std::string> Hand::On(const std::string& object) const {
   std::set<std::string> fingers;
+  const std::string& prefix = world_.arm().finger_prefix;
   for (const sim::Contact& c : world_.Contacts()) {
-    if (c.body1 == object && c.body2.rfind("finger", 0) == 0) fingers.insert(c.body2);
-    if (c.body2 == object && c.body1.rfind("finger", 0) == 0) fingers.insert(c.body1);
+    if (c.body1 == object && c.body2.rfind(prefix, 0) == 0) fingers.insert(c.body2);
+    if (c.body2 == object && c.body1.rfind(prefix, 0) == 0) fingers.insert(c.body1);
   }
   return fingers;
 }
@@ -49,7 +50,7 @@ void Hand::Close(const std::string& object, double to, double seconds, double st
 // The fingers centre the object between them on the table: it moves until they have.
 void Hand::Settle(const std::string& object) {
   sim::World& world = world_;
-  const int hand = world.BodyId(kHandBody), body = world.BodyId(object);
+  const int hand = world.BodyId(world.arm().hand), body = world.BodyId(object);
   const double dt = world.model()->opt.timestep;
   auto offset = [&] {
     const std::array<double, 3> h = world.BodyPosition(hand), b = world.BodyPosition(body);

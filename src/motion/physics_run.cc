@@ -54,9 +54,10 @@ void GoHome(sim::World& world, const sim::ArmVector& home, double speed, Physics
     world.SetArmTargets(target);
     world.Step(1);
     for (const sim::Contact& c : world.Contacts()) {
-      if (sim::IsArmBody(c.body1) != sim::IsArmBody(c.body2)) {
+      const scene::ArmDescription& arm = world.arm();
+      if (arm.IsArmBody(c.body1) != arm.IsArmBody(c.body2)) {
         run->status = RelocationStatus::kCollision;
-        run->detail = std::string(what) + ": the arm touched " + (sim::IsArmBody(c.body1) ? c.body2 : c.body1);
+        run->detail = std::string(what) + ": the arm touched " + (arm.IsArmBody(c.body1) ? c.body2 : c.body1);
       }
     }
   }

@@ -14,15 +14,12 @@
 
 namespace qtree::motion {
 
-// The hand's body (the arm's last link), in whose frame the grip is measured.
-constexpr const char* kHandBody = "j2s7s300_link_7";
-
-// How the object sits in the hand (link 7) from Start to Stop: the largest displacement of
+// How the object sits in the hand (the arm's hand body) from Start to Stop: the largest displacement of
 // its centre and the largest turn of its axis in the hand's frame.
 class GripMonitor {
  public:
   GripMonitor(const sim::World& world, const std::string& object)
-      : hand_(world.BodyId(kHandBody)), object_(world.BodyId(object)) {}
+      : hand_(world.BodyId(world.arm().hand)), object_(world.BodyId(object)) {}
   // `weld`: a weld holds the object too.
   void Start(const sim::World& w, bool weld) {
     Relative(w, &centre0_, &axis0_);

@@ -15,7 +15,7 @@ void AddArm(const sim::World& w, std::vector<Point>* points) {
   const mjModel* m = w.model();
   for (int b = 1; b < m->nbody; ++b) {
     const char* name = mj_id2name(m, mjOBJ_BODY, b);
-    if (name == nullptr || std::strncmp(name, "j2s7s300", 8) != 0) continue;
+    if (name == nullptr || std::string(name).rfind(w.arm().body_prefix, 0) != 0) continue;
     const mjtNum* x = w.data()->xpos + 3 * b;
     points->push_back({x[0], x[1], x[2]});
   }

@@ -138,9 +138,12 @@ ArmDescription LoadArmDescription(const std::string& path) {
   return d;
 }
 
-const ArmDescription& BundledArm() {
-  static const ArmDescription arm = LoadArmDescription((fs::path(DataDir()) / "mjcf" / "j2s7s300.yaml").string());
+std::shared_ptr<const ArmDescription> BundledArmShared() {
+  static const std::shared_ptr<const ArmDescription> arm = std::make_shared<const ArmDescription>(
+      LoadArmDescription((fs::path(DataDir()) / "mjcf" / "j2s7s300.yaml").string()));
   return arm;
 }
+
+const ArmDescription& BundledArm() { return *BundledArmShared(); }
 
 }  // namespace qtree::scene

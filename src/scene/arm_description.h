@@ -4,6 +4,7 @@
 #pragma once
 
 #include <map>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -39,5 +40,6 @@ ArmDescription LoadArmDescription(const std::string& path);
 
 // The bundled Jaco2's description (mjcf/j2s7s300.yaml under DataDir()), read once.
 const ArmDescription& BundledArm();
+std::shared_ptr<const ArmDescription> BundledArmShared();
 
 }  // namespace qtree::scene

@@ -87,7 +87,7 @@ std::string DataDir() {
   return QTREE_DATA_DIR;
 }
 
-std::string ArmModelPath() { return (fs::path(DataDir()) / "mjcf" / "j2s7s300.xml").string(); }
+std::string ArmModelPath() { return BundledArm().mjcf; }
 
 namespace {
 
@@ -443,7 +443,7 @@ void AddWelds(XMLElement* root, const SceneSpec& s) {
     if (o->fixed || o->is_fixture) continue;
     XMLElement* weld = equality->InsertNewChildElement("weld");
     weld->SetAttribute("name", ("hold_" + o->name).c_str());
-    weld->SetAttribute("body1", "j2s7s300_link_7");
+    weld->SetAttribute("body1", BundledArm().hand.c_str());
     weld->SetAttribute("body2", o->name.c_str());
     weld->SetAttribute("active", "false");
   }
@@ -511,6 +511,7 @@ ComposedModel ComposeMjcf(const SceneSpec& s) {
   XMLElement* root = doc.RootElement();
   root->SetAttribute("model", s.name.c_str());
   ComposedModel out;
+  out.arm = BundledArmShared();
   AddOptions(root, s);
   AddSizes(root, s);
   AddVisual(root, s);

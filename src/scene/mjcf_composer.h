@@ -2,9 +2,11 @@
 #pragma once
 
 #include <map>
+#include <memory>
 #include <string>
 #include <vector>
 
+#include "scene/arm_description.h"
 #include "scene/scene_spec.h"
 
 namespace qtree::scene {
@@ -14,12 +16,13 @@ struct ComposedModel {
   std::string xml;
   std::map<std::string, std::string> files;
   std::vector<double> home_q;  // the arm's home joint positions (qpos of the arm's joints)
+  std::shared_ptr<const ArmDescription> arm;  // the arm it holds (null: the bundled Jaco2)
 };
 
 // Folder holding mjcf/, scenes/ and assets/ (QTREE_DATA_DIR, or the source tree).
 std::string DataDir();
 
-// Path of the arm model, mjcf/j2s7s300.xml under DataDir().
+// Path of the bundled arm model (its description's mjcf: mjcf/j2s7s300.xml under DataDir()).
 std::string ArmModelPath();
 
 // The sliding friction of a contact between two surfaces of coefficients `a` and `b`: their

@@ -20,10 +20,6 @@ Eigen::Matrix3d Mat(const mjtNum* m9) {
 
 Eigen::Vector3d Vec(const mjtNum* v) { return Eigen::Vector3d(v[0], v[1], v[2]); }
 
-// Published maximum joint speeds (jaco2.md): 36 deg/s on joints 1-4, 48 deg/s on 5-7.
-constexpr double kSpeed14 = 36.0 * M_PI / 180.0;
-constexpr double kSpeed57 = 48.0 * M_PI / 180.0;
-
 }  // namespace
 
 ArmKinematics::ArmKinematics(const World& world) : m_(world.model()) {
@@ -31,17 +27,24 @@ ArmKinematics::ArmKinematics(const World& world) : m_(world.model()) {
   d_ = mj_makeData(m_);
   if (d_ == nullptr) throw SimError("cannot allocate mjData for kinematics");
   mj_copyData(d_, m_, world.data());
-  tcp_site_ = mj_name2id(m_, mjOBJ_SITE, "tcp");
-  if (tcp_site_ < 0) throw SimError("the model has no tcp site");
+  // the arm's description: its joints in chain order, the tool, the published speeds
+  const scene::ArmDescription& arm = world.arm();
+  if (static_cast<int>(arm.joints.size()) != kArmDof) {
+    throw SimError("arm " + arm.name + ": " + std::to_string(arm.joints.size()) + " joints, not yet (qtree plans " +
+                   std::to_string(kArmDof) + "-joint arms)");
+  }
+  tcp_site_ = mj_name2id(m_, mjOBJ_SITE, arm.tool_site.c_str());
+  if (tcp_site_ < 0) throw SimError("the model has no tool site " + arm.tool_site);
   for (int k = 0; k < kArmDof; ++k) {
-    const int j = mj_name2id(m_, mjOBJ_JOINT, ("joint_" + std::to_string(k + 1)).c_str());
+    const int j = mj_name2id(m_, mjOBJ_JOINT, arm.joints[k].c_str());
+    if (j < 0) throw SimError("the model has no joint " + arm.joints[k]);
     qpos_.push_back(m_->jnt_qposadr[j]);
     dofs_.push_back(m_->jnt_dofadr[j]);
     limits_.lo[k] = m_->jnt_range[2 * j];
     limits_.hi[k] = m_->jnt_range[2 * j + 1];
-    limits_.max_speed[k] = k < 4 ? kSpeed14 : kSpeed57;
+    limits_.max_speed[k] = arm.max_speed[k];
   }
-  const int home = mj_name2id(m_, mjOBJ_KEY, "home");
+  const int home = mj_name2id(m_, mjOBJ_KEY, arm.home_key.c_str());
   for (int k = 0; k < kArmDof; ++k) {
     home_[k] = home >= 0 ? m_->key_qpos[home * m_->nq + qpos_[k]] : m_->qpos0[qpos_[k]];
   }
@@ -53,10 +56,11 @@ ArmKinematics::ArmKinematics(const World& world) : m_(world.model()) {
     if (bname == nullptr) continue;
     const std::string b(bname);
     int link = 0;
-    if (b.rfind("j2s7s300_link_", 0) == 0) {
-      link = std::stoi(b.substr(14));
-    } else if (b.rfind("finger", 0) == 0) {
-      link = 8;
+    const auto chain = std::find(arm.links.begin(), arm.links.end(), b);
+    if (chain != arm.links.end()) {
+      link = 1 + static_cast<int>(chain - arm.links.begin());  // 1..7 in chain order
+    } else if (b.rfind(arm.finger_prefix, 0) == 0) {
+      link = kArmDof + 1;
     } else {
       continue;  // the base is static; objects are not the arm
     }

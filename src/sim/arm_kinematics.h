@@ -86,8 +86,8 @@ class ArmKinematics {
   const mjModel* m_;
   mjData* d_ = nullptr;
   int tcp_site_ = -1;
-  std::vector<int> qpos_;  // qpos addresses of joint_1..7
-  std::vector<int> dofs_;  // dof addresses of joint_1..7
+  std::vector<int> qpos_;  // qpos addresses of the arm's joints (chain order)
+  std::vector<int> dofs_;  // dof addresses of the arm's joints
   ArmVector q_ = ArmVector::Zero();
   ArmVector home_ = ArmVector::Zero();
   ArmLimits limits_;

@@ -6,10 +6,6 @@
 
 namespace qtree::sim {
 
-bool IsArmBody(const std::string& body) {
-  return body.rfind("j2s7s300", 0) == 0 || body.rfind("finger", 0) == 0;
-}
-
 SettleReport Settle(World& world, const scene::SceneSpec& scene, double seconds) {
   SettleReport report;
   report.seconds = seconds;
@@ -41,7 +37,7 @@ SettleReport Settle(World& world, const scene::SceneSpec& scene, double seconds)
     report.objects.push_back(r);
   }
   for (const Contact& c : contacts) {
-    if (IsArmBody(c.body1) != IsArmBody(c.body2)) report.arm_contacts.push_back(c);
+    if (world.arm().IsArmBody(c.body1) != world.arm().IsArmBody(c.body2)) report.arm_contacts.push_back(c);
   }
   return report;
 }

@@ -27,7 +27,5 @@ struct SettleReport {
 // Runs the world from home for `seconds` and reports every object of the scene.
 SettleReport Settle(World& world, const scene::SceneSpec& scene, double seconds);
 
-// Whether a body belongs to the arm (its name starts with "j2s7s300" or "finger").
-bool IsArmBody(const std::string& body);
 
 }  // namespace qtree::sim

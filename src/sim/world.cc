@@ -122,19 +122,21 @@ void World::Init(const scene::ComposedModel& model) {
     mj_deleteModel(m_);
     throw SimError("MuJoCo cannot allocate mjData");
   }
-  home_key_ = mj_name2id(m_, mjOBJ_KEY, "home");
-  // the arm: joints joint_1..joint_7, and every non-free dof of the model
-  for (int k = 1; k <= 7; ++k) {
-    const int j = mj_name2id(m_, mjOBJ_JOINT, ("joint_" + std::to_string(k)).c_str());
-    if (j < 0) throw SimError("the model has no joint_" + std::to_string(k));
+  arm_ = model.arm ? model.arm : scene::BundledArmShared();
+  home_key_ = mj_name2id(m_, mjOBJ_KEY, arm_->home_key.c_str());
+  // the arm: its joints in chain order, and every non-free dof of the model
+  for (size_t k = 0; k < arm_->joints.size(); ++k) {
+    const std::string& joint = arm_->joints[k];
+    const int j = mj_name2id(m_, mjOBJ_JOINT, joint.c_str());
+    if (j < 0) throw SimError("the model has no " + joint);
     arm_qpos_.push_back(m_->jnt_qposadr[j]);
     arm_joint_dofs_.push_back(m_->jnt_dofadr[j]);
-    const int a = mj_name2id(m_, mjOBJ_ACTUATOR, ("act_joint_" + std::to_string(k)).c_str());
-    if (a < 0) throw SimError("the model has no act_joint_" + std::to_string(k));
+    const int a = mj_name2id(m_, mjOBJ_ACTUATOR, arm_->actuators[k].c_str());
+    if (a < 0) throw SimError("the model has no " + arm_->actuators[k]);
     arm_actuators_.push_back(a);
   }
-  for (int k = 1; k <= 3; ++k) {
-    const int a = mj_name2id(m_, mjOBJ_ACTUATOR, ("act_finger_" + std::to_string(k)).c_str());
+  for (const std::string& finger : arm_->finger_actuators) {
+    const int a = mj_name2id(m_, mjOBJ_ACTUATOR, finger.c_str());
     if (a >= 0) {
       finger_actuators_.push_back(a);
       finger_servos_.push_back({m_->actuator_gainprm[a * mjNGAIN], m_->actuator_forcerange[2 * a],

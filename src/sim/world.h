@@ -119,7 +119,7 @@ class World {
   // The 7 arm joints' positions and velocities.
   std::vector<double> ArmQ() const;
   std::vector<double> ArmQdot() const;
-  // Sets the 7 arm servos' targets (ctrl of act_joint_1..7, clamped to their ranges).
+  // Sets the arm servos' targets (ctrl of the description's actuators, clamped to their ranges).
   void SetArmTargets(const std::vector<double>& q_ref);
   // Sets the 3 finger servos' targets (rad, 0 open .. 1.51 closed): all, or finger k (0..2).
   void SetFingerTargets(double q);
@@ -155,7 +155,9 @@ class World {
   std::vector<double> ArmServoGains() const;
   std::vector<double> ArmDamping() const;
 
-  // The arm's joints (qpos addresses of joint_1..joint_7) and its dofs (arm and fingers).
+  // The arm the model holds: its description (names of joints, links, hand, tool, fingers).
+  const scene::ArmDescription& arm() const { return *arm_; }
+  // The arm's joints (qpos addresses, chain order) and its dofs (arm and fingers).
   const std::vector<int>& arm_qpos() const { return arm_qpos_; }
   const std::vector<int>& arm_dofs() const { return arm_dofs_; }
 
@@ -170,10 +172,11 @@ class World {
   int home_key_ = -1;
   bool gravity_compensation_ = true;
   std::function<void(const World&)> observer_;
+  std::shared_ptr<const scene::ArmDescription> arm_;
   std::vector<int> arm_qpos_;
   std::vector<int> arm_dofs_;
-  std::vector<int> arm_joint_dofs_;   // dof addresses of joint_1..7
-  std::vector<int> arm_actuators_;    // act_joint_1..7
+  std::vector<int> arm_joint_dofs_;   // dof addresses of the arm's joints
+  std::vector<int> arm_actuators_;    // the description's actuators
   std::vector<int> finger_actuators_;  // act_finger_1..3
   std::vector<std::array<double, 3>> finger_servos_;  // kp, force low, force high as loaded
 };
