@@ -281,7 +281,7 @@ function(qtree_test name module)
   endif()
 endfunction()
 qtree_test(common_tests qtree_common tests/common/json_position_test.cc tests/common/yaml_reader_test.cc)
-qtree_test(mjcf_tests qtree_sim tests/mjcf/j2s7s300_test.cc)
+qtree_test(mjcf_tests qtree_sim tests/mjcf/j2s7s300_test.cc tests/mjcf/panda_test.cc)
 qtree_test(scene_tests qtree_scene tests/scene/scene_loader_test.cc tests/scene/scene_generator_test.cc
            tests/scene/mjcf_composer_test.cc)
 qtree_test(sim_tests qtree_sim tests/sim/world_test.cc tests/sim/arm_check_test.cc)

@@ -108,15 +108,23 @@ ArmDescription LoadArmDescription(const std::string& path) {
   d.body_prefix = r.String("body_prefix");
   d.tool_site = r.String("tool_site");
   d.home_key = r.String("home_key", "home", true);
-  const std::vector<double> speeds_deg = NumberList(r, "max_speed_deg");
-  if (r.Has("max_speed_deg") && speeds_deg.size() != n) {
-    r.Problem("max_speed_deg", "expected one speed per joint (" + std::to_string(n) + "), got " +
-                                   std::to_string(speeds_deg.size()));
+  // the published joint speeds, in deg/s or rad/s as published
+  const bool in_deg = r.Has("max_speed_deg");
+  const std::string speed_key = in_deg ? "max_speed_deg" : "max_speed";
+  if (in_deg && r.Has("max_speed")) r.Problem("max_speed", "give max_speed (rad/s) or max_speed_deg (deg/s), not both");
+  if (!in_deg && !r.Has("max_speed")) r.Problem("max_speed", "missing: expected each joint's published speed (rad/s; or max_speed_deg in deg/s)");
+  const std::vector<double> speeds = r.Has(speed_key) ? NumberList(r, speed_key) : std::vector<double>();
+  if (r.Has(speed_key) && speeds.size() != n) {
+    r.Problem(speed_key, "expected one speed per joint (" + std::to_string(n) + "), got " + std::to_string(speeds.size()));
   }
-  for (double s : speeds_deg) {
-    if (!(s > 0.0 && s <= 1000.0)) r.Problem("max_speed_deg", "expected speeds in (0, 1000] deg/s");
-    d.max_speed.push_back(s * M_PI / 180.0);
+  const double top = in_deg ? 1000.0 : 1000.0 * M_PI / 180.0;
+  for (double s : speeds) {
+    if (!(s > 0.0 && s <= top)) {
+      r.Problem(speed_key, in_deg ? "expected speeds in (0, 1000] deg/s" : "expected speeds in (0, 17.45] rad/s");
+      break;
+    }
   }
+  for (double s : speeds) d.max_speed.push_back(in_deg ? s * M_PI / 180.0 : s);
   const YAML::Node hand = r.Child("fingers", true);
   if (hand.IsDefined()) {
     if (!hand.IsMap()) {
