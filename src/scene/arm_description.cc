@@ -2,7 +2,10 @@
 #include "scene/arm_description.h"
 
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
+#include <iterator>
+#include <utility>
 
 #include "common/error.h"
 #include "common/yaml_reader.h"
@@ -61,6 +64,19 @@ std::vector<double> NumberList(MapReader& r, const std::string& key) {
 int ArmDescription::LineOf(const std::string& key) const {
   auto it = lines.find(key);
   return it == lines.end() ? 0 : it->second;
+}
+
+std::string ArmDescription::Key() const {
+  std::string k = "arm " + name + " hand " + hand + " prefix " + body_prefix + " tool " + tool_site + " home " + home_key +
+                  " fingers " + finger_prefix;
+  for (const auto* list : {&joints, &actuators, &links, &finger_actuators}) {
+    for (const std::string& x : *list) k += " " + x;
+  }
+  char number[32];
+  for (double x : max_speed) k += (std::snprintf(number, sizeof number, " %.17g", x), number);
+  k += (std::snprintf(number, sizeof number, " %.17g", min_width), number);
+  k += (std::snprintf(number, sizeof number, " %.17g", max_width), number);
+  return k;
 }
 
 bool ArmDescription::IsArmBody(const std::string& body) const {
@@ -146,9 +162,32 @@ ArmDescription LoadArmDescription(const std::string& path) {
   return d;
 }
 
+std::shared_ptr<const ArmDescription> LoadArmDescriptionShared(const std::string& path) {
+  return std::make_shared<const ArmDescription>(LoadArmDescription(path));
+}
+
+namespace {
+// The bundled arms: name, description file under mjcf/.
+constexpr std::pair<const char*, const char*> kBundledArms[] = {{"jaco2", "j2s7s300.yaml"}, {"panda", "panda.yaml"}};
+}  // namespace
+
+std::string BundledArmFile(const std::string& name) {
+  for (const auto& [arm, file] : kBundledArms) {
+    if (name == arm) return (fs::path(DataDir()) / "mjcf" / file).string();
+  }
+  return "";
+}
+
+std::string BundledArmNames() {
+  std::string names;
+  for (size_t k = 0; k < std::size(kBundledArms); ++k) {
+    names += (k == 0 ? "" : k + 1 == std::size(kBundledArms) ? " or " : ", ") + std::string(kBundledArms[k].first);
+  }
+  return names;
+}
+
 std::shared_ptr<const ArmDescription> BundledArmShared() {
-  static const std::shared_ptr<const ArmDescription> arm = std::make_shared<const ArmDescription>(
-      LoadArmDescription((fs::path(DataDir()) / "mjcf" / "j2s7s300.yaml").string()));
+  static const std::shared_ptr<const ArmDescription> arm = LoadArmDescriptionShared(BundledArmFile("jaco2"));
   return arm;
 }
 

@@ -29,6 +29,8 @@ struct ArmDescription {
 
   // The line of a key (0 when the file did not give it).
   int LineOf(const std::string& key) const;
+  // Every value read, as text: what a cache key holds of the arm beyond its model.
+  std::string Key() const;
   // Whether a body belongs to the arm (its chain or its fingers).
   bool IsArmBody(const std::string& body) const;
 };
@@ -37,6 +39,14 @@ struct ArmDescription {
 // throws InputError naming the file, the line and every problem. The model itself is checked by
 // sim::CheckArmModel.
 ArmDescription LoadArmDescription(const std::string& path);
+
+// The same, shared (the scenes and worlds that use it hold it).
+std::shared_ptr<const ArmDescription> LoadArmDescriptionShared(const std::string& path);
+
+// The description file of a bundled arm by name ("jaco2", "panda"), "" when none has it; and
+// their names for messages ("jaco2 or panda").
+std::string BundledArmFile(const std::string& name);
+std::string BundledArmNames();
 
 // The bundled Jaco2's description (mjcf/j2s7s300.yaml under DataDir()), read once.
 const ArmDescription& BundledArm();

@@ -443,7 +443,7 @@ void AddWelds(XMLElement* root, const SceneSpec& s) {
     if (o->fixed || o->is_fixture) continue;
     XMLElement* weld = equality->InsertNewChildElement("weld");
     weld->SetAttribute("name", ("hold_" + o->name).c_str());
-    weld->SetAttribute("body1", BundledArm().hand.c_str());
+    weld->SetAttribute("body1", s.Arm().hand.c_str());
     weld->SetAttribute("body2", o->name.c_str());
     weld->SetAttribute("active", "false");
   }
@@ -504,14 +504,14 @@ double SurfaceFriction(double a, double b) { return std::sqrt(a * b); }
 
 ComposedModel ComposeMjcf(const SceneSpec& s) {
   XMLDocument doc;
-  const std::string arm_path = ArmModelPath();
+  const std::string arm_path = s.Arm().mjcf;
   if (doc.LoadFile(arm_path.c_str()) != tinyxml2::XML_SUCCESS) {
     throw std::runtime_error("cannot read the arm model " + arm_path + ": " + doc.ErrorStr());
   }
   XMLElement* root = doc.RootElement();
   root->SetAttribute("model", s.name.c_str());
   ComposedModel out;
-  out.arm = BundledArmShared();
+  out.arm = s.arm ? s.arm : BundledArmShared();
   AddOptions(root, s);
   AddSizes(root, s);
   AddVisual(root, s);

@@ -284,6 +284,8 @@ std::string SceneToYaml(const SceneSpec& s, const std::string& header_comment) {
   if (s.table.friction != 1.0) y << "  friction: " << F(s.table.friction) << "\n";
   y << "robot:\n  base: [" << F(s.robot_xy[0]) << ", " << F(s.robot_xy[1]) << "]\n";
   if (s.robot_yaw != 0.0) y << "  yaw: " << F(s.robot_yaw) << "\n";
+  if (!s.arm_name.empty()) y << "  arm: " << s.arm_name << "\n";
+  if (!s.arm_description.empty()) y << "  description: " << s.arm_description << "\n";
   y << "target:\n";
   WriteObject(y, s.target, "  ");
   y << "  place: [" << F(s.target_place[0]) << ", " << F(s.target_place[1]) << "]\n";

@@ -371,6 +371,23 @@ void ReadRobot(MapReader& r, ProblemList* problems, SceneSpec* s) {
     std::vector<double> b = rb.Numbers("base", 2);
     s->robot_xy = {b[0], b[1]};
     s->robot_yaw = rb.Number("yaw", 0.0, true);
+    // the arm: a bundled one by name, or a user's description beside the scene
+    s->arm_name = rb.String("arm", "", true);
+    s->arm_description = rb.String("description", "", true);
+    if (!s->arm_name.empty() && !s->arm_description.empty()) {
+      rb.Problem("description", "give arm (a bundled arm) or description (your own), not both");
+    } else if (!s->arm_name.empty()) {
+      const std::string file = BundledArmFile(s->arm_name);
+      if (file.empty()) {
+        rb.Problem("arm", "no bundled arm '" + s->arm_name.substr(0, 64) + "' (expected " + BundledArmNames() +
+                              "; or robot.description: your arm's description)");
+      } else if (s->arm_name != "jaco2") {
+        s->arm = LoadArmDescriptionShared(file);
+      }
+    } else if (!s->arm_description.empty()) {
+      const fs::path path = fs::path(s->source_file).parent_path() / s->arm_description;
+      s->arm = LoadArmDescriptionShared(path.string());  // its own problems name its own file
+    }
     rb.Finish();
   }
 }
@@ -593,6 +610,15 @@ SceneSpec LoadSceneText(const std::string& text, const std::string& path, const 
   ReadRobot(r, &problems, &s);
   ReadTarget(r, &problems, dir, &s);
   ReadObstaclesAndFixtures(r, &problems, dir, &s);
+  if (s.arm) {
+    // another arm's parts are named its own way: an object may not take their names
+    for (const ObjectSpec* o : s.Objects()) {
+      if (s.arm->IsArmBody(o->name)) {
+        problems.Add(o->line - 1, -1, "object '" + o->name + "': names starting with '" + s.arm->body_prefix +
+                                          "' or '" + s.arm->finger_prefix + "' are the arm's (" + s.arm->name + ")");
+      }
+    }
+  }
   ReadZone(r, &problems, &s);
   ReadCameras(r, &problems, &s);
   ReadPhysics(r, &problems, &s);

@@ -45,4 +45,6 @@ std::array<double, 3> SceneSpec::RestingCenter(const ObjectSpec& object) const {
   return {object.xy[0], object.xy[1], table.height + 0.5 * object.height};
 }
 
+const ArmDescription& SceneSpec::Arm() const { return arm ? *arm : BundledArm(); }
+
 }  // namespace qtree::scene

@@ -3,8 +3,11 @@
 
 #include <algorithm>
 #include <array>
+#include <memory>
 #include <string>
 #include <vector>
+
+#include "scene/arm_description.h"
 
 namespace qtree::scene {
 
@@ -100,11 +103,17 @@ struct RelocationZoneSpec {
 
 // A whole scene as loaded and checked.
 struct SceneSpec {
+  // The scene's arm (the bundled Jaco2 unless robot names another).
+  const ArmDescription& Arm() const;
   std::string name;
   std::string source_file;              // the YAML file it came from
   TableSpec table;
   std::array<double, 2> robot_xy = {0, 0};  // arm base on the table top (m)
   double robot_yaw = 0.0;                   // rad
+  // the arm (robot.arm: a bundled one by name; robot.description: a user's); null: the Jaco2
+  std::shared_ptr<const ArmDescription> arm;
+  std::string arm_name;                     // as the scene named it ("": the default, jaco2)
+  std::string arm_description;              // robot.description as written ("": none)
   ObjectSpec target;
   std::array<double, 2> target_place = {0, 0};  // final place p_t,f on the table (m)
   int target_place_line = 0;                    // 1-based line of p_t,f in the file

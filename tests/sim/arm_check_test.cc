@@ -11,6 +11,7 @@
 
 #include "common/error.h"
 #include "scene/arm_description.h"
+#include "scene/scene_generator.h"
 #include "scene/scene_loader.h"
 #include "sim/arm_kinematics.h"
 #include "sim/world.h"
@@ -115,6 +116,71 @@ TEST(ArmDescription, EachKindOfMistakeIsRefusedAtItsLine) {
     EXPECT_EQ(line, LineHolding(path, m.key)) << m.tag << ": " << message;
   }
   EXPECT_EQ(ProblemSaying(Edited(dir, "good", "", ""), "").second, "accepted");  // the unedited one passes
+}
+
+// The bundled free test scene with lines added to its robot map (and `rename` for its name B).
+std::string ArmScene(const std::string& dir, const std::string& tag, const std::string& robot_lines,
+                     const std::string& rename = "B") {
+  std::string text = ReadText(DataPath("scenes/free_test.yaml"));
+  const std::string base = "  base: [0.0, 0.0]\n";
+  text.replace(text.find(base), base.size(), base + robot_lines);
+  const std::string b = "name: B,";
+  text.replace(text.find(b), b.size(), "name: " + rename + ",");
+  return WriteFile(dir + "/" + tag + ".yaml", text);
+}
+
+TEST(ArmDescription, ASceneNamesItsArmAndTheWorldIsComposedWithIt) {
+  const std::string dir = TempDir("scene_arm");
+  const scene::SceneSpec jaco = scene::LoadScene(ArmScene(dir, "jaco2", "  arm: jaco2\n"));
+  EXPECT_EQ(jaco.arm, nullptr);  // the default, named: nothing changes
+  EXPECT_EQ(jaco.Arm().name, "jaco2");
+  const scene::SceneSpec s = scene::LoadScene(ArmScene(dir, "panda", "  arm: panda\n"));
+  ASSERT_NE(s.arm, nullptr);
+  EXPECT_EQ(s.Arm().name, "panda");
+  World world(s);
+  EXPECT_EQ(world.arm().name, "panda");
+  EXPECT_GE(world.BodyId("panda_hand"), 0);
+  EXPECT_EQ(world.arm_qpos().size(), 7u);
+  EXPECT_NE(scene::SceneToYaml(s, "").find("  arm: panda\n"), std::string::npos);
+  // a user's description, beside the scene
+  std::string mine = ReadText(DataPath("mjcf/panda.yaml"));
+  mine.replace(mine.find("mjcf: panda.xml"), 15, "mjcf: " + DataPath("mjcf/panda.xml"));
+  mine.replace(mine.find("name: panda"), 11, "name: my_arm");
+  WriteFile(dir + "/my_arm.yaml", mine);
+  const scene::SceneSpec u = scene::LoadScene(ArmScene(dir, "mine", "  description: my_arm.yaml\n"));
+  EXPECT_EQ(u.Arm().name, "my_arm");
+  EXPECT_NE(scene::SceneToYaml(u, "").find("  description: my_arm.yaml\n"), std::string::npos);
+}
+
+TEST(ArmDescription, ASceneNamingAnArmWrongIsRefusedAtItsLine) {
+  const std::string dir = TempDir("scene_arm_bad");
+  auto refused = [](const std::string& path, const std::string& says) {
+    try {
+      scene::LoadScene(path);
+    } catch (const InputError& e) {
+      for (const InputProblem& p : e.problems()) {
+        if (p.message.find(says) != std::string::npos) return p.line;
+      }
+      ADD_FAILURE() << e.what();
+      return -1;
+    }
+    ADD_FAILURE() << path << " was accepted";
+    return -1;
+  };
+  const std::string unknown = ArmScene(dir, "unknown", "  arm: ur5\n");
+  EXPECT_EQ(refused(unknown, "no bundled arm 'ur5' (expected jaco2 or panda"), LineHolding(unknown, "arm: ur5"));
+  const std::string both = ArmScene(dir, "both", "  arm: panda\n  description: x.yaml\n");
+  EXPECT_EQ(refused(both, "not both"), LineHolding(both, "description:"));
+  const std::string clash = ArmScene(dir, "clash", "  arm: panda\n", "panda_box");
+  EXPECT_EQ(refused(clash, "'panda_box': names starting with 'panda_'"), LineHolding(clash, "name: panda_box"));
+  // a description's own mistake is named in its own file
+  WriteFile(dir + "/broken.yaml", "name: broken\njoints: 7\n");
+  try {
+    scene::LoadScene(ArmScene(dir, "broken_scene", "  description: broken.yaml\n"));
+    ADD_FAILURE() << "accepted";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.problems().front().file, dir + "/broken.yaml");
+  }
 }
 
 }  // namespace
