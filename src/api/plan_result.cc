@@ -1,7 +1,8 @@
 // A plan's JSON and text.
+#include "api/plan_result.h"
+
 #include <nlohmann/json.hpp>
 
-#include "api/plan.h"
 #include "api/plan_support.h"
 #include "api/util.h"
 #include "common/format.h"
