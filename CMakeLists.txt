@@ -241,7 +241,8 @@ install(FILES ${CMAKE_BINARY_DIR}/qtreeConfig.cmake ${CMAKE_BINARY_DIR}/qtreeCon
   DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/qtree)
 foreach(dir api common taskplan)
   install(DIRECTORY src/${dir} DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/qtree FILES_MATCHING PATTERN "*.h"
-    PATTERN "internal.h" EXCLUDE PATTERN "plan_support.h" EXCLUDE PATTERN "yaml_reader.h" EXCLUDE)
+    PATTERN "internal.h" EXCLUDE PATTERN "plan_support.h" EXCLUDE PATTERN "yaml_reader.h" EXCLUDE
+    PATTERN "arm.h" EXCLUDE)
 endforeach()
 set(QTREE_PY_INSTALL lib/python3/dist-packages/qtree)
 if(QTREE_PYTHON)

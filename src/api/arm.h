@@ -1,4 +1,5 @@
-// Arms: a description (mjcf/<arm>.yaml) read and checked against its MJCF.
+// Arms: a description (mjcf/<arm>.yaml) read and checked against its MJCF. Not installed yet:
+// its report is the sim module's (the public API gets its own type with the arm issue).
 #pragma once
 
 #include <string>

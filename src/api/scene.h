@@ -8,7 +8,7 @@
 #include <string>
 #include <vector>
 
-#include "generate/solvable_scene.h"
+#include "common/generate_options.h"
 
 namespace qtree::scene {
 struct SceneSpec;
@@ -125,10 +125,10 @@ int MaxGeneratedLevel();
 // What `scene generate --level` asks: a layout whose unique optimum has a level (obstacles,
 // level, seed, physics, max_draws, threads, and `meshes`: a folder of household meshes, "" for
 // none, DataDir() + "/assets" for the bundled ones). The generator's own struct.
-using GenerateOptions = generate::SolvableOptions;
+using GenerateOptions = qtree::GenerateOptions;
 
 // One drawn layout's fate (draw, layout_seed, kept, verdict, oracle_calls, seconds).
-using GenerateDraw = generate::DrawReport;
+using GenerateDraw = qtree::GenerateDraw;
 
 // The kept layout (found) and every draw.
 struct GeneratedScene {

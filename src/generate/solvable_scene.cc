@@ -37,15 +37,19 @@ std::string Judge(const taskplan::SearchResult& r, int level) {
 
 }  // namespace
 
-void SolvableOptions::Validate() const {
-  scene::CheckChainCounts(obstacles, level);
-  if (max_draws < 1 || max_draws > 1000) throw InputError("--max-draws: expected 1 to 1000, got " + std::to_string(max_draws));
-  if (threads < 1 || threads > 64) throw InputError("--oracle-threads: expected 1 to 64, got " + std::to_string(threads));
+void ValidateSolvableOptions(const SolvableOptions& options) {
+  scene::CheckChainCounts(options.obstacles, options.level);
+  if (options.max_draws < 1 || options.max_draws > 1000) {
+    throw InputError("--max-draws: expected 1 to 1000, got " + std::to_string(options.max_draws));
+  }
+  if (options.threads < 1 || options.threads > 64) {
+    throw InputError("--oracle-threads: expected 1 to 64, got " + std::to_string(options.threads));
+  }
 }
 
 SolvableScene GenerateSolvableScene(const SolvableOptions& options,
                                     const std::function<void(const DrawReport&)>& progress) {
-  options.Validate();
+  ValidateSolvableOptions(options);
   const auto start = std::chrono::steady_clock::now();
   SolvableScene out;
   motion::RelocationOptions relocation;

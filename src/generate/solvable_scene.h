@@ -8,34 +8,18 @@
 #include <string>
 #include <vector>
 
+#include "common/generate_options.h"
 #include "scene/scene_spec.h"
 #include "taskplan/oracle.h"
 
 namespace qtree::generate {
 
-// What to generate.
-struct SolvableOptions {
-  int obstacles = 8;     // N
-  int level = 4;         // L: tree level of the unique optimum (relocations, the target's included)
-  uint64_t seed = 1;     // the first layout's seed; later draws derive theirs from it
-  bool physics = false;  // also run every move in MuJoCo (else planning and the STPIK check)
-  int max_draws = 20;    // layouts tried before giving up
-  int threads = 2;       // oracle worlds answering a batch at once
-  std::string meshes;    // a folder of household meshes (assets/): cylinders of the layouts made meshes ("": none)
+// What to generate, and how one drawn layout fared (common/generate_options.h).
+using SolvableOptions = qtree::GenerateOptions;
+using DrawReport = qtree::GenerateDraw;
 
-  // Throws InputError naming the first bad field.
-  void Validate() const;
-};
-
-// How one drawn layout fared.
-struct DrawReport {
-  int draw = 0;              // 1-based
-  uint64_t layout_seed = 0;  // GenerateChainScene's seed
-  bool kept = false;
-  std::string verdict;       // why it was kept or refused ("optimum at level 3", ...)
-  int oracle_calls = 0;
-  double seconds = 0.0;      // wall time of its check
-};
+// Throws InputError naming the first bad field of the options.
+void ValidateSolvableOptions(const SolvableOptions& options);
 
 // The generated scene and how it was found.
 struct SolvableScene {

@@ -53,7 +53,7 @@ TEST(ChainLayout, RefusesLevelsAndCountsItCannotLayOut) {
   EXPECT_THROW(scene::GenerateChainScene(61, 4, 1), InputError);  // the loader's limit
   SolvableOptions o;
   o.max_draws = 0;
-  EXPECT_THROW(o.Validate(), InputError);
+  EXPECT_THROW(ValidateSolvableOptions(o), InputError);
 }
 
 // The generator's claim checked by an independent count: every feasible prefix visited
