@@ -84,6 +84,7 @@ target_include_directories(qtree_render PUBLIC ${OSMESA_INCLUDE_DIRS})
 target_link_libraries(qtree_render PUBLIC qtree_sim qtree_render_core ${OSMESA_LIBRARIES})
 
 add_library(qtree_control STATIC
+  src/control/arm_reach.cc
   src/control/check_memo.cc
   src/control/geometry.cc
   src/control/stpik.cc
@@ -301,7 +302,7 @@ qtree_test(render_tests qtree_render tests/render/renderer_test.cc)
 qtree_test(generate_tests qtree_generate tests/generate/solvable_scene_test.cc PHYSICS "SolvableScene.*")
 qtree_test(oracle_tests qtree_oracle tests/oracle/physics_oracle_test.cc tests/oracle/record_json_test.cc
            PHYSICS "PhysicsOracle.*")
-qtree_test(api_tests qtree_api tests/api/render_test.cc tests/api/options_test.cc tests/api/plan_test.cc
+qtree_test(api_tests qtree_api tests/api/render_test.cc tests/api/options_test.cc tests/api/plan_test.cc tests/api/arm_test.cc
            tests/api/fidelity_test.cc
            PHYSICS "RenderRecords.ARender*:RenderRecords.Recorded*:FreeTest*:BenchPlot.*")
 qtree_test(cli_tests qtree_cli tests/cli/commands_test.cc tests/cli/interrupt_test.cc TIER cli)

@@ -12,6 +12,10 @@ body_prefix: j2s7s300
 tool_site: tcp
 max_speed_deg: [36, 36, 36, 36, 48, 48, 48]   # jaco2.md: joints 1-4, 5-7
 home_key: home
+# the side-grasp band scenes are held to (m from the base axis): a lone 6 cm cylinder is relocated
+# in physics at every bearing from -150 to +150 deg from 0.50 to 0.95 m and at none at 0.45 or
+# 1.00 m (qtree_bench_workspace --wide); the level tool reaches 0.48 .. 0.97 m (qtree arm check)
+reach: [0.50, 0.95]
 fingers:
   actuators: [act_finger_1, act_finger_2, act_finger_3]
   body_prefix: finger

@@ -11,6 +11,7 @@ body_prefix: panda_
 tool_site: panda_tcp
 max_speed: [2.175, 2.175, 2.175, 2.175, 2.61, 2.61, 2.61]   # rad/s, panda.md: joints 1-4, 5-7
 home_key: home
+reach: [0.55, 0.85]    # m from the base axis: the side-grasp band scenes are held to (qtree arm check maps it)
 fingers:
   actuators: [panda_act_fingers]
   body_prefix: panda_finger

@@ -76,6 +76,7 @@ std::string ArmDescription::Key() const {
   for (double x : max_speed) k += (std::snprintf(number, sizeof number, " %.17g", x), number);
   k += (std::snprintf(number, sizeof number, " %.17g", min_width), number);
   k += (std::snprintf(number, sizeof number, " %.17g", max_width), number);
+  k += (std::snprintf(number, sizeof number, " reach %.17g %.17g", reach_min, reach_max), number);
   return k;
 }
 
@@ -141,6 +142,14 @@ ArmDescription LoadArmDescription(const std::string& path) {
     }
   }
   for (double s : speeds) d.max_speed.push_back(in_deg ? s * M_PI / 180.0 : s);
+  const std::vector<double> reach = r.Numbers("reach", 2);
+  if (r.Has("reach")) {
+    d.reach_min = reach[0];
+    d.reach_max = reach[1];
+    if (!(reach[0] > 0.0 && reach[0] < reach[1] && reach[1] <= 3.0)) {
+      r.Problem("reach", "expected [min, max] with 0 < min < max <= 3 m (the side-grasp band from the base axis)");
+    }
+  }
   const YAML::Node hand = r.Child("fingers", true);
   if (hand.IsDefined()) {
     if (!hand.IsMap()) {

@@ -25,6 +25,9 @@ struct ArmDescription {
   std::vector<std::string> finger_actuators;  // the hand's drives
   std::string finger_prefix;           // every body of the fingers starts with it
   double min_width = 0.0, max_width = 0.0;  // m: widths across the fingers a grip holds by friction
+  // m from the base axis: the side-grasp band the scene checks hold objects, slots and p_t,f to
+  // (within the band `qtree arm check` measures)
+  double reach_min = 0.0, reach_max = 0.0;
   std::map<std::string, int> lines;    // each key's line in the file (1-based), for messages
 
   // The line of a key (0 when the file did not give it).

@@ -100,7 +100,7 @@ SceneSpec GenerateScene(int n, uint64_t seed) {
       o.height = o.box[2];
       o.yaw = rng.Uniform(-0.6, 0.6);
     }
-    o.xy = polar(rng.Uniform(kArmMinReach + 0.01, kArmReach - 0.01), rng.Uniform(-spread, spread));
+    o.xy = polar(rng.Uniform(BundledArm().reach_min + 0.01, BundledArm().reach_max - 0.01), rng.Uniform(-spread, spread));
     o.mass = rng.Uniform(0.15, 0.4);
     o.friction = 1.0;
     o.rgba = {rng.Uniform(0.6, 0.9), rng.Uniform(0.1, 0.3), rng.Uniform(0.1, 0.3), 1.0};
@@ -167,7 +167,7 @@ bool PlaceRest(Rng& rng, int n, int chain, double ring, double spacing, double b
   // as far past the chain's end as the row above sits (0.13 rad), so that the end comes free
   const double past_end = b0 - (chain * spacing + 0.015) / ring - 0.13;
   const Row rows[] = {{row, 0.09, 2, past_end},
-                      {std::min(ring + 0.205, kArmReach - 0.015), 0.078, 2, b0 - 0.01},
+                      {std::min(ring + 0.205, BundledArm().reach_max - 0.015), 0.078, 2, b0 - 0.01},
                       {ring - 0.115, 0.078, 3, -10.0}};
   placed.resize(arcs);
   for (const Row& r : rows) {

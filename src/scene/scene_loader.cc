@@ -271,6 +271,8 @@ void CheckLayout(const SceneSpec& s) {
   const Footprint base = Circle(s.robot_xy[0], s.robot_xy[1], kBaseRadius);
   if (!OnTable(s.table, base, 0.0)) add(0, "robot base is not on the table top");
 
+  // the arm's side-grasp band (its description's, within what qtree arm check measures)
+  const double reach_lo = s.Arm().reach_min, reach_hi = s.Arm().reach_max;
   double largest_obstacle = 0.0;
   for (const ObjectSpec* o : objects) {
     if (!o->is_target && !o->is_fixture) largest_obstacle = std::max(largest_obstacle, o->FootprintRadius());
@@ -278,10 +280,10 @@ void CheckLayout(const SceneSpec& s) {
     if (!OnTable(s.table, f, 0.0)) add(o->line, "object '" + o->name + "' is off the table top");
     const double reach = std::hypot(o->xy[0] - s.robot_xy[0], o->xy[1] - s.robot_xy[1]);
     // a fixture is never grasped: it may stand anywhere on the table
-    if (!o->is_fixture && (reach > kArmReach || reach < kArmMinReach)) {
+    if (!o->is_fixture && (reach > reach_hi || reach < reach_lo)) {
       add(o->line, "object '" + o->name + "' is " + Fmt(reach) +
-                       " m from the arm base; expected " + Fmt(kArmMinReach) + " to " +
-                       Fmt(kArmReach) + " m (the arm's side-grasp reach)");
+                       " m from the arm base; expected " + Fmt(reach_lo) + " to " +
+                       Fmt(reach_hi) + " m (the arm's side-grasp reach)");
     }
     if (Gap(f, base) < kMinGap) add(o->line, "object '" + o->name + "' overlaps the arm base");
   }
@@ -309,7 +311,7 @@ void CheckLayout(const SceneSpec& s) {
     const int sl = k < s.zone.slot_lines.size() ? s.zone.slot_lines[k] : s.zone.line;
     if (!OnTable(s.table, f, 0.0)) add(sl, what + " is off the table top");
     const double reach = std::hypot(p[0] - s.robot_xy[0], p[1] - s.robot_xy[1]);
-    if (reach > kArmReach || reach < kArmMinReach) add(sl, what + " is out of the arm's reach");
+    if (reach > reach_hi || reach < reach_lo) add(sl, what + " is out of the arm's reach");
     for (const ObjectSpec* o : objects) {
       if (Gap(f, FootprintOf(*o, o->xy[0], o->xy[1])) < kMinGap) {
         add(sl, what + " overlaps object '" + o->name + "'");
@@ -329,7 +331,7 @@ void CheckLayout(const SceneSpec& s) {
   if (!OnTable(s.table, place, 0.0)) add(tl, "target place p_t,f is off the table top");
   const double reach =
       std::hypot(s.target_place[0] - s.robot_xy[0], s.target_place[1] - s.robot_xy[1]);
-  if (reach > kArmReach || reach < kArmMinReach) add(tl, "target place p_t,f is out of reach");
+  if (reach > reach_hi || reach < reach_lo) add(tl, "target place p_t,f is out of reach");
   for (const ObjectSpec* o : objects) {
     if (!o->is_target && Gap(place, FootprintOf(*o, o->xy[0], o->xy[1])) < kMinGap) {
       add(tl, std::string("target place p_t,f collides with ") + (o->is_fixture ? "fixture" : "obstacle") +

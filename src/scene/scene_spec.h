@@ -134,11 +134,6 @@ struct SceneSpec {
   std::array<double, 3> RestingCenter(const ObjectSpec& object) const;
 };
 
-// Horizontal reach of the arm for a side grasp, measured from the base axis (m): a lone 6 cm
-// cylinder is relocated in physics at every bearing from -150 to +150 deg from 0.50 to 0.95 m
-// and at none at 0.45 or 1.00 m (`qtree_bench_workspace --wide`).
-constexpr double kArmReach = 0.95;
-constexpr double kArmMinReach = 0.50;
 // Radius of the arm base on the table (m).
 constexpr double kBaseRadius = 0.06;
 // Smallest gap allowed between footprints of objects at rest (m).

@@ -45,6 +45,7 @@ ArmCheckReport CheckArmModel(const scene::ArmDescription& arm) {
   r.mjcf = arm.mjcf;
   r.min_width = arm.min_width;
   r.max_width = arm.max_width;
+  r.stated_reach = {arm.reach_min, arm.reach_max};
   const int hand = mj_name2id(m, mjOBJ_BODY, arm.hand.c_str());
   if (hand < 0) problem("hand", "no body '" + arm.hand + "' in the MJCF");
   int previous = -1;
@@ -145,6 +146,19 @@ std::string ArmCheckReport::ToText() const {
   }
   t += Format("  tool at home (%.3f, %.3f, %.3f) m, %.3f m out from the first joint; grips %.0f to %.0f mm\n",
               tool_at_home[0], tool_at_home[1], tool_at_home[2], tool_reach_at_home, min_width * 1e3, max_width * 1e3);
+  if (reach.rows.empty()) return t;
+  t += reach.lo <= reach.hi ? Format("  side grasps (tool level, radial approach) from %.2f to %.2f m out at every height",
+                                     reach.lo, reach.hi)
+                            : std::string("  no level side grasp at every height");
+  t += Format("; the description holds scenes to %.2f .. %.2f m\n", stated_reach[0], stated_reach[1]);
+  double height = -1.0;
+  for (const ReachBand::Row& row : reach.rows) {
+    if (row.height != height) t += Format("    %.2f m up:", row.height);
+    height = row.height;
+    t += row.lo <= row.hi ? Format("  %+4.0f deg %.2f .. %.2f", row.heading * 180.0 / M_PI, row.lo, row.hi)
+                          : Format("  %+4.0f deg none", row.heading * 180.0 / M_PI);
+    if (&row == &reach.rows.back() || (&row + 1)->height != height) t += " m\n";
+  }
   return t;
 }
 
@@ -161,6 +175,15 @@ std::string ArmCheckReport::ToJson() const {
   j["tool_at_home"] = tool_at_home;
   j["tool_reach_at_home"] = tool_reach_at_home;
   j["grip_widths"] = {min_width, max_width};
+  j["reach"] = {stated_reach[0], stated_reach[1]};
+  nlohmann::ordered_json band;
+  band["measured"] = {reach.lo, reach.hi};
+  band["rows"] = nlohmann::ordered_json::array();
+  for (const ReachBand::Row& row : reach.rows) {
+    band["rows"].push_back({{"height", row.height}, {"heading_deg", row.heading * 180.0 / M_PI}, {"lo", row.lo},
+                            {"hi", row.hi}, {"stop_out", row.stop_out}, {"stop_in", row.stop_in}});
+  }
+  j["side_grasp_band"] = band;
   return j.dump(2);
 }
 

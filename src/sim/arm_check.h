@@ -19,12 +19,29 @@ struct ArmJointFigures {
   int capsules = 0;            // collision capsules (or cylinders) on the body it turns
 };
 
+// Where an arm takes a side grasp (the tool level, its approach horizontal, the fingers closing
+// horizontally), mapped by control::MapSideGraspBand.
+struct ReachBand {
+  struct Row {
+    double height = 0.0;           // m above the base (the table top, where the arm stands on it)
+    double heading = 0.0;          // rad: the approach's heading off the bearing from the base
+    double lo = 0.0, hi = 0.0;     // m from the base axis; lo > hi when none was reached
+    std::string stop_out, stop_in; // why the walk stopped beyond hi and below lo
+  };
+  std::vector<Row> rows;
+  // At every height the first heading (the radial approach) reaches each distance in [lo, hi]
+  // (m); lo > hi: none.
+  double lo = 0.0, hi = 0.0;
+};
+
 struct ArmCheckReport {
   std::string description, name, mjcf;
   std::vector<ArmJointFigures> joints;
   std::array<double, 3> tool_at_home = {0.0, 0.0, 0.0};  // m, the MJCF's frame
   double tool_reach_at_home = 0.0;  // m: horizontal distance of the tool from the first joint at home
   double min_width = 0.0, max_width = 0.0;  // m: the hand's widths held by friction
+  std::array<double, 2> stated_reach = {0.0, 0.0};  // m: the description's band (reach)
+  ReachBand reach;                  // measured (empty rows: not mapped)
 
   std::string ToText() const;  // what `qtree arm check` prints
   std::string ToJson() const;  // `qtree arm check --json`

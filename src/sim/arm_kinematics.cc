@@ -38,6 +38,7 @@ ArmKinematics::ArmKinematics(const World& world) : m_(world.model()) {
   for (int k = 0; k < kArmDof; ++k) {
     const int j = mj_name2id(m_, mjOBJ_JOINT, arm.joints[k].c_str());
     if (j < 0) throw SimError("the model has no joint " + arm.joints[k]);
+    if (k == 0) base_body_ = m_->body_parentid[m_->jnt_bodyid[j]];
     qpos_.push_back(m_->jnt_qposadr[j]);
     dofs_.push_back(m_->jnt_dofadr[j]);
     limits_.lo[k] = m_->jnt_range[2 * j];
@@ -118,6 +119,8 @@ void ArmKinematics::SetQ(const ArmVector& q) {
 Eigen::Vector3d ArmKinematics::ToolPosition() const { return Vec(d_->site_xpos + 3 * tcp_site_); }
 
 Eigen::Matrix3d ArmKinematics::ToolRotation() const { return Mat(d_->site_xmat + 9 * tcp_site_); }
+
+Eigen::Vector3d ArmKinematics::BasePosition() const { return Vec(d_->xpos + 3 * base_body_); }
 
 Eigen::Matrix<double, 6, kArmDof> ArmKinematics::ToolJacobian() const {
   std::vector<mjtNum>& jr = jac_rot_;

@@ -65,6 +65,8 @@ class ArmKinematics {
   // Pose of the tool centre (`tcp` site): position and rotation in the world frame.
   Eigen::Vector3d ToolPosition() const;
   Eigen::Matrix3d ToolRotation() const;
+  // Where the arm stands: the origin of the body its first joint's link hangs from (world frame).
+  Eigen::Vector3d BasePosition() const;
   // 6x7 Jacobian of the tool centre: rows 0-2 linear, 3-5 angular (world frame).
   Eigen::Matrix<double, 6, kArmDof> ToolJacobian() const;
   // 3x7 Jacobian of a world point rigidly attached to `body`.
@@ -86,6 +88,7 @@ class ArmKinematics {
   const mjModel* m_;
   mjData* d_ = nullptr;
   int tcp_site_ = -1;
+  int base_body_ = 0;      // the body the first link hangs from
   std::vector<int> qpos_;  // qpos addresses of the arm's joints (chain order)
   std::vector<int> dofs_;  // dof addresses of the arm's joints
   ArmVector q_ = ArmVector::Zero();

@@ -102,6 +102,7 @@ TEST(ArmDescription, EachKindOfMistakeIsRefusedAtItsLine) {
       {"six", "joint_6, joint_7]", "joint_6]", "joints:", "6-joint arm: not yet"},
       {"width", "max_width: 0.10", "max_width: 0.01", "max_width:", "expected 0 < min_width < max_width"},
       {"mjcf", "", "", "mjcf:", "no file 'nosuch.xml'"},
+      {"reach", "reach: [0.50, 0.95]", "reach: [0.95, 0.50]", "reach:", "expected [min, max] with 0 < min < max"},
   };
   for (const Mistake& m : mistakes) {
     std::string path = Edited(dir, m.tag, m.from, m.to);
@@ -150,6 +151,28 @@ TEST(ArmDescription, ASceneNamesItsArmAndTheWorldIsComposedWithIt) {
   const scene::SceneSpec u = scene::LoadScene(ArmScene(dir, "mine", "  description: my_arm.yaml\n"));
   EXPECT_EQ(u.Arm().name, "my_arm");
   EXPECT_NE(scene::SceneToYaml(u, "").find("  description: my_arm.yaml\n"), std::string::npos);
+}
+
+TEST(ArmDescription, ASceneIsHeldToItsArmsBand) {
+  const std::string dir = TempDir("scene_arm_band");
+  // B 0.52 m out: inside the Jaco2's band (0.50 .. 0.95), short of the Panda's (0.55 .. 0.85)
+  auto at = [&](const std::string& tag, const std::string& arm) {
+    std::string text = ReadText(ArmScene(dir, tag, arm));
+    const std::string b = "position: [0.67, 0.0]";
+    text.replace(text.find(b), b.size(), "position: [0.52, 0.0]");
+    return WriteFile(dir + "/" + tag + ".yaml", text);
+  };
+  EXPECT_EQ(scene::LoadScene(at("jaco2", "  arm: jaco2\n")).obstacles.size(), 2u);
+  const std::string panda = at("panda", "  arm: panda\n");
+  try {
+    scene::LoadScene(panda);
+    ADD_FAILURE() << "accepted";
+  } catch (const InputError& e) {
+    ASSERT_FALSE(e.problems().empty());
+    EXPECT_EQ(e.problems().front().line, LineHolding(panda, "name: B"));
+    EXPECT_NE(e.problems().front().message.find("0.520 m from the arm base; expected 0.550 to 0.850 m"), std::string::npos)
+        << e.what();
+  }
 }
 
 TEST(ArmDescription, ASceneNamingAnArmWrongIsRefusedAtItsLine) {
