@@ -19,5 +19,8 @@ reach: [0.50, 0.95]
 fingers:
   actuators: [act_finger_1, act_finger_2, act_finger_3]
   body_prefix: finger
+  close: 1.3           # rad: the drives' target closed
+  hold_stiffness: 100  # N m/rad: each finger holds where it stopped (non-backdrivable drives)
+  hold_first: finger_1 # the single finger, facing the pair, is held at its first touch
   min_width: 0.015   # m: across the fingers, the narrowest and widest a grip holds by friction
   max_width: 0.10

@@ -7,7 +7,7 @@
 
   <default>
     <default class="panda">
-      <joint axis="0 0 1" damping="20" armature="0.5"/>
+      <joint axis="0 0 1" damping="100" armature="0.5"/>
       <position ctrllimited="true"/>
       <default class="visual">
         <geom contype="0" conaffinity="0" group="2" rgba="0.92 0.92 0.93 1" material="panda_mat"/>
@@ -16,7 +16,7 @@
         <geom group="3" rgba="0.6 0.6 0.65 0.4" condim="3"/>
       </default>
       <default class="wrist">
-        <joint damping="7" armature="0.2"/>
+        <joint damping="35" armature="0.2"/>
       </default>
       <default class="finger">
         <joint type="slide" axis="0 1 0" range="0 0.04" damping="5" armature="0.01"/>
@@ -79,17 +79,18 @@
                       <geom name="panda_hand_col" class="collision" type="capsule" size="0.03" fromto="0 -0.075 0.03 0 0.075 0.03"/>
                       <!-- the tool centre between the fingertips: z the approach, x the fingers' closing line -->
                       <site name="panda_tcp" pos="0 0 0.1034" quat="0.70710678118655 0 0 0.70710678118655" size="0.008" rgba="1 0.8 0 1" group="4"/>
-                      <!-- two fingers 0.0584 m out, each sliding 0 .. 0.04 m along the hand's y:
-                           the pads' inner faces 2 q apart (0 .. 80 mm) -->
+                      <!-- two fingers 0.0584 m out, each sliding 0 .. 0.04 m inward along the hand's y
+                           from open: the pads' inner faces 0.08 - 2 q apart (80 .. 0 mm), 0 open as
+                           the Jaco2's fingers -->
                       <body name="panda_finger_left" pos="0 0 0.0584" childclass="finger">
-                        <inertial pos="0 0.01 0.025" mass="0.015" diaginertia="2e-6 2e-6 1e-6"/>
-                        <joint name="panda_finger_joint1"/>
-                        <geom name="panda_finger_left_col" type="capsule" size="0.01" fromto="0 0.01 0.008 0 0.01 0.045"/>
+                        <inertial pos="0 0.05 0.025" mass="0.015" diaginertia="2e-6 2e-6 1e-6"/>
+                        <joint name="panda_finger_joint1" axis="0 -1 0"/>
+                        <geom name="panda_finger_left_col" type="capsule" size="0.01" fromto="0 0.05 0.008 0 0.05 0.045"/>
                       </body>
                       <body name="panda_finger_right" pos="0 0 0.0584" childclass="finger">
-                        <inertial pos="0 -0.01 0.025" mass="0.015" diaginertia="2e-6 2e-6 1e-6"/>
-                        <joint name="panda_finger_joint2" axis="0 -1 0"/>
-                        <geom name="panda_finger_right_col" type="capsule" size="0.01" fromto="0 -0.01 0.008 0 -0.01 0.045"/>
+                        <inertial pos="0 -0.05 0.025" mass="0.015" diaginertia="2e-6 2e-6 1e-6"/>
+                        <joint name="panda_finger_joint2"/>
+                        <geom name="panda_finger_right_col" type="capsule" size="0.01" fromto="0 -0.05 0.008 0 -0.05 0.045"/>
                       </body>
                     </body>
                   </body>
@@ -114,19 +115,19 @@
   </equality>
 
   <actuator>
-    <position name="panda_act_joint1" class="panda" joint="panda_joint1" kp="300" ctrlrange="-2.8973 2.8973" forcerange="-87 87"/>
-    <position name="panda_act_joint2" class="panda" joint="panda_joint2" kp="300" ctrlrange="-1.7628 1.7628" forcerange="-87 87"/>
-    <position name="panda_act_joint3" class="panda" joint="panda_joint3" kp="300" ctrlrange="-2.8973 2.8973" forcerange="-87 87"/>
-    <position name="panda_act_joint4" class="panda" joint="panda_joint4" kp="300" ctrlrange="-3.0718 -0.0698" forcerange="-87 87"/>
-    <position name="panda_act_joint5" class="panda" joint="panda_joint5" kp="100" ctrlrange="-2.8973 2.8973" forcerange="-12 12"/>
-    <position name="panda_act_joint6" class="panda" joint="panda_joint6" kp="100" ctrlrange="-0.0175 3.7525" forcerange="-12 12"/>
-    <position name="panda_act_joint7" class="panda" joint="panda_joint7" kp="100" ctrlrange="-2.8973 2.8973" forcerange="-12 12"/>
+    <position name="panda_act_joint1" class="panda" joint="panda_joint1" kp="1500" ctrlrange="-2.8973 2.8973" forcerange="-87 87"/>
+    <position name="panda_act_joint2" class="panda" joint="panda_joint2" kp="1500" ctrlrange="-1.7628 1.7628" forcerange="-87 87"/>
+    <position name="panda_act_joint3" class="panda" joint="panda_joint3" kp="1500" ctrlrange="-2.8973 2.8973" forcerange="-87 87"/>
+    <position name="panda_act_joint4" class="panda" joint="panda_joint4" kp="1500" ctrlrange="-3.0718 -0.0698" forcerange="-87 87"/>
+    <position name="panda_act_joint5" class="panda" joint="panda_joint5" kp="500" ctrlrange="-2.8973 2.8973" forcerange="-12 12"/>
+    <position name="panda_act_joint6" class="panda" joint="panda_joint6" kp="500" ctrlrange="-0.0175 3.7525" forcerange="-12 12"/>
+    <position name="panda_act_joint7" class="panda" joint="panda_joint7" kp="500" ctrlrange="-2.8973 2.8973" forcerange="-12 12"/>
     <!-- the hand: 70 N continuous grasp force (third-party datasheet figure) -->
     <position name="panda_act_fingers" class="panda" joint="panda_finger_joint1" kp="1000" ctrlrange="0 0.04" forcerange="-70 70"/>
   </actuator>
 
   <keyframe>
-    <key name="home" qpos="-0.3709 0.4537 -0.1048 -2.2048 1.1706 1.3228 1.2093 0.04 0.04"
-         ctrl="-0.3709 0.4537 -0.1048 -2.2048 1.1706 1.3228 1.2093 0.04"/>
+    <key name="home" qpos="-0.3709 0.4537 -0.1048 -2.2048 1.1706 1.3228 1.2093 0 0"
+         ctrl="-0.3709 0.4537 -0.1048 -2.2048 1.1706 1.3228 1.2093 0"/>
   </keyframe>
 </mujoco>

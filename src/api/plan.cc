@@ -84,6 +84,7 @@ std::vector<PlanResult::Refusal> RefusedOf(const std::vector<std::pair<taskplan:
 // The search of a plan on a scene or a synthetic problem: its result and the steps replayed.
 void Finish(const Problem& problem, taskplan::FeasibilityOracle* oracle, PlanResult* r) {
   r->source = problem.source();
+  if (const Scene* s = problem.scene(); s != nullptr && s->spec().arm) r->arm = s->spec().arm->name;
   if (auto* physics = dynamic_cast<PhysicsOracle*>(oracle); physics != nullptr && r->found && !r->limited) {
     r->scene = problem.source();
     r->steps = StepsOf(physics, r->sequence);

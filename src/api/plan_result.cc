@@ -99,6 +99,7 @@ std::string PlanResult::ToJson() const {
                    {"trainings", verifications}, {"physics_refusals", RefusalsJson(physics_refusals)}};
     }
   }
+  if (!arm.empty()) j["arm"] = arm;
   if (!scene.empty()) {
     j["scene"] = scene;
     j["steps"] = StepsJson(steps);
@@ -115,6 +116,8 @@ std::string PlanResult::ToText() const {
                           : certificate.proven ? "  (optimal, proven)"
                                                : "  (optimality not proven)";
     t += Format("sequence: %s%s\n", seq.empty() ? "(none)" : seq.c_str(), verdict);
+  if (!arm.empty()) t += "for the arm " + arm + "\n";
+    if (!arm.empty()) t += "for the arm " + arm + "\n";
     t += explanation.ToText();
     t += Format("oracle calls %d in %d rounds, proof: %s%s%s, %.3f s\n", oracle_calls, rounds,
                 certificate.proven ? certificate.method.c_str() : "none",

@@ -46,6 +46,7 @@ enum class Outcome {
 struct PlanResult {
   std::string source;           // the scene file, the synthetic file or the oracle's label
   std::string scene;            // the scene file when the problem is a scene (steps below)
+  std::string arm;              // the arm the plan is for, when the scene names another than the Jaco2
   std::string policy;           // as asked ("search", "heg", ...)
   bool search = false;          // the blocker-guided planner (else a Q-Tree training)
   uint64_t seed = 1;
@@ -108,6 +109,7 @@ struct PlanResult {
   static void Fields(V& v) {
     v("source", &PlanResult::source, "the scene file, the synthetic file or the oracle's label");
     v("scene", &PlanResult::scene, "the scene file when the problem is a scene");
+    v("arm", &PlanResult::arm, "the arm the plan is for, when the scene names another than the Jaco2");
     v("policy", &PlanResult::policy, "as asked: search, heg, ...");
     v("search", &PlanResult::search, "the blocker-guided planner (else a Q-Tree training)");
     v("seed", &PlanResult::seed, "the training's random seed");

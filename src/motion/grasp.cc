@@ -118,7 +118,7 @@ std::vector<GraspCandidate> SideGrasps(const scene::SceneSpec& scene, const scen
     }
     g.pre_grasp = g.grasp - standoff * dir;
     g.lift = g.grasp + Eigen::Vector3d(0, 0, o.lift);
-    ranked.emplace_back(!square, std::abs(off), g);
+    ranked.emplace_back(!square, std::abs(off - scene.Arm().approach_heading), g);
   }
   std::stable_sort(ranked.begin(), ranked.end(), [](const auto& a, const auto& b) {
     return std::make_pair(std::get<0>(a), std::get<1>(a)) < std::make_pair(std::get<0>(b), std::get<1>(b));

@@ -54,7 +54,8 @@ struct GraspOptions {
 };
 
 // Candidates for an object at (x, y): headings that the arm can come from (within
-// max_off_bearing of the bearing from the base), nearest to the bearing first. A cylinder or box
+// max_off_bearing of the bearing from the base), nearest the arm's approach heading first (its
+// description's approach_heading off the bearing: the bearing itself for the Jaco2). A cylinder or box
 // is taken at half its height (at least min_height); with `world` given, the object's shape
 // there decides: for each heading, the heights where its width across the fingers is within
 // the hand's range, the one nearest that default taken (a bottle by its body, not its neck),

@@ -29,22 +29,24 @@ void Hand::Release() {
   held_.clear();
 }
 
-// Finger 1, the single finger facing the pair 2 and 3, is held as soon as its proximal phalanx
-// touches the object: the pair, together twice its force, would push it back to its open stop
-// with the object against it (off the tool centre, and still touching the open hand at the
-// retreat).
+// The finger the description names first (the Jaco2's finger 1, the single finger facing the
+// pair 2 and 3) is held as soon as it touches the object: the pair, together twice its force,
+// would push it back to its open stop with the object against it (off the tool centre, and
+// still touching the open hand at the retreat).
 void Hand::Close(const std::string& object, double to, double seconds, double stiffness) {
   const bool hold = stiffness > 0.0;
+  const std::string& first = world_.arm().finger_hold_first;
+  const int drives = static_cast<int>(world_.FingerQ().size());
   const int steps = static_cast<int>(seconds / world_.model()->opt.timestep);
   for (int i = 0; i < steps; ++i) {
-    if (hold && !held(0) && On(object).count("finger_1") > 0) Hold(0, stiffness);
-    for (int k = 0; k < 3; ++k) {
+    if (hold && !first.empty() && !held(0) && On(object).count(first) > 0) Hold(0, stiffness);
+    for (int k = 0; k < drives; ++k) {
       if (!hold || !held(k)) world_.SetFingerTarget(k, to * (i + 1) / steps);
     }
     world_.Step(1);
   }
   if (!hold) return;
-  for (int k = 0; k < 3; ++k) Hold(k, stiffness);
+  for (int k = 0; k < drives; ++k) Hold(k, stiffness);
 }
 
 // The fingers centre the object between them on the table: it moves until they have.

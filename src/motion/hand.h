@@ -9,8 +9,9 @@
 
 namespace qtree::motion {
 
-// The Jaco2's three fingers in a world, for one move. Fingers held are released when the hand
-// goes (whichever way the move ends).
+// The fingers of a world's arm (its description's drives: the Jaco2's three, the Panda's one
+// coupled pair), for one move. Fingers held are released when the hand goes (whichever way the
+// move ends).
 class Hand {
  public:
   explicit Hand(sim::World& world) : world_(world) {}
@@ -18,8 +19,8 @@ class Hand {
   Hand(const Hand&) = delete;
   Hand& operator=(const Hand&) = delete;
 
-  // Closes the fingers on `object` to `to` (rad) in `seconds`; with `stiffness` > 0 holds them
-  // there (the single finger as soon as it touches the object).
+  // Closes the fingers on `object` to `to` (the drives' target: rad or m) in `seconds`; with
+  // `stiffness` > 0 holds them there (the description's hold_first as soon as it touches it).
   void Close(const std::string& object, double to, double seconds, double stiffness);
   // Steps until the object stops moving in the hand: 0.2 s at least, 2 s at most.
   void Settle(const std::string& object);

@@ -227,12 +227,12 @@ std::optional<ToolPaths> PhysicalStages::PlanTransferAround(const GraspCandidate
 }
 
 StageResult<ToolPaths> PhysicalStages::PlanCarry(const GraspCandidate& g, const Destination& d, bool around) {
-  // the place: the same grasp height above the destination, approached along its bearing
-  // (turned off it when the place is near the base)
+  // the place: the same grasp height above the destination, approached along its bearing turned
+  // by the arm's approach heading (and further when the place is near the base)
   const double table = scene_.table.height, safe = SafeHeight();
   const double dx = d[0] - scene_.robot_xy[0], dy = d[1] - scene_.robot_xy[1];
-  const double place_yaw =
-      std::atan2(dy, dx) + (std::hypot(dx, dy) < options_.near_place ? options_.near_place_turn : 0.0);
+  double place_yaw = std::atan2(dy, dx) + (std::hypot(dx, dy) < options_.near_place ? options_.near_place_turn : 0.0);
+  if (scene_.Arm().approach_heading != 0.0) place_yaw += scene_.Arm().approach_heading;
   const Eigen::Vector3d place_p(d[0], d[1], table + g.grasp_height + 0.004);
   const ToolState place{place_p, place_yaw};
   const ToolState above_place{Eigen::Vector3d(place_p.x(), place_p.y(), safe), place_yaw};

@@ -142,7 +142,8 @@ void RunMove(sim::World& world, control::Stpik& loop, const sim::ArmVector& home
   noslip.Hold();
   Hand hand(world);
   const bool weld = world.HasWeld(object);
-  hand.Close(object, o.finger_close, o.close_time, !weld && o.finger_hold > 0.0 ? o.finger_hold : 0.0);
+  const scene::ArmDescription& arm = world.arm();
+  hand.Close(object, arm.finger_close, o.close_time, !weld && o.hold_fingers ? arm.finger_hold_stiffness : 0.0);
   if (weld) {
     world.Step(100);
   } else {

@@ -61,13 +61,13 @@ struct RelocationOptions {
   double arc_carry_clearance = 0.05;
   double near_place = 0.62;
   double near_place_turn = 0.5;
-  double finger_close = 1.3;     // finger servo target when closed (rad)
   double close_time = 0.5;       // time to close (and to open) the fingers (s)
-  // Held by friction, each finger holds where it stopped with this stiffness (N m/rad),
-  // pressing with its servo's force limit, as the hand's non-backdrivable finger drives do:
-  // finger 1 from its first touch of the object, fingers 2 and 3 once the closing ends, so that
-  // the pair does not push the object and finger 1 back. 0: plain force-limited servos.
-  double finger_hold = 100.0;
+  // Held by friction, each finger holds where it stopped with the hand's hold stiffness (its
+  // description's fingers.hold_stiffness), pressing with its servo's force limit, as the hand's
+  // non-backdrivable finger drives do: the Jaco2's finger 1 from its first touch of the object,
+  // fingers 2 and 3 once the closing ends, so that the pair does not push the object and finger
+  // 1 back. false: plain force-limited servos.
+  bool hold_fingers = true;
   double lift_min = 0.03;        // the object must rise at least this much (m)
   double others_tolerance = 0.005;  // every other object must move less (m)
   double place_tolerance = 0.02;    // the object must end this close to its place (m)
@@ -125,9 +125,8 @@ struct RelocationOptions {
     v("near_place_turn", &RelocationOptions::near_place_turn, "");
     v("arc_carry_beyond", &RelocationOptions::arc_carry_beyond, "");
     v("arc_carry_clearance", &RelocationOptions::arc_carry_clearance, "");
-    v("finger_close", &RelocationOptions::finger_close, "");
     v("close_time", &RelocationOptions::close_time, "");
-    v("finger_hold", &RelocationOptions::finger_hold, "");
+    v("hold_fingers", &RelocationOptions::hold_fingers, "");
     v("lift_min", &RelocationOptions::lift_min, "");
     v("others_tolerance", &RelocationOptions::others_tolerance, "");
     v("place_tolerance", &RelocationOptions::place_tolerance, "");

@@ -53,13 +53,6 @@ int64_t PhysicsOracle::checks_solved() const {
 
 PhysicsOracle::PhysicsOracle(const scene::SceneSpec& scene, motion::RelocationOptions options, int threads)
     : scene_(scene), options_(options), threads_(std::max(1, threads)) {
-  if (scene.arm) {
-    // the model, its description and its kinematics are read; the motion layer's home, side-grasp
-    // band and hand control are still the Jaco2's
-    throw InputError(scene.source_file + ": robot.arm " + scene.arm->name +
-                     ": planning with an arm other than the Jaco2 is not yet supported (its description, model and "
-                     "kinematics are checked: qtree arm check; scene check and scene mjcf take it)");
-  }
   workers_.push_back(MakeWorker());
   after_[""] = Kept{workers_.front().world->Save(), 0};
   // a snapshot is mjData's main buffer (its constraint arrays grow with njmax squared: 3.8 MB
@@ -79,7 +72,7 @@ PhysicsOracle::PhysicsOracle(const scene::SceneSpec& scene, motion::RelocationOp
   for (const auto& [name, bytes] : model.files) h = Fnv1a(bytes, Fnv1a(name, h));
   h = Fnv1a(SerializeOptions(options), h);
   if (scene.zone.keep_ways) h = Fnv1a(std::string("placement: keep_ways"), h);  // the slots' order
-  if (scene.arm) h = Fnv1a(scene.arm->Key(), h);  // another arm than the Jaco2: its description too
+  h = Fnv1a(scene.Arm().Key(), h);  // the arm's description (its hand's figures among them)
   hash_ = "scene:" + Hex(h);
 }
 

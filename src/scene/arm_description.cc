@@ -77,6 +77,9 @@ std::string ArmDescription::Key() const {
   k += (std::snprintf(number, sizeof number, " %.17g", min_width), number);
   k += (std::snprintf(number, sizeof number, " %.17g", max_width), number);
   k += (std::snprintf(number, sizeof number, " reach %.17g %.17g", reach_min, reach_max), number);
+  k += (std::snprintf(number, sizeof number, " heading %.17g", approach_heading), number);
+  k += (std::snprintf(number, sizeof number, " close %.17g hold %.17g ", finger_close, finger_hold_stiffness), number);
+  k += finger_hold_first;
   return k;
 }
 
@@ -150,14 +153,25 @@ ArmDescription LoadArmDescription(const std::string& path) {
       r.Problem("reach", "expected [min, max] with 0 < min < max <= 3 m (the side-grasp band from the base axis)");
     }
   }
+  const double heading_deg = r.Number("approach_heading_deg", 0.0, true);
+  if (!(std::abs(heading_deg) <= 90.0)) r.Problem("approach_heading_deg", "expected -90 to 90 deg off the bearing");
+  d.approach_heading = heading_deg * M_PI / 180.0;
   const YAML::Node hand = r.Child("fingers", true);
   if (hand.IsDefined()) {
     if (!hand.IsMap()) {
-      r.ProblemAt(hand, "fingers: expected a map (actuators, body_prefix, min_width, max_width)");
+      r.ProblemAt(hand, "fingers: expected a map (actuators, body_prefix, close, min_width, max_width)");
     } else {
       MapReader f(hand, "fingers", &problems);
       d.finger_actuators = Names(f, "actuators");
       d.finger_prefix = f.String("body_prefix");
+      d.finger_close = f.Number("close");
+      if (f.Has("close") && !(d.finger_close > 0.0)) f.Problem("close", "expected the drives' closed target, above 0 (open)");
+      d.finger_hold_stiffness = f.Number("hold_stiffness", 0.0, true);
+      if (!(d.finger_hold_stiffness >= 0.0)) f.Problem("hold_stiffness", "expected a stiffness of at least 0 (0: plain servos)");
+      d.finger_hold_first = f.String("hold_first", "", true);
+      if (f.Has("hold_first") && d.finger_hold_first.rfind(d.finger_prefix, 0) != 0) {
+        f.Problem("hold_first", "expected a finger body (starting with the fingers' body_prefix)");
+      }
       d.min_width = f.Number("min_width");
       d.max_width = f.Number("max_width");
       if (f.Has("min_width") && f.Has("max_width") && !(d.min_width > 0.0 && d.min_width < d.max_width && d.max_width <= 0.5)) {

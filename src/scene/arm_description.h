@@ -25,9 +25,20 @@ struct ArmDescription {
   std::vector<std::string> finger_actuators;  // the hand's drives
   std::string finger_prefix;           // every body of the fingers starts with it
   double min_width = 0.0, max_width = 0.0;  // m: widths across the fingers a grip holds by friction
+  double finger_close = 0.0;           // the drives' target closed (rad or m: past any object held)
+  // Held by friction, each finger drive holds where it stopped with this stiffness (N m/rad or
+  // N/m), pressing with its servo's force limit, as non-backdrivable finger drives do; 0: plain
+  // force-limited servos
+  double finger_hold_stiffness = 0.0;
+  // a finger body held as soon as it touches the object (its drive the first of the actuators),
+  // the others once the closing ends; "" none
+  std::string finger_hold_first;
   // m from the base axis: the side-grasp band the scene checks hold objects, slots and p_t,f to
   // (within the band `qtree arm check` measures)
   double reach_min = 0.0, reach_max = 0.0;
+  // rad off the bearing from the base: the approach heading the arm takes best (grasps nearest it
+  // are tried first, places are approached along it); 0, the radial approach, unless given
+  double approach_heading = 0.0;
   std::map<std::string, int> lines;    // each key's line in the file (1-based), for messages
 
   // The line of a key (0 when the file did not give it).

@@ -65,16 +65,17 @@ TEST(Cli, ArmCheckReportsTheBundledArmAndRefusesAMistakeAtItsLine) {
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_NE(r.err.find(bad + ":12: tool_site: no site 'nosuch'"), std::string::npos) << r.err;
   EXPECT_TRUE(r.out.empty());
-  // a scene naming the Panda: checked and composed, but not yet planned (said, exit 2)
+  // a scene naming the Panda: checked, composed and planned, the plan saying for which arm
   std::string scene = qtree::testing::ReadText(DataPath("scenes/free_test.yaml"));
   scene.replace(scene.find("  base: [0.0, 0.0]\n"), 19, "  base: [0.0, 0.0]\n  arm: panda\n");
   const std::string panda = qtree::testing::WriteFile(dir + "/panda_free.yaml", scene);
   EXPECT_EQ(RunQtree("scene check " + panda, "arm_scene_check").exit_code, 0);
   const auto plan = RunQtree("plan " + panda + " --no-physics --json", "arm_scene_plan");
-  EXPECT_EQ(plan.exit_code, 2);
-  EXPECT_NE(plan.err.find("robot.arm panda: planning with an arm other than the Jaco2 is not yet supported"),
-            std::string::npos) << plan.err;
-  EXPECT_TRUE(plan.out.empty());
+  ASSERT_EQ(plan.exit_code, 0) << plan.err;
+  const nlohmann::json p = nlohmann::json::parse(plan.out);
+  EXPECT_EQ(p["arm"], "panda");
+  EXPECT_EQ(p["sequence"], nlohmann::json::array({"B", "target"}));
+  EXPECT_EQ(p["oracle_calls"], 5);
 }
 
 TEST(Cli, UsageErrorsExitTwo) {

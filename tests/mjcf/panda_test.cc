@@ -108,6 +108,20 @@ TEST_F(PandaTest, TheHandOpensEightyMillimetresAndHomeTouchesNothing) {
   const int left = mj_name2id(m, mjOBJ_JOINT, "panda_finger_joint1");
   ASSERT_GE(left, 0);
   EXPECT_NEAR(2 * (m->jnt_range[2 * left + 1] - m->jnt_range[2 * left]), 0.08, 1e-12);
+  // the pads' inner faces: 80 mm apart open (0, as the Jaco2's fingers), touching closed
+  const int pad_l = mj_name2id(m, mjOBJ_GEOM, "panda_finger_left_col"), pad_r = mj_name2id(m, mjOBJ_GEOM, "panda_finger_right_col");
+  const int right = mj_name2id(m, mjOBJ_JOINT, "panda_finger_joint2");
+  for (const double q : {0.0, 0.04}) {
+    world_.ResetHome();
+    world_.mutable_data()->qpos[m->jnt_qposadr[left]] = q;
+    world_.mutable_data()->qpos[m->jnt_qposadr[right]] = q;
+    mj_kinematics(m, world_.mutable_data());
+    const double* a = world_.data()->geom_xpos + 3 * pad_l;
+    const double* b = world_.data()->geom_xpos + 3 * pad_r;
+    const double gap = std::sqrt((a[0] - b[0]) * (a[0] - b[0]) + (a[1] - b[1]) * (a[1] - b[1]) + (a[2] - b[2]) * (a[2] - b[2])) -
+                       m->geom_size[3 * pad_l] - m->geom_size[3 * pad_r];
+    EXPECT_NEAR(gap, 0.08 - 2 * q, 1e-9) << q;
+  }
   world_.ResetHome();
   mj_forward(m, world_.mutable_data());
   EXPECT_EQ(world_.data()->ncon, 0);  // home: no part of the arm touches another

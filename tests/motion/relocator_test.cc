@@ -721,7 +721,7 @@ TEST(Relocator, AFingerBrushingTheReleasedObjectOnTheWayOutIsJudgedByWhereItEnds
   EXPECT_LT(std::hypot(t[0] - start.at("target")[0], t[1] - start.at("target")[1]), 0.005);
 }
 
-// Closed fingers hold where they stopped (finger_hold): the pudding box at (0.6, -0.25) turned
+// Closed fingers hold where they stopped (hold_fingers): the pudding box at (0.6, -0.25) turned
 // 1.2 rad, taken 12 degrees off its sides. With plain force-limited servos the two fingers on one
 // side push it and the single finger back as they close, and it creeps in the hand during the
 // carry: 2.3 mm at the pads' stiffness (7.5 mm, grasp_slipped, with the softer pads of before);
@@ -729,7 +729,7 @@ TEST(Relocator, AFingerBrushingTheReleasedObjectOnTheWayOutIsJudgedByWhereItEnds
 TEST(Relocator, ClosedFingersHoldWhereTheyStopped) {
   const scene::SceneSpec s = LoneBox(0.035, 0.11, 0.089, 1.2, {0.6, -0.25});
   RelocationOptions plain;
-  plain.finger_hold = 0.0;
+  plain.hold_fingers = false;
   sim::World before(s);
   const Relocation pushed = Relocator(s, plain).Relocate(before, "B", s.zone.slots);
   ASSERT_TRUE(pushed.grip.measured) << StatusName(pushed.status) << ": " << pushed.detail;
