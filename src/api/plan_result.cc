@@ -116,7 +116,6 @@ std::string PlanResult::ToText() const {
                           : certificate.proven ? "  (optimal, proven)"
                                                : "  (optimality not proven)";
     t += Format("sequence: %s%s\n", seq.empty() ? "(none)" : seq.c_str(), verdict);
-  if (!arm.empty()) t += "for the arm " + arm + "\n";
     if (!arm.empty()) t += "for the arm " + arm + "\n";
     t += explanation.ToText();
     t += Format("oracle calls %d in %d rounds, proof: %s%s%s, %.3f s\n", oracle_calls, rounds,
@@ -149,6 +148,7 @@ std::string PlanResult::ToText() const {
                         : *optimal ? "  (optimal)"
                                    : "  (not optimal)";
   t += Format("sequence: %s%s\n", seq.empty() ? "(none)" : seq.c_str(), verdict);
+  if (!arm.empty()) t += "for the arm " + arm + "\n";
   t += Format("episodes %d, oracle calls %d, 1st* %d, %s, tree nodes %d, %.3f s\n", episodes, oracle_calls,
               first_optimal_episode,
               limited ? ("stopped: " + stopped).c_str() : converged ? "steady state" : "stopped at Ep_max", tree_nodes,

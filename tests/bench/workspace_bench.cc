@@ -2,17 +2,19 @@
 // table that surrounds the arm, each cell one relocation (physics on unless --no-physics) to a
 // free slot 60 deg away at the same radius, the target parked behind the arm. Prints the grid
 // (stdout) and the feasible share overall and on each side.
-// Usage: qtree_bench_workspace [--no-physics] [--why] [--wide]
+// Usage: qtree_bench_workspace [--no-physics] [--why] [--wide] [--arm jaco2|panda]
 //   --why: each refusal's reason on stderr; --wide: radii 0.45 to 1.00 m (where the band ends)
 #include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <cstring>
+#include <memory>
 #include <string>
 #include <vector>
 
 #include "motion/relocator.h"
 #include "motion/workspace_scene.h"
+#include "scene/arm_description.h"
 #include "scene/scene_spec.h"
 #include "sim/world.h"
 
@@ -36,7 +38,17 @@ char Letter(const Relocation& r) {
 
 int main(int argc, char** argv) {
   bool physics = true, why = false, wide = false;
+  std::shared_ptr<const qtree::scene::ArmDescription> arm;  // null: the Jaco2
   for (int i = 1; i < argc; ++i) {
+    if (std::strcmp(argv[i], "--arm") == 0 && i + 1 < argc) {
+      const std::string file = qtree::scene::BundledArmFile(argv[++i]);
+      if (file.empty()) {
+        std::fprintf(stderr, "--arm: expected %s\n", qtree::scene::BundledArmNames().c_str());
+        return 2;
+      }
+      arm = qtree::scene::LoadArmDescriptionShared(file);
+      continue;
+    }
     physics = physics && std::strcmp(argv[i], "--no-physics") != 0;
     why = why || std::strcmp(argv[i], "--why") == 0;
     wide = wide || std::strcmp(argv[i], "--wide") == 0;
@@ -49,15 +61,16 @@ int main(int argc, char** argv) {
   const auto start = std::chrono::steady_clock::now();
   int feasible = 0, cells = 0, left = 0, right = 0, left_cells = 0, right_cells = 0;
   double slip = 0.0, turn = 0.0, placed = 0.0;
-  std::printf("lone 6 cm cylinder, %s; o relocated, p refused in planning, c by the STPIK check, x in physics\n",
-              physics ? "physics on" : "planning and STPIK check only");
+  std::printf("%s, lone 6 cm cylinder, %s; o relocated, p refused in planning, c by the STPIK check, x in physics\n",
+              arm ? arm->name.c_str() : "jaco2", physics ? "physics on" : "planning and STPIK check only");
   std::printf("r (m) \\ bearing (deg)");
   for (double b : bearings) std::printf(" %5.0f", b);
   std::printf("\n");
   for (double r : radii) {
     std::printf("%20.2f ", r);
     for (double b : bearings) {
-      const SceneSpec s = qtree::testing::WorkspaceCell(r, b * kDeg);
+      SceneSpec s = qtree::testing::WorkspaceCell(r, b * kDeg);
+      s.arm = arm;
       qtree::sim::World world(s);
       const Relocation rel = Relocator(s, options).Relocate(world, "C", qtree::motion::FreeDestinations(world, s, "C"));
       std::printf(" %5c", Letter(rel));

@@ -310,3 +310,14 @@ def test_a_scene_check_is_the_cli_json_object_for_object():
         assert o.levelled_deg == c["levelled_deg"] == 0.0
         assert o.tilt_deg == pytest.approx(c["tilt_deg"], abs=1e-9)
         assert o.tilt_deg < 2.0
+
+
+def test_a_scene_naming_the_panda_is_planned_for_it_as_the_cli_plans_it():
+    panda = os.path.join(TOP, "scenes", "panda_scenario1.yaml")
+    plan = qtree.plan(qtree.Scene.load(panda), policy="search", no_physics=True, quiet=True)
+    assert plan.arm == "panda"
+    assert plan.sequence == ["O3", "O5", "O4", "target"]
+    assert without_timing(plan.to_json()) == without_timing(cli_json("plan", panda, "--no-physics", "--quiet"))
+    jaco = qtree.plan(qtree.Scene.load(SCENARIO1), policy="search", no_physics=True, quiet=True)
+    assert jaco.arm == ""  # the default arm: the plan's JSON as before arms were described
+    assert "arm" not in json.loads(jaco.to_json())
