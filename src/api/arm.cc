@@ -1,12 +1,11 @@
 // Arms.
 #include "api/arm.h"
 
-#include <cmath>
-#include <cstdio>
 #include <memory>
 
 #include "common/error.h"
 #include "common/files.h"
+#include "common/format.h"
 #include "control/arm_reach.h"
 #include "scene/arm_description.h"
 #include "scene/mjcf_composer.h"
@@ -23,14 +22,18 @@ ArmReport CheckArm(const std::string& description) {
   sim::ArmKinematics kin(world);
   r.reach = control::MapSideGraspBand(kin, control::kSideGraspHeights, control::kSideGraspHeadings);
   if (arm->reach_min < r.reach.lo - 1e-9 || arm->reach_max > r.reach.hi + 1e-9) {
-    char band[160];
-    if (r.reach.lo <= r.reach.hi) {
-      std::snprintf(band, sizeof band, "expected within the band measured, %.2f .. %.2f m (qtree arm check lists it)",
-                    r.reach.lo, r.reach.hi);
-    } else {
-      std::snprintf(band, sizeof band, "the arm reaches no level side grasp from home (qtree arm check lists why)");
+    std::string message =
+        r.reach.lo <= r.reach.hi
+            ? Format("reach: expected within the band measured, %.2f .. %.2f m", r.reach.lo, r.reach.hi)
+            : std::string("reach: the arm reaches no level side grasp at every height");
+    // each height's radial walk: how far it went and why it stopped
+    for (const sim::ReachBand::Row& row : r.reach.rows) {
+      if (row.heading != 0.0) continue;
+      message += row.lo <= row.hi ? Format("; %.2f m up: %.2f .. %.2f m (beyond: %s)", row.height, row.lo, row.hi,
+                                           row.stop_out.empty() ? "the walk's end" : row.stop_out.c_str())
+                                  : Format("; %.2f m up: %s", row.height, row.stop_out.c_str());
     }
-    throw InputError({InputProblem{arm->file, arm->LineOf("reach"), 0, std::string("reach: ") + band}});
+    throw InputError({InputProblem{arm->file, arm->LineOf("reach"), 0, message}});
   }
   return r;
 }

@@ -125,13 +125,15 @@ Eigen::MatrixXd DampedPinv(const Eigen::MatrixXd& a, double threshold, double da
 Stpik::Stpik(sim::ArmKinematics* kinematics, StpikOptions options)
     : kin_(kinematics), options_(options) {
   options_.Validate();
-  // self-hit pairs: links at least two apart in the chain; fingers only against links 1-5
+  // self-hit pairs: links at least two apart in the chain; fingers (numbered past the last link)
+  // only against the links before the wrist's last two (1-5 of 7)
   const auto& caps = kin_->capsules();
+  const int fingers = kin_->dof() + 1;
   for (size_t i = 0; i < caps.size(); ++i) {
     for (size_t j = i + 1; j < caps.size(); ++j) {
       const int a = std::min(caps[i].link, caps[j].link), b = std::max(caps[i].link, caps[j].link);
-      if (b == 8 && a == 8) continue;
-      if (b == 8 && a >= 6) continue;
+      if (b == fingers && a == fingers) continue;
+      if (b == fingers && a >= fingers - 2) continue;
       if (b - a < 2) continue;
       self_pairs_.emplace_back(static_cast<int>(i), static_cast<int>(j));
     }
@@ -177,7 +179,7 @@ void Stpik::CollectJointTasks(std::vector<SetTask>* tasks) const {
   const sim::ArmLimits& lim = kin_->limits();
   const double horizon = kHorizon;
   // joint limits (soft range on the continuous joints)
-  for (int k = 0; k < sim::kArmDof; ++k) {
+  for (int k = 0; k < kin_->dof(); ++k) {
     const bool continuous = lim.hi[k] - lim.lo[k] > 4.0 * M_PI - 1e-3;
     const double lo = continuous ? -options_.continuous_range : lim.lo[k] + options_.joint_margin;
     const double hi = continuous ? options_.continuous_range : lim.hi[k] - options_.joint_margin;

@@ -181,13 +181,13 @@ TrackResult Track(Stpik& stpik, sim::World& world, const CartesianPath& path,
   TrackResult r;
   r.status = TrackStatus::kNotReached;
   const std::vector<double> q_start = world.ArmQ();
-  sim::ArmVector q_ref = Eigen::Map<const sim::ArmVector>(q_start.data());
-  std::vector<double> command(sim::kArmDof);
+  sim::ArmVector q_ref = sim::ToArmVector(q_start);
+  std::vector<double> command(q_start.size());
   const int steps = static_cast<int>(std::ceil((path.duration() + o.settle_time) / dt)) + 1;
   for (int i = 0; i <= steps; ++i) {
     const double t = i * dt;
     const std::vector<double> q_meas = world.ArmQ();
-    const sim::ArmVector q = Eigen::Map<const sim::ArmVector>(q_meas.data());
+    const sim::ArmVector q = sim::ToArmVector(q_meas);
     const StepResult step = stpik.Solve(q, path.At(t));
     r.q.push_back(q);
     if (Judge(o, step, q, lim, t, path.duration(), &r)) {
@@ -200,7 +200,7 @@ TrackResult Track(Stpik& stpik, sim::World& world, const CartesianPath& path,
     }
     // the servo target runs ahead by the damping's lag so that the joint moves at qdot
     q_ref += dt * step.qdot;
-    for (int k = 0; k < sim::kArmDof; ++k) command[k] = q_ref[k] + damping[k] / kp[k] * step.qdot[k];
+    for (size_t k = 0; k < command.size(); ++k) command[k] = q_ref[k] + damping[k] / kp[k] * step.qdot[k];
     world.SetArmTargets(command);
     world.Step(substeps);
     for (const sim::Contact& c : world.Contacts()) {

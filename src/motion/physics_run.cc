@@ -45,12 +45,12 @@ bool Follow(control::Stpik& loop, sim::World& world, const control::CartesianPat
 void GoHome(sim::World& world, const sim::ArmVector& home, double speed, PhysicsRun* run, const char* what = "homing") {
   const std::vector<double> q0 = world.ArmQ();
   double span = 0.0;
-  for (int k = 0; k < sim::kArmDof; ++k) span = std::max(span, std::abs(home[k] - q0[k]));
+  for (size_t k = 0; k < q0.size(); ++k) span = std::max(span, std::abs(home[k] - q0[k]));
   const int steps = std::max(1, static_cast<int>(span / speed / world.model()->opt.timestep));
-  std::vector<double> target(sim::kArmDof);
+  std::vector<double> target(q0.size());
   for (int i = 1; i <= steps + 250 && run->ok(); ++i) {
     const double u = std::min(1.0, static_cast<double>(i) / steps);
-    for (int k = 0; k < sim::kArmDof; ++k) target[k] = q0[k] + u * (home[k] - q0[k]);
+    for (size_t k = 0; k < q0.size(); ++k) target[k] = q0[k] + u * (home[k] - q0[k]);
     world.SetArmTargets(target);
     world.Step(1);
     for (const sim::Contact& c : world.Contacts()) {
@@ -110,7 +110,7 @@ control::CartesianPath CheckedShift(control::Stpik& loop, const sim::World& worl
                                     Eigen::Vector3d* shift) {
   if (shift->squaredNorm() == 0.0) return carry;
   const std::vector<double> now = world.ArmQ();
-  const sim::ArmVector q0 = Eigen::Map<const sim::ArmVector>(now.data());
+  const sim::ArmVector q0 = sim::ToArmVector(now);
   for (const double part : {1.0, 0.5}) {
     control::CartesianPath shifted = Shifted(carry, part * *shift, true);
     if (control::Check(loop, q0, shifted).ok()) {

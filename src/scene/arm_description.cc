@@ -117,7 +117,6 @@ ArmDescription LoadArmDescription(const std::string& path) {
   d.links = Names(r, "links");
   const size_t n = d.joints.size();
   if (n != 0 && n != 6 && n != 7) r.Problem("joints", "expected 6 or 7 joints, got " + std::to_string(n));
-  if (n == 6) r.Problem("joints", "a 6-joint arm: not yet (qtree's STPIK and trajectories are sized for 7 joints)");
   if (!d.actuators.empty() && d.actuators.size() != n) {
     r.Problem("actuators", "expected one per joint (" + std::to_string(n) + "), got " + std::to_string(d.actuators.size()));
   }

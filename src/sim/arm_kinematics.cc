@@ -29,13 +29,17 @@ ArmKinematics::ArmKinematics(const World& world) : m_(world.model()) {
   mj_copyData(d_, m_, world.data());
   // the arm's description: its joints in chain order, the tool, the published speeds
   const scene::ArmDescription& arm = world.arm();
-  if (static_cast<int>(arm.joints.size()) != kArmDof) {
-    throw SimError("arm " + arm.name + ": " + std::to_string(arm.joints.size()) + " joints, not yet (qtree plans " +
-                   std::to_string(kArmDof) + "-joint arms)");
+  dof_ = static_cast<int>(arm.joints.size());
+  if (dof_ != 6 && dof_ != kArmDof) {
+    throw SimError("arm " + arm.name + ": " + std::to_string(dof_) + " joints (qtree plans arms of 6 or 7)");
   }
   tcp_site_ = mj_name2id(m_, mjOBJ_SITE, arm.tool_site.c_str());
   if (tcp_site_ < 0) throw SimError("the model has no tool site " + arm.tool_site);
-  for (int k = 0; k < kArmDof; ++k) {
+  for (int k = dof_; k < kArmDof; ++k) {  // the joint that is not there
+    limits_.lo[k] = limits_.hi[k] = 0.0;
+    limits_.max_speed[k] = 1.0;
+  }
+  for (int k = 0; k < dof_; ++k) {
     const int j = mj_name2id(m_, mjOBJ_JOINT, arm.joints[k].c_str());
     if (j < 0) throw SimError("the model has no joint " + arm.joints[k]);
     if (k == 0) base_body_ = m_->body_parentid[m_->jnt_bodyid[j]];
@@ -46,7 +50,7 @@ ArmKinematics::ArmKinematics(const World& world) : m_(world.model()) {
     limits_.max_speed[k] = arm.max_speed[k];
   }
   const int home = mj_name2id(m_, mjOBJ_KEY, arm.home_key.c_str());
-  for (int k = 0; k < kArmDof; ++k) {
+  for (int k = 0; k < dof_; ++k) {
     home_[k] = home >= 0 ? m_->key_qpos[home * m_->nq + qpos_[k]] : m_->qpos0[qpos_[k]];
   }
   // the arm's collision capsules (and the hand cylinder, as a capsule: conservative)
@@ -61,7 +65,7 @@ ArmKinematics::ArmKinematics(const World& world) : m_(world.model()) {
     if (chain != arm.links.end()) {
       link = 1 + static_cast<int>(chain - arm.links.begin());  // 1..7 in chain order
     } else if (b.rfind(arm.finger_prefix, 0) == 0) {
-      link = kArmDof + 1;
+      link = dof_ + 1;
     } else {
       continue;  // the base is static; objects are not the arm
     }
@@ -89,13 +93,19 @@ ArmKinematics::ArmKinematics(const World& world) : m_(world.model()) {
   SetQ(home_);
 }
 
+ArmVector ToArmVector(const std::vector<double>& q) {
+  ArmVector v = ArmVector::Zero();
+  for (size_t k = 0; k < q.size() && k < static_cast<size_t>(kArmDof); ++k) v[static_cast<int>(k)] = q[k];
+  return v;
+}
+
 ArmKinematics::~ArmKinematics() {
   if (d_ != nullptr) mj_deleteData(d_);
 }
 
 void ArmKinematics::SyncPositions(const World& world) {
   std::copy(world.data()->qpos, world.data()->qpos + m_->nq, d_->qpos);
-  for (int k = 0; k < kArmDof; ++k) d_->qpos[qpos_[k]] = q_[k];
+  for (int k = 0; k < dof_; ++k) d_->qpos[qpos_[k]] = q_[k];
 }
 
 std::vector<double> ArmKinematics::HandPositions() const {
@@ -111,7 +121,7 @@ std::vector<double> ArmKinematics::HandPositions() const {
 
 void ArmKinematics::SetQ(const ArmVector& q) {
   q_ = q;
-  for (int k = 0; k < kArmDof; ++k) d_->qpos[qpos_[k]] = q[k];
+  for (int k = 0; k < dof_; ++k) d_->qpos[qpos_[k]] = q[k];
   mj_kinematics(m_, d_);
   mj_comPos(m_, d_);
 }
@@ -125,9 +135,9 @@ Eigen::Vector3d ArmKinematics::BasePosition() const { return Vec(d_->xpos + 3 * 
 Eigen::Matrix<double, 6, kArmDof> ArmKinematics::ToolJacobian() const {
   std::vector<mjtNum>& jr = jac_rot_;
   mj_jacSite(m_, d_, jac_.data(), jr.data(), tcp_site_);
-  Eigen::Matrix<double, 6, kArmDof> j;
+  Eigen::Matrix<double, 6, kArmDof> j = Eigen::Matrix<double, 6, kArmDof>::Zero();
   for (int r = 0; r < 3; ++r) {
-    for (int k = 0; k < kArmDof; ++k) {
+    for (int k = 0; k < dof_; ++k) {
       j(r, k) = jac_[r * m_->nv + dofs_[k]];
       j(r + 3, k) = jr[r * m_->nv + dofs_[k]];
     }
@@ -138,9 +148,9 @@ Eigen::Matrix<double, 6, kArmDof> ArmKinematics::ToolJacobian() const {
 ArmJacobian ArmKinematics::PointJacobian(int body, const Eigen::Vector3d& p_W) const {
   const mjtNum point[3] = {p_W.x(), p_W.y(), p_W.z()};
   mj_jac(m_, d_, jac_.data(), nullptr, point, body);
-  ArmJacobian j;
+  ArmJacobian j = ArmJacobian::Zero();
   for (int r = 0; r < 3; ++r) {
-    for (int k = 0; k < kArmDof; ++k) j(r, k) = jac_[r * m_->nv + dofs_[k]];
+    for (int k = 0; k < dof_; ++k) j(r, k) = jac_[r * m_->nv + dofs_[k]];
   }
   return j;
 }

@@ -11,9 +11,15 @@
 
 namespace qtree::sim {
 
+// Joint vectors hold 7 entries: a 6-joint arm's 7th is the joint that is not there (always 0,
+// its Jacobian columns zero, no limit task, never commanded), so that the 7-joint arms' solves
+// are the same operations whatever arm is described.
 constexpr int kArmDof = 7;
 using ArmVector = Eigen::Matrix<double, kArmDof, 1>;
 using ArmJacobian = Eigen::Matrix<double, 3, kArmDof>;
+
+// An arm's joint positions (6 or 7, as a World gives them) as an ArmVector.
+ArmVector ToArmVector(const std::vector<double>& q);
 
 // A capsule of the arm's collision geometry, in its body's frame.
 struct ArmCapsule {
@@ -58,6 +64,8 @@ class ArmKinematics {
   // arm's joints; SetQ updates the kinematics.
   void SyncPositions(const World& world);
   const ArmVector& q() const { return q_; }
+  // The arm's joints: 6 or 7 (the entries of an ArmVector past them are 0).
+  int dof() const { return dof_; }
   // The positions of the joints that are neither the arm's 7 nor free (the fingers), in model
   // order: with q, what places the capsules.
   std::vector<double> HandPositions() const;
@@ -89,6 +97,7 @@ class ArmKinematics {
   mjData* d_ = nullptr;
   int tcp_site_ = -1;
   int base_body_ = 0;      // the body the first link hangs from
+  int dof_ = kArmDof;      // the arm's joints
   std::vector<int> qpos_;  // qpos addresses of the arm's joints (chain order)
   std::vector<int> dofs_;  // dof addresses of the arm's joints
   ArmVector q_ = ArmVector::Zero();

@@ -3,12 +3,16 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <cstdio>
 #include <fstream>
+#include <memory>
 #include <sstream>
 
 #include "common/error.h"
 #include "common/rng.h"
 #include "control/tracker.h"
+#include "scene/arm_description.h"
 #include "scene/scene_loader.h"
 #include "test_util.h"
 
@@ -268,6 +272,86 @@ TEST(DampedPinv, IsExactAwayFromSingularitiesAndBoundedNearThem) {
   const Eigen::MatrixXd q = DampedPinv(a, 0.01, 0.05);
   EXPECT_LT(q.norm(), 1.0 / 0.05);
 }
+
+namespace six {
+
+// The Panda with joint 7 welded at its home angle (link 7's frame turned by it): a 6-joint arm
+// written into `dir` as an MJCF and its description.
+std::shared_ptr<const scene::ArmDescription> SixJointPanda(const std::string& dir) {
+  std::string xml = qtree::testing::ReadText(qtree::testing::DataPath("mjcf/panda.xml"));
+  auto cut = [&](const std::string& from, const std::string& to) {
+    const size_t at = xml.find(from);
+    EXPECT_NE(at, std::string::npos) << from;
+    if (at != std::string::npos) xml.replace(at, from.size(), to);
+  };
+  const double q7 = 1.2093, a = std::sqrt(0.5), c = std::cos(q7 / 2), s = std::sin(q7 / 2);
+  char quat[160];
+  std::snprintf(quat, sizeof quat, "quat=\"%.12f %.12f %.12f %.12f\"", a * c, a * c, -a * s, a * s);  // Rx(pi/2) Rz(q7)
+  cut("<body name=\"panda_link7\" pos=\"0.088 0 0\" quat=\"0.70710678118655 0.70710678118655 0 0\"",
+      std::string("<body name=\"panda_link7\" pos=\"0.088 0 0\" ") + quat);
+  cut("<joint name=\"panda_joint7\" class=\"wrist\" range=\"-2.8973 2.8973\"/>", "");
+  const size_t act = xml.find("<position name=\"panda_act_joint7\"");
+  if (act != std::string::npos) xml.erase(act, xml.find("/>", act) + 2 - act);
+  cut("1.3228 1.2093 0 0\"", "1.3228 0 0\"");
+  cut("1.3228 1.2093 0\"", "1.3228 0\"");
+  qtree::testing::WriteFile(dir + "/panda6.xml", xml);
+  std::string d = qtree::testing::ReadText(qtree::testing::DataPath("mjcf/panda.yaml"));
+  for (const auto& [from, to] : std::vector<std::pair<std::string, std::string>>{
+           {"mjcf: panda.xml", "mjcf: panda6.xml"},
+           {", panda_joint7]", "]"},
+           {", panda_act_joint7]", "]"},
+           {", panda_link7]", "]"},
+           {"2.61, 2.61, 2.61]", "2.61, 2.61]"}}) {
+    const size_t at = d.find(from);
+    EXPECT_NE(at, std::string::npos) << from;
+    if (at != std::string::npos) d.replace(at, from.size(), to);
+  }
+  return scene::LoadArmDescriptionShared(qtree::testing::WriteFile(dir + "/panda6.yaml", d));
+}
+
+// A 6-joint arm through the STPIK: its joint vector's 7th entry is the joint that is not there,
+// its Jacobian column zero; a checked line and the same line in closed loop on the simulated arm
+// reach their end with that entry 0 throughout and the 6 joints in range.
+TEST(SixJointArm, TheStpikSolvesWithSixJointsAndTheSeventhNeverMoves) {
+  const auto arm = SixJointPanda(qtree::testing::TempDir("six_joint"));
+  ASSERT_EQ(arm->joints.size(), 6u);
+  sim::World world(scene::ComposedModel{qtree::testing::ReadText(arm->mjcf), {}, {}, arm});
+  sim::ArmKinematics kin(world);
+  ASSERT_EQ(kin.dof(), 6);
+  ASSERT_EQ(world.ArmQ().size(), 6u);
+  kin.SetQ(kin.home());
+  EXPECT_EQ(kin.ToolJacobian().col(6).norm(), 0.0);
+  EXPECT_GT(kin.ToolJacobian().leftCols(6).norm(), 0.1);
+  const Eigen::Vector3d p0 = kin.ToolPosition();
+  const Eigen::Matrix3d R0 = kin.ToolRotation();
+  const CartesianPath line = CartesianPath::Line(p0, R0, p0 + Eigen::Vector3d(0.0, 0.0, 0.05), R0);
+  Stpik check(&kin, StpikOptions{});
+  const TrackResult checked = Check(check, kin.home(), line);
+  EXPECT_EQ(checked.status, TrackStatus::kOk) << checked.reason;
+  world.ResetHome();
+  StpikOptions loop_options;
+  loop_options.path_position_tolerance = 0.03;  // along paths, as the motion layer runs physics
+  loop_options.path_orientation_tolerance = 10.0;
+  Stpik loop(&kin, loop_options);
+  const TrackResult followed = Track(loop, world, line, {}, true);
+  EXPECT_EQ(followed.status, TrackStatus::kOk) << followed.reason;
+  std::printf("6-joint arm, 5 cm up: checked %.2f mm, followed in physics %.2f mm at most off the line\n",
+              checked.max_position_error * 1e3, followed.max_position_error * 1e3);
+  for (const TrackResult* r : {&checked, &followed}) {
+    ASSERT_FALSE(r->q.empty());
+    for (const ArmVector& q : r->q) {
+      EXPECT_EQ(q[6], 0.0);
+      for (int k = 0; k < 6; ++k) {
+        EXPECT_GE(q[k], kin.limits().lo[k]);
+        EXPECT_LE(q[k], kin.limits().hi[k]);
+      }
+    }
+  }
+  kin.SetQ(sim::ToArmVector(world.ArmQ()));
+  EXPECT_LT((kin.ToolPosition() - (p0 + Eigen::Vector3d(0.0, 0.0, 0.05))).norm(), 0.002);  // the simulated arm got there
+}
+
+}  // namespace six
 
 }  // namespace
 }  // namespace qtree::control

@@ -99,7 +99,7 @@ TEST(ArmDescription, EachKindOfMistakeIsRefusedAtItsLine) {
       {"speeds", "[36, 36, 36, 36, 48, 48, 48]", "[36, 36, 48]", "max_speed_deg:", "expected one speed per joint"},
       {"home", "home_key: home", "home_key: ready", "home_key:", "no keyframe 'ready'"},
       {"finger", "act_finger_1, act_finger_2", "act_finger_1, act_finger_9", "fingers:", "no actuator 'act_finger_9'"},
-      {"six", "joint_6, joint_7]", "joint_6]", "joints:", "6-joint arm: not yet"},
+      {"six", "joint_6, joint_7]", "joint_6]", "actuators:", "expected one per joint (6), got 7"},
       {"width", "max_width: 0.10", "max_width: 0.01", "max_width:", "expected 0 < min_width < max_width"},
       {"mjcf", "", "", "mjcf:", "no file 'nosuch.xml'"},
       {"reach", "reach: [0.50, 0.95]", "reach: [0.95, 0.50]", "reach:", "expected [min, max] with 0 < min < max"},
