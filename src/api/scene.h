@@ -116,8 +116,9 @@ size_t WriteMjcf(const Scene& scene, const std::string& out);
 void RenderScene(const Scene& scene, const std::string& out, const std::string& camera, int width, int height,
                  double settle);
 
-// A random valid cluttered scene of `obstacles` obstacles, deterministic in `seed`.
-Scene GenerateScene(int obstacles, uint64_t seed);
+// A random valid cluttered scene of `obstacles` obstacles, deterministic in `seed`, for `arm` (a
+// bundled arm by name; "": the Jaco2).
+Scene GenerateScene(int obstacles, uint64_t seed, const std::string& arm = "");
 
 // The deepest optimum `scene generate --level` lays out.
 int MaxGeneratedLevel();

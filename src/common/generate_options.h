@@ -16,6 +16,7 @@ struct GenerateOptions {
   int max_draws = 20;    // layouts tried before giving up
   int threads = 2;       // oracle worlds answering a batch at once
   std::string meshes;    // a folder of household meshes (assets/): cylinders of the layouts made meshes ("": none)
+  std::string arm;       // a bundled arm by name ("jaco2", "panda"; "": the Jaco2)
 };
 
 // How one drawn layout fared.

@@ -64,7 +64,7 @@ SolvableScene GenerateSolvableScene(const SolvableOptions& options,
     const auto at = std::chrono::steady_clock::now();
     scene::SceneSpec layout;
     try {
-      layout = scene::GenerateChainScene(options.obstacles, options.level, report.layout_seed);
+      layout = scene::GenerateChainScene(options.obstacles, options.level, report.layout_seed, options.arm);
     } catch (const InputError& e) {  // this draw's ring and spacing hold fewer: the next one
       report.verdict = std::string("layout does not fit: ") + e.what();
       report.seconds = Since(at);

@@ -57,10 +57,24 @@ void WriteObjectList(std::ostringstream& y, const char* key, const std::vector<O
 
 }  // namespace
 
-SceneSpec GenerateScene(int n, uint64_t seed) {
+namespace {
+
+// The scene's arm by a bundled arm's name ("" and "jaco2": the default, written as nothing).
+void SetArm(const std::string& name, SceneSpec* s) {
+  if (name.empty() || name == "jaco2") return;
+  const std::string file = BundledArmFile(name);
+  if (file.empty()) throw InputError("--arm: no bundled arm '" + name + "' (expected " + BundledArmNames() + ")");
+  s->arm = LoadArmDescriptionShared(file);
+  s->arm_name = name;
+}
+
+}  // namespace
+
+SceneSpec GenerateScene(int n, uint64_t seed, const std::string& arm) {
   if (n < 1 || n > 60) throw InputError("--obstacles: expected 1 to 60, got " + std::to_string(n));
   Rng rng(seed);
   SceneSpec s;
+  SetArm(arm, &s);
   s.name = "generated_n" + std::to_string(n) + "_s" + std::to_string(seed);
   // up to 16 obstacles around the target's bearing (+-0.5 rad); past that the clutter widens to
   // +-1.4 rad (80 deg) at 60, on a table wide enough for it
@@ -100,7 +114,7 @@ SceneSpec GenerateScene(int n, uint64_t seed) {
       o.height = o.box[2];
       o.yaw = rng.Uniform(-0.6, 0.6);
     }
-    o.xy = polar(rng.Uniform(BundledArm().reach_min + 0.01, BundledArm().reach_max - 0.01), rng.Uniform(-spread, spread));
+    o.xy = polar(rng.Uniform(s.Arm().reach_min + 0.01, s.Arm().reach_max - 0.01), rng.Uniform(-spread, spread));
     o.mass = rng.Uniform(0.15, 0.4);
     o.friction = 1.0;
     o.rgba = {rng.Uniform(0.6, 0.9), rng.Uniform(0.1, 0.3), rng.Uniform(0.1, 0.3), 1.0};
@@ -141,13 +155,14 @@ ObjectSpec DrawObstacle(Rng& rng, double r, double bearing) {
 
 // The obstacles past the arcs, appended to *placed until it holds n (fewer when they do not
 // fit): true when one row at the ring's spacing held them, false when packed rows were needed.
-bool PlaceRest(Rng& rng, int n, int chain, double ring, double spacing, double b0, std::vector<ObjectSpec>* out) {
+bool PlaceRest(Rng& rng, int n, int chain, double ring, double spacing, double b0, double reach_max,
+               std::vector<ObjectSpec>* out) {
   std::vector<ObjectSpec>& placed = *out;
   // the rest behind the left arc, then behind and past the chain's end, never behind the target
   // or its neighbours (there they would close the target's side approaches): one row 0.11 m
   // behind at the ring's spacing while it holds them (within 1.2 rad of the target)
   const size_t arcs = placed.size();
-  const double row = ring + 0.11;
+  const double row = std::min(ring + 0.11, reach_max - 0.015);  // inside the band (the Jaco2: always ring + 0.11)
   for (int k = 2; static_cast<int>(placed.size()) < n; ++k) {
     const double along = k * spacing;
     if (along / row > 1.2) break;
@@ -167,7 +182,7 @@ bool PlaceRest(Rng& rng, int n, int chain, double ring, double spacing, double b
   // as far past the chain's end as the row above sits (0.13 rad), so that the end comes free
   const double past_end = b0 - (chain * spacing + 0.015) / ring - 0.13;
   const Row rows[] = {{row, 0.09, 2, past_end},
-                      {std::min(ring + 0.205, BundledArm().reach_max - 0.015), 0.078, 2, b0 - 0.01},
+                      {std::min(ring + 0.205, reach_max - 0.015), 0.078, 2, b0 - 0.01},
                       {ring - 0.115, 0.078, 3, -10.0}};
   placed.resize(arcs);
   for (const Row& r : rows) {
@@ -219,10 +234,11 @@ void CheckChainCounts(int n, int level) {
   }
 }
 
-SceneSpec GenerateChainScene(int n, int level, uint64_t seed) {
+SceneSpec GenerateChainScene(int n, int level, uint64_t seed, const std::string& arm) {
   CheckChainCounts(n, level);
   Rng rng(seed);
   SceneSpec s;
+  SetArm(arm, &s);
   s.name = "generated_n" + std::to_string(n) + "_l" + std::to_string(level) + "_s" + std::to_string(seed);
   s.table.size = {2.0, 2.0};  // round the arm: slots at the sides and behind
   s.table.center = {0.0, 0.0};
@@ -253,7 +269,7 @@ SceneSpec GenerateChainScene(int n, int level, uint64_t seed) {
     placed.push_back(DrawObstacle(rng, ring - (end ? 0.015 : 0.0), b0 - along / ring));
   }
   for (int i = 1; i <= left; ++i) placed.push_back(DrawObstacle(rng, ring, b0 + i * spacing / ring));
-  const bool one_row = PlaceRest(rng, n, chain, ring, spacing, b0, &placed);
+  const bool one_row = PlaceRest(rng, n, chain, ring, spacing, b0, s.Arm().reach_max, &placed);
   if (static_cast<int>(placed.size()) < n) {
     throw InputError("--obstacles: " + std::to_string(n) + " do not fit a level-" + std::to_string(level) +
                      " layout (at most " + std::to_string(placed.size()) + ")");

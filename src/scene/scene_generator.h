@@ -11,7 +11,9 @@ namespace qtree::scene {
 // A random valid scene: the target at the back of the table, `obstacles` cylinders and boxes
 // packed around it (past 16 obstacles spread up to 80 deg either side), a relocation slot for
 // each up to 8. Throws InputError for N outside 1..60.
-SceneSpec GenerateScene(int obstacles, uint64_t seed);
+// `arm` (a bundled arm's name; "": the Jaco2) stands at the base, its side-grasp band holding the
+// objects; InputError for a name no bundled arm has.
+SceneSpec GenerateScene(int obstacles, uint64_t seed, const std::string& arm = "");
 
 // The layout a level-L scene is drawn from (not checked with the motion layer: see
 // generate/solvable_scene.h): on one ring about the base, the target with a chain of L - 1
@@ -21,7 +23,9 @@ SceneSpec GenerateScene(int obstacles, uint64_t seed);
 // a table round the arm, relocation slots at the sides and behind, p_t,f inside the ring past
 // the chain's end. Names are shuffled. Throws InputError for counts CheckChainCounts refuses or
 // a layout that does not fit.
-SceneSpec GenerateChainScene(int obstacles, int level, uint64_t seed);
+// `arm` (a bundled arm's name; "": the Jaco2) stands at the base; the back row stays inside its
+// side-grasp band.
+SceneSpec GenerateChainScene(int obstacles, int level, uint64_t seed, const std::string& arm = "");
 
 // The deepest chain the ring holds with room for the slots past it (its objects reach the slots
 // round the base: a carry turning far goes on an arc about the base axis).

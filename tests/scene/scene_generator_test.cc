@@ -3,6 +3,8 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include "common/error.h"
 #include "scene/scene_loader.h"
 #include "test_util.h"
@@ -23,6 +25,26 @@ TEST(SceneGenerator, WritesValidScenesThatLoadBack) {
       EXPECT_EQ(back.obstacles[i].shape, s.obstacles[i].shape);
     }
   }
+}
+
+// Generated for the Panda: its name written, every object inside its side-grasp band (0.55 ..
+// 0.85 m, narrower than the Jaco2's), and it loads back naming the arm; a name no bundled arm
+// has is refused.
+TEST(SceneGenerator, AnArmNamedHoldsTheObjectsToItsBand) {
+  const std::string dir = qtree::testing::TempDir("gen_arm");
+  for (const SceneSpec& s : {GenerateScene(12, 3, "panda"), GenerateChainScene(15, 6, 2, "panda")}) {
+    ASSERT_NE(s.arm, nullptr);
+    EXPECT_EQ(s.arm_name, "panda");
+    for (const ObjectSpec& o : s.obstacles) {
+      const double r = std::hypot(o.xy[0], o.xy[1]);
+      EXPECT_GE(r, 0.55) << o.name;
+      EXPECT_LE(r, 0.85) << o.name;
+    }
+    const SceneSpec back = LoadScene(qtree::testing::WriteFile(dir + "/" + s.name + ".yaml", SceneToYaml(s, "test")));
+    ASSERT_NE(back.arm, nullptr);
+    EXPECT_EQ(back.Arm().name, "panda");
+  }
+  EXPECT_THROW(GenerateScene(4, 1, "ur5"), InputError);
 }
 
 // Every key the loader reads comes back: a fixture, the arm base turned, a mesh written y up

@@ -119,6 +119,19 @@ TEST(ArmDescription, EachKindOfMistakeIsRefusedAtItsLine) {
   EXPECT_EQ(ProblemSaying(Edited(dir, "good", "", ""), "").second, "accepted");  // the unedited one passes
 }
 
+TEST(ArmDescription, AnArmWithMeshesIsRefusedAsNotYet) {
+  const std::string dir = TempDir("arm_mesh");
+  std::string xml = ReadText(DataPath("mjcf/j2s7s300.xml"));
+  const size_t at = xml.find('>', xml.find("<mujoco model")) + 1;
+  xml.insert(at, "\n  <asset><mesh name=\"look\" file=\"" + DataPath("assets/bottle.obj") + "\"/></asset>");
+  WriteFile(dir + "/meshy.xml", xml);
+  std::string text = ReadText(DataPath("mjcf/j2s7s300.yaml"));
+  text.replace(text.find("mjcf: j2s7s300.xml"), 18, "mjcf: meshy.xml");
+  const std::string path = WriteFile(dir + "/meshy.yaml", text);
+  const auto [line, message] = ProblemSaying(path, "mesh or height-field assets: not yet");
+  EXPECT_EQ(line, LineHolding(path, "mjcf:")) << message;
+}
+
 // The bundled free test scene with lines added to its robot map (and `rename` for its name B).
 std::string ArmScene(const std::string& dir, const std::string& tag, const std::string& robot_lines,
                      const std::string& rename = "B") {
