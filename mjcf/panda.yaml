@@ -11,7 +11,7 @@ body_prefix: panda_
 tool_site: panda_tcp
 max_speed: [2.175, 2.175, 2.175, 2.175, 2.61, 2.61, 2.61]   # rad/s, panda.md: joints 1-4, 5-7
 home_key: home
-# the side-grasp band scenes are held to (m from the base axis): the level tool reaches 0.52 ..
+# the side-grasp band scenes are held to (m from the base axis): the level tool reaches 0.51 ..
 # 0.90 m radially at 7 to 15 cm up (qtree arm check), 3 cm kept off each end
 reach: [0.55, 0.85]
 # the approach taken best, off the bearing: radially joint 5 stays at its threshold (2.82 rad,

@@ -17,8 +17,10 @@ namespace qtree::api {
 ArmReport CheckArm(const std::string& description) {
   const std::shared_ptr<const scene::ArmDescription> arm = scene::LoadArmDescriptionShared(description);
   ArmReport r = sim::CheckArmModel(*arm);
-  // the side-grasp band, mapped on the arm alone (its base on a table at its own height)
-  const sim::World world(scene::ComposedModel{ReadFile(arm->mjcf), {}, {}, arm});
+  // the side-grasp band, mapped on the arm alone (its base on a table at its own height), the
+  // hand as at home
+  sim::World world(scene::ComposedModel{ReadFile(arm->mjcf), {}, {}, arm});
+  world.ResetHome();
   sim::ArmKinematics kin(world);
   r.reach = control::MapSideGraspBand(kin, control::kSideGraspHeights, control::kSideGraspHeadings);
   if (arm->reach_min < r.reach.lo - 1e-9 || arm->reach_max > r.reach.hi + 1e-9) {
