@@ -272,7 +272,8 @@ def test_every_field_is_an_attribute_and_reads_as_the_json_does():
     for cls in classes:
         missing = [f for f in cls.fields if f not in dir(cls)]
         assert cls.fields and not missing, (cls.__name__, missing)
-    assert len(native.PlanResult.fields) == 38 and "physics_audit_calls" in native.PlanResult.fields
+    assert len(native.PlanResult.fields) == 39 and "physics_audit_calls" in native.PlanResult.fields
+    assert "arm" in native.PlanResult.fields
     assert native.Timing.fields == ("grasps", "planning", "stpik_check", "physics", "total", "simulated")
     r = qtree.plan(qtree.load_synthetic(PAPER_N5), policy="search", quiet=True)
     d = r.to_dict()
