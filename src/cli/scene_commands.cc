@@ -83,13 +83,28 @@ int Generate(const SceneArgs& a) {
 
 CLI::App* AddSceneCommands(CLI::App& app, int* code) {
   auto a = std::make_shared<SceneArgs>();
-  CLI::App* arm_cmd = app.add_subcommand("arm", "arms: check a description against its MJCF");
+  CLI::App* arm_cmd = app.add_subcommand("arm", "arms: check a description against its MJCF, propose a home");
   arm_cmd->require_subcommand(1);
   CLI::App* arm_check = arm_cmd->add_subcommand("check", "read an arm's description (mjcf/<arm>.yaml), check it against its MJCF");
   arm_check->add_option("DESCRIPTION", a->scene, "the arm's description (YAML)")->required();
   arm_check->add_flag("--json", a->json, "print the report as JSON");
   arm_check->callback([a, code] {
     const api::ArmReport r = api::CheckArm(a->scene);
+    std::cout << (a->json ? r.ToJson() + "\n" : r.ToText());
+    *code = static_cast<int>(ExitCode::kOk);
+  });
+
+  auto home = std::make_shared<api::ArmHomeOptions>();
+  CLI::App* arm_home = arm_cmd->add_subcommand("home", "propose a level home for an arm: a seeded search, the band from it");
+  arm_home->add_option("DESCRIPTION", a->scene, "the arm's description (YAML)")->required();
+  arm_home->add_option("--out", home->out, "the tool's distance from the base axis (m, default 0.5)");
+  arm_home->add_option("--up", home->up, "the tool's height above the base (m, default 0.25)");
+  arm_home->add_option("--seed", home->seed, "the draws of the start configurations (default 1)");
+  arm_home->add_option("--tries", home->tries, "start configurations (default 60)");
+  arm_home->add_option("--candidates", home->candidates, "level poses whose band is mapped (default 3)");
+  arm_home->add_flag("--json", a->json, "print the report as JSON");
+  arm_home->callback([a, home, code] {
+    const api::ArmHomeReport r = api::FindArmHome(a->scene, *home);
     std::cout << (a->json ? r.ToJson() + "\n" : r.ToText());
     *code = static_cast<int>(ExitCode::kOk);
   });

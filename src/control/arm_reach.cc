@@ -5,6 +5,8 @@
 #include <cmath>
 #include <cstdio>
 
+#include "common/rng.h"
+
 namespace qtree::control {
 
 Eigen::Matrix3d SideGraspRotation(double yaw) {
@@ -36,9 +38,13 @@ PoseReach ReachPose(sim::ArmKinematics& kin, const StpikOptions& options, const 
     r.min_self_distance = std::min(r.min_self_distance, s.min_self_distance);
     r.min_table_distance = std::min(r.min_table_distance, s.min_obstacle_distance);
     if (s.position_error < 0.001 && s.orientation_error < M_PI / 180.0) {
+      r.end_self_distance = s.min_self_distance;
+      r.end_table_distance = s.min_obstacle_distance;
       r.reached = true;
       break;
     }
+    r.end_self_distance = s.min_self_distance;
+    r.end_table_distance = s.min_obstacle_distance;
     r.q += dt * s.qdot;
   }
   char why[96] = "";
@@ -145,6 +151,88 @@ sim::ReachBand MapSideGraspBand(sim::ArmKinematics& kin, const std::vector<doubl
     band.hi = 0.0;
   }
   return band;
+}
+
+namespace {
+
+// How many of the trial moves the STPIK (the planner's options) tracks from `home`: over to
+// above the grasp at home's height, then down to it.
+int TrackedTrials(sim::ArmKinematics& kin, const sim::ArmVector& home, double out) {
+  const sim::ArmVector was = kin.home();
+  kin.SetHome(home);
+  kin.SetQ(home);
+  const Eigen::Vector3d p0 = kin.ToolPosition(), base = kin.BasePosition();
+  const Eigen::Matrix3d R0 = kin.ToolRotation();
+  sim::ObstacleShape table;
+  table.kind = sim::ObstacleShape::Kind::kPlane;
+  table.name = "table";
+  table.height = base.z();
+  Stpik stpik(&kin, StpikOptions{});
+  stpik.SetObstacles({table});
+  int tracked = 0;
+  for (double h : kHomeTrialHeights) {
+    for (double bearing : kHomeTrialBearings) {
+      for (double dr : kHomeTrialDistances) {
+        const double r = out + dr;
+        const Eigen::Vector3d p(base.x() + r * std::cos(bearing), base.y() + r * std::sin(bearing), base.z() + h);
+        const Eigen::Matrix3d R = SideGraspRotation(bearing);
+        const Eigen::Vector3d above(p.x(), p.y(), p0.z());
+        const TrackResult over = Check(stpik, home, CartesianPath::Line(p0, R0, above, R));
+        if (!over.ok()) continue;
+        tracked += Check(stpik, over.q.back(), CartesianPath::Line(above, R, p, R)).ok();
+      }
+    }
+  }
+  kin.SetHome(was);
+  return tracked;
+}
+
+}  // namespace
+
+std::vector<LevelHome> FindLevelHomes(sim::ArmKinematics& kin, double out, double up, uint64_t seed, int tries,
+                                      size_t keep, int* level) {
+  StpikOptions options;
+  options.rate = 250.0;
+  options.limit_speed = false;
+  options.k_posture = 0.0;
+  const sim::ArmLimits& lim = kin.limits();
+  kin.SetQ(kin.home());
+  const Eigen::Vector3d base = kin.BasePosition();
+  Rng rng(seed);
+  std::vector<LevelHome> found;
+  for (int t = 0; t < tries; ++t) {
+    sim::ArmVector q0 = sim::ArmVector::Zero();
+    for (int k = 0; k < kin.dof(); ++k) {
+      q0[k] = rng.Uniform(std::max(lim.lo[k], -M_PI), std::min(lim.hi[k], M_PI));
+    }
+    const double heading = kSideGraspHeadings[static_cast<size_t>(t) % kSideGraspHeadings.size()];
+    const PoseReach p = ReachPose(kin, options, q0, LevelAt(base, out, up, heading), base.z());
+    if (!p.reached || p.end_self_distance < options.self_threshold ||
+        p.end_table_distance < options.obstacle_threshold) {
+      continue;
+    }
+    LevelHome h;
+    h.q = p.q;
+    h.heading = heading;
+    h.margin = 1.0;
+    for (int k = 0; k < kin.dof(); ++k) {
+      h.margin = std::min(h.margin, std::min(p.q[k] - lim.lo[k], lim.hi[k] - p.q[k]) / (lim.hi[k] - lim.lo[k]));
+    }
+    kin.SetQ(p.q);
+    const Eigen::MatrixXd jac = kin.ToolJacobian().leftCols(kin.dof());
+    h.smallest_singular = Eigen::JacobiSVD<Eigen::MatrixXd>(jac).singularValues().minCoeff();
+    h.self_distance = p.end_self_distance;
+    h.table_distance = p.end_table_distance;
+    found.push_back(h);
+  }
+  std::stable_sort(found.begin(), found.end(),
+                   [](const LevelHome& a, const LevelHome& b) { return a.margin > b.margin; });
+  if (level) *level = static_cast<int>(found.size());
+  if (found.size() > keep) found.resize(keep);
+  for (LevelHome& h : found) h.lines_tracked = TrackedTrials(kin, h.q, out);
+  std::stable_sort(found.begin(), found.end(),
+                   [](const LevelHome& a, const LevelHome& b) { return a.lines_tracked > b.lines_tracked; });
+  return found;
 }
 
 }  // namespace qtree::control

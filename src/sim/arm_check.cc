@@ -155,15 +155,31 @@ std::string ArmCheckReport::ToText() const {
                                      reach.lo, reach.hi)
                             : std::string("  no level side grasp at every height");
   t += Format("; the description holds scenes to %.2f .. %.2f m\n", stated_reach[0], stated_reach[1]);
+  return t + reach.RowsText();
+}
+
+std::string ReachBand::RowsText() const {
+  std::string t;
   double height = -1.0;
-  for (const ReachBand::Row& row : reach.rows) {
+  for (const Row& row : rows) {
     if (row.height != height) t += Format("    %.2f m up:", row.height);
     height = row.height;
     t += row.lo <= row.hi ? Format("  %+4.0f deg %.2f .. %.2f", row.heading * 180.0 / M_PI, row.lo, row.hi)
                           : Format("  %+4.0f deg none", row.heading * 180.0 / M_PI);
-    if (&row == &reach.rows.back() || (&row + 1)->height != height) t += " m\n";
+    if (&row == &rows.back() || (&row + 1)->height != height) t += " m\n";
   }
   return t;
+}
+
+nlohmann::ordered_json ReachBand::ToJson() const {
+  nlohmann::ordered_json band;
+  band["measured"] = {lo, hi};
+  band["rows"] = nlohmann::ordered_json::array();
+  for (const Row& row : rows) {
+    band["rows"].push_back({{"height", row.height}, {"heading_deg", row.heading * 180.0 / M_PI}, {"lo", row.lo},
+                            {"hi", row.hi}, {"stop_out", row.stop_out}, {"stop_in", row.stop_in}});
+  }
+  return band;
 }
 
 std::string ArmCheckReport::ToJson() const {
@@ -180,15 +196,23 @@ std::string ArmCheckReport::ToJson() const {
   j["tool_reach_at_home"] = tool_reach_at_home;
   j["grip_widths"] = {min_width, max_width};
   j["reach"] = {stated_reach[0], stated_reach[1]};
-  nlohmann::ordered_json band;
-  band["measured"] = {reach.lo, reach.hi};
-  band["rows"] = nlohmann::ordered_json::array();
-  for (const ReachBand::Row& row : reach.rows) {
-    band["rows"].push_back({{"height", row.height}, {"heading_deg", row.heading * 180.0 / M_PI}, {"lo", row.lo},
-                            {"hi", row.hi}, {"stop_out", row.stop_out}, {"stop_in", row.stop_in}});
-  }
-  j["side_grasp_band"] = band;
+  j["side_grasp_band"] = reach.ToJson();
   return j.dump(2);
+}
+
+std::string KeyframeXml(const World& world, const std::vector<double>& q, const std::string& name) {
+  const mjModel* m = world.model();
+  std::vector<double> qpos(static_cast<size_t>(m->nq), 0.0);
+  for (size_t k = 0; k < q.size() && k < world.arm_qpos().size(); ++k) qpos[world.arm_qpos()[k]] = q[k];
+  std::string line = "<key name=\"" + name + "\" qpos=\"";
+  for (int i = 0; i < m->nq; ++i) line += Format(i ? " %.4f" : "%.4f", qpos[i] == 0.0 ? 0.0 : qpos[i]);
+  line += "\" ctrl=\"";
+  for (int a = 0; a < m->nu; ++a) {
+    const int joint = m->actuator_trntype[a] == mjTRN_JOINT ? m->actuator_trnid[2 * a] : -1;
+    const double target = joint >= 0 ? qpos[m->jnt_qposadr[joint]] : 0.0;
+    line += Format(a ? " %.4f" : "%.4f", target == 0.0 ? 0.0 : target);
+  }
+  return line + "\"/>";
 }
 
 }  // namespace qtree::sim

@@ -3,6 +3,8 @@
 // capsules; and what the arm is, read from the model (limits, speeds, the tool at home).
 #pragma once
 
+#include <nlohmann/json.hpp>
+
 #include <array>
 #include <string>
 #include <vector>
@@ -32,6 +34,10 @@ struct ReachBand {
   // At every height the first heading (the radial approach) reaches each distance in [lo, hi]
   // (m); lo > hi: none.
   double lo = 0.0, hi = 0.0;
+
+  // Each height's line of headings and distances ("    0.07 m up:  +0 deg 0.48 .. 0.97 ... m").
+  std::string RowsText() const;
+  nlohmann::ordered_json ToJson() const;  // {"measured": [lo, hi], "rows": [...]}
 };
 
 struct ArmCheckReport {
@@ -51,5 +57,11 @@ struct ArmCheckReport {
 // the line of each key whose names the model contradicts (every problem found), or the MJCF's
 // own compile error at the `mjcf` key's line.
 ArmCheckReport CheckArmModel(const scene::ArmDescription& arm);
+
+class World;
+// The MJCF keyframe `<key name="NAME" qpos=".." ctrl=".."/>` of the world's model with the arm
+// at `q` (its first dof() entries), every other joint at 0 (the fingers open) and every
+// actuator's target its joint's position.
+std::string KeyframeXml(const World& world, const std::vector<double>& q, const std::string& name);
 
 }  // namespace qtree::sim

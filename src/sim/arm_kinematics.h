@@ -87,6 +87,8 @@ class ArmKinematics {
   const ArmLimits& limits() const { return limits_; }
   // The arm's home configuration (keyframe `home`).
   const ArmVector& home() const { return home_; }
+  // Takes `q` as home instead (a home being searched for: control::FindLevelHomes).
+  void SetHome(const ArmVector& q) { home_ = q; }
 
   // Every object of the world (free bodies) and the table top, as obstacle shapes at their
   // current poses in `world`. Cylinders become capsules spanning their height (conservative).

@@ -89,5 +89,66 @@ TEST(PandaPlan, ScenarioOnesChainIsProvenForThePandaAndVerifiedInPhysics) {
   EXPECT_EQ(slips, 4);
 }
 
+// A 6-joint arm qtree does not bundle, written from the UR5e's DH table and described from
+// mjcf/README.md alone (tests/arms/ur5e): its description passes the check, with 6 joints and
+// the band holding the reach it states.
+TEST(UserArm, TheSixJointArmDescribedFromTheReadmePassesTheCheck) {
+  const ArmReport r = CheckArm(DataPath("tests/arms/ur5e/ur5e.yaml"));
+  EXPECT_EQ(r.name, "ur5e");
+  ASSERT_EQ(r.joints.size(), 6u);
+  EXPECT_LE(r.reach.lo, r.stated_reach[0]);
+  EXPECT_GE(r.reach.hi, r.stated_reach[1]);
+  EXPECT_NEAR(r.tool_at_home[2], 0.25, 0.002);  // the home `qtree arm home` proposed
+}
+
+// `qtree arm home` on the 6-joint arm: the level pose it proposes has the tool level at the
+// point asked, the trial approaches tracked from it, and a keyframe of the model's sizes.
+TEST(UserArm, TheHomeSearchProposesALevelPoseTheApproachesAreTrackedFrom) {
+  ArmHomeOptions o;
+  o.out = 0.65;
+  o.tries = 30;
+  o.candidates = 1;
+  const ArmHomeReport r = FindArmHome(DataPath("tests/arms/ur5e/ur5e.yaml"), o);
+  ASSERT_EQ(r.candidates.size(), 1u);
+  EXPECT_GT(r.level, 0);
+  const ArmHomeCandidate& c = r.candidates.front();
+  ASSERT_EQ(c.q.size(), 6u);
+  EXPECT_GT(c.margin, 0.1);
+  EXPECT_EQ(c.lines_tried, 12);
+  EXPECT_GE(c.lines_tracked, 10);
+  EXPECT_LT(c.best_lo, 0.6);  // a band around the home asked for
+  EXPECT_GT(c.best_hi, 0.8);
+  // the keyframe: the 6 joints and the two fingers (open), the 7 drives
+  const std::string& k = c.keyframe;
+  ASSERT_EQ(k.rfind("<key name=\"home\" qpos=\"", 0), 0u) << k;
+  const size_t ctrl = k.find("ctrl=\"");
+  ASSERT_NE(ctrl, std::string::npos);
+  auto count = [](const std::string& list) {
+    int n = 0;
+    for (size_t i = 0; i < list.size(); ++i) n += list[i] != ' ' && (i == 0 || list[i - 1] == ' ');
+    return n;
+  };
+  const size_t q0 = k.find("qpos=\"") + 6;
+  EXPECT_EQ(count(k.substr(q0, k.find('"', q0) - q0)), 8) << k;
+  EXPECT_EQ(count(k.substr(ctrl + 6, k.find('"', ctrl + 6) - ctrl - 6)), 7) << k;
+  // the same seed proposes the same pose
+  EXPECT_EQ(FindArmHome(DataPath("tests/arms/ur5e/ur5e.yaml"), o).candidates.front().keyframe, k);
+}
+
+// The 6-joint arm planned on a small hand-laid table: the box before the target is moved first,
+// the optimum proven on the kinematic layer (the STPIK with 6 joints checking every move).
+TEST(UserArm, ASixJointArmIsPlannedOnASmallTable) {
+  PlanOptions o;
+  o.policy = "search";
+  o.quiet = true;
+  o.no_physics = true;
+  const PlanResult r = Plan(Problem::OfScene(Scene::Load(DataPath("tests/arms/ur5e/ur5e_table.yaml"))), o);
+  EXPECT_EQ(r.arm, "ur5e");
+  EXPECT_EQ(r.sequence, (Sequence{"B", "target"}));
+  ASSERT_TRUE(r.optimal.has_value());
+  EXPECT_TRUE(*r.optimal);
+  EXPECT_EQ(r.oracle_calls, 5);
+}
+
 }  // namespace
 }  // namespace qtree::api

@@ -4,7 +4,7 @@ In a ```console block, `$ ` starts a command (`> ` continues it, as a shell show
 the lines after it are its output: stdout, then stderr. A line `...` stands for any number of
 lines, `...` inside a line for any text, and a last line `[exit N]` for the exit code (0 when
 absent); the command may print more after what is shown. The blocks of one file run in order in
-one fresh folder holding links to the repository's scenes, assets, mjcf, src and tools, with
+one fresh folder holding links to the repository's scenes, assets, mjcf, src, tests and tools, with
 `qtree` and Debian's `python3` (the module importable) first on the PATH. ```sh blocks may only
 hold the set-up commands CI itself runs (.ci/run runs tools/test, tools/run is the main job run
 above); any other shell command in a README has to be a console block, so that it is run here.
@@ -79,7 +79,7 @@ def matches(expected, actual):
 
 
 def workspace(tmp_path):
-    for name in ("scenes", "assets", "mjcf", "src", "tools"):
+    for name in ("scenes", "assets", "mjcf", "src", "tests", "tools"):
         os.symlink(os.path.join(TOP, name), tmp_path / name)
     bin_dir = tmp_path / ".bin"
     bin_dir.mkdir()
