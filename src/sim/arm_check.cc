@@ -102,6 +102,10 @@ ArmCheckReport CheckArmModel(const scene::ArmDescription& arm) {
       } else if (m->actuator_trntype[a] != mjTRN_JOINT || m->actuator_trnid[2 * a] != j) {
         problem("actuators", "'" + arm.actuators[k] + "' does not drive '" + name + "'");
       }
+      const double damping = m->dof_damping[m->jnt_dofadr[j]];
+      if (a >= 0 && m->actuator_forcelimited[a] && damping > 0.0) {
+        f.held_speed = std::max(std::abs(m->actuator_forcerange[2 * a]), std::abs(m->actuator_forcerange[2 * a + 1])) / damping;
+      }
     }
     r.joints.push_back(f);
   }
@@ -144,9 +148,15 @@ std::string ArmCheckReport::ToText() const {
   for (const ArmJointFigures& j : joints) {
     const bool hinge = j.type == "hinge";
     const double unit = hinge ? 180.0 / M_PI : 1.0;
-    t += Format("  %-12s %s %8.1f .. %6.1f %s, %5.1f %s/s, %d collision capsule%s\n", j.name.c_str(), j.type.c_str(),
+    t += Format("  %-12s %s %8.1f .. %6.1f %s, %5.1f %s/s, %d collision capsule%s", j.name.c_str(), j.type.c_str(),
                 j.lo * unit, j.hi * unit, hinge ? "deg" : "m", j.max_speed * unit, hinge ? "deg" : "m",
                 j.capsules, j.capsules == 1 ? "" : "s");
+    // a drive whose force the joint's damping takes before the published speed: the simulated
+    // joint lags the STPIK when it moves faster
+    if (j.held_speed > 0.0 && j.held_speed < j.max_speed) {
+      t += Format("; its drive holds %.0f %% of that speed against the joint's damping", 100.0 * j.held_speed / j.max_speed);
+    }
+    t += "\n";
   }
   t += Format("  tool at home (%.3f, %.3f, %.3f) m, %.3f m out from the first joint; grips %.0f to %.0f mm\n",
               tool_at_home[0], tool_at_home[1], tool_at_home[2], tool_reach_at_home, min_width * 1e3, max_width * 1e3);
@@ -190,6 +200,7 @@ std::string ArmCheckReport::ToJson() const {
   j["joints"] = nlohmann::ordered_json::array();
   for (const ArmJointFigures& f : joints) {
     j["joints"].push_back({{"name", f.name}, {"type", f.type}, {"range", {f.lo, f.hi}}, {"max_speed", f.max_speed},
+                           {"held_speed", f.held_speed},
                            {"capsules", f.capsules}});
   }
   j["tool_at_home"] = tool_at_home;

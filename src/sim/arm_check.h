@@ -18,6 +18,8 @@ struct ArmJointFigures {
   std::string type;            // "hinge" or "slide"
   double lo = 0.0, hi = 0.0;   // the MJCF's range (rad, m for a slide)
   double max_speed = 0.0;      // the description's (rad/s)
+  double held_speed = 0.0;     // rad/s: the speed at which the joint's damping takes all its
+                               // actuator's force (0: no damping or no force limit)
   int capsules = 0;            // collision capsules (or cylinders) on the body it turns
 };
 

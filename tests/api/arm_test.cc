@@ -9,6 +9,7 @@
 #include "api/plan.h"
 #include "api/problem.h"
 #include "api/scene.h"
+#include "scene/arm_description.h"
 #include "scene/scene_spec.h"
 #include "common/error.h"
 #include "test_util.h"
@@ -136,18 +137,48 @@ TEST(UserArm, TheHomeSearchProposesALevelPoseTheApproachesAreTrackedFrom) {
 }
 
 // The 6-joint arm planned on a small hand-laid table: the box before the target is moved first,
-// the optimum proven on the kinematic layer (the STPIK with 6 joints checking every move).
-TEST(UserArm, ASixJointArmIsPlannedOnASmallTable) {
+// the optimum proven on the kinematic layer (the STPIK with 6 joints checking every move) and
+// each move executed in physics, held by friction, the target on its place.
+TEST(UserArm, ASixJointArmIsPlannedOnASmallTableAndVerifiedInPhysics) {
   PlanOptions o;
   o.policy = "search";
   o.quiet = true;
-  o.no_physics = true;
-  const PlanResult r = Plan(Problem::OfScene(Scene::Load(DataPath("tests/arms/ur5e/ur5e_table.yaml"))), o);
+  const Scene scene = Scene::Load(DataPath("tests/arms/ur5e/ur5e_table.yaml"));
+  const PlanResult r = Plan(Problem::OfScene(scene), o);
   EXPECT_EQ(r.arm, "ur5e");
   EXPECT_EQ(r.sequence, (Sequence{"B", "target"}));
   ASSERT_TRUE(r.optimal.has_value());
   EXPECT_TRUE(*r.optimal);
   EXPECT_EQ(r.oracle_calls, 5);
+  EXPECT_EQ(r.physics_calls, 2);
+  EXPECT_TRUE(r.physics_refusals.empty());
+  ASSERT_EQ(r.steps.size(), 2u);
+  const auto& place = scene.spec().target_place;
+  bool placed = false;
+  for (const auto& [name, p] : r.steps.back().positions) {
+    if (name != "target") continue;
+    placed = true;
+    EXPECT_LT(std::hypot(p[0] - place[0], p[1] - place[1]), 0.02);  // on p_t,f
+  }
+  EXPECT_TRUE(placed);
+  for (const PlanStep& step : r.steps) {
+    for (const MarginFigure& m : step.margins) {
+      if (m.name == "slip_mm") EXPECT_LT(m.value, 2.5) << step.object;
+      if (m.name == "path_error_mm") EXPECT_LT(m.value, 15.0) << step.object;  // the wrist keeps up
+    }
+  }
+}
+
+// The check says how much of a joint's published speed its drive holds against its damping: all
+// of it for the Jaco2, 13 % for the Panda's wrist (force 12 N m, damping 35 N m s/rad).
+TEST(ArmDrives, TheCheckSaysWhatShareOfItsSpeedEachDriveHoldsAgainstItsJointsDamping) {
+  const sim::ArmCheckReport jaco = sim::CheckArmModel(scene::LoadArmDescription(DataPath("mjcf/j2s7s300.yaml")));
+  for (const sim::ArmJointFigures& j : jaco.joints) EXPECT_GT(j.held_speed, j.max_speed) << j.name;
+  const sim::ArmCheckReport panda = sim::CheckArmModel(scene::LoadArmDescription(DataPath("mjcf/panda.yaml")));
+  ASSERT_EQ(panda.joints.size(), 7u);
+  EXPECT_NEAR(panda.joints[4].held_speed, 12.0 / 35.0, 1e-9);
+  EXPECT_NE(panda.ToText().find("its drive holds 13 % of that speed"), std::string::npos);
+  EXPECT_EQ(jaco.ToText().find("its drive holds"), std::string::npos);
 }
 
 }  // namespace

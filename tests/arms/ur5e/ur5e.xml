@@ -18,7 +18,7 @@
         <geom group="3" rgba="0.6 0.6 0.65 0.4" condim="3"/>
       </default>
       <default class="wrist">
-        <joint damping="35" armature="0.2"/>
+        <joint damping="10" armature="0.2"/>
       </default>
       <default class="finger">
         <joint type="slide" range="0 0.035" damping="5" armature="0.01"/>
