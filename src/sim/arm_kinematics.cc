@@ -66,6 +66,8 @@ ArmKinematics::ArmKinematics(const World& world) : m_(world.model()) {
       link = 1 + static_cast<int>(chain - arm.links.begin());  // 1..7 in chain order
     } else if (b.rfind(arm.finger_prefix, 0) == 0) {
       link = dof_ + 1;
+    } else if (b == arm.hand) {
+      link = dof_;  // the hand turns with the last link
     } else {
       continue;  // the base is static; objects are not the arm
     }

@@ -155,6 +155,15 @@ TEST(ArmDescription, ASceneNamesItsArmAndTheWorldIsComposedWithIt) {
   EXPECT_EQ(world.arm().name, "panda");
   EXPECT_GE(world.BodyId("panda_hand"), 0);
   EXPECT_EQ(world.arm_qpos().size(), 7u);
+  // the STPIK sees the hand's capsule (the hand is no joint's link: it turns with the last)
+  ArmKinematics kin(world);
+  int hand = 0;
+  for (const ArmCapsule& c : kin.capsules()) {
+    if (c.name != "panda_hand_col") continue;
+    ++hand;
+    EXPECT_EQ(c.link, 7);
+  }
+  EXPECT_EQ(hand, 1);
   EXPECT_NE(scene::SceneToYaml(s, "").find("  arm: panda\n"), std::string::npos);
   // a user's description, beside the scene
   std::string mine = ReadText(DataPath("mjcf/panda.yaml"));
