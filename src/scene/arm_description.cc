@@ -161,6 +161,9 @@ ArmDescription LoadArmDescription(const std::string& path) {
       r.ProblemAt(hand, "fingers: expected a map (actuators, body_prefix, close, min_width, max_width)");
     } else {
       MapReader f(hand, "fingers", &problems);
+      for (const auto& entry : hand) {
+        if (entry.first.IsScalar()) d.lines["fingers." + entry.first.Scalar()] = entry.first.Mark().line + 1;
+      }
       d.finger_actuators = Names(f, "actuators");
       d.finger_prefix = f.String("body_prefix");
       d.finger_close = f.Number("close");

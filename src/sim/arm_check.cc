@@ -3,6 +3,7 @@
 
 #include <mujoco/mujoco.h>
 #include <nlohmann/json.hpp>
+#include <Eigen/Dense>
 
 #include <cmath>
 #include <memory>
@@ -21,6 +22,47 @@ bool Below(const mjModel* m, int body, int ancestor) {
     if (b == ancestor) return true;
   }
   return body == ancestor;
+}
+
+// The narrowest object a bundled scene holds (a 45.1 mm box): a hand that cannot open to it takes
+// none of them from the side.
+constexpr double kNarrowestBundledObject = 0.0451;
+
+// The hand as the tool site sees it at home: the site between the fingers, its x their closing
+// line (each slide finger moves along it), its z pointing out past them; and wide enough.
+template <class Problem>
+void CheckHandAtHome(const mjModel* m, const mjData* d, const scene::ArmDescription& arm, int site, Problem&& problem) {
+  const Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>> R(d->site_xmat + 9 * site);
+  const Eigen::Vector3d p(d->site_xpos[3 * site], d->site_xpos[3 * site + 1], d->site_xpos[3 * site + 2]);
+  bool left = false, right = false, behind = true;
+  std::string across;
+  for (int g = 0; g < m->ngeom; ++g) {
+    const char* body = mj_id2name(m, mjOBJ_BODY, m->geom_bodyid[g]);
+    if (body == nullptr || std::string(body).rfind(arm.finger_prefix, 0) != 0) continue;
+    if (m->geom_contype[g] == 0 && m->geom_conaffinity[g] == 0) continue;
+    const Eigen::Vector3d local = R.transpose() * (Eigen::Vector3d(d->geom_xpos + 3 * g) - p);
+    left = left || local.x() > 0.002;
+    right = right || local.x() < -0.002;
+  }
+  for (int j = 0; j < m->njnt; ++j) {
+    const char* body = mj_id2name(m, mjOBJ_BODY, m->jnt_bodyid[j]);
+    if (body == nullptr || std::string(body).rfind(arm.finger_prefix, 0) != 0) continue;
+    const Eigen::Vector3d origin = R.transpose() * (Eigen::Vector3d(d->xpos + 3 * m->jnt_bodyid[j]) - p);
+    behind = behind && origin.z() < 0.0;
+    if (m->jnt_type[j] != mjJNT_SLIDE) continue;
+    const Eigen::Vector3d axis = R.transpose() * Eigen::Vector3d(d->xaxis + 3 * j);
+    if (std::abs(axis.x()) < 0.9 && across.empty()) {
+      across = Format("'%s' slides along (%.2f, %.2f, %.2f) in the site's frame", mj_id2name(m, mjOBJ_JOINT, j),
+                      axis.x(), axis.y(), axis.z());
+    }
+  }
+  if (!left || !right) problem("tool_site", "'" + arm.tool_site + "' is not between the fingers (their collision geoms all lie on one side of its x)");
+  if (!across.empty()) problem("tool_site", "'" + arm.tool_site + "''s x is not the fingers' closing line: " + across);
+  if (!behind) problem("tool_site", "'" + arm.tool_site + "''s z does not point out past the fingers (a finger hangs ahead of it)");
+  if (arm.max_width < kNarrowestBundledObject) {
+    problem("fingers.max_width", Format("the hand holds at most %.1f mm: narrower than every object qtree's scenes hold (the narrowest, "
+                              "a %.1f mm box)", arm.max_width * 1e3, kNarrowestBundledObject * 1e3));
+  }
 }
 
 }  // namespace
@@ -139,6 +181,8 @@ ArmCheckReport CheckArmModel(const scene::ArmDescription& arm) {
   const int first = m->jnt_bodyid[mj_name2id(m, mjOBJ_JOINT, arm.joints.front().c_str())];
   const double* base = data->xpos + 3 * first;
   r.tool_reach_at_home = std::hypot(r.tool_at_home[0] - base[0], r.tool_at_home[1] - base[1]);
+  CheckHandAtHome(m, data.get(), arm, site, problem);
+  if (!problems.empty()) throw InputError(problems);
   return r;
 }
 

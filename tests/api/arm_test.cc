@@ -181,5 +181,54 @@ TEST(ArmDrives, TheCheckSaysWhatShareOfItsSpeedEachDriveHoldsAgainstItsJointsDam
   EXPECT_EQ(jaco.ToText().find("its drive holds"), std::string::npos);
 }
 
+// The hand's mistakes a user's description can make, each refused at its line: a tool site whose
+// x is not the fingers' closing line, one beside the fingers, one behind them, and a hand too
+// narrow for any object qtree's scenes hold.
+TEST(ArmDrives, TheHandsMistakesAreRefusedAtTheirLines) {
+  const std::string dir = TempDir("hand_mistakes");
+  const std::string xml = ReadText(DataPath("tests/arms/ur5e/ur5e.xml"));
+  const std::string yaml = ReadText(DataPath("tests/arms/ur5e/ur5e.yaml"));
+  const std::string site = "<site name=\"ur_tcp\" pos=\"0 0 0.15\"";
+  ASSERT_NE(xml.find(site), std::string::npos);
+  struct Case {
+    std::string tag, site, yaml_from, yaml_to, key, says;
+  };
+  const std::vector<Case> cases = {
+      {"turned", site + " quat=\"0.70710678 0 0 0.70710678\"", "", "", "tool_site", "is not the fingers' closing line"},
+      {"beside", "<site name=\"ur_tcp\" pos=\"0.1 0 0.15\"", "", "", "tool_site", "is not between the fingers"},
+      {"behind", "<site name=\"ur_tcp\" pos=\"0 0 0.05\"", "", "", "tool_site", "does not point out past the fingers"},
+      {"narrow", site, "max_width: 0.065", "max_width: 0.03", "max_width", "narrower than every object"},
+  };
+  for (const Case& c : cases) {
+    std::string x = xml, y = yaml;
+    x.replace(x.find(site), site.size(), c.site);
+    WriteFile(dir + "/" + c.tag + ".xml", x);
+    y.replace(y.find("mjcf: ur5e.xml"), 14, "mjcf: " + c.tag + ".xml");
+    if (!c.yaml_from.empty()) y.replace(y.find(c.yaml_from), c.yaml_from.size(), c.yaml_to);
+    const std::string path = WriteFile(dir + "/" + c.tag + ".yaml", y);
+    int line = 0;
+    for (size_t at = 0, n = 1; at < y.size(); ++at, n += y[at - 1] == '\n') {
+      if (y.compare(at, c.key.size() + 1, c.key + ":") == 0 && (at == 0 || y[at - 1] == '\n' || y[at - 1] == ' ')) {
+        line = static_cast<int>(n);
+        break;
+      }
+    }
+    ASSERT_GT(line, 0) << c.key;
+    try {
+      sim::CheckArmModel(scene::LoadArmDescription(path));
+      ADD_FAILURE() << c.tag << ": accepted";
+    } catch (const InputError& e) {
+      bool found = false;
+      for (const InputProblem& p : e.problems()) {
+        if (p.message.find(c.says) == std::string::npos) continue;
+        found = true;
+        EXPECT_EQ(p.file, path);
+        EXPECT_EQ(p.line, line) << c.tag << ": " << p.message;
+      }
+      EXPECT_TRUE(found) << c.tag << ": " << e.what();
+    }
+  }
+}
+
 }  // namespace
 }  // namespace qtree::api

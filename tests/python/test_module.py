@@ -322,3 +322,14 @@ def test_a_scene_naming_the_panda_is_planned_for_it_as_the_cli_plans_it():
     jaco = qtree.plan(qtree.Scene.load(SCENARIO1), policy="search", no_physics=True, quiet=True)
     assert jaco.arm == ""  # the default arm: the plan's JSON as before arms were described
     assert "arm" not in json.loads(jaco.to_json())
+
+
+def test_a_scene_naming_a_users_own_arm_is_planned_and_verified_in_physics():
+    # tests/arms/ur5e: a 6-joint arm described from mjcf/README.md alone, named by its description
+    table = os.path.join(TOP, "tests", "arms", "ur5e", "ur5e_table.yaml")
+    plan = qtree.plan(qtree.Scene.load(table), policy="search", quiet=True)
+    assert plan.arm == "ur5e"
+    assert plan.sequence == ["B", "target"]
+    assert plan.optimal is True
+    assert plan.physics_calls == 2
+    assert without_timing(plan.to_json()) == without_timing(cli_json("plan", table, "--quiet"))
