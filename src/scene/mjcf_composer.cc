@@ -498,6 +498,51 @@ void SetHomeKey(XMLElement* root, const std::string& arm_path, const std::string
   home->SetAttribute("qpos", (std::string(home->Attribute("qpos")) + objects_qpos).c_str());
 }
 
+// The files the arm's own assets name (meshes, height fields, skins, textures), read from where
+// its MJCF says (relative to its folder and the compiler's meshdir, texturedir or assetdir) and
+// carried in the composed model under names of their own, so that the arm composes wherever
+// the scene is.
+void CarryArmAssets(XMLElement* root, const std::string& arm_path, ComposedModel* out) {
+  XMLElement* compiler = root->FirstChildElement("compiler");
+  auto dir_of = [&](const char* key) -> std::string {
+    if (compiler == nullptr) return "";
+    if (const char* d = compiler->Attribute(key)) return d;
+    if (const char* d = compiler->Attribute("assetdir")) return d;
+    return "";
+  };
+  const fs::path arm_dir = fs::path(arm_path).parent_path();
+  const std::string mesh_dir = dir_of("meshdir"), texture_dir = dir_of("texturedir");
+  int carried = 0;
+  for (XMLElement* asset = root->FirstChildElement("asset"); asset != nullptr;
+       asset = asset->NextSiblingElement("asset")) {
+    for (XMLElement* e = asset->FirstChildElement(); e != nullptr; e = e->NextSiblingElement()) {
+      const std::string kind = e->Name();
+      const bool texture = kind == "texture";
+      if (kind != "mesh" && kind != "hfield" && kind != "skin" && !texture) continue;
+      for (const char* key : {"file", "fileright", "fileleft", "fileup", "filedown", "filefront", "fileback"}) {
+        const char* file = e->Attribute(key);
+        if (file == nullptr) continue;
+        fs::path where(file);
+        if (where.is_relative()) where = arm_dir / (texture ? texture_dir : mesh_dir) / where;
+        std::ifstream in(where, std::ios::binary);
+        std::ostringstream bytes;
+        bytes << in.rdbuf();
+        if (!in) {
+          throw InputError({InputProblem{arm_path, e->GetLineNum(), 0,
+                                         Format("%s '%s': cannot read its file %s", kind.c_str(),
+                                                e->Attribute("name") ? e->Attribute("name") : "", where.string().c_str())}});
+        }
+        const std::string name = Format("arm_asset_%d_", carried++) + where.filename().string();
+        out->files[name] = bytes.str();
+        e->SetAttribute(key, name.c_str());
+      }
+    }
+  }
+  if (compiler != nullptr) {
+    for (const char* key : {"meshdir", "texturedir", "assetdir"}) compiler->DeleteAttribute(key);
+  }
+}
+
 }  // namespace
 
 double SurfaceFriction(double a, double b) { return std::sqrt(a * b); }
@@ -512,6 +557,7 @@ ComposedModel ComposeMjcf(const SceneSpec& s) {
   root->SetAttribute("model", s.name.c_str());
   ComposedModel out;
   out.arm = s.arm ? s.arm : BundledArmShared();
+  CarryArmAssets(root, arm_path, &out);
   AddOptions(root, s);
   AddSizes(root, s);
   AddVisual(root, s);

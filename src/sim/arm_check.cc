@@ -88,10 +88,6 @@ ArmCheckReport CheckArmModel(const scene::ArmDescription& arm) {
   r.min_width = arm.min_width;
   r.max_width = arm.max_width;
   r.stated_reach = {arm.reach_min, arm.reach_max};
-  if (m->nmesh > 0 || m->nhfield > 0) {
-    problem("mjcf", "the arm has mesh or height-field assets: not yet (qtree composes an arm of primitive geoms: "
-                    "capsules, cylinders, boxes, spheres)");
-  }
   const int hand = mj_name2id(m, mjOBJ_BODY, arm.hand.c_str());
   if (hand < 0) problem("hand", "no body '" + arm.hand + "' in the MJCF");
   int previous = -1;

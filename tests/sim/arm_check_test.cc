@@ -2,15 +2,18 @@
 #include "sim/arm_check.h"
 
 #include <gtest/gtest.h>
+#include <mujoco/mujoco.h>
 
 #include <algorithm>
 #include <cmath>
+#include <filesystem>
 #include <string>
 #include <utility>
 #include <vector>
 
 #include "common/error.h"
 #include "scene/arm_description.h"
+#include "scene/mjcf_composer.h"
 #include "scene/scene_generator.h"
 #include "scene/scene_loader.h"
 #include "sim/arm_kinematics.h"
@@ -119,19 +122,6 @@ TEST(ArmDescription, EachKindOfMistakeIsRefusedAtItsLine) {
   EXPECT_EQ(ProblemSaying(Edited(dir, "good", "", ""), "").second, "accepted");  // the unedited one passes
 }
 
-TEST(ArmDescription, AnArmWithMeshesIsRefusedAsNotYet) {
-  const std::string dir = TempDir("arm_mesh");
-  std::string xml = ReadText(DataPath("mjcf/j2s7s300.xml"));
-  const size_t at = xml.find('>', xml.find("<mujoco model")) + 1;
-  xml.insert(at, "\n  <asset><mesh name=\"look\" file=\"" + DataPath("assets/bottle.obj") + "\"/></asset>");
-  WriteFile(dir + "/meshy.xml", xml);
-  std::string text = ReadText(DataPath("mjcf/j2s7s300.yaml"));
-  text.replace(text.find("mjcf: j2s7s300.xml"), 18, "mjcf: meshy.xml");
-  const std::string path = WriteFile(dir + "/meshy.yaml", text);
-  const auto [line, message] = ProblemSaying(path, "mesh or height-field assets: not yet");
-  EXPECT_EQ(line, LineHolding(path, "mjcf:")) << message;
-}
-
 // The bundled free test scene with lines added to its robot map (and `rename` for its name B).
 std::string ArmScene(const std::string& dir, const std::string& tag, const std::string& robot_lines,
                      const std::string& rename = "B") {
@@ -141,6 +131,51 @@ std::string ArmScene(const std::string& dir, const std::string& tag, const std::
   const std::string b = "name: B,";
   text.replace(text.find(b), b.size(), "name: " + rename + ",");
   return WriteFile(dir + "/" + tag + ".yaml", text);
+}
+
+// An arm with its own mesh files (a visual mesh under the compiler's meshdir, beside the MJCF):
+// its description passes, and a scene naming it composes with the mesh carried in the model,
+// loads, and is written out with the mesh file beside it.
+TEST(ArmDescription, AnArmWithMeshesIsComposedWithThem) {
+  const std::string dir = TempDir("arm_mesh");
+  std::filesystem::create_directories(dir + "/meshes");
+  const std::string stl = ReadText(DataPath("assets/scan_can.stl"));
+  WriteFile(dir + "/meshes/look.stl", stl);
+  std::string xml = ReadText(DataPath("mjcf/j2s7s300.xml"));
+  const size_t at = xml.find('>', xml.find("<mujoco model")) + 1;
+  xml.insert(at, "\n  <asset><mesh name=\"look\" file=\"look.stl\" scale=\"0.001 0.001 0.001\"/></asset>");
+  const std::string compiler = "<compiler ";
+  ASSERT_NE(xml.find(compiler), std::string::npos);
+  xml.replace(xml.find(compiler), compiler.size(), "<compiler meshdir=\"meshes\" ");
+  const std::string hand = "<body name=\"j2s7s300_link_7\"";
+  const size_t body = xml.find('>', xml.find(hand)) + 1;
+  ASSERT_NE(xml.find(hand), std::string::npos);
+  xml.insert(body, "\n<geom type=\"mesh\" mesh=\"look\" contype=\"0\" conaffinity=\"0\" group=\"2\"/>");
+  WriteFile(dir + "/meshy.xml", xml);
+  std::string text = ReadText(DataPath("mjcf/j2s7s300.yaml"));
+  text.replace(text.find("mjcf: j2s7s300.xml"), 18, "mjcf: meshy.xml");
+  text.replace(text.find("name: jaco2"), 11, "name: meshy");
+  WriteFile(dir + "/meshy.yaml", text);
+  EXPECT_EQ(ProblemSaying(dir + "/meshy.yaml", "").second, "accepted");
+  const scene::SceneSpec s = scene::LoadScene(ArmScene(dir, "scene", "  description: meshy.yaml\n"));
+  const scene::ComposedModel composed = scene::ComposeMjcf(s);
+  int carried = 0;
+  for (const auto& [name, bytes] : composed.files) {
+    if (name.rfind("arm_asset_", 0) != 0) continue;
+    ++carried;
+    EXPECT_EQ(bytes, stl);
+  }
+  EXPECT_EQ(carried, 1);
+  EXPECT_EQ(composed.xml.find("meshdir"), std::string::npos);
+  World world(s);
+  EXPECT_EQ(world.model()->nmesh, 1);
+  // written out, the composed scene loads in stock MuJoCo from its own folder
+  std::filesystem::create_directories(dir + "/out");
+  scene::WriteComposedModel(composed, dir + "/out/composed.xml");
+  char error[512] = "";
+  mjModel* m = mj_loadXML((dir + "/out/composed.xml").c_str(), nullptr, error, sizeof error);
+  EXPECT_NE(m, nullptr) << error;
+  if (m != nullptr) mj_deleteModel(m);
 }
 
 TEST(ArmDescription, ASceneNamesItsArmAndTheWorldIsComposedWithIt) {
