@@ -37,8 +37,9 @@ ArmReport CheckArm(const std::string& description) {
     // each height's radial walk: how far it went and why it stopped
     for (const sim::ReachBand::Row& row : r.reach.rows) {
       if (row.heading != 0.0) continue;
-      message += row.lo <= row.hi ? Format("; %.2f m up: %.2f .. %.2f m (beyond: %s)", row.height, row.lo, row.hi,
-                                           row.stop_out.empty() ? "the walk's end" : row.stop_out.c_str())
+      message += row.lo <= row.hi ? Format("; %.2f m up: %.2f .. %.2f m (beyond: %s; nearer: %s)", row.height, row.lo, row.hi,
+                                           row.stop_out.empty() ? "the walk's end" : row.stop_out.c_str(),
+                                           row.stop_in.empty() ? "the walk's end" : row.stop_in.c_str())
                                   : Format("; %.2f m up: %s", row.height, row.stop_out.c_str());
     }
     throw InputError({InputProblem{arm->file, arm->LineOf("reach"), 0, message}});

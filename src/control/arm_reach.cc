@@ -203,7 +203,9 @@ std::vector<LevelHome> FindLevelHomes(sim::ArmKinematics& kin, double out, doubl
   for (int t = 0; t < tries; ++t) {
     sim::ArmVector q0 = sim::ArmVector::Zero();
     for (int k = 0; k < kin.dof(); ++k) {
-      q0[k] = rng.Uniform(std::max(lim.lo[k], -M_PI), std::min(lim.hi[k], M_PI));
+      // inside the middle 80 % of the range: a start at a limit holds its joint there
+      const double lo = std::max(lim.lo[k], -M_PI), hi = std::min(lim.hi[k], M_PI);
+      q0[k] = rng.Uniform(lo + 0.1 * (hi - lo), hi - 0.1 * (hi - lo));
     }
     const double heading = kSideGraspHeadings[static_cast<size_t>(t) % kSideGraspHeadings.size()];
     const PoseReach p = ReachPose(kin, options, q0, LevelAt(base, out, up, heading), base.z());

@@ -70,8 +70,8 @@ inline const std::vector<double> kHomeTrialHeights = {0.07, 0.15};
 inline const std::vector<double> kHomeTrialBearings = {-0.5, 0.0, 0.5};
 inline const std::vector<double> kHomeTrialDistances = {-0.1, 0.1};
 
-// Searches for level homes: from `tries` configurations drawn uniformly in the joints' ranges
-// (seeded; continuous joints within +-pi), the STPIK (without its posture task) takes the tool
+// Searches for level homes: from `tries` configurations drawn uniformly in the middle 80 % of the
+// joints' ranges (seeded; continuous joints within +-pi), the STPIK (without its posture task) takes the tool
 // to the level pose `out` m from the base axis (bearing 0) and `up` m above the base, heading
 // each of kSideGraspHeadings in turn. Those reached with every pair of links and the table
 // farther apart than the STPIK's activation thresholds; the `keep` of widest margin are tried
