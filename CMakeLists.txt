@@ -60,6 +60,7 @@ add_library(qtree_scene STATIC
   src/scene/scene_loader.cc
   src/scene/mesh_import.cc
   src/scene/mjcf_composer.cc
+  src/scene/perturb.cc
   src/scene/arm_description.cc
   src/scene/scene_generator.cc)
 
@@ -285,7 +286,7 @@ endfunction()
 qtree_test(common_tests qtree_common tests/common/json_position_test.cc tests/common/yaml_reader_test.cc)
 qtree_test(mjcf_tests qtree_sim tests/mjcf/j2s7s300_test.cc tests/mjcf/panda_test.cc)
 qtree_test(scene_tests qtree_scene tests/scene/scene_loader_test.cc tests/scene/scene_generator_test.cc
-           tests/scene/mjcf_composer_test.cc)
+           tests/scene/mjcf_composer_test.cc tests/scene/perturb_test.cc)
 qtree_test(sim_tests qtree_sim tests/sim/world_test.cc tests/sim/arm_check_test.cc)
 qtree_test(taskplan_tests qtree_taskplan tests/taskplan/synthetic_oracle_test.cc tests/taskplan/qtree_test.cc
   tests/taskplan/oracle_test.cc tests/taskplan/exact_solver_test.cc

@@ -12,6 +12,7 @@
 #include "common/error.h"
 #include "common/format.h"
 #include "generate/solvable_scene.h"
+#include "scene/perturb.h"
 #include "render/renderer.h"
 #include "scene/mjcf_composer.h"
 #include "scene/scene_generator.h"
@@ -53,6 +54,13 @@ std::vector<std::string> Scene::fixtures() const {
 }
 
 std::string Scene::ToYaml(const std::string& comment) const { return scene::SceneToYaml(*spec_, comment); }
+
+Scene Scene::Perturbed(uint64_t seed, double scale) const {
+  if (!(scale >= 0.0 && scale <= 10.0)) {
+    throw InputError({InputProblem{file(), 0, 0, Format("perturbation scale %g: expected 0 to 10", scale)}});
+  }
+  return Scene(scene::PerturbScene(*spec_, seed, scale));
+}
 
 SceneReport CheckScene(const Scene& scene) {
   const scene::SceneSpec& s = scene.spec();

@@ -37,6 +37,11 @@ class Scene {
   // The scene as the YAML text LoadScene reads back to the same scene (every key; numbers to 6
   // significant digits).
   std::string ToYaml(const std::string& comment = "") const;
+  // The world of `seed` drawn from the scene's uncertainty (`uncertainty:`, its defaults when the
+  // scene states none): frictions, masses, poses, the table's height, the contacts' stiffness
+  // (scene/perturb.h). `scale` widens every range (0: this scene, bit for bit). Throws
+  // InputError when scale is negative or past 10.
+  Scene Perturbed(uint64_t seed, double scale = 1.0) const;
 
   const scene::SceneSpec& spec() const { return *spec_; }
   const std::shared_ptr<const scene::SceneSpec>& shared() const { return spec_; }

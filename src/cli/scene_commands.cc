@@ -11,6 +11,7 @@
 #include "api/scene.h"
 #include "api/util.h"
 #include "cli/flags.h"
+#include "common/format.h"
 #include "common/error.h"
 #include "common/files.h"
 
@@ -158,6 +159,22 @@ CLI::App* AddSceneCommands(CLI::App& app, int* code) {
   gen->add_option("--oracle-threads", a->generate.threads, "with --level: worlds answering a batch at once (default 2)")
       ->needs(level);
   gen->callback([a, code] { *code = Generate(*a); });
+
+  auto perturb = std::make_shared<std::pair<uint64_t, double>>(1, 1.0);
+  CLI::App* pert = scene_cmd->add_subcommand("perturb", "write a perturbed world of a scene (its uncertainty: frictions, "
+                                                        "masses, poses, table height, contacts) drawn by a seed");
+  pert->add_option("SCENE", a->scene, "scene YAML file")->required();
+  pert->add_option("--world-seed", perturb->first, "the world's seed (default 1)");
+  pert->add_option("--scale", perturb->second, "every range times this (default 1; 0: the scene itself)");
+  pert->add_option("-o,--out", a->out, "output YAML file (default stdout)");
+  pert->callback([a, perturb, code] {
+    const api::Scene w = api::Scene::Load(a->scene).Perturbed(perturb->first, perturb->second);
+    const std::string text = w.ToYaml(Format("a perturbed world of %s: qtree scene perturb --world-seed %llu --scale %g",
+                                             a->scene.c_str(), static_cast<unsigned long long>(perturb->first),
+                                             perturb->second));
+    if (!WriteSceneText(a->out, text)) std::fprintf(stderr, "wrote %s (world %s)\n", a->out.c_str(), w.name().c_str());
+    *code = static_cast<int>(ExitCode::kOk);
+  });
 
   CLI::App* relocate = app.add_subcommand("relocate", "ask the motion layer one relocation");
   relocate->add_option("SCENE", a->scene, "scene YAML file")->required();

@@ -396,6 +396,9 @@ void AddPair(XMLElement* contact, const std::string& g1, const std::string& g2, 
   pair->SetAttribute("solref", Nums(solref, 1.0).c_str());
 }
 
+// The pairs' time constants in a perturbed world (PhysicsSpec::contact_time_scale).
+double Scaled(double solref, const SceneSpec& s) { return solref * s.physics.contact_time_scale; }
+
 // Friction between two surfaces, from both (see SurfaceFriction): every contact of an object
 // with the hand's pads, the table top, the fixtures and the objects it stands beside is an
 // explicit pair with its own coefficient, so an object's friction reaches its contacts. Pairs
@@ -421,16 +424,16 @@ void AddContactPairs(XMLElement* root, const SceneSpec& s) {
     const ObjectSpec& o = *objects[i];
     for (const Pad& pad : pads) {
       AddPair(contact, o.name, pad.geom, o.friction, pad.friction[0], std::max(kObjectTorsion, pad.friction[1]),
-              std::max(kObjectRoll, pad.friction[2]), pad.solref[0]);
+              std::max(kObjectRoll, pad.friction[2]), Scaled(pad.solref[0], s));
     }
     if (!o.fixed) {
       AddPair(contact, o.name, "table_top", o.friction, s.table.friction, std::max(kObjectTorsion, kTableTorsion),
-              std::max(kObjectRoll, kTableRoll), 0.5 * (kObjectSolref + kTableSolref));
+              std::max(kObjectRoll, kTableRoll), Scaled(0.5 * (kObjectSolref + kTableSolref), s));
     }
     for (size_t j = i + 1; j < objects.size(); ++j) {
       const ObjectSpec& p = *objects[j];
       if ((o.fixed && p.fixed) || !(o.is_fixture || p.is_fixture || Neighbours(s, o, p, kNeighbourGap))) continue;
-      AddPair(contact, o.name, p.name, o.friction, p.friction, kObjectTorsion, kObjectRoll, kObjectSolref);
+      AddPair(contact, o.name, p.name, o.friction, p.friction, kObjectTorsion, kObjectRoll, Scaled(kObjectSolref, s));
     }
   }
 }

@@ -330,8 +330,17 @@ std::string SceneToYaml(const SceneSpec& s, const std::string& header_comment) {
   }
   if (s.physics.gravity != d.gravity) physics << "  gravity: " << F(s.physics.gravity) << "\n";
   if (s.physics.weld_grasp) physics << "  grasp: weld\n";
+  if (s.physics.contact_time_scale != d.contact_time_scale) {
+    physics << "  contact_time_scale: " << Format("%.17g", s.physics.contact_time_scale) << "\n";
+  }
   if (!physics.str().empty()) y << "physics:\n" << physics.str();
   const SceneSpec defaults;
+  if (s.uncertainty.given) {
+    const UncertaintySpec& u = s.uncertainty;
+    y << "uncertainty:\n  friction: [" << F(u.friction[0]) << ", " << F(u.friction[1]) << "]\n  mass: [" << F(u.mass[0])
+      << ", " << F(u.mass[1]) << "]\n  position_mm: " << F(u.position * 1e3) << "\n  yaw_deg: " << F(u.yaw * 180.0 / M_PI)
+      << "\n  table_height_mm: " << F(u.table_height * 1e3) << "\n  contact: " << F(u.contact) << "\n";
+  }
   if (s.render_width != defaults.render_width || s.render_height != defaults.render_height) {
     y << "render:\n  width: " << s.render_width << "\n  height: " << s.render_height << "\n";
   }

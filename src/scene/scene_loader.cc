@@ -561,11 +561,38 @@ void ReadPhysics(MapReader& r, ProblemList* problems, SceneSpec* s) {
     }
     s->physics.gravity = p.Number("gravity", s->physics.gravity, true);
     InRange(p, "gravity", s->physics.gravity, -20.0, 0.0);
+    s->physics.contact_time_scale = p.Number("contact_time_scale", s->physics.contact_time_scale, true);
+    InRange(p, "contact_time_scale", s->physics.contact_time_scale, 0.5, 2.0);
     const std::string grasp = p.String("grasp", "friction", true);
     if (grasp != "friction" && grasp != "weld") p.Problem("grasp", "expected friction or weld");
     s->physics.weld_grasp = grasp == "weld";
     p.Finish();
   }
+}
+
+// How far the world may be from the file (optional): the ranges perturbed worlds are drawn from.
+void ReadUncertainty(MapReader& r, ProblemList* problems, SceneSpec* s) {
+  YAML::Node n = r.Child("uncertainty", false);
+  if (!n.IsDefined()) return;
+  MapReader u(n, "uncertainty", problems);
+  UncertaintySpec& x = s->uncertainty;
+  x.given = true;
+  for (const auto& [key, range] : {std::pair{"friction", &x.friction}, std::pair{"mass", &x.mass}}) {
+    const std::vector<double> v = u.Numbers(key, {(*range)[0], (*range)[1]}, true);
+    if (v.size() == 2) *range = {v[0], v[1]};
+    if (!(v.size() == 2 && v[0] > 0.0 && v[0] <= 1.0 && v[1] >= 1.0 && v[1] <= 3.0)) {
+      u.Problem(key, "expected [lo, hi] factors with 0 < lo <= 1 <= hi <= 3");
+    }
+  }
+  x.position = u.Number("position_mm", x.position * 1e3, true) * 1e-3;
+  InRange(u, "position_mm", x.position * 1e3, 0.0, 50.0);
+  x.yaw = u.Number("yaw_deg", x.yaw * 180.0 / M_PI, true) * M_PI / 180.0;
+  InRange(u, "yaw_deg", x.yaw * 180.0 / M_PI, 0.0, 30.0);
+  x.table_height = u.Number("table_height_mm", x.table_height * 1e3, true) * 1e-3;
+  InRange(u, "table_height_mm", x.table_height * 1e3, 0.0, 20.0);
+  x.contact = u.Number("contact", x.contact, true);
+  InRange(u, "contact", x.contact, 0.0, 0.5);
+  u.Finish();
 }
 
 // The render buffer (optional).
@@ -624,6 +651,7 @@ SceneSpec LoadSceneText(const std::string& text, const std::string& path, const 
   ReadZone(r, &problems, &s);
   ReadCameras(r, &problems, &s);
   ReadPhysics(r, &problems, &s);
+  ReadUncertainty(r, &problems, &s);
   ReadRender(r, &problems, &s);
   r.Finish();
 

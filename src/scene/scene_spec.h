@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <array>
+#include <cmath>
 #include <memory>
 #include <string>
 #include <vector>
@@ -78,6 +79,9 @@ struct PhysicsSpec {
   // or, as an explicit choice, also by a weld switched on once two fingers touch the object
   // (the composed model has weld equalities only then).
   bool weld_grasp = false;
+  // The contacts' time constants (solref) times this: 1 in a scene as written; a perturbed world
+  // (scene/perturb.h) draws it.
+  double contact_time_scale = 1.0;
 
   // This physics at the reference fidelity of a step: the solver's tolerance tightened to 1e-10
   // and twice the no-slip iterations (at least 2). The fidelity study's last rung and the
@@ -89,6 +93,18 @@ struct PhysicsSpec {
     out.tolerance = 1e-10;
     return out;
   }
+};
+
+// How far the world may be from the file (the scene's `uncertainty:`): the ranges a perturbed
+// world is drawn from (scene/perturb.h). Multiplicative factors [lo, hi]; offsets +- the value.
+struct UncertaintySpec {
+  std::array<double, 2> friction = {0.7, 1.3};  // each object's and the table's sliding friction
+  std::array<double, 2> mass = {0.8, 1.2};      // each object's mass
+  double position = 0.003;                      // m: each object's x and y
+  double yaw = 2.0 * M_PI / 180.0;              // rad: each object's yaw
+  double table_height = 0.002;                  // m
+  double contact = 0.1;                         // share: the contacts' time constants
+  bool given = false;                           // the scene states it (else these defaults)
 };
 
 // Where relocated obstacles are put down.
@@ -122,6 +138,7 @@ struct SceneSpec {
   RelocationZoneSpec zone;
   std::vector<CameraSpec> cameras;
   PhysicsSpec physics;
+  UncertaintySpec uncertainty;
   int render_width = 640;   // off-screen buffer size composed into the model (px)
   int render_height = 480;
 

@@ -135,6 +135,29 @@ TEST(SceneLoader, TheBundledHouseholdMeshesLoad) {
   EXPECT_GT(bound("mug_handle.obj").first, bound("mug.obj").first + 0.01);
 }
 
+// The scene's uncertainty (the ranges perturbed worlds are drawn from): read, and each bad key
+// refused at its line.
+TEST(SceneLoader, ReadsTheUncertaintyAndRefusesItsBadKeysAtTheirLines) {
+  std::string text = kGood;
+  text += "uncertainty:\n  friction: [0.8, 1.2]\n  position_mm: 1.5\n";
+  const SceneSpec s = LoadScene(WriteFile(TempDir("unc") + "/s.yaml", text));
+  EXPECT_TRUE(s.uncertainty.given);
+  EXPECT_EQ(s.uncertainty.friction, (std::array<double, 2>{0.8, 1.2}));
+  EXPECT_DOUBLE_EQ(s.uncertainty.position, 0.0015);
+  EXPECT_EQ(s.uncertainty.mass, (std::array<double, 2>{0.8, 1.2}));  // the default
+  const std::string slots = "  slots: [[0.4, 0.55], [0.5, 0.45]]";
+  const InputError unknown = LoadBad(slots, slots + "\nuncertainty:\n  friction: [0.8, 1.2]\n  fricton: 2");
+  EXPECT_TRUE(HasProblem(unknown, 22, "unknown key 'fricton'")) << unknown.what();
+  const InputError factor = LoadBad(slots, slots + "\nuncertainty:\n  friction: [1.2, 1.4]");
+  EXPECT_TRUE(HasProblem(factor, 21, "uncertainty.friction.*0 < lo <= 1 <= hi")) << factor.what();
+  const InputError pair = LoadBad(slots, slots + "\nuncertainty:\n  mass: [0.9]");
+  EXPECT_TRUE(HasProblem(pair, 21, "mass")) << pair.what();
+  const InputError negative = LoadBad(slots, slots + "\nuncertainty:\n  yaw_deg: -1");
+  EXPECT_TRUE(HasProblem(negative, 21, "uncertainty.yaw_deg.*\\[0, 30\\]")) << negative.what();
+  const InputError contact = LoadBad(slots, slots + "\nphysics:\n  contact_time_scale: 3");
+  EXPECT_TRUE(HasProblem(contact, 21, "contact_time_scale")) << contact.what();
+}
+
 TEST(SceneLoader, RefusesYamlSyntaxWithItsLine) {
   InputError e = LoadBad("  height: 0.7\n", "  height: [0.7\n");
   ASSERT_EQ(e.problems().size(), 1u);
