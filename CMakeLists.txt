@@ -305,7 +305,7 @@ qtree_test(oracle_tests qtree_oracle tests/oracle/physics_oracle_test.cc tests/o
            PHYSICS "PhysicsOracle.*")
 qtree_test(api_tests qtree_api tests/api/render_test.cc tests/api/options_test.cc tests/api/plan_test.cc tests/api/arm_test.cc
            tests/api/fidelity_test.cc
-           PHYSICS "RenderRecords.ARender*:RenderRecords.Recorded*:FreeTest*:BenchPlot.*:CheckArm.*:PandaPlan.*:UserArm.*")
+           PHYSICS "RenderRecords.ARender*:RenderRecords.Recorded*:FreeTest*:BenchPlot.*:CheckArm.*:PandaPlan.*:UserArm.*:RobustPlan.*")
 qtree_test(cli_tests qtree_cli tests/cli/commands_test.cc tests/cli/interrupt_test.cc TIER cli)
 target_link_libraries(control_tests PRIVATE qtree_scene)
 target_link_libraries(motion_tests PRIVATE qtree_scene)

@@ -163,6 +163,7 @@ void PlanOptions::Validate() const {
   Check(proof == "lazy" || proof == "physics", "proof", "expected lazy or physics");
   Check(oracle_threads >= 1 && oracle_threads <= 64, "oracle_threads", "expected 1 to 64");
   CheckFidelity(adjudicate_band, reference_step);
+  Check(robust >= 0 && robust <= 1000, "robust", "expected 0 (none) to 1000 worlds");
   Check(time_limit >= 0.0 && time_limit <= 1e7, "time_limit", "expected 0 (none) to 1e7 s");
   Check(memory_limit == 0.0 || (memory_limit >= 1.0 && memory_limit <= 1e7), "memory_limit",
         "expected 0 (none) or 1 to 1e7 MB");

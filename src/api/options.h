@@ -32,6 +32,10 @@ struct PlanOptions {
   int oracle_threads = 2;       // scene oracle: physics worlds answering a batch at once
   double adjudicate_band = 0.15; // scene oracle: a verdict within this share of a limit is run again at reference_step
   double reference_step = 0.0005;  // s: the step of those runs
+  // scene with physics: each move of the plan executed again in this many perturbed worlds (the
+  // scene's uncertainty, scene/perturb.h), in order, to count where it holds (0: none)
+  int robust = 0;
+  uint64_t world_seed = 1;      // the first perturbed world's seed (the others follow it)
   // analysis: "level" (every feasible prefix of a length in one batch: wide batches for threads
   // and workers), "prefix" (a batch per prefix, the freshest states), "children" (a prefix's
   // feasible children's questions in one batch) or "auto" (by level, but by children on a
@@ -74,6 +78,9 @@ struct PlanOptions {
     v("adjudicate_band", &PlanOptions::adjudicate_band,
       "scene oracle: a move whose verdict came within this share of a limit is judged again at --reference-step (0: off)");
     v("reference_step", &PlanOptions::reference_step, "scene oracle: the physics step (s) of those runs");
+    v("robust", &PlanOptions::robust,
+      "scene with physics: execute the plan's moves again in this many perturbed worlds and count where each holds");
+    v("world_seed", &PlanOptions::world_seed, "the first perturbed world's seed (the others follow it)");
     v("analysis_batches", &PlanOptions::analysis_batches,
       "analysis: level (a level's prefixes in one batch), children (a prefix's children in one), prefix (a batch per prefix) or auto (level, children with physics); the same answers");
     v("cache", &PlanOptions::cache, "persistent oracle cache file");

@@ -4,6 +4,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <exception>
 #include <memory>
@@ -287,7 +288,82 @@ std::vector<PlanStep> StepsOf(PhysicsOracle* oracle, const taskplan::Sequence& s
   return steps;
 }
 
+// The plan before its moves are judged in perturbed worlds.
+PlanResult PlanUnjudged(const Problem& problem, const PlanOptions& options);
+
+namespace {
+
+// The worst of each margin: `worst` keeps, by name, the figure of least headroom.
+void KeepWorst(const std::vector<MarginFigure>& figures, std::vector<MarginFigure>* worst) {
+  for (const MarginFigure& f : figures) {
+    auto it = std::find_if(worst->begin(), worst->end(), [&](const MarginFigure& w) { return w.name == f.name; });
+    if (it == worst->end()) {
+      worst->push_back(f);
+    } else if (f.headroom < it->headroom) {
+      *it = f;
+    }
+  }
+}
+
+// What refused a move in a perturbed world: its reason, the stage, the margins past their limits.
+std::string FailureOf(uint64_t seed, const taskplan::Answer& a, const oracle::PhysicsOracle& world,
+                      const motion::Margins* margins) {
+  std::string text = Format("world %llu: %s", static_cast<unsigned long long>(seed), a.reason.c_str());
+  if (!world.calls().empty()) text += std::string(" (") + motion::StageName(world.calls().back().refused_at) + ")";
+  if (margins != nullptr) {
+    for (const MarginFigure& f : MarginFiguresOf(*margins)) {
+      if (f.headroom < 0.0) text += Format(", %s %.3g against %.3g", f.name.c_str(), f.value, f.limit);
+    }
+  }
+  return text;
+}
+
+// The plan executed again, move after move, in options.robust perturbed worlds of the scene
+// (seeds world_seed, world_seed + 1, ...): in each, the moves in order until one is refused.
+void JudgeInPerturbedWorlds(const Problem& problem, const PlanOptions& o, PlanResult* r) {
+  const Scene* scene = problem.scene();
+  if (o.robust == 0 || scene == nullptr || o.no_physics || !r->found || r->limited || r->steps.empty()) return;
+  const Stopwatch clock;
+  r->robust_worlds = o.robust;
+  r->world_seed = o.world_seed;
+  const motion::RelocationOptions relocation = MotionOptions(true, 0.0, o.adjudicate_band, o.reference_step);
+  for (int j = 0; j < o.robust; ++j) {
+    const uint64_t seed = o.world_seed + static_cast<uint64_t>(j);
+    oracle::PhysicsOracle world(scene->Perturbed(seed).spec(), relocation, 1);
+    taskplan::Sequence done;
+    bool held = true;
+    for (size_t i = 0; i < r->sequence.size() && held; ++i) {
+      PlanStep& step = r->steps[i];
+      const taskplan::Answer a = world.AskMany({taskplan::Question{done, r->sequence[i]}}).front();
+      taskplan::Sequence asked = done;
+      asked.push_back(r->sequence[i]);
+      const motion::Margins* margins = world.MarginsOf(asked);
+      ++step.robust_worlds;
+      if (margins != nullptr) KeepWorst(MarginFiguresOf(*margins), &step.robust_worst);
+      held = a.feasible;
+      if (held) {
+        ++step.robust_held;
+      } else {
+        step.robust_failures.push_back(FailureOf(seed, a, world, margins));
+      }
+      done = asked;
+    }
+    r->robust_plan_held += held;
+    Tell(o, "robust", Format("robust: world %d/%d (seed %llu): %s, %.1f s", j + 1, o.robust,
+                             static_cast<unsigned long long>(seed),
+                             held ? "every move held" : ("refused " + done.back()).c_str(), clock.Seconds()));
+  }
+}
+
+}  // namespace
+
 PlanResult Plan(const Problem& problem, const PlanOptions& options) {
+  PlanResult r = PlanUnjudged(problem, options);
+  JudgeInPerturbedWorlds(problem, options, &r);
+  return r;
+}
+
+PlanResult PlanUnjudged(const Problem& problem, const PlanOptions& options) {
   options.Validate();
   CheckTreeOutput(options.tree);
   const Limits limits(options);

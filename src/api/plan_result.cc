@@ -44,6 +44,10 @@ ordered_json StepsJson(const std::vector<PlanStep>& steps) {
     ordered_json step = {{"object", s.object}, {"positions", positions}};
     if (!s.margins.empty()) step["margins"] = MarginsJson(s.margins);
     if (s.adjudicated) step["adjudicated"] = true;
+    if (s.robust_worlds > 0) {
+      step["robust"] = {{"worlds", s.robust_worlds}, {"held", s.robust_held}, {"failures", s.robust_failures},
+                        {"worst_margins", MarginsJson(s.robust_worst)}};
+    }
     out.push_back(std::move(step));
   }
   return out;
@@ -100,6 +104,9 @@ std::string PlanResult::ToJson() const {
     }
   }
   if (!arm.empty()) j["arm"] = arm;
+  if (robust_worlds > 0) {
+    j["robust"] = {{"worlds", robust_worlds}, {"world_seed", world_seed}, {"plan_held", robust_plan_held}};
+  }
   if (!scene.empty()) {
     j["scene"] = scene;
     j["steps"] = StepsJson(steps);
@@ -141,6 +148,16 @@ std::string PlanResult::ToText() const {
       }
     }
     if (!certificate.stopped.empty()) t += "  stopped: " + certificate.stopped + "\n";
+    if (robust_worlds > 0) {
+      t += Format("robust: in %d perturbed worlds (seeds %llu-%llu) the plan held in %d;", robust_worlds,
+                  static_cast<unsigned long long>(world_seed),
+                  static_cast<unsigned long long>(world_seed + static_cast<uint64_t>(robust_worlds) - 1), robust_plan_held);
+      for (const PlanStep& s : steps) t += Format(" %s %d/%d", s.object.c_str(), s.robust_held, s.robust_worlds);
+      t += "\n";
+      for (const PlanStep& s : steps) {
+        for (const std::string& f : s.robust_failures) t += "  " + s.object + " refused in " + f + "\n";
+      }
+    }
     return t;
   }
   const char* verdict = !found ? "  (target not reached)"

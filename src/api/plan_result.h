@@ -24,6 +24,13 @@ struct PlanStep {
   std::vector<std::pair<std::string, std::array<double, 3>>> positions;  // every object (m)
   std::vector<MarginFigure> margins;  // the move's in physics, beside their limits (when known)
   bool adjudicated = false;           // its verdict was the reference fidelity's (adjudicate_band)
+  // in perturbed worlds (PlanOptions::robust): how many reached this move (every move before it
+  // held there), in how many it held, what refused it in the others ("world 3: no_ik ..."), and
+  // each margin at its worst over the worlds
+  int robust_worlds = 0;
+  int robust_held = 0;
+  std::vector<std::string> robust_failures;
+  std::vector<MarginFigure> robust_worst;
 
   // Each field: visit(name, member, help): the Python attributes come from it.
   template <class V>
@@ -32,6 +39,10 @@ struct PlanStep {
     v("positions", &PlanStep::positions, "every object's position after the step (m)");
     v("margins", &PlanStep::margins, "the move's margins in physics (when known)");
     v("adjudicated", &PlanStep::adjudicated, "its verdict was the reference fidelity's");
+    v("robust_worlds", &PlanStep::robust_worlds, "perturbed worlds that reached this move");
+    v("robust_held", &PlanStep::robust_held, "of them, those where it held");
+    v("robust_failures", &PlanStep::robust_failures, "what refused it in the others");
+    v("robust_worst", &PlanStep::robust_worst, "each margin at its worst over the perturbed worlds");
   }
 };
 
@@ -75,6 +86,9 @@ struct PlanResult {
   // of the sequence executed in physics after exactly its prefix
   bool lazy = false;
   int physics_calls = 0;           // moves asked of physics to verify candidate plans
+  int robust_worlds = 0;           // perturbed worlds the plan was executed in again (PlanOptions::robust)
+  uint64_t world_seed = 1;         // the first one's seed
+  int robust_plan_held = 0;        // those where every move held
   int physics_audit_calls = 0;     // the target asked of physics after the plan's shorter prefixes
   int kinematic_calls = 0;         // questions the kinematic layer computed
   int verifications = 0;           // candidate plans sent to physics
@@ -135,6 +149,9 @@ struct PlanResult {
     v("optimum_search_calls", &PlanResult::optimum_search_calls, "the oracle calls of the search that certified it");
     v("lazy", &PlanResult::lazy, "proven on the kinematic layer, every move of the plan executed in physics");
     v("physics_calls", &PlanResult::physics_calls, "lazy: moves asked of physics to verify candidate plans");
+    v("robust_worlds", &PlanResult::robust_worlds, "perturbed worlds the plan was executed in again");
+    v("world_seed", &PlanResult::world_seed, "the first perturbed world's seed");
+    v("robust_plan_held", &PlanResult::robust_plan_held, "perturbed worlds where every move held");
     v("physics_audit_calls", &PlanResult::physics_audit_calls, "lazy: the target asked of physics after the plan's shorter prefixes");
     v("kinematic_calls", &PlanResult::kinematic_calls, "lazy: questions the kinematic layer computed");
     v("verifications", &PlanResult::verifications, "lazy: candidate plans sent to physics");

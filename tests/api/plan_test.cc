@@ -166,3 +166,75 @@ TEST(Plan, AProvenNoNamesTheCycleAndWhatToMoveByHand) {
 
 }  // namespace
 }  // namespace qtree::api
+
+namespace qtree::api {
+namespace {
+
+// free_test with `from` replaced by `to` and `extra` lines added, as a scene file.
+Scene FreeTestWith(const std::string& tag, const std::string& from, const std::string& to, const std::string& extra) {
+  std::string text = qtree::testing::ReadText(qtree::testing::DataPath("scenes/free_test.yaml"));
+  if (!from.empty()) {
+    const size_t at = text.find(from);
+    EXPECT_NE(at, std::string::npos) << from;
+    if (at != std::string::npos) text.replace(at, from.size(), to);
+  }
+  return Scene::Load(qtree::testing::WriteFile(qtree::testing::TempDir(tag) + "/" + tag + ".yaml", text + extra));
+}
+
+PlanOptions Quiet(int robust) {
+  PlanOptions o;
+  o.policy = "search";
+  o.quiet = true;
+  o.robust = robust;
+  return o;
+}
+
+// The plan executed again in perturbed worlds: each move counted in every world that reached it,
+// the same counts and worst margins for the same seeds, and no "robust" in the JSON without it.
+TEST(RobustPlan, EachMoveIsCountedInThePerturbedWorldsThatReachedIt) {
+  const Scene scene = Scene::Load(qtree::testing::DataPath("scenes/free_test.yaml"));
+  const PlanResult r = Plan(Problem::OfScene(scene), Quiet(3));
+  ASSERT_EQ(r.sequence, (Sequence{"B", "target"}));
+  EXPECT_EQ(r.robust_worlds, 3);
+  ASSERT_EQ(r.steps.size(), 2u);
+  EXPECT_EQ(r.steps[0].robust_worlds, 3);
+  EXPECT_EQ(r.steps[1].robust_worlds, r.steps[0].robust_held);  // reached where the move before held
+  EXPECT_EQ(r.robust_plan_held, r.steps[1].robust_held);
+  for (const PlanStep& s : r.steps) {
+    EXPECT_EQ(static_cast<int>(s.robust_failures.size()), s.robust_worlds - s.robust_held);
+    EXPECT_FALSE(s.robust_worst.empty());
+  }
+  const nlohmann::json j = nlohmann::json::parse(r.ToJson());
+  EXPECT_EQ(j["robust"]["worlds"], 3);
+  EXPECT_EQ(j["steps"][0]["robust"]["worlds"], 3);
+  // the same worlds again: the same verdicts and margins
+  const PlanResult again = Plan(Problem::OfScene(scene), Quiet(3));
+  EXPECT_EQ(nlohmann::json::parse(again.ToJson())["steps"], j["steps"]);
+  const nlohmann::json plain = nlohmann::json::parse(Plan(Problem::OfScene(scene), Quiet(0)).ToJson());
+  EXPECT_FALSE(plain.contains("robust"));
+  EXPECT_FALSE(plain["steps"][0].contains("robust"));
+}
+
+// A heavy box taken near the arm's limit: in worlds where it weighs up to three times the file's
+// the simulated arm loses its path; each refusal says in which world, why and what broke.
+TEST(RobustPlan, AMoveRefusedInAPerturbedWorldCarriesItsReason) {
+  const Scene scene = FreeTestWith("heavy", "position: [0.67, 0.0], mass: 0.3}", "position: [0.67, 0.0], mass: 1.0, friction: 0.1}",
+                                   "uncertainty:\n  friction: [0.3, 1.0]\n  mass: [0.8, 3.0]\n");
+  const PlanResult r = Plan(Problem::OfScene(scene), Quiet(4));
+  ASSERT_EQ(r.sequence, (Sequence{"B", "target"}));  // in the file's world the plan holds
+  ASSERT_EQ(r.steps.size(), 2u);
+  const PlanStep& b = r.steps[0];
+  EXPECT_EQ(b.robust_worlds, 4);
+  EXPECT_LT(b.robust_held, 4);
+  ASSERT_FALSE(b.robust_failures.empty());
+  for (const std::string& f : b.robust_failures) {
+    EXPECT_EQ(f.rfind("world ", 0), 0u) << f;
+    EXPECT_NE(f.find("(physics)"), std::string::npos) << f;
+    EXPECT_NE(f.find(" against "), std::string::npos) << f;  // the margin past its limit
+  }
+  EXPECT_LT(r.robust_plan_held, 4);
+  EXPECT_NE(r.ToText().find("B refused in world "), std::string::npos);
+}
+
+}  // namespace
+}  // namespace qtree::api

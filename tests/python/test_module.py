@@ -272,8 +272,8 @@ def test_every_field_is_an_attribute_and_reads_as_the_json_does():
     for cls in classes:
         missing = [f for f in cls.fields if f not in dir(cls)]
         assert cls.fields and not missing, (cls.__name__, missing)
-    assert len(native.PlanResult.fields) == 39 and "physics_audit_calls" in native.PlanResult.fields
-    assert "arm" in native.PlanResult.fields
+    assert len(native.PlanResult.fields) == 42 and "physics_audit_calls" in native.PlanResult.fields
+    assert "arm" in native.PlanResult.fields and "robust_plan_held" in native.PlanResult.fields
     assert native.Timing.fields == ("grasps", "planning", "stpik_check", "physics", "total", "simulated")
     r = qtree.plan(qtree.load_synthetic(PAPER_N5), policy="search", quiet=True)
     d = r.to_dict()
@@ -333,3 +333,12 @@ def test_a_scene_naming_a_users_own_arm_is_planned_and_verified_in_physics():
     assert plan.optimal is True
     assert plan.physics_calls == 2
     assert without_timing(plan.to_json()) == without_timing(cli_json("plan", table, "--quiet"))
+
+
+def test_a_plan_judged_in_perturbed_worlds_reads_as_the_cli_prints_it():
+    free = os.path.join(TOP, "scenes", "free_test.yaml")
+    plan = qtree.plan(qtree.Scene.load(free), policy="search", robust=2, quiet=True)
+    assert plan.robust_worlds == 2 and plan.world_seed == 1
+    assert [s.robust_worlds for s in plan.steps][0] == 2
+    assert all(len(s.robust_failures) == s.robust_worlds - s.robust_held for s in plan.steps)
+    assert without_timing(plan.to_json()) == without_timing(cli_json("plan", free, "--robust", "2", "--quiet"))
