@@ -58,36 +58,47 @@ TEST(CheckArm, RefusesAReachPastTheMeasuredBandAtItsLine) {
   }
 }
 
-// The Panda's chain on its scenario 1 table, in physics: the optimum proven for it on the
-// kinematic layer and each move executed, held by friction, the target on its place.
-TEST(PandaPlan, ScenarioOnesChainIsProvenForThePandaAndVerifiedInPhysics) {
+// The search's plan on a scene with physics, for `arm`: `sequence`, proven on the kinematic layer
+// and every move verified in physics, held by friction (each slip under half the 5 mm allowed),
+// the target on its place.
+PlanResult ProvenAndVerified(const Scene& scene, const std::string& arm, const Sequence& sequence) {
   PlanOptions o;
   o.policy = "search";
   o.quiet = true;
-  const Scene scene = Scene::Load(DataPath("scenes/panda_scenario1.yaml"));
   const PlanResult r = Plan(Problem::OfScene(scene), o);
-  EXPECT_EQ(r.arm, "panda");
-  EXPECT_EQ(r.sequence, (Sequence{"O3", "O5", "O4", "target"}));
-  ASSERT_TRUE(r.optimal.has_value());
-  EXPECT_TRUE(*r.optimal);
+  EXPECT_EQ(r.arm, arm);
+  EXPECT_EQ(r.sequence, sequence);
+  EXPECT_TRUE(r.optimal.value_or(false));
   EXPECT_TRUE(r.lazy);
-  EXPECT_EQ(r.physics_calls, 4);
   EXPECT_TRUE(r.physics_refusals.empty());
-  ASSERT_EQ(r.steps.size(), 4u);
+  EXPECT_EQ(r.steps.size(), sequence.size());
+  if (r.steps.empty()) return r;
   const auto& place = scene.spec().target_place;
+  bool placed = false;
   for (const auto& [name, p] : r.steps.back().positions) {
     if (name != "target") continue;
+    placed = true;
     EXPECT_LT(std::hypot(p[0] - place[0], p[1] - place[1]), 0.02);  // on p_t,f
   }
-  int slips = 0;
+  EXPECT_TRUE(placed);
+  size_t slips = 0;
   for (const PlanStep& step : r.steps) {
     for (const MarginFigure& m : step.margins) {
       if (m.name != "slip_mm") continue;
       ++slips;
-      EXPECT_LT(m.value, 2.5) << step.object;  // held by friction, under half the 5 mm allowed
+      EXPECT_LT(m.value, 2.5) << step.object;
     }
   }
-  EXPECT_EQ(slips, 4);
+  EXPECT_EQ(slips, sequence.size());
+  return r;
+}
+
+// The Panda's chain on its scenario 1 table, in physics: the optimum proven for it on the
+// kinematic layer and each move executed, held by friction, the target on its place.
+TEST(PandaPlan, ScenarioOnesChainIsProvenForThePandaAndVerifiedInPhysics) {
+  const Scene scene = Scene::Load(DataPath("scenes/panda_scenario1.yaml"));
+  const PlanResult r = ProvenAndVerified(scene, "panda", {"O3", "O5", "O4", "target"});
+  EXPECT_EQ(r.physics_calls, 4);
 }
 
 // A 6-joint arm qtree does not bundle, written from the UR5e's DH table and described from
@@ -140,30 +151,12 @@ TEST(UserArm, TheHomeSearchProposesALevelPoseTheApproachesAreTrackedFrom) {
 // the optimum proven on the kinematic layer (the STPIK with 6 joints checking every move) and
 // each move executed in physics, held by friction, the target on its place.
 TEST(UserArm, ASixJointArmIsPlannedOnASmallTableAndVerifiedInPhysics) {
-  PlanOptions o;
-  o.policy = "search";
-  o.quiet = true;
   const Scene scene = Scene::Load(DataPath("tests/arms/ur5e/ur5e_table.yaml"));
-  const PlanResult r = Plan(Problem::OfScene(scene), o);
-  EXPECT_EQ(r.arm, "ur5e");
-  EXPECT_EQ(r.sequence, (Sequence{"B", "target"}));
-  ASSERT_TRUE(r.optimal.has_value());
-  EXPECT_TRUE(*r.optimal);
+  const PlanResult r = ProvenAndVerified(scene, "ur5e", {"B", "target"});
   EXPECT_EQ(r.oracle_calls, 5);
   EXPECT_EQ(r.physics_calls, 2);
-  EXPECT_TRUE(r.physics_refusals.empty());
-  ASSERT_EQ(r.steps.size(), 2u);
-  const auto& place = scene.spec().target_place;
-  bool placed = false;
-  for (const auto& [name, p] : r.steps.back().positions) {
-    if (name != "target") continue;
-    placed = true;
-    EXPECT_LT(std::hypot(p[0] - place[0], p[1] - place[1]), 0.02);  // on p_t,f
-  }
-  EXPECT_TRUE(placed);
   for (const PlanStep& step : r.steps) {
     for (const MarginFigure& m : step.margins) {
-      if (m.name == "slip_mm") EXPECT_LT(m.value, 2.5) << step.object;
       if (m.name == "path_error_mm") EXPECT_LT(m.value, 15.0) << step.object;  // the wrist keeps up
     }
   }
