@@ -29,14 +29,27 @@ ArmReport CheckArm(const std::string& description) {
   world.ResetHome();
   sim::ArmKinematics kin(world);
   r.reach = control::MapSideGraspBand(kin, control::kSideGraspHeights, control::kSideGraspHeadings);
-  if (arm->reach_min < r.reach.lo - 1e-9 || arm->reach_max > r.reach.hi + 1e-9) {
+  // the reach must lie in the band of the approach the arm takes (the mapped heading nearest its
+  // approach_heading_deg: the radial band unless it states another)
+  double heading = 0.0;
+  for (double h : control::kSideGraspHeadings) {
+    if (std::abs(h - arm->approach_heading) < std::abs(heading - arm->approach_heading)) heading = h;
+  }
+  double lo = -1e9, hi = 1e9;
+  for (const sim::ReachBand::Row& row : r.reach.rows) {
+    if (row.heading != heading) continue;
+    lo = std::max(lo, row.lo);
+    hi = std::min(hi, row.hi);
+  }
+  if (arm->reach_min < lo - 1e-9 || arm->reach_max > hi + 1e-9) {
+    const std::string approach =
+        heading == 0.0 ? std::string("") : Format(" approaching %+.0f deg off the bearing", heading * 180.0 / M_PI);
     std::string message =
-        r.reach.lo <= r.reach.hi
-            ? Format("reach: expected within the band measured, %.2f .. %.2f m", r.reach.lo, r.reach.hi)
-            : std::string("reach: the arm reaches no level side grasp at every height");
-    // each height's radial walk: how far it went and why it stopped
+        lo <= hi ? Format("reach: expected within the band measured%s, %.2f .. %.2f m", approach.c_str(), lo, hi)
+                 : "reach: the arm reaches no level side grasp" + approach + " at every height";
+    // each height's walk at that heading: how far it went and why it stopped
     for (const sim::ReachBand::Row& row : r.reach.rows) {
-      if (row.heading != 0.0) continue;
+      if (row.heading != heading) continue;
       message += row.lo <= row.hi ? Format("; %.2f m up: %.2f .. %.2f m (beyond: %s; nearer: %s)", row.height, row.lo, row.hi,
                                            row.stop_out.empty() ? "the walk's end" : row.stop_out.c_str(),
                                            row.stop_in.empty() ? "the walk's end" : row.stop_in.c_str())

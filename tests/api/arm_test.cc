@@ -22,6 +22,17 @@ using qtree::testing::ReadText;
 using qtree::testing::TempDir;
 using qtree::testing::WriteFile;
 
+// The 1-based line of the first line of `path` starting with `text`.
+int LineOf(const std::string& path, const std::string& text) {
+  const std::string all = ReadText(path);
+  int line = 1;
+  for (size_t at = 0; at < all.size(); ++at) {
+    if ((at == 0 || all[at - 1] == '\n') && all.compare(at, text.size(), text) == 0) return line;
+    line += all[at] == '\n';
+  }
+  return 0;
+}
+
 TEST(CheckArm, MapsEachBundledArmsBandAroundTheReachItsDescriptionStates) {
   const ArmReport jaco = CheckArm(DataPath("mjcf/j2s7s300.yaml")), panda = CheckArm(DataPath("mjcf/panda.yaml"));
   for (const ArmReport* r : {&jaco, &panda}) {
@@ -91,6 +102,28 @@ PlanResult ProvenAndVerified(const Scene& scene, const std::string& arm, const S
   }
   EXPECT_EQ(slips, sequence.size());
   return r;
+}
+
+// The reach is held to the band of the approach the arm takes: the Panda's 45 deg band reaches
+// nearer the base than its radial one, so a reach from 0.45 m passes at its approach heading
+// and is refused, at its line, once the description says it approaches radially.
+TEST(CheckArm, HoldsTheReachToTheBandOfTheApproachTheArmTakes) {
+  const std::string dir = TempDir("arm_heading");
+  std::string text = ReadText(DataPath("mjcf/panda.yaml"));
+  text.replace(text.find("mjcf: panda.xml"), 15, "mjcf: " + DataPath("mjcf/panda.xml"));
+  text.replace(text.find("reach: [0.55, 0.85]"), 19, "reach: [0.45, 0.85]");
+  const ArmReport near = CheckArm(WriteFile(dir + "/near.yaml", text));
+  EXPECT_GT(near.reach.lo, 0.45);  // the radial band, as reported, starts farther out
+  text.replace(text.find("approach_heading_deg: 45"), 24, "approach_heading_deg: 0");
+  const std::string radial = WriteFile(dir + "/radial.yaml", text);
+  try {
+    CheckArm(radial);
+    ADD_FAILURE() << "accepted";
+  } catch (const InputError& e) {
+    ASSERT_EQ(e.problems().size(), 1u);
+    EXPECT_EQ(e.problems()[0].line, LineOf(radial, "reach:"));
+    EXPECT_NE(std::string(e.what()).find("reach: expected within the band measured, 0.51"), std::string::npos) << e.what();
+  }
 }
 
 // The Panda's chain on its scenario 1 table, in physics: the optimum proven for it on the
@@ -199,13 +232,7 @@ TEST(ArmDrives, TheHandsMistakesAreRefusedAtTheirLines) {
     y.replace(y.find("mjcf: ur5e.xml"), 14, "mjcf: " + c.tag + ".xml");
     if (!c.yaml_from.empty()) y.replace(y.find(c.yaml_from), c.yaml_from.size(), c.yaml_to);
     const std::string path = WriteFile(dir + "/" + c.tag + ".yaml", y);
-    int line = 0;
-    for (size_t at = 0, n = 1; at < y.size(); ++at, n += y[at - 1] == '\n') {
-      if (y.compare(at, c.key.size() + 1, c.key + ":") == 0 && (at == 0 || y[at - 1] == '\n' || y[at - 1] == ' ')) {
-        line = static_cast<int>(n);
-        break;
-      }
-    }
+    const int line = LineOf(path, c.key == "max_width" ? "  max_width:" : c.key + ":");
     ASSERT_GT(line, 0) << c.key;
     try {
       sim::CheckArmModel(scene::LoadArmDescription(path));
