@@ -115,6 +115,7 @@ add_library(qtree_taskplan STATIC
   src/taskplan/lazy_search.cc
   src/taskplan/compare.cc
   src/taskplan/gated_oracle.cc
+  src/taskplan/robust_gate.cc
   src/taskplan/tree_dot.cc
   src/taskplan/explain.cc
   src/taskplan/set_count.cc

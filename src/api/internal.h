@@ -28,8 +28,10 @@ motion::Margins WorstHeldMargins(const taskplan::FeasibilityOracle& oracle);
 // InputError when a step does not replay.
 std::vector<PlanStep> StepsOf(oracle::PhysicsOracle* oracle, const taskplan::Sequence& sequence);
 
-// The lazy proof of Plan on `physics` (the scene's physics oracle, its cache loaded).
-PlanResult PlanLazily(const Problem& problem, const PlanOptions& options, taskplan::FeasibilityOracle* physics);
+// The lazy proof of Plan on `physics` (the scene's physics oracle, its cache loaded); the plan's
+// moves verified by `verifier` when given (physics judged in perturbed worlds too), else by it.
+PlanResult PlanLazily(const Problem& problem, const PlanOptions& options, taskplan::FeasibilityOracle* physics,
+                      taskplan::FeasibilityOracle* verifier = nullptr);
 
 // Lays `dot` out with Graphviz into `path` (.svg or .png; .dot: the text itself), atomically.
 void WriteTreePicture(const std::string& dot, const std::string& path);

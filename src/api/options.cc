@@ -164,6 +164,9 @@ void PlanOptions::Validate() const {
   Check(oracle_threads >= 1 && oracle_threads <= 64, "oracle_threads", "expected 1 to 64");
   CheckFidelity(adjudicate_band, reference_step);
   Check(robust >= 0 && robust <= 1000, "robust", "expected 0 (none) to 1000 worlds");
+  Check(min_success >= 0.0 && min_success <= 1.0, "min_success", "expected a share from 0 (none) to 1");
+  Check(min_success == 0.0 || (robust > 0 && o.policy == taskplan::Policy::kSearch && proof == "lazy" && !no_physics),
+        "min_success", "needs --robust K and the search's lazy proof on a scene with physics");
   Check(time_limit >= 0.0 && time_limit <= 1e7, "time_limit", "expected 0 (none) to 1e7 s");
   Check(memory_limit == 0.0 || (memory_limit >= 1.0 && memory_limit <= 1e7), "memory_limit",
         "expected 0 (none) or 1 to 1e7 MB");

@@ -36,6 +36,9 @@ struct PlanOptions {
   // scene's uncertainty, scene/perturb.h), in order, to count where it holds (0: none)
   int robust = 0;
   uint64_t world_seed = 1;      // the first perturbed world's seed (the others follow it)
+  // with robust: a move of a candidate plan that holds in fewer than this share of the perturbed
+  // worlds reaching it is refused as fragile, and the search plans around it (0: none)
+  double min_success = 0.0;
   // analysis: "level" (every feasible prefix of a length in one batch: wide batches for threads
   // and workers), "prefix" (a batch per prefix, the freshest states), "children" (a prefix's
   // feasible children's questions in one batch) or "auto" (by level, but by children on a
@@ -81,6 +84,8 @@ struct PlanOptions {
     v("robust", &PlanOptions::robust,
       "scene with physics: execute the plan's moves again in this many perturbed worlds and count where each holds");
     v("world_seed", &PlanOptions::world_seed, "the first perturbed world's seed (the others follow it)");
+    v("min_success", &PlanOptions::min_success,
+      "with robust: refuse as fragile a move holding in fewer than this share of the perturbed worlds (0: none)");
     v("analysis_batches", &PlanOptions::analysis_batches,
       "analysis: level (a level's prefixes in one batch), children (a prefix's children in one), prefix (a batch per prefix) or auto (level, children with physics); the same answers");
     v("cache", &PlanOptions::cache, "persistent oracle cache file");

@@ -20,6 +20,7 @@
 #include "oracle/record_json.h"
 #include "taskplan/lazy_search.h"
 #include "taskplan/qtree.h"
+#include "taskplan/robust_gate.h"
 #include "taskplan/tree_dot.h"
 
 namespace qtree::api {
@@ -288,8 +289,12 @@ std::vector<PlanStep> StepsOf(PhysicsOracle* oracle, const taskplan::Sequence& s
   return steps;
 }
 
-// The plan before its moves are judged in perturbed worlds.
-PlanResult PlanUnjudged(const Problem& problem, const PlanOptions& options);
+// The physics oracles of the perturbed worlds (PlanOptions::robust), their seeds.
+using Worlds = std::vector<std::pair<uint64_t, std::shared_ptr<PhysicsOracle>>>;
+
+// The plan before its moves are judged in perturbed worlds (`worlds`: with min_success, the
+// candidate plans' moves are judged in them too).
+PlanResult PlanUnjudged(const Problem& problem, const PlanOptions& options, const Worlds& worlds);
 
 namespace {
 
@@ -305,11 +310,11 @@ void KeepWorst(const std::vector<MarginFigure>& figures, std::vector<MarginFigur
   }
 }
 
-// What refused a move in a perturbed world: its reason, the stage, the margins past their limits.
-std::string FailureOf(uint64_t seed, const taskplan::Answer& a, const oracle::PhysicsOracle& world,
-                      const motion::Margins* margins) {
+// What refused a move in a perturbed world: its reason, whether it ran in physics, the margins
+// past their limits.
+std::string FailureOf(uint64_t seed, const taskplan::Answer& a, const motion::Margins* margins) {
   std::string text = Format("world %llu: %s", static_cast<unsigned long long>(seed), a.reason.c_str());
-  if (!world.calls().empty()) text += std::string(" (") + motion::StageName(world.calls().back().refused_at) + ")";
+  text += margins != nullptr ? " (physics)" : " (before physics)";
   if (margins != nullptr) {
     for (const MarginFigure& f : MarginFiguresOf(*margins)) {
       if (f.headroom < 0.0) text += Format(", %s %.3g against %.3g", f.name.c_str(), f.value, f.limit);
@@ -318,38 +323,49 @@ std::string FailureOf(uint64_t seed, const taskplan::Answer& a, const oracle::Ph
   return text;
 }
 
-// The plan executed again, move after move, in options.robust perturbed worlds of the scene
-// (seeds world_seed, world_seed + 1, ...): in each, the moves in order until one is refused.
-void JudgeInPerturbedWorlds(const Problem& problem, const PlanOptions& o, PlanResult* r) {
+// The physics oracles of the perturbed worlds options.robust asks for (seeds world_seed,
+// world_seed + 1, ...): none on a problem that is no scene, or without physics.
+Worlds PerturbedWorlds(const Problem& problem, const PlanOptions& o) {
+  Worlds worlds;
   const Scene* scene = problem.scene();
-  if (o.robust == 0 || scene == nullptr || o.no_physics || !r->found || r->limited || r->steps.empty()) return;
-  const Stopwatch clock;
-  r->robust_worlds = o.robust;
-  r->world_seed = o.world_seed;
+  if (o.robust == 0 || scene == nullptr || o.no_physics) return worlds;
   const motion::RelocationOptions relocation = MotionOptions(true, 0.0, o.adjudicate_band, o.reference_step);
   for (int j = 0; j < o.robust; ++j) {
     const uint64_t seed = o.world_seed + static_cast<uint64_t>(j);
-    oracle::PhysicsOracle world(scene->Perturbed(seed).spec(), relocation, 1);
+    worlds.emplace_back(seed, std::make_shared<PhysicsOracle>(scene->Perturbed(seed).spec(), relocation, 1));
+  }
+  return worlds;
+}
+
+// The plan executed again, move after move, in each perturbed world until one is refused (the
+// answers the worlds gave a fragile-move gate are their caches').
+void JudgeInPerturbedWorlds(const PlanOptions& o, const Worlds& worlds, PlanResult* r) {
+  if (worlds.empty() || !r->found || r->limited || r->steps.empty()) return;
+  const Stopwatch clock;
+  r->robust_worlds = static_cast<int>(worlds.size());
+  r->world_seed = o.world_seed;
+  int j = 0;
+  for (const auto& [seed, world] : worlds) {
     taskplan::Sequence done;
     bool held = true;
     for (size_t i = 0; i < r->sequence.size() && held; ++i) {
       PlanStep& step = r->steps[i];
-      const taskplan::Answer a = world.AskMany({taskplan::Question{done, r->sequence[i]}}).front();
+      const taskplan::Answer a = world->AskMany({taskplan::Question{done, r->sequence[i]}}).front();
       taskplan::Sequence asked = done;
       asked.push_back(r->sequence[i]);
-      const motion::Margins* margins = world.MarginsOf(asked);
+      const motion::Margins* margins = world->MarginsOf(asked);
       ++step.robust_worlds;
       if (margins != nullptr) KeepWorst(MarginFiguresOf(*margins), &step.robust_worst);
       held = a.feasible;
       if (held) {
         ++step.robust_held;
       } else {
-        step.robust_failures.push_back(FailureOf(seed, a, world, margins));
+        step.robust_failures.push_back(FailureOf(seed, a, margins));
       }
       done = asked;
     }
     r->robust_plan_held += held;
-    Tell(o, "robust", Format("robust: world %d/%d (seed %llu): %s, %.1f s", j + 1, o.robust,
+    Tell(o, "robust", Format("robust: world %d/%zu (seed %llu): %s, %.1f s", ++j, worlds.size(),
                              static_cast<unsigned long long>(seed),
                              held ? "every move held" : ("refused " + done.back()).c_str(), clock.Seconds()));
   }
@@ -358,13 +374,14 @@ void JudgeInPerturbedWorlds(const Problem& problem, const PlanOptions& o, PlanRe
 }  // namespace
 
 PlanResult Plan(const Problem& problem, const PlanOptions& options) {
-  PlanResult r = PlanUnjudged(problem, options);
-  JudgeInPerturbedWorlds(problem, options, &r);
+  options.Validate();
+  const Worlds worlds = PerturbedWorlds(problem, options);
+  PlanResult r = PlanUnjudged(problem, options, worlds);
+  JudgeInPerturbedWorlds(options, worlds, &r);
   return r;
 }
 
-PlanResult PlanUnjudged(const Problem& problem, const PlanOptions& options) {
-  options.Validate();
+PlanResult PlanUnjudged(const Problem& problem, const PlanOptions& options, const Worlds& worlds) {
   CheckTreeOutput(options.tree);
   const Limits limits(options);
   std::shared_ptr<taskplan::FeasibilityOracle> oracle = OracleOf(problem, options);
@@ -372,6 +389,12 @@ PlanResult PlanUnjudged(const Problem& problem, const PlanOptions& options) {
   if (taskplan::ParsePolicy(options.policy) == taskplan::Policy::kSearch) {
     if (UsesLazyProof(problem, options)) {
       Tell(options, "plan", "plan: blocker-guided search on the kinematic layer, verified in physics");
+      if (options.min_success > 0.0) {
+        std::vector<taskplan::FeasibilityOracle*> each;
+        for (const auto& w : worlds) each.push_back(w.second.get());
+        taskplan::RobustGate gate(oracle.get(), each, options.min_success);
+        return PlanLazily(problem, options, oracle.get(), &gate);
+      }
       return PlanLazily(problem, options, oracle.get());
     }
     Tell(options, "plan", "plan: blocker-guided search");
@@ -380,7 +403,8 @@ PlanResult PlanUnjudged(const Problem& problem, const PlanOptions& options) {
   return PlanByTraining(problem, options, oracle.get());
 }
 
-PlanResult PlanLazily(const Problem& problem, const PlanOptions& o, taskplan::FeasibilityOracle* physics) {
+PlanResult PlanLazily(const Problem& problem, const PlanOptions& o, taskplan::FeasibilityOracle* physics,
+                      taskplan::FeasibilityOracle* verifier) {
   PlanOptions kinematic_options = o;
   kinematic_options.no_physics = true;
   const std::shared_ptr<taskplan::FeasibilityOracle> kinematic = problem.MakeOracle(kinematic_options);
@@ -388,7 +412,8 @@ PlanResult PlanLazily(const Problem& problem, const PlanOptions& o, taskplan::Fe
   taskplan::LazyOptions lazy;
   lazy.search.lookahead = o.lookahead;
   lazy.search.count_optimal = o.count_optimal;
-  const taskplan::LazyResult l = taskplan::LazySearch(kinematic.get(), physics, lazy, [&](const taskplan::SearchProgress& s) {
+  const taskplan::LazyResult l = taskplan::LazySearch(kinematic.get(), verifier ? verifier : physics, lazy,
+                                                      [&](const taskplan::SearchProgress& s) {
     Tell(o, SearchRound(s, clock.Seconds(), "kinematic calls"));
   });
   PlanResult r;
@@ -406,6 +431,9 @@ PlanResult PlanLazily(const Problem& problem, const PlanOptions& o, taskplan::Fe
   r.certificate.proven = l.proven || (l.search.no_solution && l.search.certificate.proven);
   if (r.certificate.proven) {
     r.certificate.assumptions.push_back(taskplan::kRelaxationAssumption);
+    if (verifier != nullptr) {
+      r.certificate.assumptions.push_back(Format("every_move_holds_in_%g_of_the_%d_perturbed_worlds", o.min_success, o.robust));
+    }
   } else {
     r.certificate.method.clear();
   }

@@ -236,5 +236,42 @@ TEST(RobustPlan, AMoveRefusedInAPerturbedWorldCarriesItsReason) {
   EXPECT_NE(r.ToText().find("B refused in world "), std::string::npos);
 }
 
+// scenes/fragile.yaml: the nominal optimum's first move holds in too few perturbed worlds; with
+// min_success it is refused as fragile, named, and the plan found instead is longer, proven, and
+// holds in more of the same worlds than the nominal one.
+TEST(RobustPlan, AFragileMoveIsRefusedAndPlannedAroundWithMinSuccess) {
+  const Scene scene = Scene::Load(qtree::testing::DataPath("scenes/fragile.yaml"));
+  const PlanResult nominal = Plan(Problem::OfScene(scene), Quiet(6));
+  EXPECT_EQ(nominal.sequence, (Sequence{"B", "target"}));
+  EXPECT_LT(nominal.robust_plan_held, 6);
+  PlanOptions o = Quiet(6);
+  o.min_success = 0.9;
+  const PlanResult robust = Plan(Problem::OfScene(scene), o);
+  EXPECT_EQ(robust.sequence, (Sequence{"N", "B", "target"}));
+  EXPECT_TRUE(robust.optimal.value_or(false));
+  EXPECT_TRUE(robust.certificate.proven);
+  ASSERT_FALSE(robust.physics_refusals.empty());
+  EXPECT_EQ(robust.physics_refusals.front().object, "B");
+  EXPECT_TRUE(robust.physics_refusals.front().prefix.empty());
+  EXPECT_EQ(robust.physics_refusals.front().reason, "fragile");
+  EXPECT_NE(robust.ToText().find("refused in physics: B after nothing (fragile)"), std::string::npos);
+  bool assumed = false;
+  for (const std::string& a : robust.certificate.assumptions) assumed = assumed || a.find("perturbed_worlds") != std::string::npos;
+  EXPECT_TRUE(assumed);
+  for (const PlanStep& step : robust.steps) EXPECT_GE(step.robust_held, 0.9 * step.robust_worlds) << step.object;
+  EXPECT_GT(robust.robust_plan_held, nominal.robust_plan_held);
+}
+
+// min_success without the worlds, or off the lazy proof, is refused as an option.
+TEST(RobustPlan, MinSuccessNeedsPerturbedWorlds) {
+  PlanOptions o = Quiet(0);
+  o.min_success = 0.9;
+  EXPECT_THROW(o.Validate(), OptionError);
+  o.robust = 3;
+  o.Validate();
+  o.min_success = 1.5;
+  EXPECT_THROW(o.Validate(), OptionError);
+}
+
 }  // namespace
 }  // namespace qtree::api

@@ -4,6 +4,7 @@
 #include "taskplan/compare.h"
 #include "taskplan/exact_solver.h"
 #include "taskplan/gated_oracle.h"
+#include "taskplan/robust_gate.h"
 
 #include <gtest/gtest.h>
 
@@ -159,6 +160,38 @@ TEST(GatedOracle, AsksTheExpensiveOracleOnlyWhatTheCheapOneAllows) {
   EXPECT_EQ(gated.expensive_asked(), 3);
   EXPECT_EQ(expensive.computed_calls(), 3);
   EXPECT_EQ(gated.cheap_unreached(), 0);
+}
+
+// Moves judged in several worlds: refused as fragile where too few worlds allow them, the other
+// objects not yet moved each a blocker; the lazy search then plans around the fragile move.
+TEST(RobustGate, RefusesAsFragileWhatTooFewWorldsAllowAndTheSearchPlansAroundIt) {
+  using Needs = std::map<std::string, std::vector<std::vector<std::string>>>;
+  // nominally the target needs A or B and C gone; in two of three worlds A needs D gone first
+  RuleOracle nominal(Needs{{"T", {{"A"}, {"B", "C"}}}});
+  RuleOracle easy(Needs{{"T", {{"A"}, {"B", "C"}}}}), hard1(Needs{{"T", {{"A"}, {"B", "C"}}}, {"A", {{"D"}}}}),
+      hard2(Needs{{"T", {{"A"}, {"B", "C"}}}, {"A", {{"D"}}}});
+  RobustGate gate(&nominal, {&easy, &hard1, &hard2}, 0.5);
+  const Answer a = gate.Ask({}, "A");
+  EXPECT_FALSE(a.feasible);
+  EXPECT_EQ(a.reason, kFragile);
+  EXPECT_EQ(a.blockers, (std::vector<std::vector<std::string>>{{"B"}, {"C"}, {"D"}}));
+  EXPECT_TRUE(gate.Ask({"D"}, "A").feasible);  // all three worlds allow it once D is gone
+  EXPECT_FALSE(gate.Ask({}, "T").feasible);    // the nominal refusal is the answer
+  EXPECT_EQ(gate.Ask({}, "T").reason, "occluded");
+  EXPECT_EQ(gate.fragile(), 1);
+  RobustGate lenient(&nominal, {&easy, &hard1, &hard2}, 0.3);
+  EXPECT_TRUE(lenient.Ask({}, "A").feasible);  // 1 of 3 is enough at 0.3
+  // planned through the gate: A first is fragile, so B and C (or D and A) go before the target
+  RuleOracle cheap(Needs{{"T", {{"A"}, {"B", "C"}}}});
+  RobustGate verifier(&nominal, {&easy, &hard1, &hard2}, 0.9);
+  const LazyResult r = LazySearch(&cheap, &verifier, {});
+  EXPECT_TRUE(r.found);
+  EXPECT_TRUE(r.proven);
+  EXPECT_EQ(r.sequence.size(), 3u);
+  EXPECT_EQ(r.sequence.back(), "T");
+  ASSERT_FALSE(r.refusals.empty());
+  EXPECT_EQ(r.refusals.front().object, "A");
+  EXPECT_EQ(r.refusals.front().answer.reason, kFragile);
 }
 
 TEST(GatedOracle, AnAnalysisThroughItCountsAsTheExpensiveOneWithFewerExpensiveCalls) {
