@@ -153,6 +153,7 @@ add_library(qtree_api STATIC
   src/api/compare.cc
   src/api/bench.cc
   src/api/fidelity.cc
+  src/api/execute.cc
   src/api/render.cc
   src/api/report.cc
   src/api/run.cc)
@@ -306,7 +307,7 @@ qtree_test(oracle_tests qtree_oracle tests/oracle/physics_oracle_test.cc tests/o
            PHYSICS "PhysicsOracle.*")
 qtree_test(api_tests qtree_api tests/api/render_test.cc tests/api/options_test.cc tests/api/plan_test.cc tests/api/arm_test.cc
            tests/api/fidelity_test.cc
-           PHYSICS "RenderRecords.ARender*:RenderRecords.Recorded*:FreeTest*:BenchPlot.*:CheckArm.*:PandaPlan.*:UserArm.*:RobustPlan.*")
+           PHYSICS "RenderRecords.ARender*:RenderRecords.Recorded*:FreeTest*:BenchPlot.*:CheckArm.*:PandaPlan.*:UserArm.*:RobustPlan.*:Execute.*")
 qtree_test(cli_tests qtree_cli tests/cli/commands_test.cc tests/cli/interrupt_test.cc TIER cli)
 target_link_libraries(control_tests PRIVATE qtree_scene)
 target_link_libraries(motion_tests PRIVATE qtree_scene)

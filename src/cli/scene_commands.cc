@@ -6,6 +6,7 @@
 #include <memory>
 
 #include "api/arm.h"
+#include "api/execute.h"
 #include "api/qtree.h"
 #include "api/relocate.h"
 #include "api/scene.h"
@@ -174,6 +175,21 @@ CLI::App* AddSceneCommands(CLI::App& app, int* code) {
                                              perturb->second));
     if (!WriteSceneText(a->out, text)) std::fprintf(stderr, "wrote %s (world %s)\n", a->out.c_str(), w.name().c_str());
     *code = static_cast<int>(ExitCode::kOk);
+  });
+
+  auto exec = std::make_shared<api::ExecuteOptions>();
+  CLI::App* ex = app.add_subcommand("execute", "run the plan in a perturbed world the planner never sees, watching "
+                                               "the table after each move and planning again when it deviates");
+  ex->add_option("SCENE", a->scene, "scene YAML file")->required();
+  ex->add_option("--world-seed", exec->world_seed, "the reality's seed (default 1)");
+  ex->add_option("--reality", exec->reality, "the reality's perturbation: the scene's uncertainty times this (default 1)");
+  ex->add_option("--max-replans", exec->max_replans, "plans after the first, at most (default 3)");
+  ex->add_flag("--json", a->json, "print the record as JSON");
+  ex->add_flag("--quiet", exec->quiet, "no progress on stderr");
+  ex->callback([a, exec, code] {
+    const api::ExecutionRecord r = api::Execute(api::Scene::Load(a->scene), *exec);
+    std::cout << (a->json ? r.ToJson() + "\n" : r.ToText()) << std::flush;
+    *code = static_cast<int>(r.reached ? ExitCode::kOk : ExitCode::kNoSolution);
   });
 
   CLI::App* relocate = app.add_subcommand("relocate", "ask the motion layer one relocation");

@@ -8,6 +8,7 @@
 
 #include "api/analyze.h"
 #include "api/bench.h"
+#include "api/execute.h"
 #include "common/error.h"
 #include "test_util.h"
 
@@ -271,6 +272,42 @@ TEST(RobustPlan, MinSuccessNeedsPerturbedWorlds) {
   o.Validate();
   o.min_success = 1.5;
   EXPECT_THROW(o.Validate(), OptionError);
+}
+
+// Execution that watches: in scenes/fragile.yaml's world 2 the plan's first move, B, is refused
+// (N stands in the fingers' way there); the table observed becomes a scene, the new plan moves N
+// first and the target reaches its place. The record says so, the same for the same world.
+TEST(Execute, AMoveRefusedInRealityIsRecoveredByAReplan) {
+  const Scene scene = Scene::Load(qtree::testing::DataPath("scenes/fragile.yaml"));
+  ExecuteOptions o;
+  o.world_seed = 2;
+  o.quiet = true;
+  const ExecutionRecord r = Execute(scene, o);
+  EXPECT_TRUE(r.reached) << r.ToText();
+  ASSERT_EQ(r.plans.size(), 2u);
+  EXPECT_EQ(r.plans[0], (Sequence{"B", "target"}));
+  EXPECT_EQ(r.plans[1], (Sequence{"N", "B", "target"}));
+  ASSERT_EQ(r.moves.size(), 4u);
+  EXPECT_FALSE(r.moves[0].held);
+  EXPECT_EQ(r.moves[0].reason, "occluded");
+  ASSERT_FALSE(r.moves[0].deviations.empty());
+  EXPECT_EQ(r.moves[0].deviations.front(), "refused in reality: occluded");
+  for (size_t k = 1; k < r.moves.size(); ++k) {
+    EXPECT_TRUE(r.moves[k].held) << r.moves[k].object;
+    EXPECT_EQ(r.moves[k].plan, 1);
+    EXPECT_TRUE(r.moves[k].deviations.empty()) << r.moves[k].object;
+  }
+  const nlohmann::json j = nlohmann::json::parse(r.ToJson());
+  EXPECT_EQ(j["replans"], 1);
+  EXPECT_EQ(j["reached"], true);
+  EXPECT_EQ(Execute(scene, o).ToJson(), r.ToJson());
+  // with no perturbation the reality is the file's world: the first plan runs as planned
+  o.reality = 0.0;
+  const ExecutionRecord nominal = Execute(scene, o);
+  EXPECT_TRUE(nominal.reached);
+  EXPECT_EQ(nominal.plans.size(), 1u);
+  o.reality = -1.0;
+  EXPECT_THROW(Execute(scene, o), OptionError);
 }
 
 }  // namespace
