@@ -7,6 +7,7 @@
 #include <map>
 #include <string>
 
+#include "api/execute.h"
 #include "api/qtree.h"
 #include "python/binding.h"
 
@@ -93,6 +94,43 @@ void BindRendering(py::module_& m) {
       },
       py::arg("scene"), py::arg("out") = "", py::arg("quiet") = true, py::arg("progress") = api::ProgressFn(),
       "the main job: check, plan with physics, render",
+      py::call_guard<py::gil_scoped_release>());
+
+  py::class_<api::ExecutionRecord>(m, "ExecutionRecord", "a plan run in a perturbed world, watched and planned again")
+      .def_readonly("scene", &api::ExecutionRecord::scene)
+      .def_readonly("world_seed", &api::ExecutionRecord::world_seed)
+      .def_readonly("reality", &api::ExecutionRecord::reality)
+      .def_readonly("reached", &api::ExecutionRecord::reached)
+      .def_readonly("plans", &api::ExecutionRecord::plans)
+      .def_readonly("stopped", &api::ExecutionRecord::stopped)
+      .def_property_readonly("moves",
+                             [](const api::ExecutionRecord& r) {
+                               py::list out;
+                               for (const api::ExecutedMove& x : r.moves) {
+                                 py::dict d;
+                                 d["object"] = x.object;
+                                 d["plan"] = x.plan;
+                                 d["held"] = x.held;
+                                 d["reason"] = x.reason;
+                                 d["deviations"] = x.deviations;
+                                 out.append(d);
+                               }
+                               return out;
+                             })
+      .def("to_json", &api::ExecutionRecord::ToJson, "the record as qtree execute --json prints it")
+      .def("__str__", &api::ExecutionRecord::ToText);
+  m.def(
+      "execute",
+      [](const api::Scene& scene, uint64_t world_seed, double reality, int max_replans, bool quiet) {
+        api::ExecuteOptions o;
+        o.world_seed = world_seed;
+        o.reality = reality;
+        o.max_replans = max_replans;
+        o.quiet = quiet;
+        return api::Execute(scene, o);
+      },
+      py::arg("scene"), py::arg("world_seed") = 1, py::arg("reality") = 1.0, py::arg("max_replans") = 3,
+      py::arg("quiet") = true, "the plan run in a perturbed world the planner never sees, planned again on deviations",
       py::call_guard<py::gil_scoped_release>());
 
   m.def(

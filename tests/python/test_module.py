@@ -342,3 +342,14 @@ def test_a_plan_judged_in_perturbed_worlds_reads_as_the_cli_prints_it():
     assert [s.robust_worlds for s in plan.steps][0] == 2
     assert all(len(s.robust_failures) == s.robust_worlds - s.robust_held for s in plan.steps)
     assert without_timing(plan.to_json()) == without_timing(cli_json("plan", free, "--robust", "2", "--quiet"))
+
+
+def test_execute_replans_a_move_refused_in_reality_as_the_cli_does():
+    fragile = os.path.join(TOP, "scenes", "fragile.yaml")
+    record = qtree.execute(qtree.Scene.load(fragile), world_seed=2)
+    assert record.reached
+    assert record.plans == [["B", "target"], ["N", "B", "target"]]
+    assert not record.moves[0]["held"] and record.moves[0]["reason"] == "occluded"
+    r = subprocess.run([QTREE, "execute", fragile, "--world-seed", "2", "--json", "--quiet"], capture_output=True,
+                       text=True, check=True)
+    assert json.loads(record.to_json()) == json.loads(r.stdout)

@@ -51,7 +51,7 @@ for _cls in (PlanResult, AnalysisResult, RelocationAnswer, SceneReport):
 
 __all__ = [
     "Scene", "SceneError", "LimitReached", "Oracle", "Answer", "Problem", "load_synthetic", "plan", "analyze",
-    "bench", "render", "run", "check", "PlanOptions", "BenchOptions", "RenderOptions", "RelocateOptions",
+    "bench", "render", "run", "execute", "check", "PlanOptions", "BenchOptions", "RenderOptions", "RelocateOptions",
     "data_dir",
 ]
 
@@ -298,6 +298,13 @@ def render(scene, plan, out, progress=None, **options):
     if isinstance(plan, PlanResult):
         return _qtree.render_plan(scene._native, plan, os.fspath(out), o)
     return _qtree.render_file(scene._native, os.fspath(plan), os.fspath(out), o)
+
+
+def execute(scene, world_seed=1, reality=1.0, max_replans=3, quiet=True):
+    """Runs the scene's plan in its perturbed world `world_seed` (the scene's uncertainty times
+    `reality`), which the planner never sees: the table observed after each move, planned again
+    when a move is refused or the table deviates (ExecutionRecord; as qtree execute)."""
+    return _qtree.execute(scene._native, world_seed, reality, max_replans, quiet)
 
 
 def run(scene, out="", quiet=True, progress=None):
