@@ -9,7 +9,11 @@
 #include "api/plan.h"
 #include "api/problem.h"
 #include "api/scene.h"
+#include "control/arm_reach.h"
 #include "scene/arm_description.h"
+#include "scene/mjcf_composer.h"
+#include "sim/arm_kinematics.h"
+#include "sim/world.h"
 #include "scene/scene_spec.h"
 #include "common/error.h"
 #include "test_util.h"
@@ -176,8 +180,16 @@ TEST(UserArm, TheHomeSearchProposesALevelPoseTheApproachesAreTrackedFrom) {
   const size_t q0 = k.find("qpos=\"") + 6;
   EXPECT_EQ(count(k.substr(q0, k.find('"', q0) - q0)), 8) << k;
   EXPECT_EQ(count(k.substr(ctrl + 6, k.find('"', ctrl + 6) - ctrl - 6)), 7) << k;
-  // the same seed proposes the same pose
-  EXPECT_EQ(FindArmHome(DataPath("tests/arms/ur5e/ur5e.yaml"), o).candidates.front().keyframe, k);
+  // the same seed proposes the same pose (the search alone: no band mapped)
+  const std::vector<control::LevelHome> again = [] {
+    const auto arm = scene::LoadArmDescriptionShared(DataPath("tests/arms/ur5e/ur5e.yaml"));
+    sim::World world(scene::ComposedModel{ReadText(arm->mjcf), {}, {}, arm});
+    world.ResetHome();
+    sim::ArmKinematics kin(world);
+    return control::FindLevelHomes(kin, 0.65, 0.25, 1, 30, 12);
+  }();
+  ASSERT_FALSE(again.empty());
+  for (size_t k = 0; k < c.q.size(); ++k) EXPECT_EQ(again.front().q[static_cast<int>(k)], c.q[k]);
 }
 
 // The 6-joint arm planned on a small hand-laid table: the box before the target is moved first,
