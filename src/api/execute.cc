@@ -3,7 +3,6 @@
 
 #include <nlohmann/json.hpp>
 
-#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <map>
@@ -35,10 +34,9 @@ std::map<std::string, Seen> Observe(const sim::World& world, const scene::SceneS
   for (const scene::ObjectSpec* o : s.Objects()) {
     const int body = world.BodyId(o->name);
     const std::array<double, 3> p = world.BodyPosition(body);
-    const std::array<double, 4> q = world.BodyQuat(body);  // w, x, y, z
-    const double zz = 1.0 - 2.0 * (q[1] * q[1] + q[2] * q[2]);
+    const std::array<double, 4> q = world.BodyQuat(body);  // w, x, y, z: the yaw of its x axis
     const double xx = 1.0 - 2.0 * (q[2] * q[2] + q[3] * q[3]), xy = 2.0 * (q[1] * q[2] + q[0] * q[3]);
-    out[o->name] = {p[0], p[1], std::atan2(xy, xx), std::acos(std::clamp(zz, -1.0, 1.0)) * 180.0 / M_PI};
+    out[o->name] = {p[0], p[1], std::atan2(xy, xx), world.BodyTilt(body) * 180.0 / M_PI};
   }
   return out;
 }
@@ -119,11 +117,14 @@ ExecutionRecord Execute(const Scene& scene, const ExecuteOptions& o) {
       world.ShowStateAfter(done, &why);
       const std::map<std::string, Seen> after = Observe(world.world(), reality);
       if (!a.feasible) m.deviations.push_back("refused in reality: " + a.reason);
+      std::string tipped;
       for (const auto& [name, p] : after) {
         const Seen& was = before.at(name);
         const double moved = std::hypot(p.x - was.x, p.y - was.y);
         if (name != m.object && moved > kPushed) m.deviations.push_back(Format("%s moved %.1f mm", name.c_str(), moved * 1e3));
-        if (p.tilt_deg > kTipped) m.deviations.push_back(Format("%s tipped over (%.0f deg)", name.c_str(), p.tilt_deg));
+        if (p.tilt_deg <= kTipped) continue;
+        m.deviations.push_back(Format("%s tipped over (%.0f deg)", name.c_str(), p.tilt_deg));
+        if (tipped.empty()) tipped = name;
       }
       if (a.feasible && i < plan.steps.size()) {
         for (const auto& [name, planned] : plan.steps[i].positions) {
@@ -135,11 +136,9 @@ ExecutionRecord Execute(const Scene& scene, const ExecuteOptions& o) {
       Say(o, Format("%s: %s%s%s", m.object.c_str(), m.held ? "held" : "refused", m.deviations.empty() ? "" : "; ",
                     Joined(m.deviations, "; ").c_str()));
       rec.moves.push_back(m);
-      for (const auto& [name, p] : after) {
-        if (p.tilt_deg > kTipped) {
-          rec.stopped = name + " tipped over: a scene cannot say where it lies";
-          return rec;
-        }
+      if (!tipped.empty()) {
+        rec.stopped = tipped + " tipped over: a scene cannot say where it lies";
+        return rec;
       }
       if (m.held && m.object == believed.target.name && m.deviations.empty()) {
         rec.reached = true;
