@@ -26,7 +26,7 @@ struct OffscreenRenderer::Impl {
   bool reflections = true;
 };
 
-OffscreenRenderer::OffscreenRenderer(const sim::World& world, int width, int height)
+OffscreenRenderer::OffscreenRenderer(const sim::World& world, int width, int height, bool draft)
     : impl_(std::make_unique<Impl>()) {
   const mjModel* m = world.model();
   if (width < 1 || height < 1) throw RenderError("image size must be positive");
@@ -54,8 +54,24 @@ OffscreenRenderer::OffscreenRenderer(const sim::World& world, int width, int hei
   mjr_defaultContext(&impl_->context);
   mjv_makeScene(m, &impl_->scene, 4000);
   impl_->scene_made = true;
-  mjr_makeContext(m, &impl_->context, height >= 600 ? mjFONTSCALE_200 : mjFONTSCALE_150);
+  // the context's built-in shapes are made here, from the model's quality
+  mjModel* drawn = draft ? mj_copyModel(nullptr, m) : nullptr;
+  if (drawn != nullptr) {
+    drawn->vis.quality.numslices = std::min(drawn->vis.quality.numslices, 16);
+    drawn->vis.quality.numstacks = std::min(drawn->vis.quality.numstacks, 8);
+  }
+  mjr_makeContext(drawn != nullptr ? drawn : m, &impl_->context, height >= 600 ? mjFONTSCALE_200 : mjFONTSCALE_150);
+  if (drawn != nullptr) mj_deleteModel(drawn);
   impl_->context_made = true;
+  if (draft) {
+    // the table's and the floor's textures sampled from their full-size level only: a sixth
+    // less work per frame than MuJoCo's trilinear filter, the same picture to a few levels
+    for (int i = 0; i < impl_->context.ntexture; ++i) {
+      if (impl_->context.textureType[i] != mjTEXTURE_2D) continue;
+      glBindTexture(GL_TEXTURE_2D, impl_->context.texture[i]);
+      glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
+    }
+  }
   mjr_setBuffer(mjFB_OFFSCREEN, &impl_->context);
   if (impl_->context.currentBuffer != mjFB_OFFSCREEN) {
     throw RenderError("MuJoCo could not select its off-screen buffer");

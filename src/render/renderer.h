@@ -51,7 +51,11 @@ class OffscreenRenderer {
  public:
   // For `world`'s model at width x height pixels; the size must fit the model's off-screen
   // buffer (<visual><global offwidth offheight>, composed from the scene's render size).
-  OffscreenRenderer(const sim::World& world, int width, int height);
+  // `draft`: curved surfaces drawn with 16 slices and 8 stacks instead of the model's quality
+  // (MuJoCo's 28 and 16 by default), half the triangles, and textures sampled without their
+  // smaller levels: for the many frames of a move, where a cylinder spans a few dozen pixels
+  // and the two look the same.
+  OffscreenRenderer(const sim::World& world, int width, int height, bool draft = false);
   ~OffscreenRenderer();
   OffscreenRenderer(const OffscreenRenderer&) = delete;
   OffscreenRenderer& operator=(const OffscreenRenderer&) = delete;

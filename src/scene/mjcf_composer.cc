@@ -209,10 +209,13 @@ void AddTable(XMLDocument& doc, XMLElement* world, const SceneSpec& s) {
          "0.45 0.35 0.25 1");
   }
   geom("table_slab", "box", Nums(hx, hy, 0.02), Nums(tx, ty, th - 0.0201), "0.55 0.42 0.3 1");
-  XMLElement* top = geom("table_top", "plane", Nums(hx, hy, 0.02), Nums(tx, ty, th), nullptr);
+  // a plane's third size is only the spacing of the quads it is drawn with (collisions take the
+  // plane whole); with directional lights only, a finer grid draws the same picture, and at 2
+  // and 5 cm the two planes were most of every frame's triangles
+  XMLElement* top = geom("table_top", "plane", Nums(hx, hy, 0.25), Nums(tx, ty, th), nullptr);
   top->SetAttribute("material", "table_mat");
   top->SetAttribute("condim", 3);
-  XMLElement* floor = geom("floor", "plane", "4 4 0.05", Nums(0, 0, 0), "1 1 1 1");
+  XMLElement* floor = geom("floor", "plane", "4 4 1", Nums(0, 0, 0), "1 1 1 1");
   floor->SetAttribute("material", "floor_mat");
   // a key light from above the front that casts the shadows, and a soft fill from the side
   auto light = [&](const char* name, const std::string& pos, const char* dir, const char* diffuse, bool shadow) {
