@@ -154,6 +154,7 @@ add_library(qtree_api STATIC
   src/api/bench.cc
   src/api/fidelity.cc
   src/api/execute.cc
+  src/api/frames.cc
   src/api/render.cc
   src/api/report.cc
   src/api/run.cc)

@@ -1,6 +1,7 @@
 // What the API's own operations share beyond the public headers (not installed).
 #pragma once
 
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -10,6 +11,8 @@
 #include "oracle/physics_oracle.h"
 
 namespace qtree::api {
+
+class FramesAhead;
 
 // The margins a physics run measured, by name with their JSON units (rounded: a figure changes
 // only where the physics did).
@@ -30,17 +33,20 @@ std::vector<PlanStep> StepsOf(oracle::PhysicsOracle* oracle, const taskplan::Seq
 
 // The lazy proof of Plan on `physics` (the scene's physics oracle, its cache loaded); the plan's
 // moves verified by `verifier` when given (physics judged in perturbed worlds too), else by it.
+// `on_verified` hears each candidate plan with how many of its moves are verified so far.
 PlanResult PlanLazily(const Problem& problem, const PlanOptions& options, taskplan::FeasibilityOracle* physics,
-                      taskplan::FeasibilityOracle* verifier = nullptr);
+                      taskplan::FeasibilityOracle* verifier = nullptr,
+                      const std::function<void(const taskplan::Sequence&, size_t)>& on_verified = {});
 
 // Lays `dot` out with Graphviz into `path` (.svg or .png; .dot: the text itself), atomically.
 void WriteTreePicture(const std::string& dot, const std::string& path);
 
 // Draws `sequence` (its steps checked against `steps` where they say) into `out_dir`, the moves
-// `oracle` recorded (null: simulated again); `label` names the plan in messages.
+// `oracle` recorded (null: simulated again); `label` names the plan in messages. The frames
+// `ahead` drew while the plan was verified (when given: its scratch folder) are kept.
 RenderResult RenderSteps(const Scene& scene, const taskplan::Sequence& sequence, const std::vector<PlanStep>& steps,
                          const std::string& label, const std::string& out_dir, const RenderOptions& options,
-                         const oracle::PhysicsOracle* oracle);
+                         const oracle::PhysicsOracle* oracle, FramesAhead* ahead = nullptr);
 
 // The report page (index.html) of a main job.
 std::string ReportPage(const RunResult& r, const oracle::PhysicsOracle& oracle);

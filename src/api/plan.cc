@@ -275,7 +275,8 @@ std::vector<PlanStep> StepsOf(PhysicsOracle* oracle, const taskplan::Sequence& s
                        "); with --cache, the cache is stale or was edited: remove it");
     }
     const taskplan::Sequence prefix(sequence.begin(), sequence.begin() + k);
-    PlanStep step{sequence[k - 1], {}, {}, false};
+    PlanStep step;
+    step.object = sequence[k - 1];
     if (const motion::Margins* m = oracle->MarginsOf(prefix)) {
       step.margins = MarginFiguresOf(*m);
       step.adjudicated = m->adjudicated;
@@ -404,7 +405,8 @@ PlanResult PlanUnjudged(const Problem& problem, const PlanOptions& options, cons
 }
 
 PlanResult PlanLazily(const Problem& problem, const PlanOptions& o, taskplan::FeasibilityOracle* physics,
-                      taskplan::FeasibilityOracle* verifier) {
+                      taskplan::FeasibilityOracle* verifier,
+                      const std::function<void(const taskplan::Sequence&, size_t)>& on_verified) {
   PlanOptions kinematic_options = o;
   kinematic_options.no_physics = true;
   const std::shared_ptr<taskplan::FeasibilityOracle> kinematic = problem.MakeOracle(kinematic_options);
@@ -412,6 +414,7 @@ PlanResult PlanLazily(const Problem& problem, const PlanOptions& o, taskplan::Fe
   taskplan::LazyOptions lazy;
   lazy.search.lookahead = o.lookahead;
   lazy.search.count_optimal = o.count_optimal;
+  lazy.on_verified = on_verified;
   const taskplan::LazyResult l = taskplan::LazySearch(kinematic.get(), verifier ? verifier : physics, lazy,
                                                       [&](const taskplan::SearchProgress& s) {
     Tell(o, SearchRound(s, clock.Seconds(), "kinematic calls"));

@@ -9,7 +9,9 @@
 #include <cstdio>
 #include <filesystem>
 #include <memory>
+#include <optional>
 
+#include "api/frames.h"
 #include "api/plan.h"
 #include "api/internal.h"
 #include "api/plan_support.h"
@@ -51,49 +53,6 @@ void CheckRenderArgs(const RenderArgs& args) {
   }
 }
 
-// A scratch folder beside the output folder: everything is written there first and moved into
-// place only when all of it succeeded; removed in any case.
-class Scratch {
- public:
-  explicit Scratch(const std::string& out_dir) : out_(out_dir) {
-    const fs::path parent = out_.has_parent_path() ? out_.parent_path() : fs::path(".");
-    std::error_code ec;
-    if (!fs::is_directory(parent, ec)) {
-      throw InputError({InputProblem{out_dir, 0, 0, "the output folder's parent does not exist"}});
-    }
-    dir_ = parent / (".qtree-render-" + std::to_string(::getpid()));
-    fs::remove_all(dir_, ec);
-    if (!fs::create_directories(dir_, ec) || ec) {
-      throw InputError({InputProblem{out_dir, 0, 0, "cannot write in the output folder"}});
-    }
-  }
-  ~Scratch() {
-    std::error_code ec;
-    fs::remove_all(dir_, ec);
-  }
-  Scratch(const Scratch&) = delete;
-  Scratch& operator=(const Scratch&) = delete;
-
-  std::string File(const std::string& name) const { return (dir_ / name).string(); }
-
-  // Old frames out of the output folder, the new files in.
-  void MoveIntoPlace() const {
-    std::error_code ec;
-    fs::create_directories(out_, ec);
-    if (ec) throw InputError({InputProblem{out_.string(), 0, 0, "cannot create the output folder"}});
-    for (const auto& entry : fs::directory_iterator(out_)) {
-      if (entry.path().filename().string().rfind("frame_", 0) == 0) fs::remove(entry.path(), ec);
-    }
-    for (const auto& entry : fs::directory_iterator(dir_)) {
-      fs::rename(entry.path(), out_ / entry.path().filename(), ec);
-      if (ec) throw InputError({InputProblem{out_.string(), 0, 0, "cannot write in the output folder"}});
-    }
-  }
-
- private:
-  fs::path out_, dir_;
-};
-
 // Refuses a replay whose object positions after step k (the drawing world's state) are not
 // where planning put them.
 void CheckReplayMatches(const ordered_json& plan, size_t k, const sim::World& world, const scene::SceneSpec& s,
@@ -126,31 +85,6 @@ std::vector<motion::MotionRecord> RecordsOf(const scene::SceneSpec& s, const tas
   return oracle::PlanRecords(s, sequence, args.fps, oracle, args.plan, args.scene, args.quiet, simulated);
 }
 
-using oracle::StatesBefore;
-
-// One frame to draw: the step it belongs to (sequence.size() for none) and its recorded state.
-struct FrameJob {
-  size_t step = 0;
-  const motion::RecordedFrame* frame = nullptr;  // nullptr: the state before `step`
-};
-
-// Puts a drawing world in a frame's state.
-void Pose(sim::World& w, const std::vector<std::vector<float>>& before, const std::vector<motion::MotionRecord>& moves,
-          const FrameJob& job) {
-  std::vector<int> all(before[job.step].size());
-  for (size_t i = 0; i < all.size(); ++i) all[i] = static_cast<int>(i);
-  w.SetPositions(all, before[job.step]);
-  if (job.frame != nullptr) w.SetPositions(moves[job.step].qpos_index, job.frame->values);
-}
-
-// The moved object in orange, labelled; the target in green, labelled.
-render::Decorations Highlights(const scene::SceneSpec& s, const std::string& moving) {
-  render::Decorations d;
-  if (!moving.empty() && moving != s.target.name) d.highlights.push_back({moving, {1.0f, 0.55f, 0.1f, 1}, 0.35f, moving});
-  d.highlights.push_back({s.target.name, {0.2f, 0.85f, 0.3f, 1}, 0.3f, s.target.name});
-  return d;
-}
-
 }  // namespace
 
 std::string RenderCaption(size_t step, size_t steps, const std::string& object, const std::string& phase) {
@@ -159,57 +93,6 @@ std::string RenderCaption(size_t step, size_t steps, const std::string& object, 
 }
 
 namespace {
-
-// One frame from the named camera, or (framing given) from the view that follows the plan: the
-// scene's at the start and the end (*start keeps the first), the move's eased view otherwise.
-render::Image DrawFrame(render::OffscreenRenderer& renderer, const sim::World& w, const std::string& camera,
-                        const render::Framing* framing, const std::vector<motion::MotionRecord>& moves,
-                        const FrameJob& job, bool first, render::FreeView* start, const render::Decorations& d) {
-  if (framing == nullptr) return renderer.Render(w, camera, d);
-  if (job.frame == nullptr) {
-    const render::FreeView v = framing->OfScene(w);
-    if (first) *start = v;
-    return renderer.Render(w, v, d);
-  }
-  const std::vector<motion::RecordedFrame>& fr = moves[job.step].frames;
-  const size_t index = static_cast<size_t>(job.frame - fr.data());
-  return renderer.Render(w, framing->OfMoveFrame(job.step, index, fr.size(), *start), d);
-}
-
-// Draws the frames on one OSMesa context (llvmpipe spreads each frame over the cores itself;
-// two contexts drawing at once crash Mesa's OSMesa) while `threads` - 1 others encode them
-// (at least one).
-void DrawFrames(const scene::SceneSpec& s, const taskplan::Sequence& sequence,
-                const std::vector<motion::MotionRecord>& moves, const std::vector<std::vector<float>>& before,
-                const RenderArgs& args, const std::string& camera, const render::Framing* framing, const Scratch& scratch,
-                int* frames) {
-  std::vector<FrameJob> jobs = {{0, nullptr}};
-  for (size_t k = 0; k < moves.size(); ++k) {
-    for (const motion::RecordedFrame& f : moves[k].frames) jobs.push_back({k, &f});
-  }
-  jobs.push_back({moves.size(), nullptr});
-  *frames = static_cast<int>(jobs.size());
-  // the drawn frames wait for an encoder (a few at most: memory stays bounded)
-  render::PngPool encoders(std::max(1, args.threads - 1), 8, 1);
-  sim::World w(s);
-  render::OffscreenRenderer renderer(w, args.width, args.height);
-  // shadows cost half a frame, the floor's reflection draws the scene again: the keyframes
-  // have both
-  renderer.set_shadows(false);
-  renderer.set_reflections(false);
-  render::FreeView start;
-  for (size_t i = 0; i < jobs.size(); ++i) {
-    ThrowIfInterrupted();
-    Pose(w, before, moves, jobs[i]);
-    const size_t k = jobs[i].step;
-    render::Decorations d = Highlights(s, k < sequence.size() ? sequence[k] : "");
-    d.caption = RenderCaption(k, sequence.size(), k < sequence.size() ? sequence[k] : "",
-                              jobs[i].frame != nullptr ? motion::PhaseName(jobs[i].frame->phase) : "start");
-    render::Image image = DrawFrame(renderer, w, camera, framing, moves, jobs[i], i == 0, &start, d);
-    if (!encoders.Write(std::move(image), scratch.File(Format("frame_%05zu.png", i)))) break;
-  }
-  encoders.Finish();
-}
 
 // The top view: where each moved object went, numbered in the plan's order, on the final state.
 render::Image Overview(const scene::SceneSpec& s, const taskplan::Sequence& sequence,
@@ -257,39 +140,40 @@ render::Image Overview(const scene::SceneSpec& s, const taskplan::Sequence& sequ
 // view of where each object went (overview.png) and plan.json. The moves' frames come from the
 // oracle's records when it simulated them (`oracle` may be null), else from simulating the
 // plan again from the start; either way the objects must end where the plan says.
-RenderResult RenderPlan(scene::SceneSpec s, const taskplan::Sequence& sequence, const ordered_json& plan,
-                        const RenderArgs& args, const PhysicsOracle* oracle) {
+RenderResult RenderPlan(const scene::SceneSpec& scene, const taskplan::Sequence& sequence, const ordered_json& plan,
+                        const RenderArgs& args, const PhysicsOracle* oracle, FramesAhead* ahead) {
   CheckRenderArgs(args);
-  const Scratch scratch(args.out_dir);
+  std::optional<Scratch> own;
+  if (ahead == nullptr) own.emplace(args.out_dir);
+  const Scratch& scratch = ahead != nullptr ? ahead->scratch() : *own;
   const Stopwatch clock;
-  constexpr int kOverview = 720;
-  s.render_width = std::max({s.render_width, args.width, kOverview});
-  s.render_height = std::max({s.render_height, args.height, kOverview});
+  const scene::SceneSpec s = DrawingScene(scene, args.width, args.height);
   int simulated = 0;
-  const std::vector<motion::MotionRecord> moves = RecordsOf(s, sequence, args, oracle, &simulated);
   sim::World w(s);
-  const std::vector<std::vector<float>> before = StatesBefore(w, moves);
+  const FramePlan drawn(s, sequence, RecordsOf(s, sequence, args, oracle, &simulated), args.camera, args.width,
+                        args.height, w);
+  const std::vector<motion::MotionRecord>& moves = drawn.moves;
   for (size_t k = 0; k < moves.size(); ++k) {
-    Pose(w, before, moves, {k + 1, nullptr});
+    drawn.Pose(w, {k + 1, nullptr});
     CheckReplayMatches(plan, k, w, s, args.plan);
   }
-  // a camera named on the command line stays where it is; else the view follows each move
-  const std::string camera = args.camera;
-  std::unique_ptr<render::Framing> framing;
-  if (camera.empty()) {
-    framing = std::make_unique<render::Framing>(render::FrameMoves(s, w, moves, sequence, args.width, args.height,
-                                                   [&](size_t k, const motion::RecordedFrame* f) {
-                                                     Pose(w, before, moves, {k, f});
-                                                   }));
+  // the frames drawn ahead (the main job's), then the others
+  const size_t ready = ahead != nullptr ? ahead->Complete(sequence) : 0;
+  const std::vector<FramePlan::Job> jobs = drawn.Jobs();
+  {
+    FrameDrawer drawer(w, args);
+    drawer.Draw(drawn, jobs, ready, jobs.size(), w, scratch);
+    drawer.Finish();
   }
-  int frames = 0;
-  DrawFrames(s, sequence, moves, before, args, camera, framing.get(), scratch, &frames);
+  const int frames = static_cast<int>(jobs.size());
+  const render::Framing* framing = drawn.framing.get();
+  const std::string& camera = args.camera;
   // keyframes: the start and the end of every step, at full size
   render::OffscreenRenderer renderer(w, args.width, args.height);
   std::vector<render::Image> keyframes;
   ordered_json steps = ordered_json::array();
   for (size_t k = 0; k <= moves.size(); ++k) {
-    Pose(w, before, moves, {k, nullptr});
+    drawn.Pose(w, {k, nullptr});
     render::Decorations d = Highlights(s, k > 0 ? sequence[k - 1] : "");
     d.caption = k == 0 ? "start" : "after step " + std::to_string(k) + ": " + sequence[k - 1];
     keyframes.push_back(framing ? renderer.Render(w, framing->OfScene(w), d) : renderer.Render(w, camera, d));
@@ -302,7 +186,7 @@ RenderResult RenderPlan(scene::SceneSpec s, const taskplan::Sequence& sequence, 
   }
   render::WritePng(render::ContactSheet(keyframes, std::min<int>(3, keyframes.size()), args.width >= 960 ? 2 : 1),
                    scratch.File("keyframes.png"), 1);
-  render::WritePng(Overview(s, sequence, moves, w, kOverview), scratch.File("overview.png"), 6);
+  render::WritePng(Overview(s, sequence, moves, w, kOverviewSize), scratch.File("overview.png"), 6);
   const ordered_json report = {{"scene", args.scene}, {"sequence", sequence}, {"steps", steps},
                                {"frames", frames}, {"fps", args.fps}, {"simulated_steps", simulated}};
   WriteText(scratch.File("plan.json"), report.dump(2) + "\n");
@@ -312,13 +196,17 @@ RenderResult RenderPlan(scene::SceneSpec s, const taskplan::Sequence& sequence, 
   r.out_dir = args.out_dir;
   r.frames = frames;
   r.simulated = simulated;
+  r.drawn_ahead = static_cast<int>(ready);
   r.seconds = clock.Seconds();
   r.video = args.video;
   Tell(args.progress, args.quiet,
        Progress::Done("render", r.seconds,
-                      Format("render: %d frames (%d moves simulated again) in %.1f s: %.1f frames/s; keyframes.png, "
+                      Format("render: %d frames (%s%d moves simulated again) in %.1f s%s; keyframes.png, "
                              "overview.png, plan.json in %s",
-                             frames, simulated, r.seconds, frames / std::max(1e-9, r.seconds), args.out_dir.c_str())));
+                             frames, ready > 0 ? Format("%zu drawn while the plan was verified, ", ready).c_str() : "",
+                             simulated, r.seconds,
+                             ready > 0 ? " more" : Format(": %.1f frames/s", frames / std::max(1e-9, r.seconds)).c_str(),
+                             args.out_dir.c_str())));
   return r;
 }
 
@@ -350,7 +238,7 @@ RenderResult RenderWithOracle(const Scene& scene, const std::string& plan_path, 
   const taskplan::Sequence sequence = ReadPlanFile(plan_path, scene.spec(), scene.file(), &plan);
   const RenderArgs args = ArgsOf(scene, plan_path, out_dir, options);
   CheckRenderArgs(args);
-  return RenderPlan(scene.spec(), sequence, plan, args, oracle);
+  return RenderPlan(scene.spec(), sequence, plan, args, oracle, nullptr);
 }
 
 RenderResult Render(const Scene& scene, const std::string& plan_path, const std::string& out_dir,
@@ -361,10 +249,10 @@ RenderResult Render(const Scene& scene, const std::string& plan_path, const std:
 
 RenderResult RenderSteps(const Scene& scene, const taskplan::Sequence& sequence, const std::vector<PlanStep>& steps,
                          const std::string& label, const std::string& out_dir, const RenderOptions& options,
-                         const PhysicsOracle* oracle) {
+                         const PhysicsOracle* oracle, FramesAhead* ahead) {
   const RenderArgs args = ArgsOf(scene, label, out_dir, options);
   CheckRenderArgs(args);
-  return RenderPlan(scene.spec(), sequence, {{"steps", StepsJson(steps)}}, args, oracle);
+  return RenderPlan(scene.spec(), sequence, {{"steps", StepsJson(steps)}}, args, oracle, ahead);
 }
 
 RenderResult Render(const Scene& scene, const PlanResult& plan, const std::string& out_dir,

@@ -16,7 +16,8 @@ struct RenderResult {
   std::string out_dir;  // frame_%05d.png, keyframes.png, overview.png, plan.json
   int frames = 0;
   int simulated = 0;    // moves simulated again (no recorded motion to draw)
-  double seconds = 0.0;
+  int drawn_ahead = 0;  // frames drawn while the plan was still being verified (the main job)
+  double seconds = 0.0; // after the plan was made
   std::string video;    // the MP4 written, or ""
 
   // Each field: visit(name, member, help): the Python attributes come from it.
@@ -25,7 +26,8 @@ struct RenderResult {
     v("out_dir", &RenderResult::out_dir, "the frames, keyframes.png, overview.png, plan.json");
     v("frames", &RenderResult::frames, "frames drawn");
     v("simulated", &RenderResult::simulated, "moves simulated again (no recorded motion to draw)");
-    v("seconds", &RenderResult::seconds, "wall time");
+    v("drawn_ahead", &RenderResult::drawn_ahead, "frames drawn while the plan was being verified (run)");
+    v("seconds", &RenderResult::seconds, "wall time after the plan was made");
     v("video", &RenderResult::video, "the MP4 written, or ''");
   }
 };

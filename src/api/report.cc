@@ -100,8 +100,13 @@ std::string ReportTiming(const RunResult& r, const PhysicsOracle& oracle) {
     h += Format("<tr><td>physics oracle: %s</td><td>%d</td><td>%.2f</td><td>%.3f</td></tr>\n", Html(name).c_str(),
                 n.first, n.second, n.second / std::max(1, n.first));
   }
-  h += Format("<tr><td>drawing (%d frames, %.0f frames/s)</td><td></td><td>%.2f</td><td></td></tr>\n</table>\n",
-              r.render.frames, r.render.frames / std::max(1e-9, r.render.seconds), r.render.seconds);
+  const std::string drawing =
+      r.render.drawn_ahead > 0 ? Format("%d frames, %d of them drawn while physics verified the plan", r.render.frames,
+                                        r.render.drawn_ahead)
+                               : Format("%d frames, %.0f frames/s", r.render.frames,
+                                        r.render.frames / std::max(1e-9, r.render.seconds));
+  h += Format("<tr><td>drawing after planning (%s)</td><td></td><td>%.2f</td><td></td></tr>\n</table>\n",
+              Html(drawing).c_str(), r.render.seconds);
   return h;
 }
 

@@ -4,6 +4,7 @@
 
 #include <filesystem>
 
+#include "api/frames.h"
 #include "api/internal.h"
 #include "api/plan_support.h"
 #include "api/render.h"
@@ -23,6 +24,18 @@ namespace {
 // The frame rate of the main job's drawing.
 constexpr int kMainJobFps = 10;
 
+// How the main job draws its plan into `out_dir`.
+RenderOptions MainJobDrawing(const std::string& out_dir, const RunOptions& options) {
+  RenderOptions ro;
+  ro.fps = kMainJobFps;
+  ro.width = 480;
+  ro.height = 360;
+  ro.quiet = options.quiet;
+  ro.progress = options.progress;
+  if (!FindProgram("ffmpeg").empty()) ro.video = (fs::path(out_dir) / "plan.mp4").string();
+  return ro;
+}
+
 }  // namespace
 
 RunResult Run(const Scene& scene, const RunOptions& options) {
@@ -41,7 +54,21 @@ RunResult Run(const Scene& scene, const RunOptions& options) {
   fs::create_directories(r.out_dir);
   const bool graphviz = !FindProgram("dot").empty();
   if (graphviz) plan_options.tree = (fs::path(r.out_dir) / "tree.dot").string();
-  r.plan = PlanLazily(Problem::OfScene(scene), plan_options, &oracle);
+  const RenderOptions ro = MainJobDrawing(r.out_dir, options);
+  // the frames of each move are drawn as soon as physics has verified it, on the core the
+  // verification (one move after another) leaves free
+  FramesAhead ahead(s, ro, r.out_dir);
+  r.plan = PlanLazily(Problem::OfScene(scene), plan_options, &oracle, nullptr,
+                      [&](const taskplan::Sequence& candidate, size_t verified) {
+                        std::vector<motion::MotionRecord> records;
+                        for (size_t k = 1; k <= verified; ++k) {
+                          const motion::MotionRecord* m =
+                              oracle.RecordOf(taskplan::Sequence(candidate.begin(), candidate.begin() + k));
+                          if (m == nullptr) break;
+                          records.push_back(*m);
+                        }
+                        ahead.Offer(candidate, std::move(records));
+                      });
   r.tree_drawn = graphviz;
   if (graphviz) {
     // the search's questions as a picture, beside the keyframes
@@ -62,14 +89,7 @@ RunResult Run(const Scene& scene, const RunOptions& options) {
   plan_json["steps"] = StepsJson(r.plan.steps);
   const std::string plan_path = (fs::path(r.out_dir) / "plan_trained.json").string();
   WriteText(plan_path, plan_json.dump(2) + "\n");
-  RenderOptions ro;
-  ro.fps = kMainJobFps;
-  ro.width = 480;
-  ro.height = 360;
-  ro.quiet = options.quiet;
-  ro.progress = options.progress;
-  if (!FindProgram("ffmpeg").empty()) ro.video = (fs::path(r.out_dir) / "plan.mp4").string();
-  r.render = RenderSteps(scene, r.plan.sequence, r.plan.steps, plan_path, r.out_dir, ro, &oracle);
+  r.render = RenderSteps(scene, r.plan.sequence, r.plan.steps, plan_path, r.out_dir, ro, &oracle, &ahead);
   WriteText((fs::path(r.out_dir) / "plan_result.json").string(), r.plan.ToJson() + "\n");
   WriteText((fs::path(r.out_dir) / "index.html").string(), ReportPage(r, oracle));
   return r;

@@ -76,7 +76,10 @@ LazyResult LazySearch(FeasibilityOracle* cheap, FeasibilityOracle* expensive, co
       const Sequence prefix(r.search.sequence.begin(), r.search.sequence.begin() + k);
       const std::string& object = r.search.sequence[k];
       const Answer a = expensive->Ask(prefix, object);
-      if (a.feasible) continue;
+      if (a.feasible) {
+        if (options.on_verified) options.on_verified(r.search.sequence, k + 1);
+        continue;
+      }
       corrections[{prefix, object}] = a;
       r.refusals.push_back({prefix, object, a});
       verified = false;
@@ -91,10 +94,14 @@ LazyResult LazySearch(FeasibilityOracle* cheap, FeasibilityOracle* expensive, co
   r.expensive_calls = expensive->computed_calls() - expensive_before;
   // the audit: would the target have gone earlier in physics than the cheap layer said?
   if (r.found && options.audit) {
+    // the questions are independent: one batch, which an oracle may answer in parallel
+    std::vector<Question> audit;
     for (size_t k = 0; k + 1 < r.sequence.size(); ++k) {
-      const Sequence prefix(r.sequence.begin(), r.sequence.begin() + k);
-      const Answer a = expensive->Ask(prefix, expensive->Target());
-      if (a.feasible) r.contradictions.push_back({prefix, expensive->Target(), a});
+      audit.push_back({Sequence(r.sequence.begin(), r.sequence.begin() + k), expensive->Target()});
+    }
+    const std::vector<Answer> answers = expensive->AskMany(audit);
+    for (size_t k = 0; k < audit.size(); ++k) {
+      if (answers[k].feasible) r.contradictions.push_back({audit[k].relocated, audit[k].object, answers[k]});
     }
     r.audit_calls = expensive->computed_calls() - expensive_before - r.expensive_calls;
   }

@@ -47,6 +47,8 @@ struct LazyOptions {
   SearchOptions search;
   int max_verifications = 64;
   bool audit = true;  // ask the target after every shorter prefix of the verified sequence
+  // hears each candidate sequence each time one more of its moves is verified (the count)
+  std::function<void(const Sequence&, size_t)> on_verified;
 };
 
 // Plans on `cheap` and verifies on `expensive` (both not owned; the same objects): each round
