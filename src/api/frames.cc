@@ -156,7 +156,8 @@ bool FrameDrawer::Draw(const FramePlan& plan, const std::vector<FramePlan::Job>&
 void FrameDrawer::Finish() { impl_->encoders.Finish(); }
 
 FramesAhead::FramesAhead(const scene::SceneSpec& s, const RenderOptions& args, const std::string& out_dir)
-    : scene_(DrawingScene(s, args.width, args.height)), args_(args), scratch_(out_dir), world_(scene_) {
+    : scene_(DrawingScene(s, args.width, args.height)), args_(args), scratch_(out_dir), world_(scene_),
+      initial_(world_.Save()) {
   thread_ = std::thread([this] { Work(); });
 }
 
@@ -226,6 +227,7 @@ void FramesAhead::Work() {
       const taskplan::Sequence sequence = candidate_;
       std::vector<motion::MotionRecord> moves(offered_.begin(), offered_.begin() + static_cast<long>(k) + 1);
       lock.unlock();
+      world_.Restore(initial_);
       const FramePlan plan(scene_, sequence, std::move(moves), args_.camera, args_.width, args_.height, world_);
       const std::vector<FramePlan::Job> jobs = plan.Jobs();
       const bool drawn = drawer->Draw(plan, jobs, from, jobs.size(), world_, scratch_, &cancel_);

@@ -68,6 +68,7 @@ struct FramePlan {
   std::string camera;                           // a named camera, or "" (the view follows each move)
   std::unique_ptr<render::Framing> framing;     // camera "": the views of the moves
 
+  // `w` in the scene's state before the plan; left posed.
   FramePlan(const scene::SceneSpec& s, const taskplan::Sequence& plan, std::vector<motion::MotionRecord> recorded,
             const std::string& camera_name, int width, int height, sim::World& w);
   ~FramePlan();
@@ -133,6 +134,7 @@ class FramesAhead {
   RenderOptions args_;
   Scratch scratch_;
   sim::World world_;                       // posed by the thread only
+  const sim::Snapshot initial_;            // its state before the plan
   std::mutex mutex_;
   std::condition_variable changed_;
   taskplan::Sequence candidate_;           // guarded by mutex_

@@ -10,6 +10,7 @@
 #include <map>
 
 #include "api/bench.h"
+#include "api/frames.h"
 #include "api/internal.h"
 #include "api/plan.h"
 #include "common/files.h"
@@ -83,6 +84,72 @@ TEST(RenderRecords, ARenderFromRecordsMatchesARenderFromSimulationPixelForPixel)
   const size_t recorded = oracle.RecordOf({"B"})->frames.size() + oracle.RecordOf(plan)->frames.size();
   EXPECT_EQ(static_cast<size_t>(frames), recorded + 2);
   EXPECT_EQ(report_r.at("frames"), frames);
+}
+
+// Only the frames of a folder, by name.
+std::map<std::string, std::string> Frames(const std::string& dir) {
+  std::map<std::string, std::string> out = Files(dir);
+  for (auto it = out.begin(); it != out.end();) it = it->first.rfind("frame_", 0) == 0 ? std::next(it) : out.erase(it);
+  return out;
+}
+
+// The names of the frames of `a` missing from `b` or with other bytes there.
+std::vector<std::string> FramesDiffering(const std::map<std::string, std::string>& a,
+                                         const std::map<std::string, std::string>& b) {
+  std::vector<std::string> out;
+  for (const auto& [name, bytes] : a) {
+    auto it = b.find(name);
+    if (it == b.end() || it->second != bytes) out.push_back(name);
+  }
+  return out;
+}
+
+TEST(RenderAhead, FramesDrawnWhileThePlanIsVerifiedAreTheFramesOfTheDrawingAfterIt) {
+  const std::string scene_path = DataPath("scenes/free_test.yaml");
+  const Scene scene = Scene::Load(scene_path);
+  const scene::SceneSpec& s = scene.spec();
+  motion::RelocationOptions options;
+  options.record_fps = 10;
+  oracle::PhysicsOracle oracle(s, options, 1);
+  const taskplan::Sequence plan = {"B", s.target.name};
+  ASSERT_TRUE(oracle.Ask({}, "B").feasible);
+  ASSERT_TRUE(oracle.Ask({"B"}, s.target.name).feasible);
+  const std::vector<PlanStep> steps = StepsOf(&oracle, plan);
+  RenderOptions args;
+  args.fps = 10;
+  args.width = 160;
+  args.height = 120;
+  args.quiet = true;
+  const std::string dir = TempDir("frames_ahead");
+  const RenderResult after = RenderSteps(scene, plan, steps, "the plan", dir + "/after", args, &oracle);
+  EXPECT_EQ(after.drawn_ahead, 0);
+
+  // offered move by move, first as part of a longer candidate that the verification gave up
+  RenderResult ahead_r;
+  {
+    FramesAhead ahead(s, args, dir + "/ahead");
+    ahead.Offer({"B", "C", s.target.name}, {*oracle.RecordOf({"B"})});
+    ahead.Offer(plan, {*oracle.RecordOf({"B"})});
+    ahead.Offer(plan, {*oracle.RecordOf({"B"}), *oracle.RecordOf(plan)});
+    ahead_r = RenderSteps(scene, plan, steps, "the plan", dir + "/ahead", args, &oracle, &ahead);
+  }
+  EXPECT_EQ(ahead_r.frames, after.frames);
+  EXPECT_EQ(ahead_r.drawn_ahead, after.frames);  // the start, both moves and the end
+  const auto frames_after = Frames(dir + "/after");
+  ASSERT_EQ(frames_after.size(), static_cast<size_t>(after.frames));
+  EXPECT_EQ(Frames(dir + "/ahead").size(), frames_after.size());
+  EXPECT_EQ(FramesDiffering(Frames(dir + "/ahead"), frames_after), std::vector<std::string>{});
+  EXPECT_EQ(ReadFile(dir + "/ahead/keyframes.png"), ReadFile(dir + "/after/keyframes.png"));
+
+  // frames of another plan are dropped and drawn again
+  {
+    FramesAhead ahead(s, args, dir + "/other");
+    ahead.Offer({"B", "C", s.target.name}, {*oracle.RecordOf({"B"})});
+    const RenderResult other = RenderSteps(scene, plan, steps, "the plan", dir + "/other", args, &oracle, &ahead);
+    EXPECT_EQ(other.drawn_ahead, 0);
+  }
+  EXPECT_EQ(Frames(dir + "/other").size(), frames_after.size());
+  EXPECT_EQ(FramesDiffering(Frames(dir + "/other"), frames_after), std::vector<std::string>{});
 }
 
 TEST(RenderRecords, RecordedFramesFollowThePhasesOfAMoveInOrder) {

@@ -78,6 +78,19 @@ TEST(LazySearch, AnExpensiveRefusalGoesBackAsKnowledgeAndThePlanChanges) {
   EXPECT_EQ(r.expensive_calls, static_cast<int>(r.sequence.size()) + 1);
 }
 
+TEST(LazySearch, EachVerifiedMoveIsHeardWithItsCandidateInOrder) {
+  RuleOracle cheap({{"T", {{"A"}}}}), expensive({{"T", {{"A", "C"}}}});
+  LazyOptions options;
+  std::vector<std::pair<Sequence, size_t>> heard;
+  options.on_verified = [&](const Sequence& candidate, size_t verified) { heard.push_back({candidate, verified}); };
+  const LazyResult r = LazySearch(&cheap, &expensive, options);
+  ASSERT_TRUE(r.found);
+  // the first candidate A -> T: A verified, the target refused; then the plan, move by move
+  ASSERT_EQ(heard.size(), 1u + r.sequence.size());
+  EXPECT_EQ(heard[0], (std::pair<Sequence, size_t>{{"A", "T"}, 1}));
+  for (size_t k = 0; k < r.sequence.size(); ++k) EXPECT_EQ(heard[1 + k], (std::pair<Sequence, size_t>{r.sequence, k + 1}));
+}
+
 TEST(LazySearch, ACheapRefusalOfWhatPhysicsAllowsIsReportedUnproven) {
   // the cheap layer wants B gone too; physics takes the target after A alone
   RuleOracle cheap({{"T", {{"A", "B"}}}}), expensive({{"T", {{"A"}}}});
