@@ -154,6 +154,7 @@ add_library(qtree_api STATIC
   src/api/bench.cc
   src/api/fidelity.cc
   src/api/execute.cc
+  src/api/export.cc
   src/api/frames.cc
   src/api/render.cc
   src/api/report.cc
@@ -307,8 +308,8 @@ qtree_test(generate_tests qtree_generate tests/generate/solvable_scene_test.cc P
 qtree_test(oracle_tests qtree_oracle tests/oracle/physics_oracle_test.cc tests/oracle/record_json_test.cc
            PHYSICS "PhysicsOracle.*")
 qtree_test(api_tests qtree_api tests/api/render_test.cc tests/api/options_test.cc tests/api/plan_test.cc tests/api/arm_test.cc
-           tests/api/fidelity_test.cc
-           PHYSICS "RenderRecords.ARender*:RenderRecords.Recorded*:FreeTest*:BenchPlot.*:CheckArm.*:PandaPlan.*:UserArm.*:RobustPlan.*:Execute.*")
+           tests/api/fidelity_test.cc tests/api/export_test.cc
+           PHYSICS "RenderRecords.ARender*:RenderRecords.Recorded*:RenderAhead.*:FreeTest*:BenchPlot.*:CheckArm.*:PandaPlan.*:UserArm.*:RobustPlan.*:Execute.*:Export.EachMove*")
 qtree_test(cli_tests qtree_cli tests/cli/commands_test.cc tests/cli/interrupt_test.cc TIER cli)
 target_link_libraries(control_tests PRIVATE qtree_scene)
 target_link_libraries(motion_tests PRIVATE qtree_scene)

@@ -8,6 +8,8 @@
 #include "api/plan.h"
 #include "api/relocate.h"
 #include "api/render.h"
+#include "sim/world.h"
+#include <nlohmann/json.hpp>
 #include "oracle/physics_oracle.h"
 
 namespace qtree::api {
@@ -47,6 +49,11 @@ void WriteTreePicture(const std::string& dot, const std::string& path);
 RenderResult RenderSteps(const Scene& scene, const taskplan::Sequence& sequence, const std::vector<PlanStep>& steps,
                          const std::string& label, const std::string& out_dir, const RenderOptions& options,
                          const oracle::PhysicsOracle* oracle, FramesAhead* ahead = nullptr);
+
+// Refuses a replay whose object positions after step k (the world's state) are not where the
+// plan file `plan` (at `plan_path`, in messages) put them; a plan without steps passes.
+void CheckReplayMatches(const nlohmann::ordered_json& plan, size_t k, const sim::World& world,
+                        const scene::SceneSpec& s, const std::string& plan_path);
 
 // The report page (index.html) of a main job.
 std::string ReportPage(const RunResult& r, const oracle::PhysicsOracle& oracle);

@@ -249,11 +249,16 @@ std::string OptionsToJson(const Options& options) {
   return j.dump(2);
 }
 
+void TrajectoryOptions::Validate() const {
+  if (!(rate > 0.0) || !std::isfinite(rate)) throw InputError("--rate: expected a positive number of samples per second");
+}
+
 template void ReadOptionsFile(const std::string&, PlanOptions*);
 template void ReadOptionsFile(const std::string&, BenchOptions*);
 template void ReadOptionsFile(const std::string&, RenderOptions*);
 template void ReadOptionsFile(const std::string&, RelocateOptions*);
 template void ReadOptionsFile(const std::string&, FidelityOptions*);
+template void ReadOptionsFile(const std::string&, TrajectoryOptions*);
 template void ReadOptionsText(const std::string&, const std::string&, PlanOptions*);
 template void ReadOptionsText(const std::string&, const std::string&, BenchOptions*);
 template void ReadOptionsText(const std::string&, const std::string&, RenderOptions*);
@@ -264,5 +269,6 @@ template std::string OptionsToJson(const BenchOptions&);
 template std::string OptionsToJson(const RenderOptions&);
 template std::string OptionsToJson(const RelocateOptions&);
 template std::string OptionsToJson(const FidelityOptions&);
+template std::string OptionsToJson(const TrajectoryOptions&);
 
 }  // namespace qtree::api

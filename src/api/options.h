@@ -124,6 +124,19 @@ struct BenchOptions : PlanOptions {
   void Validate() const;
 };
 
+// Options of a trajectory export.
+struct TrajectoryOptions {
+  double rate = 100.0;  // samples per second of motion (Hz), at most one per physics step
+  bool quiet = false;   // no progress on stderr
+
+  template <class V>
+  static void Fields(V& v) {
+    v("rate", &TrajectoryOptions::rate, "samples per second of motion (Hz), at most one per physics step");
+    v("quiet", &TrajectoryOptions::quiet, "no progress on stderr");
+  }
+  void Validate() const;
+};
+
 // Options of a drawing of a plan.
 struct RenderOptions {
   int fps = 30;            // frames per simulated second

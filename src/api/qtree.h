@@ -25,6 +25,7 @@
 
 #include "api/analyze.h"
 #include "api/bench.h"
+#include "api/export.h"
 #include "api/fidelity.h"
 #include "api/options.h"
 #include "api/plan.h"

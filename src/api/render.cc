@@ -53,9 +53,22 @@ void CheckRenderArgs(const RenderArgs& args) {
   }
 }
 
-// Refuses a replay whose object positions after step k (the drawing world's state) are not
-// where planning put them.
-void CheckReplayMatches(const ordered_json& plan, size_t k, const sim::World& world, const scene::SceneSpec& s,
+// Encodes the frames of `dir` into an MP4 with ffmpeg, started without a shell.
+void EncodeVideo(const fs::path& dir, int fps, const std::string& video) {
+  const int rc = RunProgram({FindProgram("ffmpeg"), "-loglevel", "error", "-y", "-framerate", std::to_string(fps),
+                             "-i", (dir / "frame_%05d.png").string(), "-pix_fmt", "yuv420p", video});
+  if (rc != 0) throw InputError({InputProblem{video, 0, 0, "ffmpeg failed (exit " + std::to_string(rc) + ")"}});
+}
+
+// The frames of every move of the plan (see oracle::PlanRecords).
+std::vector<motion::MotionRecord> RecordsOf(const scene::SceneSpec& s, const taskplan::Sequence& sequence,
+                                            const RenderArgs& args, const PhysicsOracle* oracle, int* simulated) {
+  return oracle::PlanRecords(s, sequence, args.fps, oracle, args.plan, args.scene, args.quiet, simulated);
+}
+
+}  // namespace
+
+void CheckReplayMatches(const nlohmann::ordered_json& plan, size_t k, const sim::World& world, const scene::SceneSpec& s,
                         const std::string& plan_path) {
   if (!plan.contains("steps") || plan["steps"].size() <= k) return;
   const auto& recorded = plan["steps"][k]["positions"];
@@ -71,21 +84,6 @@ void CheckReplayMatches(const ordered_json& plan, size_t k, const sim::World& wo
     }
   }
 }
-
-// Encodes the frames of `dir` into an MP4 with ffmpeg, started without a shell.
-void EncodeVideo(const fs::path& dir, int fps, const std::string& video) {
-  const int rc = RunProgram({FindProgram("ffmpeg"), "-loglevel", "error", "-y", "-framerate", std::to_string(fps),
-                             "-i", (dir / "frame_%05d.png").string(), "-pix_fmt", "yuv420p", video});
-  if (rc != 0) throw InputError({InputProblem{video, 0, 0, "ffmpeg failed (exit " + std::to_string(rc) + ")"}});
-}
-
-// The frames of every move of the plan (see oracle::PlanRecords).
-std::vector<motion::MotionRecord> RecordsOf(const scene::SceneSpec& s, const taskplan::Sequence& sequence,
-                                            const RenderArgs& args, const PhysicsOracle* oracle, int* simulated) {
-  return oracle::PlanRecords(s, sequence, args.fps, oracle, args.plan, args.scene, args.quiet, simulated);
-}
-
-}  // namespace
 
 std::string RenderCaption(size_t step, size_t steps, const std::string& object, const std::string& phase) {
   if (step >= steps) return steps == 0 ? "the scene" : "plan done: " + std::to_string(steps) + " moves";

@@ -8,10 +8,12 @@
 #include <iostream>
 #include <memory>
 
+#include "api/export.h"
 #include "api/render.h"
 #include "api/util.h"
 #include "cli/flags.h"
 #include "common/error.h"
+#include "common/format.h"
 
 namespace qtree::cli {
 
@@ -28,6 +30,24 @@ void AddRenderCommands(CLI::App& app, int* code) {
   render->callback([a, flags, code] {
     const api::RenderOptions options = flags->Get();
     api::Render(api::Scene::Load(a->scene), a->plan, a->out, options);
+    *code = static_cast<int>(ExitCode::kOk);
+  });
+
+  auto e = std::make_shared<Args>();
+  auto trajectory = std::make_shared<bool>(false);
+  CLI::App* exp = app.add_subcommand("export", "a plan as an arm's controller takes it: --trajectory, each move's timed joint path (JSON and CSV)");
+  exp->add_option("SCENE", e->scene, "scene YAML file")->required();
+  exp->add_option("--plan", e->plan, "plan JSON (qtree plan --out)")->required();
+  exp->add_option("-o,--out", e->out, "output folder (trajectory.json, trajectory.csv)")->required();
+  exp->add_flag("--trajectory", *trajectory, "each move executed again in physics: its joint path at --rate");
+  auto export_flags = std::make_shared<Flags<api::TrajectoryOptions>>(exp);
+  exp->callback([e, trajectory, export_flags, code] {
+    if (!*trajectory) throw InputError("qtree export: say what to export: --trajectory (the only export yet)");
+    const api::TrajectoryOptions options = export_flags->Get();
+    const api::TrajectoryResult r = api::ExportTrajectory(api::Scene::Load(e->scene), e->plan, e->out, options);
+    std::cout << Format("exported %d moves, %d samples, %.1f s of motion: %s, %s\n", r.moves, r.samples, r.duration,
+                        r.json.c_str(), r.csv.c_str())
+              << std::flush;
     *code = static_cast<int>(ExitCode::kOk);
   });
 

@@ -120,6 +120,9 @@ void BindOptions(py::module_& m) {
   BindFields<api::RenderOptions>(render_options);
   render_options.def_readwrite("progress", &api::RenderOptions::progress,
                                "a callable hearing the drawing's progress (a qtree.Progress); None: none");
+  py::class_<api::TrajectoryOptions> trajectory_options(m, "TrajectoryOptions", "options of export_trajectory");
+  trajectory_options.def(py::init<>());
+  BindFields<api::TrajectoryOptions>(trajectory_options);
   py::class_<api::RelocateOptions> relocate_options(m, "RelocateOptions", "options of relocate");
   relocate_options.def(py::init<>());
   BindFields<api::RelocateOptions>(relocate_options);

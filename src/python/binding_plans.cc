@@ -80,6 +80,10 @@ void BindRendering(py::module_& m) {
             &api::Render),
         py::arg("scene"), py::arg("plan"), py::arg("out_dir"), py::arg("options"),
         py::call_guard<py::gil_scoped_release>());
+  py::class_<api::TrajectoryResult> trajectory(m, "TrajectoryResult", "a plan's joint paths written");
+  BindFields<api::TrajectoryResult>(trajectory);
+  m.def("export_trajectory", &api::ExportTrajectory, py::arg("scene"), py::arg("plan_path"), py::arg("out_dir"),
+        py::arg("options"), py::call_guard<py::gil_scoped_release>());
   py::class_<api::RunResult> run(m, "RunResult", "the main job: the check, the plan, the drawing");
   BindFields<api::RunResult>(run);
   run.def("__str__", &api::RunResult::ToText);

@@ -296,6 +296,18 @@ std::vector<double> World::FingerQ() const {
   return q;
 }
 
+std::vector<double> World::ArmTargets() const {
+  std::vector<double> q;
+  for (int a : arm_actuators_) q.push_back(d_->ctrl[a]);
+  return q;
+}
+
+std::vector<double> World::FingerTargets() const {
+  std::vector<double> q;
+  for (int a : finger_actuators_) q.push_back(d_->ctrl[a]);
+  return q;
+}
+
 void World::SetFingerServo(int a, double kp, double force_low, double force_high) {
   m_->actuator_gainprm[a * mjNGAIN] = kp;
   m_->actuator_biasprm[a * mjNBIAS + 1] = -kp;

@@ -126,6 +126,9 @@ class World {
   void SetFingerTarget(int k, double q);
   // The 3 finger servos' joint positions (rad).
   std::vector<double> FingerQ() const;
+  // The servos' targets as set (ctrl): the arm's (chain order) and the fingers'.
+  std::vector<double> ArmTargets() const;
+  std::vector<double> FingerTargets() const;
   // Holds finger k (0..2) where it is: its servo's target set just past its position so that
   // it presses with its force limit, its gain raised to `stiffness` (N m/rad) and its force
   // range widened tenfold, so that a push back meets a stiff joint (a non-backdrivable drive).

@@ -353,3 +353,25 @@ def test_execute_replans_a_move_refused_in_reality_as_the_cli_does():
     r = subprocess.run([QTREE, "execute", fragile, "--world-seed", "2", "--json", "--quiet"], capture_output=True,
                        text=True, check=True)
     assert json.loads(record.to_json()) == json.loads(r.stdout)
+
+
+def test_export_trajectory_writes_the_files_the_cli_writes(tmp_path):
+    free = os.path.join(TOP, "scenes", "free_test.yaml")
+    scene = qtree.Scene.load(free)
+    plan = qtree.plan(scene)
+    plan_file = tmp_path / "plan.json"
+    plan_file.write_text(plan.to_json())
+    r = qtree.export_trajectory(scene, plan_file, tmp_path / "py", rate=20)
+    assert r.moves == len(plan.sequence) and r.samples > 100
+    subprocess.run([QTREE, "export", free, "--plan", str(plan_file), "--trajectory", "--rate", "20", "-o",
+                    str(tmp_path / "cli")], capture_output=True, check=True)
+    for name in ("trajectory.json", "trajectory.csv"):
+        assert (tmp_path / "py" / name).read_bytes() == (tmp_path / "cli" / name).read_bytes()
+    data = json.loads((tmp_path / "py" / "trajectory.json").read_text())
+    assert data["rate"] == 20 and [m["object"] for m in data["moves"]] == plan.sequence
+    with pytest.raises(qtree.SceneError):
+        qtree.export_trajectory(scene, plan_file, tmp_path / "bad", rate=0)
+    assert not (tmp_path / "bad").exists()
+    missing = subprocess.run([QTREE, "export", free, "--plan", str(plan_file), "-o", str(tmp_path / "none")],
+                             capture_output=True, text=True)
+    assert missing.returncode == 2 and "--trajectory" in missing.stderr

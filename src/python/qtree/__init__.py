@@ -27,7 +27,7 @@ from . import _qtree
 from ._qtree import (  # noqa: F401
     AnalysisResult, BenchOptions, BenchResult, Certificate, FeasibilityOracle, LimitReached, PlanOptions,
     PlanResult, PlanStep, Problem, Progress, RelocateOptions, RelocationAnswer, RenderOptions, RenderResult, RunResult,
-    SceneError, SceneReport, Stage, build_info, data_dir, __version__,
+    SceneError, SceneReport, Stage, TrajectoryOptions, TrajectoryResult, build_info, data_dir, __version__,
 )
 
 
@@ -51,8 +51,8 @@ for _cls in (PlanResult, AnalysisResult, RelocationAnswer, SceneReport):
 
 __all__ = [
     "Scene", "SceneError", "LimitReached", "Oracle", "Answer", "Problem", "load_synthetic", "plan", "analyze",
-    "bench", "render", "run", "execute", "check", "PlanOptions", "BenchOptions", "RenderOptions", "RelocateOptions",
-    "data_dir",
+    "bench", "render", "run", "execute", "export_trajectory", "check", "PlanOptions", "BenchOptions", "RenderOptions",
+    "RelocateOptions", "TrajectoryOptions", "data_dir",
 ]
 
 
@@ -298,6 +298,14 @@ def render(scene, plan, out, progress=None, **options):
     if isinstance(plan, PlanResult):
         return _qtree.render_plan(scene._native, plan, os.fspath(out), o)
     return _qtree.render_file(scene._native, os.fspath(plan), os.fspath(out), o)
+
+
+def export_trajectory(scene, plan, out, **options):
+    """Executes the plan file `plan` again in physics and writes each move's timed joint path
+    into the folder `out` (trajectory.json, trajectory.csv; TrajectoryResult; as qtree export
+    --trajectory): ``rate`` samples per second (100 by default)."""
+    o = _options(TrajectoryOptions, _quiet(options), "export_trajectory")
+    return _qtree.export_trajectory(scene._native, os.fspath(plan), os.fspath(out), o)
 
 
 def execute(scene, world_seed=1, reality=1.0, max_replans=3, quiet=True):
