@@ -204,3 +204,16 @@ def test_the_paper_sweep_example_runs_on_a_small_scale(client, tmp_path):
     bench = subprocess.run([QTREE, "bench", "--synthetic", spec["problems"][1]["path"], "--runs", "2", "--policies",
                             "rnd", "lrnd", "hlrnd", "heg", "bheg", "search"], capture_output=True, text=True)
     assert tables["paper_n10"][0] == bench.stdout
+
+
+def test_a_user_arm_is_analysed_on_the_workers_as_the_cli_analyses_it(client):
+    # the scene's text goes with its folder: the workers read the arm's description and MJCF there
+    user = os.path.join(TOP, "tests", "arms", "ur5e", "ur5e_table.yaml")
+    oracle = qtree.distributed.Oracle(qtree.Scene.load(user), client)
+    mine = qtree.analyze(oracle.problem(), quiet=True)
+    theirs = subprocess.run([QTREE, "scene", "analyze", user, "--json", "--proof", "physics"], capture_output=True,
+                            text=True)
+    assert theirs.returncode == 0, theirs.stderr
+    assert mine.to_json() + "\n" == theirs.stdout
+    assert oracle.tasks > 0
+    assert json.loads(mine.to_json())["feasible_sequences"] == 2
