@@ -78,6 +78,9 @@ void Say(const ExecuteOptions& o, const std::string& text) {
 void ExecuteOptions::Validate() const {
   if (!(reality >= 0.0 && reality <= 10.0)) throw OptionError("reality", "expected 0 to 10 (the uncertainty's scale)");
   if (max_replans < 0 || max_replans > 100) throw OptionError("max_replans", "expected 0 to 100");
+  if (robust < 0 || robust > 100) throw OptionError("robust", "expected 0 to 100 perturbed worlds");
+  if (!(min_success >= 0.0 && min_success <= 1.0)) throw OptionError("min_success", "expected 0 to 1");
+  if (min_success > 0.0 && robust == 0) throw OptionError("min_success", "needs --robust K worlds to count in");
 }
 
 ExecutionRecord Execute(const Scene& scene, const ExecuteOptions& o) {
@@ -86,11 +89,16 @@ ExecutionRecord Execute(const Scene& scene, const ExecuteOptions& o) {
   rec.scene = scene.file();
   rec.world_seed = o.world_seed;
   rec.reality = o.reality;
+  rec.robust = o.robust;
+  rec.min_success = o.min_success;
   scene::SceneSpec believed = scene.spec();
   scene::SceneSpec reality = scene::PerturbScene(believed, o.world_seed, o.reality);
   PlanOptions po;
   po.policy = "search";
   po.quiet = true;
+  po.robust = o.robust;
+  po.min_success = o.min_success;
+  po.world_seed = o.plan_world_seed;
   const motion::RelocationOptions relocation = MotionOptions(true, 0.0, po.adjudicate_band, po.reference_step);
   for (int round = 0;; ++round) {
     const PlanResult plan = Plan(Problem::OfScene(Scene(believed)), po);
@@ -152,7 +160,8 @@ ExecutionRecord Execute(const Scene& scene, const ExecuteOptions& o) {
       return rec;
     }
     if (round == o.max_replans) {
-      rec.stopped = Format("the table still deviated after %d replans", o.max_replans);
+      rec.stopped = o.max_replans == 0 ? "the table deviated from the plan (open loop: no replan)"
+                                        : Format("the table still deviated after %d replans", o.max_replans);
       return rec;
     }
     believed = AsObserved(believed, before);
@@ -165,6 +174,7 @@ std::string ExecutionRecord::ToJson() const {
   j["scene"] = scene;
   j["world_seed"] = world_seed;
   j["reality"] = reality;
+  if (robust > 0) j["robust"] = {{"worlds", robust}, {"min_success", min_success}};
   j["reached"] = reached;
   j["plans"] = plans;
   j["moves"] = nlohmann::ordered_json::array();

@@ -17,6 +17,12 @@ struct ExecuteOptions {
   uint64_t world_seed = 1;  // the reality's seed (scene/perturb.h)
   double reality = 1.0;     // the reality's perturbation: the scene's uncertainty times this
   int max_replans = 3;      // plans made after the first, at most
+  // every plan (the first and each replan) judged in `robust` perturbed worlds of the believed
+  // table, drawn from seeds plan_world_seed.. (kept apart from the reality's), and with
+  // min_success a move holding in fewer of them refused as fragile (qtree plan --robust)
+  int robust = 0;
+  double min_success = 0.0;
+  uint64_t plan_world_seed = 1000;
   bool quiet = false;       // no progress on stderr
   // Throws OptionError naming the first bad field.
   void Validate() const;
@@ -35,6 +41,8 @@ struct ExecutionRecord {
   std::string scene;
   uint64_t world_seed = 1;
   double reality = 1.0;
+  int robust = 0;                        // the plans' perturbed worlds (0: nominal plans)
+  double min_success = 0.0;
   bool reached = false;                  // the target was put on p_t,f
   std::vector<ExecutedMove> moves;       // in order, every plan's
   std::vector<taskplan::Sequence> plans; // the first plan and each replan's

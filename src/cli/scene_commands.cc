@@ -184,6 +184,9 @@ CLI::App* AddSceneCommands(CLI::App& app, int* code) {
   ex->add_option("--world-seed", exec->world_seed, "the reality's seed (default 1)");
   ex->add_option("--reality", exec->reality, "the reality's perturbation: the scene's uncertainty times this (default 1)");
   ex->add_option("--max-replans", exec->max_replans, "plans after the first, at most (default 3)");
+  ex->add_option("--robust", exec->robust, "judge every plan in K perturbed worlds of the believed table (default 0)");
+  ex->add_option("--min-success", exec->min_success, "with --robust: refuse moves holding in fewer than this share");
+  ex->add_option("--plan-world-seed", exec->plan_world_seed, "the first seed of the plans' worlds (default 1000)");
   ex->add_flag("--json", a->json, "print the record as JSON");
   ex->add_flag("--quiet", exec->quiet, "no progress on stderr");
   ex->callback([a, exec, code] {

@@ -125,16 +125,20 @@ void BindRendering(py::module_& m) {
       .def("__str__", &api::ExecutionRecord::ToText);
   m.def(
       "execute",
-      [](const api::Scene& scene, uint64_t world_seed, double reality, int max_replans, bool quiet) {
+      [](const api::Scene& scene, uint64_t world_seed, double reality, int max_replans, bool quiet, int robust,
+         double min_success, uint64_t plan_world_seed) {
         api::ExecuteOptions o;
         o.world_seed = world_seed;
         o.reality = reality;
         o.max_replans = max_replans;
         o.quiet = quiet;
+        o.robust = robust;
+        o.min_success = min_success;
+        o.plan_world_seed = plan_world_seed;
         return api::Execute(scene, o);
       },
       py::arg("scene"), py::arg("world_seed") = 1, py::arg("reality") = 1.0, py::arg("max_replans") = 3,
-      py::arg("quiet") = true, "the plan run in a perturbed world the planner never sees, planned again on deviations",
+      py::arg("quiet") = true, py::arg("robust") = 0, py::arg("min_success") = 0.0, py::arg("plan_world_seed") = 1000, "the plan run in a perturbed world the planner never sees, planned again on deviations",
       py::call_guard<py::gil_scoped_release>());
 
   m.def(

@@ -308,11 +308,15 @@ def export_trajectory(scene, plan, out, **options):
     return _qtree.export_trajectory(scene._native, os.fspath(plan), os.fspath(out), o)
 
 
-def execute(scene, world_seed=1, reality=1.0, max_replans=3, quiet=True):
+def execute(scene, world_seed=1, reality=1.0, max_replans=3, quiet=True, robust=0, min_success=0.0,
+            plan_world_seed=1000):
     """Runs the scene's plan in its perturbed world `world_seed` (the scene's uncertainty times
     `reality`), which the planner never sees: the table observed after each move, planned again
-    when a move is refused or the table deviates (ExecutionRecord; as qtree execute)."""
-    return _qtree.execute(scene._native, world_seed, reality, max_replans, quiet)
+    when a move is refused or the table deviates (ExecutionRecord; as qtree execute). With
+    `robust` K, every plan is judged in K perturbed worlds of the believed table (seeds from
+    `plan_world_seed`), and with `min_success` its fragile moves refused (as qtree plan --robust)."""
+    return _qtree.execute(scene._native, world_seed, reality, max_replans, quiet, robust, min_success,
+                          plan_world_seed)
 
 
 def run(scene, out="", quiet=True, progress=None):
