@@ -309,5 +309,30 @@ TEST(Execute, AMoveRefusedInRealityIsRecoveredByAReplan) {
   EXPECT_THROW(Execute(scene, o), OptionError);
 }
 
+TEST(Execute, TheRobustPlanOpenLoopReachesWhereTheNominalOneDoesNot) {
+  const Scene scene = Scene::Load(qtree::testing::DataPath("scenes/fragile.yaml"));
+  ExecuteOptions o;
+  o.world_seed = 2;
+  o.max_replans = 0;  // open loop
+  o.quiet = true;
+  const ExecutionRecord nominal = Execute(scene, o);
+  EXPECT_FALSE(nominal.reached);
+  ASSERT_EQ(nominal.moves.size(), 1u);
+  EXPECT_FALSE(nominal.moves[0].held);  // B, as planned on the file's world, refused in this one
+  EXPECT_EQ(nominal.stopped, "the table deviated from the plan (open loop: no replan)");
+  // judged in 3 worlds of the believed table, B first is fragile: N goes before it
+  o.robust = 3;
+  o.min_success = 0.9;
+  const ExecutionRecord robust = Execute(scene, o);
+  EXPECT_TRUE(robust.reached) << robust.ToText();
+  ASSERT_EQ(robust.plans.size(), 1u);
+  EXPECT_EQ(robust.plans[0], (Sequence{"N", "B", "target"}));
+  const nlohmann::json j = nlohmann::json::parse(robust.ToJson());
+  EXPECT_EQ(j["robust"]["worlds"], 3);
+  EXPECT_FALSE(nlohmann::json::parse(nominal.ToJson()).contains("robust"));
+  o.robust = 0;
+  EXPECT_THROW(Execute(scene, o), OptionError);  // min_success without worlds
+}
+
 }  // namespace
 }  // namespace qtree::api
