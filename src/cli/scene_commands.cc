@@ -81,10 +81,8 @@ int Generate(const SceneArgs& a) {
   return static_cast<int>(ExitCode::kOk);
 }
 
-}  // namespace
-
-CLI::App* AddSceneCommands(CLI::App& app, int* code) {
-  auto a = std::make_shared<SceneArgs>();
+// arm check, arm home
+void AddArmCommands(CLI::App& app, const std::shared_ptr<SceneArgs>& a, int* code) {
   CLI::App* arm_cmd = app.add_subcommand("arm", "arms: check a description against its MJCF, propose a home");
   arm_cmd->require_subcommand(1);
   CLI::App* arm_check = arm_cmd->add_subcommand("check", "read an arm's description (mjcf/<arm>.yaml), check it against its MJCF");
@@ -110,9 +108,10 @@ CLI::App* AddSceneCommands(CLI::App& app, int* code) {
     std::cout << (a->json ? r.ToJson() + "\n" : r.ToText());
     *code = static_cast<int>(ExitCode::kOk);
   });
+}
 
-  CLI::App* scene_cmd = app.add_subcommand("scene", "check, compose and generate scenes");
-  scene_cmd->require_subcommand(1);
+// scene check, scene mjcf, scene render
+void AddSceneViews(CLI::App* scene_cmd, const std::shared_ptr<SceneArgs>& a, int* code) {
   CLI::App* check = scene_cmd->add_subcommand("check", "validate, compile, settle 1 s, summarise");
   check->add_option("SCENE", a->scene, "scene YAML file")->required();
   check->add_flag("--json", a->json, "print the summary as JSON");
@@ -142,6 +141,10 @@ CLI::App* AddSceneCommands(CLI::App& app, int* code) {
                  a->camera.empty() ? "default" : a->camera.c_str());
     *code = static_cast<int>(ExitCode::kOk);
   });
+}
+
+// scene generate
+void AddGenerateCommand(CLI::App* scene_cmd, const std::shared_ptr<SceneArgs>& a, int* code) {
   CLI::App* gen = scene_cmd->add_subcommand("generate", "write a random valid cluttered scene");
   gen->add_option("--obstacles", a->obstacles, "number of obstacles (1..60)")->required();
   gen->add_option("--seed", a->seed, "random seed")->required();
@@ -160,7 +163,10 @@ CLI::App* AddSceneCommands(CLI::App& app, int* code) {
   gen->add_option("--oracle-threads", a->generate.threads, "with --level: worlds answering a batch at once (default 2)")
       ->needs(level);
   gen->callback([a, code] { *code = Generate(*a); });
+}
 
+// scene perturb
+void AddPerturbCommand(CLI::App* scene_cmd, const std::shared_ptr<SceneArgs>& a, int* code) {
   auto perturb = std::make_shared<std::pair<uint64_t, double>>(1, 1.0);
   CLI::App* pert = scene_cmd->add_subcommand("perturb", "write a perturbed world of a scene (its uncertainty: frictions, "
                                                         "masses, poses, table height, contacts) drawn by a seed");
@@ -176,7 +182,10 @@ CLI::App* AddSceneCommands(CLI::App& app, int* code) {
     if (!WriteSceneText(a->out, text)) std::fprintf(stderr, "wrote %s (world %s)\n", a->out.c_str(), w.name().c_str());
     *code = static_cast<int>(ExitCode::kOk);
   });
+}
 
+// execute
+void AddExecuteCommand(CLI::App& app, const std::shared_ptr<SceneArgs>& a, int* code) {
   auto exec = std::make_shared<api::ExecuteOptions>();
   CLI::App* ex = app.add_subcommand("execute", "run the plan in a perturbed world the planner never sees, watching "
                                                "the table after each move and planning again when it deviates");
@@ -194,7 +203,10 @@ CLI::App* AddSceneCommands(CLI::App& app, int* code) {
     std::cout << (a->json ? r.ToJson() + "\n" : r.ToText()) << std::flush;
     *code = static_cast<int>(r.reached ? ExitCode::kOk : ExitCode::kNoSolution);
   });
+}
 
+// relocate
+void AddRelocateCommand(CLI::App& app, const std::shared_ptr<SceneArgs>& a, int* code) {
   CLI::App* relocate = app.add_subcommand("relocate", "ask the motion layer one relocation");
   relocate->add_option("SCENE", a->scene, "scene YAML file")->required();
   relocate->add_option("--object", a->object, "object to relocate")->required();
@@ -207,6 +219,20 @@ CLI::App* AddSceneCommands(CLI::App& app, int* code) {
     std::cout << (a->json ? r.ToJson() + "\n" : r.ToText()) << std::flush;
     *code = static_cast<int>(ExitCode::kOk);
   });
+}
+
+}  // namespace
+
+CLI::App* AddSceneCommands(CLI::App& app, int* code) {
+  auto a = std::make_shared<SceneArgs>();
+  AddArmCommands(app, a, code);
+  CLI::App* scene_cmd = app.add_subcommand("scene", "check, compose and generate scenes");
+  scene_cmd->require_subcommand(1);
+  AddSceneViews(scene_cmd, a, code);
+  AddGenerateCommand(scene_cmd, a, code);
+  AddPerturbCommand(scene_cmd, a, code);
+  AddExecuteCommand(app, a, code);
+  AddRelocateCommand(app, a, code);
   return scene_cmd;
 }
 
