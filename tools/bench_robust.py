@@ -127,7 +127,7 @@ def plot(rows, worlds, scenes, modes, path):
     import matplotlib
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
-    fig, ax = plt.subplots(figsize=(max(6, 1.6 * len(scenes)), 3.6))
+    fig, ax = plt.subplots(figsize=(max(6, 1.6 * len(scenes)), 4.0))
     width = 0.8 / len(modes)
     for i, mode in enumerate(modes):
         ys = []
@@ -139,7 +139,7 @@ def plot(rows, worlds, scenes, modes, path):
     ax.set_xticklabels([os.path.splitext(os.path.basename(s))[0] for s in scenes], rotation=20)
     ax.set_ylabel("reached, of the worlds with a sequence (%)")
     ax.set_ylim(0, 105)
-    ax.legend(fontsize=8)
+    ax.legend(fontsize=8, loc="upper center", bbox_to_anchor=(0.5, -0.22), ncol=len(modes))
     fig.tight_layout()
     fig.savefig(path, dpi=100)
 
