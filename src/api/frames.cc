@@ -158,6 +158,7 @@ void FrameDrawer::Finish() { impl_->encoders.Finish(); }
 FramesAhead::FramesAhead(const scene::SceneSpec& s, const RenderOptions& args, const std::string& out_dir)
     : scene_(DrawingScene(s, args.width, args.height)), args_(args), scratch_(out_dir), world_(scene_),
       initial_(world_.Save()) {
+  render::StartDriver();  // its threads at the caller's priority, not at the drawing thread's
   thread_ = std::thread([this] { Work(); });
 }
 

@@ -8,6 +8,8 @@
 #include <cmath>
 #include <cstdio>
 #include <cstring>
+#include <mutex>
+#include <vector>
 
 #include "common/error.h"
 
@@ -180,6 +182,21 @@ Image OffscreenRenderer::Render(const sim::World& world, const FreeView& view, c
 Image OffscreenRenderer::RenderFromAbove(const sim::World& world, const TopView& view, const Decorations& decorations) {
   // straight down, +x to the right in the picture, +y up
   return Render(world, FreeView{view.center, view.height, 90.0, -90.0}, decorations);
+}
+
+void StartDriver() {
+  static std::once_flag started;
+  std::call_once(started, [] {
+    // a small context that draws once: the driver's screen and its queues start here
+    OSMesaContext gl = OSMesaCreateContextExt(OSMESA_RGBA, 24, 8, 8, nullptr);
+    if (gl == nullptr) return;  // the renderer says why when it is made
+    std::vector<uint8_t> buffer(4 * 4 * 4);
+    if (OSMesaMakeCurrent(gl, buffer.data(), GL_UNSIGNED_BYTE, 4, 4)) {
+      glClear(GL_COLOR_BUFFER_BIT);
+      glFinish();
+    }
+    OSMesaDestroyContext(gl);
+  });
 }
 
 }  // namespace qtree::render

@@ -47,6 +47,12 @@ struct TopView {
 };
 
 // Owns the OSMesa context and MuJoCo's visualisation and rendering contexts (RAII).
+// Starts the GL driver on the calling thread, if nothing in the process has drawn yet: the
+// driver's own threads, which it keeps for the process's life, take that thread's scheduling
+// priority. Called before drawing on a thread that runs at a lower priority, so that the host
+// process is not left with low-priority driver threads.
+void StartDriver();
+
 class OffscreenRenderer {
  public:
   // For `world`'s model at width x height pixels; the size must fit the model's off-screen

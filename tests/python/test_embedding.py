@@ -240,3 +240,28 @@ def test_a_call_over_its_memory_budget_stops_with_the_budget_message_and_leaves_
     assert out.returncode == 0, out.stderr
     assert "stopped: the memory budget of 100 MB was reached True" in out.stdout
     assert "allocated 1000000000" in out.stdout
+
+
+def test_the_main_jobs_drawing_thread_leaves_no_low_priority_threads_in_the_host(tmp_path):
+    """The main job draws on a thread at a lower priority while physics verifies the plan; the GL
+    driver's threads, which it keeps for the process's life, start on the caller's thread all the
+    same: after a first run, the host's threads have the priorities they have after a first render."""
+    def nices_after(call):
+        script = textwrap.dedent(f"""
+            import os, qtree
+            scene = qtree.Scene.load({FREE!r})
+            {call}
+            nices = []
+            for t in os.listdir("/proc/self/task"):
+                with open(f"/proc/self/task/{{t}}/stat") as f:
+                    nices.append(int(f.read().rsplit(")", 1)[1].split()[16]))
+            print(sorted(nices))
+        """)
+        out = subprocess.run([sys.executable, "-c", script], capture_output=True, text=True, timeout=300)
+        assert out.returncode == 0, out.stderr
+        return out.stdout.strip()
+
+    drawn = nices_after(f"qtree.render(scene, qtree.plan(scene), {str(tmp_path / 'r')!r}, width=160, height=120, fps=5)")
+    ran = nices_after(f"qtree.run(scene, {str(tmp_path / 'run')!r})")
+    assert ran == drawn
+    assert "10" not in ran.strip("[]").split(", ")
