@@ -24,3 +24,8 @@ fingers:
   hold_first: finger_1 # the single finger, facing the pair, is held at its first touch
   min_width: 0.015   # m: across the fingers, the narrowest and widest a grip holds by friction
   max_width: 0.10
+# the planner's volume of the hand and wrist (OMPL's paths keep it clear; the STPIK check sees
+# every capsule): the hand's 4 cm capsule, 5 mm wider, reaching 2 cm ahead of the tool centre
+# (where the closed fingers reach) and back to 0.16 m; the wrist (link 6, 3 cm) out to 0.30 m.
+# The fingers open (10 cm across) are left to the check
+planner_hand: {radius: 0.045, front: 0.02, grasp_reach: 0.02, back: 0.16, wrist_radius: 0.045, wrist_back: 0.30}

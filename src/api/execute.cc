@@ -73,6 +73,29 @@ void Say(const ExecuteOptions& o, const std::string& text) {
   if (!o.quiet) std::fprintf(stderr, "execute: %s\n", text.c_str());
 }
 
+// The deviations of move m seen between the observations before and after it (into m):
+// another object pushed, an object tipped over, the moved one set down off its place in the plan
+// (`planned`, when it was held). Returns the first object tipped over, "" for none.
+std::string NoteDeviations(const std::map<std::string, Seen>& before, const std::map<std::string, Seen>& after,
+                           const PlanStep* planned, ExecutedMove* m) {
+  std::string tipped;
+  for (const auto& [name, p] : after) {
+    const Seen& was = before.at(name);
+    const double moved = std::hypot(p.x - was.x, p.y - was.y);
+    if (name != m->object && moved > kPushed) m->deviations.push_back(Format("%s moved %.1f mm", name.c_str(), moved * 1e3));
+    if (p.tilt_deg <= kTipped) continue;
+    m->deviations.push_back(Format("%s tipped over (%.0f deg)", name.c_str(), p.tilt_deg));
+    if (tipped.empty()) tipped = name;
+  }
+  if (planned == nullptr) return tipped;
+  for (const auto& [name, at] : planned->positions) {
+    if (name != m->object) continue;
+    const double off = std::hypot(after.at(name).x - at[0], after.at(name).y - at[1]);
+    if (off > kOffPlace) m->deviations.push_back(Format("%s set down %.1f cm from where the plan put it", name.c_str(), off * 100.0));
+  }
+  return tipped;
+}
+
 }  // namespace
 
 void ExecuteOptions::Validate() const {
@@ -125,22 +148,7 @@ ExecutionRecord Execute(const Scene& scene, const ExecuteOptions& o) {
       world.ShowStateAfter(done, &why);
       const std::map<std::string, Seen> after = Observe(world.world(), reality);
       if (!a.feasible) m.deviations.push_back("refused in reality: " + a.reason);
-      std::string tipped;
-      for (const auto& [name, p] : after) {
-        const Seen& was = before.at(name);
-        const double moved = std::hypot(p.x - was.x, p.y - was.y);
-        if (name != m.object && moved > kPushed) m.deviations.push_back(Format("%s moved %.1f mm", name.c_str(), moved * 1e3));
-        if (p.tilt_deg <= kTipped) continue;
-        m.deviations.push_back(Format("%s tipped over (%.0f deg)", name.c_str(), p.tilt_deg));
-        if (tipped.empty()) tipped = name;
-      }
-      if (a.feasible && i < plan.steps.size()) {
-        for (const auto& [name, planned] : plan.steps[i].positions) {
-          if (name != m.object) continue;
-          const double off = std::hypot(after.at(name).x - planned[0], after.at(name).y - planned[1]);
-          if (off > kOffPlace) m.deviations.push_back(Format("%s set down %.1f cm from where the plan put it", name.c_str(), off * 100.0));
-        }
-      }
+      const std::string tipped = NoteDeviations(before, after, a.feasible && i < plan.steps.size() ? &plan.steps[i] : nullptr, &m);
       Say(o, Format("%s: %s%s%s", m.object.c_str(), m.held ? "held" : "refused", m.deviations.empty() ? "" : "; ",
                     Joined(m.deviations, "; ").c_str()));
       rec.moves.push_back(m);

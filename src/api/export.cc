@@ -10,6 +10,7 @@
 #include "api/frames.h"
 #include "api/internal.h"
 #include "api/plan_file.h"
+#include "api/util.h"
 #include "common/error.h"
 #include "common/files.h"
 #include "common/format.h"
@@ -67,14 +68,6 @@ void NamePhases(const motion::MotionRecord& record, std::vector<Sample>* samples
     const bool before = record.frames.empty() || record.frames[f].time > s.t + 1e-9;
     s.phase = motion::PhaseName(before ? motion::Phase::kApproach : record.frames[f].phase);
   }
-}
-
-double Rounded(double x) { return std::round(x * 1e6) / 1e6; }
-
-std::vector<double> Rounded(const std::vector<double>& v) {
-  std::vector<double> out;
-  for (double x : v) out.push_back(Rounded(x));
-  return out;
 }
 
 // The CSV: a header naming each column by its joint or drive, one row per sample.
@@ -138,13 +131,13 @@ TrajectoryResult ExportTrajectory(const Scene& scene, const std::string& plan_pa
     NamePhases(moved.record, &moves.back());
     ordered_json samples = ordered_json::array();
     for (const Sample& x : moves.back()) {
-      samples.push_back({{"t", Rounded(x.t - t0)}, {"phase", x.phase}, {"q", Rounded(x.q)}, {"qd", Rounded(x.qd)},
-                         {"target", Rounded(x.target)}, {"finger_target", Rounded(x.finger_target)},
-                         {"finger_q", Rounded(x.finger_q)}});
+      samples.push_back({{"t", Micro(x.t - t0)}, {"phase", x.phase}, {"q", Micro(x.q)}, {"qd", Micro(x.qd)},
+                         {"target", Micro(x.target)}, {"finger_target", Micro(x.finger_target)},
+                         {"finger_q", Micro(x.finger_q)}});
     }
     const double start = moves.back().empty() ? 0.0 : moves.back().front().t - t0;
     const double end = moves.back().empty() ? 0.0 : moves.back().back().t - t0;
-    moves_json.push_back({{"object", object}, {"start", Rounded(start)}, {"end", Rounded(end)}, {"samples", samples}});
+    moves_json.push_back({{"object", object}, {"start", Micro(start)}, {"end", Micro(end)}, {"samples", samples}});
     r.samples += static_cast<int>(moves.back().size());
     r.duration += end - start;
     if (!options.quiet) {

@@ -283,7 +283,7 @@ std::vector<PlanStep> StepsOf(PhysicsOracle* oracle, const taskplan::Sequence& s
     }
     for (const auto& [name, p] : motion::ObjectPositions(oracle->world(), oracle->scene())) {
       step.positions.push_back(
-          {name, {std::round(p[0] * 1e6) / 1e6, std::round(p[1] * 1e6) / 1e6, std::round(p[2] * 1e6) / 1e6}});
+          {name, {Micro(p[0]), Micro(p[1]), Micro(p[2])}});
     }
     steps.push_back(std::move(step));
   }

@@ -113,11 +113,8 @@ RelocationAnswer Relocate(const Scene& scene, const std::string& object, const s
   }
   out.margins = MarginFiguresOf(r.margins);
   out.adjudicated = r.margins.adjudicated;
-  for (const sim::ArmVector& q : r.trajectory) {
-    std::array<double, 7> row{};
-    for (int i = 0; i < 7; ++i) row[i] = q[i];
-    out.trajectory.push_back(row);
-  }
+  out.dof = static_cast<int>(s.Arm().joints.size());
+  for (const sim::ArmVector& q : r.trajectory) out.trajectory.emplace_back(q.data(), q.data() + out.dof);
   out.timing = r.timing;
   if (a.feasible && !r.record.empty()) out.motion = MotionOf(r.record);
   return out;

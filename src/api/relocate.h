@@ -103,7 +103,9 @@ struct RelocationAnswer {
   std::optional<Grip> grip;        // measured in physics
   std::vector<MarginFigure> margins;  // of the last move executed in physics, held or not (as far as it got)
   bool adjudicated = false;        // judged again at the reference fidelity: its verdict and margins
-  std::vector<std::array<double, 7>> trajectory;  // the arm's joint positions per control step (rad)
+  // the arm's joint positions per control step (rad), a column per joint of the arm (6 or 7)
+  std::vector<std::vector<double>> trajectory;
+  int dof = 7;                     // the arm's joints: the trajectory's columns
   Timing timing;
   Motion motion;                   // empty unless recorded
 

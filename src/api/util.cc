@@ -1,6 +1,7 @@
 // Helpers shared by the command families.
 #include "api/util.h"
 
+#include <cmath>
 #include <filesystem>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -14,6 +15,15 @@
 namespace qtree::api {
 
 namespace fs = std::filesystem;
+
+double Micro(double x) { return std::round(x * 1e6) / 1e6; }
+
+std::vector<double> Micro(const std::vector<double>& v) {
+  std::vector<double> out;
+  out.reserve(v.size());
+  for (double x : v) out.push_back(Micro(x));
+  return out;
+}
 
 std::string Joined(const std::vector<std::string>& names, const char* separator) {
   std::string out;

@@ -13,6 +13,11 @@ namespace qtree::api {
 // The names joined by a separator ("O3 -> O5", "O1 + O2").
 std::string Joined(const std::vector<std::string>& names, const char* separator);
 
+// A length or an angle rounded to a millionth (a micrometre, a microradian), as plans and
+// trajectories are written: the same figures on every machine that computes them alike.
+double Micro(double x);
+std::vector<double> Micro(const std::vector<double>& v);
+
 // Writes a PNG atomically (a temporary file renamed into place).
 void WritePngInPlace(const render::Image& image, const std::string& path);
 

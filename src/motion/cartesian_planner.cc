@@ -10,6 +10,7 @@
 #include <ompl/geometric/planners/rrt/RRTConnect.h>
 #include <ompl/util/Console.h>
 
+#include <algorithm>
 #include <cmath>
 
 #include "common/rng.h"
@@ -80,6 +81,52 @@ const char* PlanStatusName(PlanStatus s) {
   return "?";
 }
 
+HandVolume HandVolume::AtTheObject() const {
+  HandVolume v = *this;
+  v.hand_front = std::min(hand_front, grasp_reach - hand_radius);
+  v.near_object = true;
+  return v;
+}
+
+double HandVolume::Front() const {
+  if (parts.empty()) return hand_front + hand_radius;
+  double front = 0.0;
+  for (const sim::HandPart& h : parts) front = std::max({front, h.a[0] + h.radius, h.b[0] + h.radius});
+  return front;
+}
+
+double HandVolume::Back() const {
+  if (parts.empty()) return hand_back;
+  double back = 0.0;
+  for (const sim::HandPart& h : parts) {
+    if (!h.finger) back = std::max({back, -h.a[0], -h.b[0]});
+  }
+  return back;
+}
+
+double HandVolume::HalfWidth() const {
+  if (parts.empty()) return hand_radius;
+  double half = 0.0;
+  for (const sim::HandPart& h : parts) half = std::max({half, std::abs(h.a[1]) + h.radius, std::abs(h.b[1]) + h.radius});
+  return half;
+}
+
+HandVolume PlannerHand(const sim::World& world) {
+  HandVolume v;
+  const scene::ArmDescription::PlannerHandFigures& f = world.arm().planner_hand;
+  if (f.stated) {
+    v.hand_radius = f.radius;
+    v.hand_front = f.front;
+    v.grasp_reach = f.grasp_reach;
+    v.hand_back = f.back;
+    v.wrist_radius = f.wrist_radius;
+    v.wrist_back = f.wrist_back;
+  } else {
+    v.parts = world.hand_parts();
+  }
+  return v;
+}
+
 CartesianPlanner::CartesianPlanner(std::vector<sim::ObstacleShape> obstacles, PlannerOptions options)
     : obstacles_(std::move(obstacles)), options_(options) {
   ompl::msg::setLogLevel(ompl::msg::LOG_WARN);
@@ -92,9 +139,17 @@ std::optional<std::string> CartesianPlanner::Collides(const ToolState& s, const 
     double r;
     bool carried = false;
   };
-  std::vector<Capsule> parts = {
-      {s.p + v.hand_front * z, s.p - v.hand_back * z, v.hand_radius},
-      {s.p - v.hand_back * z, s.p - v.wrist_back * z, v.wrist_radius}};
+  std::vector<Capsule> parts;
+  if (v.parts.empty()) {
+    parts = {{s.p + v.hand_front * z, s.p - v.hand_back * z, v.hand_radius},
+             {s.p - v.hand_back * z, s.p - v.wrist_back * z, v.wrist_radius}};
+  } else {
+    const Eigen::Vector3d left(-z.y(), z.x(), 0.0), up = Eigen::Vector3d::UnitZ();
+    auto at = [&](const std::array<double, 3>& x) { return Eigen::Vector3d(s.p + x[0] * z + x[1] * left + x[2] * up); };
+    for (const sim::HandPart& h : v.parts) {
+      if (!(v.near_object && h.finger)) parts.push_back({at(h.a), at(h.b), h.radius});
+    }
+  }
   // the carried object's bottom 2 cm are left out so that it may be set down on the table
   constexpr double kLeftOut = 0.02;
   if (v.carrying) {

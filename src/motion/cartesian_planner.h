@@ -19,40 +19,43 @@ struct ToolState {
   double yaw = 0.0;
 };
 
-// The volume that moves with the tool centre, in the tool frame (z along the approach).
+// The volume that moves with the tool centre, in the tool frame (z along the approach): the
+// stated figures of a capsule about the approach axis and one behind it for the wrist (the
+// Jaco2's), or the arm's own capsules (`parts`, PlannerHand).
 struct HandVolume {
   double hand_radius = 0.045;   // fingers and palm (m)
   double hand_front = 0.02;     // from the tool centre forward (m)
   // Near the object (the last straight approach, and the hand closed on it) the volume reaches
-  // only this far ahead of the tool centre, its rounded front included (m): the open fingertips
-  // stay 0.6 cm behind the tool centre, closed on an object they reach 2.6 cm ahead, off its
-  // sides. An object just beyond the one grasped is then left to the STPIK check, which sees
-  // the fingers as they are.
+  // only this far ahead of the tool centre, its rounded front included (m): the Jaco2's open
+  // fingertips stay 0.6 cm behind the tool centre, closed on an object they reach 2.6 cm ahead,
+  // off its sides. An object just beyond the one grasped is then left to the STPIK check, which
+  // sees the fingers as they are.
   double grasp_reach = 0.02;
   double hand_back = 0.16;      // to the wrist (m)
   double wrist_radius = 0.045;
   double wrist_back = 0.30;
+  // The arm's capsules instead of the two above when not empty, in the level tool frame
+  // (x forward, y left, z up); at the object the fingers' are left out (near_object).
+  std::vector<sim::HandPart> parts;
+  bool near_object = false;
   // The carried object, when there is one: a vertical capsule about the tool centre.
   bool carrying = false;
   double object_radius = 0.0;
   double object_below = 0.0;    // from the tool centre down to the object's base (m)
   double object_above = 0.0;    // up to its top (m)
 
-  // Each field once: visit(name, member, help); the cache key and the checks come from it.
-  template <class V>
-  static void Fields(V& v) {
-    v("hand_radius", &HandVolume::hand_radius, "fingers and palm (m)");
-    v("hand_front", &HandVolume::hand_front, "from the tool centre forward (m)");
-    v("grasp_reach", &HandVolume::grasp_reach, "how far the fingers reach past the tool centre (m)");
-    v("hand_back", &HandVolume::hand_back, "to the wrist (m)");
-    v("wrist_radius", &HandVolume::wrist_radius, "the wrist's radius (m)");
-    v("wrist_back", &HandVolume::wrist_back, "the wrist's length behind the hand (m)");
-    v("carrying", &HandVolume::carrying, "an object is in the hand");
-    v("object_radius", &HandVolume::object_radius, "the carried object's radius (m)");
-    v("object_below", &HandVolume::object_below, "from the tool centre down to the object's base (m)");
-    v("object_above", &HandVolume::object_above, "up to its top (m)");
-  }
+  // The volume near the object: its front no farther ahead than the fingers reach there.
+  HandVolume AtTheObject() const;
+  // How far the volume reaches ahead of the tool centre, its round included (at least 0); how far behind
+  // it, to the wrist; and beside the approach axis (m).
+  double Front() const;
+  double Back() const;
+  double HalfWidth() const;
 };
+
+// The planner's volume of a world's arm: its description's figures (`planner_hand:`), else its
+// hand's, last link's, wrist link's and fingers' capsules at home (sim::World::hand_parts).
+HandVolume PlannerHand(const sim::World& world);
 
 // Options of a plan.
 struct PlannerOptions {

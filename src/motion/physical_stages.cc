@@ -42,19 +42,13 @@ control::StpikOptions CheckOptions(const RelocationOptions& o) {
 // Samples along the pre-grasp to grasp segment where the corridor is screened.
 constexpr int kCorridorSamples = 24;
 
-// The hand's volume at the object (going in, and closed on it): its front no farther ahead
-// than the fingers reach there.
-HandVolume AtTheObject(HandVolume v) {
-  v.hand_front = std::min(v.hand_front, v.grasp_reach - v.hand_radius);
-  return v;
-}
-
 }  // namespace
 
 PhysicalStages::PhysicalStages(const scene::SceneSpec& scene, const RelocationOptions& options, sim::World& world,
                                sim::ArmKinematics& kin, const scene::ObjectSpec& object, control::CheckMemo* memo)
     : scene_(scene),
       options_(options),
+      hand_(PlannerHand(world)),
       world_(world),
       kin_(kin),
       object_(object),
@@ -101,7 +95,7 @@ sim::ArmVector PhysicalStages::TurnedHome(double bearing) const {
 }
 
 HandVolume PhysicalStages::Carrying(const GraspCandidate& g) const {
-  HandVolume carrying = options_.hand;
+  HandVolume carrying = hand_;
   carrying.carrying = true;
   carrying.object_radius = object_.FootprintRadius();
   carrying.object_below = g.grasp_height;
@@ -115,7 +109,7 @@ double PhysicalStages::SafeHeight() const {
 
 std::vector<GraspCandidate> PhysicalStages::Grasps() {
   std::array<double, 2> widths = {0.0, 0.0};
-  const double clear_ahead = options_.hand.hand_front + options_.hand.hand_radius + options_.planner.clearance + 0.005;
+  const double clear_ahead = hand_.Front() + options_.planner.clearance + 0.005;
   std::vector<GraspCandidate> out =
       SideGrasps(scene_, object_, {start_[0], start_[1]}, options_.grasp, &world_, &widths, clear_ahead);
   grasp_refusal_.reset();
@@ -134,10 +128,10 @@ std::vector<GraspCandidate> PhysicalStages::Grasps() {
 
 std::optional<std::vector<std::string>> PhysicalStages::Corridor(const GraspCandidate& g) {
   const ToolState pre{g.pre_grasp, g.yaw}, grasp{g.grasp, g.yaw}, lift{g.lift, g.yaw};
-  if (!table_only_.SegmentValid(pre, grasp, options_.hand) || !table_only_.SegmentValid(grasp, lift, Carrying(g))) {
+  if (!table_only_.SegmentValid(pre, grasp, hand_) || !table_only_.SegmentValid(grasp, lift, Carrying(g))) {
     return std::nullopt;
   }
-  const HandVolume going_in = AtTheObject(options_.hand);
+  const HandVolume going_in = hand_.AtTheObject();
   std::set<std::string> in_way;
   for (int i = 0; i <= kCorridorSamples; ++i) {
     const double u = static_cast<double>(i) / kCorridorSamples;
@@ -165,8 +159,8 @@ StageResult<ToolPaths> PhysicalStages::PlanApproach(const GraspCandidate& g) {
     paths.start_R = kin_.ToolRotation();
     kin_.SetQ(kin_.home());
   }
-  const PlanResult to_pre = with_object_.Plan(ToolState{paths.start_p, g.yaw}, above_pre, options_.hand);
-  if (to_pre.status != PlanStatus::kOk || !with_object_.SegmentValid(above_pre, pre, options_.hand)) {
+  const PlanResult to_pre = with_object_.Plan(ToolState{paths.start_p, g.yaw}, above_pre, hand_);
+  if (to_pre.status != PlanStatus::kOk || !with_object_.SegmentValid(above_pre, pre, hand_)) {
     return StageResult<ToolPaths>::Refused(
         {RelocationStatus::kNoPath, Stage::kPlanning,
          std::string("no collision-free tool path to the pre-grasp (") + PlanStatusName(to_pre.status) + ")", {}});
@@ -247,7 +241,7 @@ StageResult<ToolPaths> PhysicalStages::PlanCarry(const GraspCandidate& g, const 
   if (without_object_.Collides(start, carrying)) {
     const Eigen::Vector3d back(std::cos(g.yaw), std::sin(g.yaw), 0.0);
     const ToolState backed{g.lift - options_.grasp.standoff * back, g.yaw};
-    if (without_object_.SegmentValid(start, backed, AtTheObject(carrying)) && !without_object_.Collides(backed, carrying)) {
+    if (without_object_.SegmentValid(start, backed, carrying.AtTheObject()) && !without_object_.Collides(backed, carrying)) {
       to_place.push_back(backed);
       start = backed;
     }

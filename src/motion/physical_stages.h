@@ -70,6 +70,7 @@ class PhysicalStages : public RelocationStages {
 
   const scene::SceneSpec& scene_;
   const RelocationOptions& options_;
+  const HandVolume hand_;  // the planner's volume of the arm's hand (PlannerHand)
   sim::World& world_;
   std::optional<Refusal> grasp_refusal_;
   sim::ArmKinematics& kin_;

@@ -21,7 +21,6 @@ constexpr int kAnswersRevision = 7;
 // Options of a relocation; defaults suit the bundled scenes.
 struct RelocationOptions {
   GraspOptions grasp;
-  HandVolume hand;                // the planner's model of the hand and wrist
   PlannerOptions planner;
   control::StpikOptions stpik;
   // Mean tool speed and turn rate along a segment (quintic timing: peaks 1.875 times these).
@@ -107,7 +106,6 @@ struct RelocationOptions {
   template <class V>
   static void Fields(V& v) {
     v("grasp", &RelocationOptions::grasp, "");
-    v("hand", &RelocationOptions::hand, "");
     v("planner", &RelocationOptions::planner, "");
     v("stpik", &RelocationOptions::stpik, "");
     v("fast_linear_speed", &RelocationOptions::fast_linear_speed, "");

@@ -31,7 +31,8 @@ int WaysClosedAt(const sim::World& world, const scene::SceneSpec& scene, const s
   const scene::ObjectSpec* spec = scene.Find(object);
   const double r = spec != nullptr ? spec->FootprintRadius() : 0.0;
   const GraspOptions grasp;
-  const double reach = grasp.standoff + HandVolume{}.hand_back, half_width = HandVolume{}.hand_radius + r;
+  const HandVolume hand = PlannerHand(world);
+  const double reach = grasp.standoff + hand.Back(), half_width = hand.HalfWidth() + r;
   const double step = 2.0 * M_PI / grasp.headings;
   int closed = 0;
   std::vector<const scene::ObjectSpec*> unmoved = {&scene.target};

@@ -72,7 +72,7 @@ void BindRelocation(py::module_& m) {
   answer      .def_property_readonly("margins", [](const api::RelocationAnswer& a) { return MarginsDict(a.margins); })
       .def_property_readonly("destination",
                              [](const api::RelocationAnswer& a) { return py::array_t<double>(2, a.destination.data()); })
-      .def_property_readonly("trajectory", [](const api::RelocationAnswer& a) { return Matrix(a.trajectory, 7); });
+      .def_property_readonly("trajectory", [](const api::RelocationAnswer& a) { return Matrix(a.trajectory, static_cast<size_t>(a.dof)); });
   BindPrinting<api::RelocationAnswer>(answer);
   m.def("relocate", &api::Relocate, py::arg("scene"), py::arg("object"), py::arg("after"), py::arg("options"),
         "asks the motion layer to relocate `object` after `after`", py::call_guard<py::gil_scoped_release>());

@@ -59,6 +59,65 @@ std::vector<double> NumberList(MapReader& r, const std::string& key) {
   return out;
 }
 
+// The hand's drives and the widths they hold (`fingers:`), into *d.
+void ReadFingers(MapReader& r, ArmDescription* d, ProblemList* problems) {
+  const YAML::Node hand = r.Child("fingers", true);
+  if (!hand.IsDefined()) return;
+  if (!hand.IsMap()) {
+    r.ProblemAt(hand, "fingers: expected a map (actuators, body_prefix, close, min_width, max_width)");
+  } else {
+    MapReader f(hand, "fingers", problems);
+    for (const auto& entry : hand) {
+      if (entry.first.IsScalar()) d->lines["fingers." + entry.first.Scalar()] = entry.first.Mark().line + 1;
+    }
+    d->finger_actuators = Names(f, "actuators");
+    d->finger_prefix = f.String("body_prefix");
+    d->finger_close = f.Number("close");
+    if (f.Has("close") && !(d->finger_close > 0.0)) f.Problem("close", "expected the drives' closed target, above 0 (open)");
+    d->finger_hold_stiffness = f.Number("hold_stiffness", 0.0, true);
+    if (!(d->finger_hold_stiffness >= 0.0)) f.Problem("hold_stiffness", "expected a stiffness of at least 0 (0: plain servos)");
+    d->finger_hold_first = f.String("hold_first", "", true);
+    if (f.Has("hold_first") && d->finger_hold_first.rfind(d->finger_prefix, 0) != 0) {
+      f.Problem("hold_first", "expected a finger body (starting with the fingers' body_prefix)");
+    }
+    d->min_width = f.Number("min_width");
+    d->max_width = f.Number("max_width");
+    if (f.Has("min_width") && f.Has("max_width") && !(d->min_width > 0.0 && d->min_width < d->max_width && d->max_width <= 0.5)) {
+      f.Problem("max_width", "expected 0 < min_width < max_width <= 0.5 m");
+    }
+    f.Finish();
+  }
+}
+
+// The planner's volume of the hand and wrist when stated (`planner_hand:`), into *d.
+void ReadPlannerHand(MapReader& r, ArmDescription* d, ProblemList* problems) {
+  const YAML::Node node = r.Child("planner_hand", false);
+  if (!node.IsDefined()) return;
+  if (!node.IsMap()) {
+    r.ProblemAt(node, "planner_hand: expected a map (radius, front, grasp_reach, back, wrist_radius, wrist_back; m)");
+    return;
+  }
+  MapReader h(node, "planner_hand", problems);
+  for (const auto& entry : node) {
+    if (entry.first.IsScalar()) d->lines["planner_hand." + entry.first.Scalar()] = entry.first.Mark().line + 1;
+  }
+  ArmDescription::PlannerHandFigures& f = d->planner_hand;
+  f.stated = true;
+  const std::pair<const char*, double*> keys[] = {{"radius", &f.radius}, {"front", &f.front},
+                                                  {"grasp_reach", &f.grasp_reach}, {"back", &f.back},
+                                                  {"wrist_radius", &f.wrist_radius}, {"wrist_back", &f.wrist_back}};
+  for (const auto& [key, value] : keys) {
+    *value = h.Number(key);
+    if (h.Has(key) && !(std::abs(*value) <= 1.0)) h.Problem(key, "expected a length within 1 m of the tool centre");
+  }
+  if (h.Has("radius") && !(f.radius > 0.0)) h.Problem("radius", "expected a radius above 0 m");
+  if (h.Has("wrist_radius") && !(f.wrist_radius > 0.0)) h.Problem("wrist_radius", "expected a radius above 0 m");
+  if (h.Has("back") && h.Has("wrist_back") && !(f.back >= 0.0 && f.wrist_back >= f.back)) {
+    h.Problem("wrist_back", "expected 0 <= back <= wrist_back (m behind the tool centre)");
+  }
+  h.Finish();
+}
+
 }  // namespace
 
 int ArmDescription::LineOf(const std::string& key) const {
@@ -72,7 +131,7 @@ std::string ArmDescription::Key() const {
   for (const auto* list : {&joints, &actuators, &links, &finger_actuators}) {
     for (const std::string& x : *list) k += " " + x;
   }
-  char number[32];
+  char number[96];
   for (double x : max_speed) k += (std::snprintf(number, sizeof number, " %.17g", x), number);
   k += (std::snprintf(number, sizeof number, " %.17g", min_width), number);
   k += (std::snprintf(number, sizeof number, " %.17g", max_width), number);
@@ -80,6 +139,12 @@ std::string ArmDescription::Key() const {
   k += (std::snprintf(number, sizeof number, " heading %.17g", approach_heading), number);
   k += (std::snprintf(number, sizeof number, " close %.17g hold %.17g ", finger_close, finger_hold_stiffness), number);
   k += finger_hold_first;
+  if (planner_hand.stated) {
+    const PlannerHandFigures& h = planner_hand;
+    for (double x : {h.radius, h.front, h.grasp_reach, h.back, h.wrist_radius, h.wrist_back}) {
+      k += (std::snprintf(number, sizeof number, " %.17g", x), number);
+    }
+  }
   return k;
 }
 
@@ -155,33 +220,8 @@ ArmDescription LoadArmDescription(const std::string& path) {
   const double heading_deg = r.Number("approach_heading_deg", 0.0, true);
   if (!(std::abs(heading_deg) <= 90.0)) r.Problem("approach_heading_deg", "expected -90 to 90 deg off the bearing");
   d.approach_heading = heading_deg * M_PI / 180.0;
-  const YAML::Node hand = r.Child("fingers", true);
-  if (hand.IsDefined()) {
-    if (!hand.IsMap()) {
-      r.ProblemAt(hand, "fingers: expected a map (actuators, body_prefix, close, min_width, max_width)");
-    } else {
-      MapReader f(hand, "fingers", &problems);
-      for (const auto& entry : hand) {
-        if (entry.first.IsScalar()) d.lines["fingers." + entry.first.Scalar()] = entry.first.Mark().line + 1;
-      }
-      d.finger_actuators = Names(f, "actuators");
-      d.finger_prefix = f.String("body_prefix");
-      d.finger_close = f.Number("close");
-      if (f.Has("close") && !(d.finger_close > 0.0)) f.Problem("close", "expected the drives' closed target, above 0 (open)");
-      d.finger_hold_stiffness = f.Number("hold_stiffness", 0.0, true);
-      if (!(d.finger_hold_stiffness >= 0.0)) f.Problem("hold_stiffness", "expected a stiffness of at least 0 (0: plain servos)");
-      d.finger_hold_first = f.String("hold_first", "", true);
-      if (f.Has("hold_first") && d.finger_hold_first.rfind(d.finger_prefix, 0) != 0) {
-        f.Problem("hold_first", "expected a finger body (starting with the fingers' body_prefix)");
-      }
-      d.min_width = f.Number("min_width");
-      d.max_width = f.Number("max_width");
-      if (f.Has("min_width") && f.Has("max_width") && !(d.min_width > 0.0 && d.min_width < d.max_width && d.max_width <= 0.5)) {
-        f.Problem("max_width", "expected 0 < min_width < max_width <= 0.5 m");
-      }
-      f.Finish();
-    }
-  }
+  ReadFingers(r, &d, &problems);
+  ReadPlannerHand(r, &d, &problems);
   r.Finish();
   problems.ThrowIfAny();
   return d;

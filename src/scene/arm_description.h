@@ -39,6 +39,15 @@ struct ArmDescription {
   // rad off the bearing from the base: the approach heading the arm takes best (grasps nearest it
   // are tried first, places are approached along it); 0, the radial approach, unless given
   double approach_heading = 0.0;
+  // The planner's volume of the hand and wrist (motion::PlannerHand), when the description states
+  // it (`planner_hand:`, the Jaco2's): a capsule about the approach axis from `front` ahead of the
+  // tool centre to `back` behind it, the wrist's behind it to `wrist_back`; near the object the
+  // volume reaches `grasp_reach` ahead (m). Not stated: the hand's, the last link's and the
+  // wrist link's collision capsules as they stand at home, and the fingers' open.
+  struct PlannerHandFigures {
+    bool stated = false;
+    double radius = 0.0, front = 0.0, grasp_reach = 0.0, back = 0.0, wrist_radius = 0.0, wrist_back = 0.0;
+  } planner_hand;
   std::map<std::string, int> lines;    // each key's line in the file (1-based), for messages
 
   // The line of a key (0 when the file did not give it).

@@ -5,11 +5,14 @@
 #include <nlohmann/json.hpp>
 #include <Eigen/Dense>
 
+#include <algorithm>
 #include <cmath>
 #include <memory>
+#include <optional>
 
 #include "common/error.h"
 #include "common/format.h"
+#include "sim/arm_kinematics.h"
 #include "sim/world.h"
 
 namespace qtree::sim {
@@ -65,6 +68,68 @@ void CheckHandAtHome(const mjModel* m, const mjData* d, const scene::ArmDescript
   }
 }
 
+// Joint k of the description checked in the model (its type, range, link, place in the chain
+// below *previous, capsules, drive), with its figures; nullopt when it is not a hinge or slide
+// of the model. *previous becomes its body.
+template <class Problem>
+std::optional<ArmJointFigures> CheckJoint(const mjModel* m, const scene::ArmDescription& arm, size_t k, int* previous,
+                                          const Problem& problem) {
+  const std::string& name = arm.joints[k];
+  const int j = mj_name2id(m, mjOBJ_JOINT, name.c_str());
+  if (j < 0) {
+    problem("joints", "no joint '" + name + "' in the MJCF");
+    return std::nullopt;
+  }
+  ArmJointFigures f;
+  f.name = name;
+  const int type = m->jnt_type[j];
+  if (type != mjJNT_HINGE && type != mjJNT_SLIDE) {
+    problem("joints", "'" + name + "' is not a hinge or a slide");
+    return std::nullopt;
+  }
+  f.type = type == mjJNT_HINGE ? "hinge" : "slide";
+  if (!m->jnt_limited[j]) problem("joints", "'" + name + "' has no range in the MJCF (qtree needs its limits)");
+  f.lo = m->jnt_range[2 * j];
+  f.hi = m->jnt_range[2 * j + 1];
+  f.max_speed = k < arm.max_speed.size() ? arm.max_speed[k] : 0.0;
+  const int body = m->jnt_bodyid[j];
+  if (k < arm.links.size()) {
+    const int link = mj_name2id(m, mjOBJ_BODY, arm.links[k].c_str());
+    if (link < 0) {
+      problem("links", "no body '" + arm.links[k] + "' in the MJCF");
+    } else if (link != body) {
+      problem("links", "'" + name + "' turns body '" + std::string(mj_id2name(m, mjOBJ_BODY, body)) + "', not '" +
+                           arm.links[k] + "'");
+    }
+    if (arm.links[k].rfind(arm.body_prefix, 0) != 0) {
+      problem("body_prefix", "link '" + arm.links[k] + "' does not start with '" + arm.body_prefix + "'");
+    }
+  }
+  if (*previous >= 0 && !Below(m, body, *previous)) {
+    problem("joints", "'" + name + "' does not hang below '" + arm.joints[k - 1] + "': not the chain's order");
+  }
+  *previous = body;
+  for (int g = 0; g < m->ngeom; ++g) {
+    const bool collides = m->geom_contype[g] != 0 || m->geom_conaffinity[g] != 0;
+    const bool round = m->geom_type[g] == mjGEOM_CAPSULE || m->geom_type[g] == mjGEOM_CYLINDER;
+    if (collides && round && m->geom_bodyid[g] == body) ++f.capsules;
+  }
+  if (f.capsules == 0) problem("links", "'" + name + "''s body has no collision capsule: the STPIK would not see it");
+  if (k < arm.actuators.size()) {
+    const int a = mj_name2id(m, mjOBJ_ACTUATOR, arm.actuators[k].c_str());
+    if (a < 0) {
+      problem("actuators", "no actuator '" + arm.actuators[k] + "' in the MJCF");
+    } else if (m->actuator_trntype[a] != mjTRN_JOINT || m->actuator_trnid[2 * a] != j) {
+      problem("actuators", "'" + arm.actuators[k] + "' does not drive '" + name + "'");
+    }
+    const double damping = m->dof_damping[m->jnt_dofadr[j]];
+    if (a >= 0 && m->actuator_forcelimited[a] && damping > 0.0) {
+      f.held_speed = std::max(std::abs(m->actuator_forcerange[2 * a]), std::abs(m->actuator_forcerange[2 * a + 1])) / damping;
+    }
+  }
+  return f;
+}
+
 }  // namespace
 
 ArmCheckReport CheckArmModel(const scene::ArmDescription& arm) {
@@ -92,60 +157,7 @@ ArmCheckReport CheckArmModel(const scene::ArmDescription& arm) {
   if (hand < 0) problem("hand", "no body '" + arm.hand + "' in the MJCF");
   int previous = -1;
   for (size_t k = 0; k < arm.joints.size(); ++k) {
-    const std::string& name = arm.joints[k];
-    const int j = mj_name2id(m, mjOBJ_JOINT, name.c_str());
-    if (j < 0) {
-      problem("joints", "no joint '" + name + "' in the MJCF");
-      continue;
-    }
-    ArmJointFigures f;
-    f.name = name;
-    const int type = m->jnt_type[j];
-    if (type != mjJNT_HINGE && type != mjJNT_SLIDE) {
-      problem("joints", "'" + name + "' is not a hinge or a slide");
-      continue;
-    }
-    f.type = type == mjJNT_HINGE ? "hinge" : "slide";
-    if (!m->jnt_limited[j]) problem("joints", "'" + name + "' has no range in the MJCF (qtree needs its limits)");
-    f.lo = m->jnt_range[2 * j];
-    f.hi = m->jnt_range[2 * j + 1];
-    f.max_speed = k < arm.max_speed.size() ? arm.max_speed[k] : 0.0;
-    const int body = m->jnt_bodyid[j];
-    if (k < arm.links.size()) {
-      const int link = mj_name2id(m, mjOBJ_BODY, arm.links[k].c_str());
-      if (link < 0) {
-        problem("links", "no body '" + arm.links[k] + "' in the MJCF");
-      } else if (link != body) {
-        problem("links", "'" + name + "' turns body '" + std::string(mj_id2name(m, mjOBJ_BODY, body)) + "', not '" +
-                             arm.links[k] + "'");
-      }
-      if (arm.links[k].rfind(arm.body_prefix, 0) != 0) {
-        problem("body_prefix", "link '" + arm.links[k] + "' does not start with '" + arm.body_prefix + "'");
-      }
-    }
-    if (previous >= 0 && !Below(m, body, previous)) {
-      problem("joints", "'" + name + "' does not hang below '" + arm.joints[k - 1] + "': not the chain's order");
-    }
-    previous = body;
-    for (int g = 0; g < m->ngeom; ++g) {
-      const bool collides = m->geom_contype[g] != 0 || m->geom_conaffinity[g] != 0;
-      const bool round = m->geom_type[g] == mjGEOM_CAPSULE || m->geom_type[g] == mjGEOM_CYLINDER;
-      if (collides && round && m->geom_bodyid[g] == body) ++f.capsules;
-    }
-    if (f.capsules == 0) problem("links", "'" + name + "''s body has no collision capsule: the STPIK would not see it");
-    if (k < arm.actuators.size()) {
-      const int a = mj_name2id(m, mjOBJ_ACTUATOR, arm.actuators[k].c_str());
-      if (a < 0) {
-        problem("actuators", "no actuator '" + arm.actuators[k] + "' in the MJCF");
-      } else if (m->actuator_trntype[a] != mjTRN_JOINT || m->actuator_trnid[2 * a] != j) {
-        problem("actuators", "'" + arm.actuators[k] + "' does not drive '" + name + "'");
-      }
-      const double damping = m->dof_damping[m->jnt_dofadr[j]];
-      if (a >= 0 && m->actuator_forcelimited[a] && damping > 0.0) {
-        f.held_speed = std::max(std::abs(m->actuator_forcerange[2 * a]), std::abs(m->actuator_forcerange[2 * a + 1])) / damping;
-      }
-    }
-    r.joints.push_back(f);
+    if (std::optional<ArmJointFigures> f = CheckJoint(m, arm, k, &previous, problem)) r.joints.push_back(*f);
   }
   if (hand >= 0 && previous >= 0 && !Below(m, hand, previous)) {
     problem("hand", "'" + arm.hand + "' does not hang below the last joint");
@@ -178,6 +190,8 @@ ArmCheckReport CheckArmModel(const scene::ArmDescription& arm) {
   const double* base = data->xpos + 3 * first;
   r.tool_reach_at_home = std::hypot(r.tool_at_home[0] - base[0], r.tool_at_home[1] - base[1]);
   CheckHandAtHome(m, data.get(), arm, site, problem);
+  r.planner_hand = arm.planner_hand;
+  r.hand_parts = HandPartsAtHome(m, data.get(), arm);
   if (!problems.empty()) throw InputError(problems);
   return r;
 }
@@ -200,12 +214,37 @@ std::string ArmCheckReport::ToText() const {
   }
   t += Format("  tool at home (%.3f, %.3f, %.3f) m, %.3f m out from the first joint; grips %.0f to %.0f mm\n",
               tool_at_home[0], tool_at_home[1], tool_at_home[2], tool_reach_at_home, min_width * 1e3, max_width * 1e3);
+  t += PlannerHandText();
   if (reach.rows.empty()) return t;
   t += reach.lo <= reach.hi ? Format("  side grasps (tool level, radial approach) from %.2f to %.2f m out at every height",
                                      reach.lo, reach.hi)
                             : std::string("  no level side grasp at every height");
   t += Format("; the description holds scenes to %.2f .. %.2f m\n", stated_reach[0], stated_reach[1]);
   return t + reach.RowsText();
+}
+
+std::string ArmCheckReport::PlannerHandText() const {
+  const scene::ArmDescription::PlannerHandFigures& h = planner_hand;
+  if (h.stated) {
+    return Format("  the planner's hand (stated): %.0f mm about the approach from %.0f mm ahead of the tool to %.0f mm "
+                  "behind (%.0f mm ahead at the object), the wrist %.0f mm out to %.0f mm behind\n",
+                  h.radius * 1e3, h.front * 1e3, h.back * 1e3, h.grasp_reach * 1e3, h.wrist_radius * 1e3,
+                  h.wrist_back * 1e3);
+  }
+  double ahead = 0.0, behind = 0.0, side = 0.0, below = 0.0;
+  int fingers = 0;
+  for (const HandPart& p : hand_parts) {
+    for (const std::array<double, 3>& x : {p.a, p.b}) {
+      ahead = std::max(ahead, x[0] + p.radius);
+      behind = std::max(behind, p.radius - x[0]);
+      side = std::max(side, std::abs(x[1]) + p.radius);
+      below = std::max(below, p.radius - x[2]);
+    }
+    fingers += p.finger ? 1 : 0;
+  }
+  return Format("  the planner's hand: its %zu collision capsules at home (%d of the open fingers), %.0f mm ahead of the "
+                "tool to %.0f mm behind, %.0f mm to either side, %.0f mm below\n",
+                hand_parts.size(), fingers, ahead * 1e3, behind * 1e3, side * 1e3, below * 1e3);
 }
 
 std::string ReachBand::RowsText() const {
@@ -244,6 +283,19 @@ std::string ArmCheckReport::ToJson() const {
                            {"capsules", f.capsules}});
   }
   j["tool_at_home"] = tool_at_home;
+  nlohmann::ordered_json hand;
+  hand["stated"] = planner_hand.stated;
+  if (planner_hand.stated) {
+    const scene::ArmDescription::PlannerHandFigures& h = planner_hand;
+    hand.update({{"radius", h.radius}, {"front", h.front}, {"grasp_reach", h.grasp_reach}, {"back", h.back},
+                 {"wrist_radius", h.wrist_radius}, {"wrist_back", h.wrist_back}});
+  } else {
+    hand["parts"] = nlohmann::ordered_json::array();
+    for (const HandPart& p : hand_parts) {
+      hand["parts"].push_back({{"name", p.name}, {"a", p.a}, {"b", p.b}, {"radius", p.radius}, {"finger", p.finger}});
+    }
+  }
+  j["planner_hand"] = hand;
   j["tool_reach_at_home"] = tool_reach_at_home;
   j["grip_widths"] = {min_width, max_width};
   j["reach"] = {stated_reach[0], stated_reach[1]};

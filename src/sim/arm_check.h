@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "scene/arm_description.h"
+#include "sim/world.h"
 
 namespace qtree::sim {
 
@@ -50,9 +51,14 @@ struct ArmCheckReport {
   double min_width = 0.0, max_width = 0.0;  // m: the hand's widths held by friction
   std::array<double, 2> stated_reach = {0.0, 0.0};  // m: the description's band (reach)
   ReachBand reach;                  // measured (empty rows: not mapped)
+  // The planner's volume of the hand (motion::PlannerHand): the description's figures when it
+  // states them, else these capsules
+  scene::ArmDescription::PlannerHandFigures planner_hand;
+  std::vector<HandPart> hand_parts;
 
   std::string ToText() const;  // what `qtree arm check` prints
   std::string ToJson() const;  // `qtree arm check --json`
+  std::string PlannerHandText() const;  // the planner's hand's line of ToText
 };
 
 // Checks the description against its MJCF; throws InputError naming the description's file and
@@ -60,7 +66,6 @@ struct ArmCheckReport {
 // own compile error at the `mjcf` key's line.
 ArmCheckReport CheckArmModel(const scene::ArmDescription& arm);
 
-class World;
 // The MJCF keyframe `<key name="NAME" qpos=".." ctrl=".."/>` of the world's model with the arm
 // at `q` (its first dof() entries), every other joint at 0 (the fingers open) and every
 // actuator's target its joint's position.

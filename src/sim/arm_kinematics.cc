@@ -53,11 +53,19 @@ ArmKinematics::ArmKinematics(const World& world) : m_(world.model()) {
   for (int k = 0; k < dof_; ++k) {
     home_[k] = home >= 0 ? m_->key_qpos[home * m_->nq + qpos_[k]] : m_->qpos0[qpos_[k]];
   }
-  // the arm's collision capsules (and the hand cylinder, as a capsule: conservative)
-  for (int g = 0; g < m_->ngeom; ++g) {
-    if (m_->geom_contype[g] == 0 && m_->geom_conaffinity[g] == 0) continue;
-    const int body = m_->geom_bodyid[g];
-    const char* bname = mj_id2name(m_, mjOBJ_BODY, body);
+  capsules_ = ArmCapsules(m_, arm);
+  jac_.resize(3 * m_->nv);
+  jac_rot_.resize(3 * m_->nv);
+  SetQ(home_);
+}
+
+std::vector<ArmCapsule> ArmCapsules(const mjModel* m, const scene::ArmDescription& arm) {
+  const int dof = static_cast<int>(arm.joints.size());
+  std::vector<ArmCapsule> out;
+  for (int g = 0; g < m->ngeom; ++g) {
+    if (m->geom_contype[g] == 0 && m->geom_conaffinity[g] == 0) continue;
+    const int body = m->geom_bodyid[g];
+    const char* bname = mj_id2name(m, mjOBJ_BODY, body);
     if (bname == nullptr) continue;
     const std::string b(bname);
     int link = 0;
@@ -65,34 +73,56 @@ ArmKinematics::ArmKinematics(const World& world) : m_(world.model()) {
     if (chain != arm.links.end()) {
       link = 1 + static_cast<int>(chain - arm.links.begin());  // 1..7 in chain order
     } else if (b.rfind(arm.finger_prefix, 0) == 0) {
-      link = dof_ + 1;
+      link = dof + 1;
     } else if (b == arm.hand) {
-      link = dof_;  // the hand turns with the last link
+      link = dof;  // the hand turns with the last link
     } else {
       continue;  // the base is static; objects are not the arm
     }
-    if (m_->geom_type[g] != mjGEOM_CAPSULE && m_->geom_type[g] != mjGEOM_CYLINDER) continue;
+    if (m->geom_type[g] != mjGEOM_CAPSULE && m->geom_type[g] != mjGEOM_CYLINDER) continue;
     ArmCapsule c;
     c.body = body;
     c.link = link;
-    const char* gname = mj_id2name(m_, mjOBJ_GEOM, g);
+    const char* gname = mj_id2name(m, mjOBJ_GEOM, g);
     c.name = gname ? gname : b;
-    c.radius = m_->geom_size[3 * g];
+    c.radius = m->geom_size[3 * g];
     // a cylinder becomes a capsule whose rounded ends reach half a radius past its flat ends
-    const double half = m_->geom_type[g] == mjGEOM_CYLINDER
-                            ? std::max(0.0, m_->geom_size[3 * g + 1] - 0.5 * c.radius)
-                            : m_->geom_size[3 * g + 1];
+    const double half = m->geom_type[g] == mjGEOM_CYLINDER
+                            ? std::max(0.0, m->geom_size[3 * g + 1] - 0.5 * c.radius)
+                            : m->geom_size[3 * g + 1];
     mjtNum mat[9];
-    mju_quat2Mat(mat, m_->geom_quat + 4 * g);
+    mju_quat2Mat(mat, m->geom_quat + 4 * g);
     const Eigen::Vector3d axis(mat[2], mat[5], mat[8]);
-    const Eigen::Vector3d centre = Vec(m_->geom_pos + 3 * g);
+    const Eigen::Vector3d centre = Vec(m->geom_pos + 3 * g);
     c.a_B = centre - half * axis;
     c.b_B = centre + half * axis;
-    capsules_.push_back(c);
+    out.push_back(c);
   }
-  jac_.resize(3 * m_->nv);
-  jac_rot_.resize(3 * m_->nv);
-  SetQ(home_);
+  return out;
+}
+
+std::vector<HandPart> HandPartsAtHome(const mjModel* m, const mjData* d, const scene::ArmDescription& arm) {
+  std::vector<HandPart> parts;
+  const int tool = mj_name2id(m, mjOBJ_SITE, arm.tool_site.c_str());
+  if (tool < 0) return parts;
+  const Eigen::Vector3d p(d->site_xpos[3 * tool], d->site_xpos[3 * tool + 1], d->site_xpos[3 * tool + 2]);
+  // the approach (the site's z) turned level
+  Eigen::Vector3d forward(d->site_xmat[9 * tool + 2], d->site_xmat[9 * tool + 5], 0.0);
+  if (forward.norm() < 1e-6) return parts;
+  forward.normalize();
+  const Eigen::Vector3d up = Eigen::Vector3d::UnitZ(), left = up.cross(forward);
+  const int dof = static_cast<int>(arm.joints.size());
+  for (const ArmCapsule& c : ArmCapsules(m, arm)) {
+    if (c.link < dof - 1) continue;
+    Eigen::Map<const Eigen::Matrix<mjtNum, 3, 3, Eigen::RowMajor>> R(d->xmat + 9 * c.body);
+    const Eigen::Vector3d origin(d->xpos[3 * c.body], d->xpos[3 * c.body + 1], d->xpos[3 * c.body + 2]);
+    auto in_tool = [&](const Eigen::Vector3d& x_B) {
+      const Eigen::Vector3d r = origin + R * x_B - p;
+      return std::array<double, 3>{r.dot(forward), r.dot(left), r.dot(up)};
+    };
+    parts.push_back({c.name, in_tool(c.a_B), in_tool(c.b_B), c.radius, c.link > dof});
+  }
+  return parts;
 }
 
 ArmVector ToArmVector(const std::vector<double>& q) {

@@ -31,6 +31,15 @@ struct ArmCapsule {
   double radius = 0.0;    // m
 };
 
+// The arm's collision capsules (and cylinders, as capsules reaching half a radius past their flat
+// ends: conservative) in their bodies' frames: the chain's links 1..dof, the hand's counted with
+// the last link, the fingers' as link dof + 1.
+std::vector<ArmCapsule> ArmCapsules(const mjModel* m, const scene::ArmDescription& arm);
+
+// The capsules of the hand, the last two links and the fingers (ArmCapsules: links dof - 1 and
+// up) where they stand in `d`, in the level tool frame (HandPart); none without the tool site.
+std::vector<HandPart> HandPartsAtHome(const mjModel* m, const mjData* d, const scene::ArmDescription& arm);
+
 // A static obstacle as the set-based tasks see it, in the world frame.
 struct ObstacleShape {
   enum class Kind { kCapsule, kBox, kPlane } kind = Kind::kCapsule;

@@ -1,14 +1,15 @@
 // World: RAII over mjModel/mjData.
 #include "sim/world.h"
 
-#include <atomic>
-
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <cstddef>
 #include <cstring>
 #include <mutex>
 #include <new>
+
+#include "sim/arm_kinematics.h"
 
 namespace qtree::sim {
 
@@ -148,6 +149,7 @@ void World::Init(const scene::ComposedModel& model) {
     arm_dofs_.push_back(m_->jnt_dofadr[j]);
   }
   ResetHome();
+  hand_parts_ = HandPartsAtHome(m_, d_, *arm_);
 }
 
 World::~World() {

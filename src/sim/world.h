@@ -57,6 +57,16 @@ struct Snapshot {
   std::vector<mjtByte> eq_active;
 };
 
+// A collision capsule of the arm's hand (or its last two links, or a finger) as it stands with the
+// arm at home and the fingers open, in the level tool frame: x forward along the approach, y to
+// its left, z up, from the tool centre (m).
+struct HandPart {
+  std::string name;  // the geom's
+  std::array<double, 3> a = {0.0, 0.0, 0.0}, b = {0.0, 0.0, 0.0};
+  double radius = 0.0;
+  bool finger = false;
+};
+
 // Owns mjModel and mjData (RAII); the only place that steps the physics.
 class World {
  public:
@@ -163,6 +173,9 @@ class World {
   // The arm's joints (qpos addresses, chain order) and its dofs (arm and fingers).
   const std::vector<int>& arm_qpos() const { return arm_qpos_; }
   const std::vector<int>& arm_dofs() const { return arm_dofs_; }
+  // The hand's, the last link's, the wrist link's (the one before) and the fingers' capsules at
+  // home, measured when the world was made.
+  const std::vector<HandPart>& hand_parts() const { return hand_parts_; }
 
  private:
   void Init(const scene::ComposedModel& model);
@@ -176,6 +189,7 @@ class World {
   bool gravity_compensation_ = true;
   std::function<void(const World&)> observer_;
   std::shared_ptr<const scene::ArmDescription> arm_;
+  std::vector<HandPart> hand_parts_;
   std::vector<int> arm_qpos_;
   std::vector<int> arm_dofs_;
   std::vector<int> arm_joint_dofs_;   // dof addresses of the arm's joints

@@ -53,5 +53,49 @@ TEST(CartesianPlanner, ReportsWhatBlocksTheGoal) {
   EXPECT_EQ(r.blocking, "wall");
 }
 
+// A flat hand as wide as the Panda's (a capsule across the approach, 7 cm behind the tool, 15 cm
+// long, 3 cm thick) beside a post: the arm's own capsule turns with the tool's heading, and hits
+// a post 9 cm to its side that the Jaco2's round 4.5 cm volume passes.
+TEST(HandVolume, TheArmsOwnCapsulesTurnWithTheToolsHeading) {
+  sim::ObstacleShape post;
+  post.kind = sim::ObstacleShape::Kind::kCapsule;
+  post.name = "post";
+  post.a_W = Eigen::Vector3d(0.43, 0.09, 0.0);
+  post.b_W = Eigen::Vector3d(0.43, 0.09, 0.3);
+  post.radius = 0.01;
+  const CartesianPlanner planner({post}, Options());
+  HandVolume flat;
+  flat.parts.push_back({"hand", {-0.07, -0.075, 0.0}, {-0.07, 0.075, 0.0}, 0.03, false});
+  const ToolState facing{Eigen::Vector3d(0.5, 0.0, 0.1), 0.0};
+  EXPECT_EQ(planner.Collides(facing, flat), std::optional<std::string>("post"));
+  EXPECT_FALSE(planner.Collides(facing, HandVolume{}).has_value());  // the round volume is 4.5 cm
+  // turned a quarter about the tool centre, the hand lies along the x axis, the post 9 cm off it
+  const ToolState turned{Eigen::Vector3d(0.5, 0.0, 0.1), M_PI / 2.0};
+  EXPECT_FALSE(planner.Collides(turned, flat).has_value());
+  // turned, and 16 cm to the left: the hand's line (7 cm behind the tool) runs through the post
+  EXPECT_EQ(planner.Collides(ToolState{Eigen::Vector3d(0.5, 0.16, 0.1), M_PI / 2.0}, flat),
+            std::optional<std::string>("post"));
+  EXPECT_NEAR(flat.HalfWidth(), 0.105, 1e-12);
+  EXPECT_NEAR(flat.Back(), 0.07, 1e-12);
+  EXPECT_DOUBLE_EQ(flat.Front(), 0.0);  // nothing ahead of the tool centre: 0, not behind it
+}
+
+// Near the object the fingers' capsules are left out (the STPIK check sees them), the hand's kept.
+TEST(HandVolume, AtTheObjectTheFingersAreLeftToTheCheck) {
+  sim::ObstacleShape post;
+  post.kind = sim::ObstacleShape::Kind::kCapsule;
+  post.name = "post";
+  post.a_W = Eigen::Vector3d(0.5, 0.05, 0.0);
+  post.b_W = Eigen::Vector3d(0.5, 0.05, 0.3);
+  post.radius = 0.005;
+  const CartesianPlanner planner({post}, Options());
+  HandVolume hand;
+  hand.parts.push_back({"palm", {-0.1, 0.0, 0.0}, {-0.2, 0.0, 0.0}, 0.03, false});
+  hand.parts.push_back({"finger", {0.0, 0.05, 0.0}, {-0.04, 0.05, 0.0}, 0.01, true});
+  const ToolState at{Eigen::Vector3d(0.5, 0.0, 0.1), 0.0};
+  EXPECT_EQ(planner.Collides(at, hand), std::optional<std::string>("post"));
+  EXPECT_FALSE(planner.Collides(at, hand.AtTheObject()).has_value());
+}
+
 }  // namespace
 }  // namespace qtree::motion

@@ -648,11 +648,11 @@ scene::SceneSpec LoneBox(double sx, double sy, double sz, double yaw, std::array
 // Before, both were refused no_grasp_width at every yaw.
 TEST(SideGrasps, ALowDeepBoxIsTakenAcrossASideThatFits) {
   const RelocationOptions defaults;
-  const double reach = defaults.hand.hand_front + defaults.hand.hand_radius + defaults.planner.clearance;
   for (const std::array<double, 3> size : {std::array<double, 3>{0.035, 0.11, 0.089}, {0.05, 0.097, 0.083}}) {
     for (const double yaw : {0.0, 0.8, 1.57}) {
       const scene::SceneSpec s = LoneBox(size[0], size[1], size[2], yaw);
       sim::World world(s);
+      const double reach = PlannerHand(world).Front() + defaults.planner.clearance;
       const scene::ObjectSpec& box = *s.Find("B");
       const std::vector<GraspCandidate> grasps = SideGrasps(s, box, {0.68, 0.05}, defaults.grasp, &world, nullptr, reach);
       ASSERT_FALSE(grasps.empty()) << size[0] << " yaw " << yaw;
@@ -946,3 +946,37 @@ TEST(SideGrasps, HeightsAndHeadingsComeFromTheShape) {
 
 }  // namespace qtree::motion
 
+
+namespace qtree::motion {
+namespace {
+
+// The planner's hand is the arm's: the Jaco2's the figures its description states, the Panda's
+// its own capsules at home (its hand 2 x 10.5 cm across, level with the tool, 7.3 cm behind it;
+// the open fingers 5 cm either side of the tool centre).
+TEST(PlannerHand, IsTheStatedFiguresOrTheArmsOwnCapsules) {
+  const sim::World jaco(scene::LoadScene(DataPath("scenes/free_test.yaml")));
+  const HandVolume stated = PlannerHand(jaco);
+  EXPECT_TRUE(stated.parts.empty());
+  EXPECT_DOUBLE_EQ(stated.hand_radius, 0.045);
+  EXPECT_DOUBLE_EQ(stated.wrist_back, 0.30);
+  const sim::World panda(scene::LoadScene(DataPath("scenes/panda_scenario1.yaml")));
+  const HandVolume own = PlannerHand(panda);
+  ASSERT_FALSE(own.parts.empty());
+  const auto hand = std::find_if(own.parts.begin(), own.parts.end(),
+                                 [](const sim::HandPart& p) { return p.name == "panda_hand_col"; });
+  ASSERT_NE(hand, own.parts.end());
+  EXPECT_NEAR(hand->a[0], -0.073, 0.002);           // behind the tool centre
+  EXPECT_NEAR(std::abs(hand->a[1]), 0.075, 0.002);  // across the approach
+  EXPECT_NEAR(hand->a[2], 0.0, 1e-4);               // level with it
+  EXPECT_NEAR(own.HalfWidth(), 0.105, 0.002);
+  int fingers = 0;
+  for (const sim::HandPart& p : own.parts) {
+    if (!p.finger) continue;
+    ++fingers;
+    EXPECT_NEAR(std::abs(p.a[1]), 0.05, 0.002) << p.name;  // open
+  }
+  EXPECT_EQ(fingers, 2);
+}
+
+}  // namespace
+}  // namespace qtree::motion

@@ -333,6 +333,9 @@ def test_a_scene_naming_a_users_own_arm_is_planned_and_verified_in_physics():
     assert plan.optimal is True
     assert plan.physics_calls == 2
     assert without_timing(plan.to_json()) == without_timing(cli_json("plan", table, "--quiet"))
+    # its executed joint path has a column per joint it has
+    answer = qtree.Scene.load(table).relocate("B")
+    assert answer.feasible and answer.trajectory.shape[1] == 6 and answer.trajectory.shape[0] > 100
 
 
 def test_a_plan_judged_in_perturbed_worlds_reads_as_the_cli_prints_it():

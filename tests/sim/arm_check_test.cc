@@ -106,6 +106,8 @@ TEST(ArmDescription, EachKindOfMistakeIsRefusedAtItsLine) {
       {"width", "max_width: 0.10", "max_width: 0.01", "max_width:", "expected 0 < min_width < max_width"},
       {"mjcf", "", "", "mjcf:", "no file 'nosuch.xml'"},
       {"reach", "reach: [0.50, 0.95]", "reach: [0.95, 0.50]", "reach:", "expected [min, max] with 0 < min < max"},
+      {"planner_hand", "wrist_radius: 0.045", "wrist_radius: -0.045", "planner_hand:", "wrist_radius: expected a radius above 0"},
+      {"planner_hand_key", "wrist_back: 0.30}", "wrist_back: 0.30, wrist: 1}", "planner_hand:", "unknown key 'wrist'"},
   };
   for (const Mistake& m : mistakes) {
     std::string path = Edited(dir, m.tag, m.from, m.to);
