@@ -148,6 +148,7 @@ add_library(qtree_api STATIC
   src/api/relocate.cc
   src/api/plan_support.cc
   src/api/plan.cc
+  src/api/robust.cc
   src/api/plan_result.cc
   src/api/analyze.cc
   src/api/compare.cc

@@ -5,12 +5,17 @@
 #include <nlohmann/json.hpp>
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <exception>
 #include <memory>
+#include <mutex>
+#include <optional>
+#include <thread>
 
 #include "api/internal.h"
 #include "api/plan_support.h"
+#include "api/robust.h"
 #include "api/util.h"
 #include "common/error.h"
 #include "common/format.h"
@@ -290,97 +295,18 @@ std::vector<PlanStep> StepsOf(PhysicsOracle* oracle, const taskplan::Sequence& s
   return steps;
 }
 
-// The physics oracles of the perturbed worlds (PlanOptions::robust), their seeds.
-using Worlds = std::vector<std::pair<uint64_t, std::shared_ptr<PhysicsOracle>>>;
-
 // The plan before its moves are judged in perturbed worlds (`worlds`: with min_success, the
 // candidate plans' moves are judged in them too).
 PlanResult PlanUnjudged(const Problem& problem, const PlanOptions& options, const Worlds& worlds);
-
-namespace {
-
-// The worst of each margin: `worst` keeps, by name, the figure of least headroom.
-void KeepWorst(const std::vector<MarginFigure>& figures, std::vector<MarginFigure>* worst) {
-  for (const MarginFigure& f : figures) {
-    auto it = std::find_if(worst->begin(), worst->end(), [&](const MarginFigure& w) { return w.name == f.name; });
-    if (it == worst->end()) {
-      worst->push_back(f);
-    } else if (f.headroom < it->headroom) {
-      *it = f;
-    }
-  }
-}
-
-// What refused a move in a perturbed world: its reason, whether it ran in physics, the margins
-// past their limits.
-std::string FailureOf(uint64_t seed, const taskplan::Answer& a, const motion::Margins* margins) {
-  std::string text = Format("world %llu: %s", static_cast<unsigned long long>(seed), a.reason.c_str());
-  text += margins != nullptr ? " (physics)" : " (before physics)";
-  if (margins != nullptr) {
-    for (const MarginFigure& f : MarginFiguresOf(*margins)) {
-      if (f.headroom < 0.0) text += Format(", %s %.3g against %.3g", f.name.c_str(), f.value, f.limit);
-    }
-  }
-  return text;
-}
-
-// The physics oracles of the perturbed worlds options.robust asks for (seeds world_seed,
-// world_seed + 1, ...): none on a problem that is no scene, or without physics.
-Worlds PerturbedWorlds(const Problem& problem, const PlanOptions& o) {
-  Worlds worlds;
-  const Scene* scene = problem.scene();
-  if (o.robust == 0 || scene == nullptr || o.no_physics) return worlds;
-  const motion::RelocationOptions relocation = MotionOptions(true, 0.0, o.adjudicate_band, o.reference_step);
-  for (int j = 0; j < o.robust; ++j) {
-    const uint64_t seed = o.world_seed + static_cast<uint64_t>(j);
-    worlds.emplace_back(seed, std::make_shared<PhysicsOracle>(scene->Perturbed(seed).spec(), relocation, 1));
-  }
-  return worlds;
-}
-
-// The plan executed again, move after move, in each perturbed world until one is refused (the
-// answers the worlds gave a fragile-move gate are their caches').
-void JudgeInPerturbedWorlds(const PlanOptions& o, const Worlds& worlds, PlanResult* r) {
-  if (worlds.empty() || !r->found || r->limited || r->steps.empty()) return;
-  const Stopwatch clock;
-  r->robust_worlds = static_cast<int>(worlds.size());
-  r->world_seed = o.world_seed;
-  int j = 0;
-  for (const auto& [seed, world] : worlds) {
-    taskplan::Sequence done;
-    bool held = true;
-    for (size_t i = 0; i < r->sequence.size() && held; ++i) {
-      PlanStep& step = r->steps[i];
-      const taskplan::Answer a = world->AskMany({taskplan::Question{done, r->sequence[i]}}).front();
-      taskplan::Sequence asked = done;
-      asked.push_back(r->sequence[i]);
-      const motion::Margins* margins = world->MarginsOf(asked);
-      ++step.robust_worlds;
-      if (margins != nullptr) KeepWorst(MarginFiguresOf(*margins), &step.robust_worst);
-      held = a.feasible;
-      if (held) {
-        ++step.robust_held;
-      } else {
-        step.robust_failures.push_back(FailureOf(seed, a, margins));
-      }
-      done = asked;
-    }
-    r->robust_plan_held += held;
-    Tell(o, "robust", Format("robust: world %d/%zu (seed %llu): %s, %.1f s", ++j, worlds.size(),
-                             static_cast<unsigned long long>(seed),
-                             held ? "every move held" : ("refused " + done.back()).c_str(), clock.Seconds()));
-  }
-}
-
-}  // namespace
 
 PlanResult Plan(const Problem& problem, const PlanOptions& options) {
   options.Validate();
   const Worlds worlds = PerturbedWorlds(problem, options);
   PlanResult r = PlanUnjudged(problem, options, worlds);
-  JudgeInPerturbedWorlds(options, worlds, &r);
+  JudgeInPerturbedWorlds(options, worlds, &r, options.oracle_threads);
   return r;
 }
+
 
 PlanResult PlanUnjudged(const Problem& problem, const PlanOptions& options, const Worlds& worlds) {
   CheckTreeOutput(options.tree);

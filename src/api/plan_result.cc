@@ -115,6 +115,22 @@ std::string PlanResult::ToJson() const {
   return j.dump(2);
 }
 
+std::string PlanResult::RobustText() const {
+  if (robust_worlds == 0) return "";
+  const auto first = static_cast<unsigned long long>(world_seed);
+  const auto last = static_cast<unsigned long long>(world_seed + static_cast<uint64_t>(robust_worlds) - 1);
+  std::string t = robust_worlds == 1
+                      ? Format("robust: in 1 perturbed world (seed %llu) the plan held in %d;", first, robust_plan_held)
+                      : Format("robust: in %d perturbed worlds (seeds %llu-%llu) the plan held in %d;", robust_worlds,
+                               first, last, robust_plan_held);
+  for (const PlanStep& s : steps) t += Format(" %s %d/%d", s.object.c_str(), s.robust_held, s.robust_worlds);
+  t += "\n";
+  for (const PlanStep& s : steps) {
+    for (const std::string& f : s.robust_failures) t += "  " + s.object + " refused in " + f + "\n";
+  }
+  return t;
+}
+
 std::string PlanResult::ToText() const {
   const std::string seq = Joined(sequence, " -> ");
   std::string t;
@@ -148,17 +164,7 @@ std::string PlanResult::ToText() const {
       }
     }
     if (!certificate.stopped.empty()) t += "  stopped: " + certificate.stopped + "\n";
-    if (robust_worlds > 0) {
-      t += Format("robust: in %d perturbed worlds (seeds %llu-%llu) the plan held in %d;", robust_worlds,
-                  static_cast<unsigned long long>(world_seed),
-                  static_cast<unsigned long long>(world_seed + static_cast<uint64_t>(robust_worlds) - 1), robust_plan_held);
-      for (const PlanStep& s : steps) t += Format(" %s %d/%d", s.object.c_str(), s.robust_held, s.robust_worlds);
-      t += "\n";
-      for (const PlanStep& s : steps) {
-        for (const std::string& f : s.robust_failures) t += "  " + s.object + " refused in " + f + "\n";
-      }
-    }
-    return t;
+    return t + RobustText();
   }
   const char* verdict = !found ? "  (target not reached)"
                         : !optimal ? "  (optimality unknown)"

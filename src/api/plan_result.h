@@ -169,6 +169,8 @@ struct PlanResult {
   std::string ToJson() const;
   // What `qtree plan` prints.
   std::string ToText() const;
+  // The robust line (each move's k / K) and the refusals in perturbed worlds; "" unless judged.
+  std::string RobustText() const;
   Outcome outcome() const;
 };
 

@@ -84,8 +84,9 @@ RelocationAnswer Relocate(const Scene& scene, const std::string& object, const s
   const scene::SceneSpec& s = scene.spec();
   for (const std::string& name : after) CheckMovable(s, "--after", name);
   CheckMovable(s, "--object", object);
-  const motion::RelocationOptions o =
+  motion::RelocationOptions o =
       MotionOptions(!options.no_physics, options.record_fps, options.adjudicate_band, options.reference_step);
+  o.keep_checked_path = options.no_physics;  // a kinematic answer carries its checked joint path
   oracle::PhysicsOracle oracle(s, o, 1);
   const taskplan::Answer a = oracle.Ask(after, object);
   const motion::Relocation& r = oracle.last();

@@ -52,6 +52,12 @@ struct RunOptions {
   std::function<void(const SceneReport&)> on_checked;
   bool quiet = false;  // no progress on stderr
   ProgressFn progress;  // hears the planning's progress (the lines are then not printed)
+  // The plan found is executed again in this many perturbed worlds of the scene (its
+  // `uncertainty:`, seeds world_seed on) while it is drawn: each move's k / K (0: none).
+  // One world keeps the main job within its time goals (scenario 1: 15 s, 3: 30 s; two take
+  // scenario 1 to about 15.5 s).
+  int robust = 1;
+  uint64_t world_seed = 1;
 };
 
 // What the main job did.

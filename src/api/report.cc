@@ -163,6 +163,27 @@ std::string ReportMargins(const PlanResult& p) {
   return h + "</table>\n";
 }
 
+// Each move's k / K: the perturbed worlds (the scene's `uncertainty:`) that reached it and, of
+// them, those where it held; what refused it in the others.
+std::string ReportRobust(const PlanResult& p) {
+  if (p.robust_worlds == 0) return "";
+  std::string h = Format("<h2>Robustness</h2>\n<p>The plan executed again in %d perturbed world%s (seed%s %llu%s): "
+                         "friction, masses, poses and contacts drawn from the scene's uncertainty. It held in %d.</p>\n"
+                         "<table><tr><th>move</th><th>held / reached</th><th>refused in</th></tr>\n",
+                         p.robust_worlds, p.robust_worlds == 1 ? "" : "s", p.robust_worlds == 1 ? "" : "s",
+                         static_cast<unsigned long long>(p.world_seed),
+                         p.robust_worlds == 1 ? ""
+                                              : Format("-%llu", static_cast<unsigned long long>(
+                                                                    p.world_seed + static_cast<uint64_t>(p.robust_worlds) - 1))
+                                                    .c_str(),
+                         p.robust_plan_held);
+  for (const PlanStep& s : p.steps) {
+    h += Format("<tr><td>%s</td><td>%d / %d</td><td>%s</td></tr>\n", Html(s.object).c_str(), s.robust_held,
+                s.robust_worlds, Html(Joined(s.robust_failures, "; ")).c_str());
+  }
+  return h + "</table>\n";
+}
+
 }  // namespace
 
 std::string ReportPage(const RunResult& r, const PhysicsOracle& oracle) {
@@ -199,7 +220,7 @@ std::string ReportPage(const RunResult& r, const PhysicsOracle& oracle) {
                          : std::string("<td></td><td></td><td></td></tr>\n");
   }
   h += "</table>\n";
-  h += ReportMargins(p) + ReportTiming(r, oracle) + ReportRefused(p);
+  h += ReportMargins(p) + ReportRobust(p) + ReportTiming(r, oracle) + ReportRefused(p);
   h += "<p>Play it in the viewer: <code>qtree view " + Html(r.check.file) + " --plan " +
        Html((fs::path(r.out_dir) / "plan_result.json").string()) + "</code></p>\n";
   return h + "</body></html>\n";

@@ -2,13 +2,17 @@
 // and its report page.
 #include <nlohmann/json.hpp>
 
+#include <exception>
 #include <filesystem>
+#include <thread>
 
 #include "api/frames.h"
 #include "api/internal.h"
 #include "api/plan_support.h"
 #include "api/render.h"
+#include "api/robust.h"
 #include "api/util.h"
+#include "common/error.h"
 #include "common/files.h"
 #include "common/format.h"
 #include "oracle/physics_oracle.h"
@@ -39,6 +43,9 @@ RenderOptions MainJobDrawing(const std::string& out_dir, const RunOptions& optio
 }  // namespace
 
 RunResult Run(const Scene& scene, const RunOptions& options) {
+  if (!(options.robust >= 0 && options.robust <= 1000)) {
+    throw InputError(Format("robust: expected 0 (none) to 1000 perturbed worlds, got %d", options.robust));
+  }
   RunResult r;
   r.check = CheckScene(scene);
   if (options.on_checked) options.on_checked(r.check);
@@ -58,8 +65,14 @@ RunResult Run(const Scene& scene, const RunOptions& options) {
   // the frames of each move are drawn as soon as physics has verified it, on the core the
   // verification (one move after another) leaves free
   FramesAhead ahead(s, ro, r.out_dir);
+  // each move's k / K in perturbed worlds, judged beside the frames as soon as it is verified
+  PlanOptions worlds_options = plan_options;
+  worlds_options.robust = options.robust;
+  worlds_options.world_seed = options.world_seed;
+  RobustAhead robust(Problem::OfScene(scene), worlds_options);
   r.plan = PlanLazily(Problem::OfScene(scene), plan_options, &oracle, nullptr,
                       [&](const taskplan::Sequence& candidate, size_t verified) {
+                        robust.Offer(candidate, verified);
                         std::vector<motion::MotionRecord> records;
                         for (size_t k = 1; k <= verified; ++k) {
                           const motion::MotionRecord* m =
@@ -89,7 +102,25 @@ RunResult Run(const Scene& scene, const RunOptions& options) {
   plan_json["steps"] = StepsJson(r.plan.steps);
   const std::string plan_path = (fs::path(r.out_dir) / "plan_trained.json").string();
   WriteText(plan_path, plan_json.dump(2) + "\n");
-  r.render = RenderSteps(scene, r.plan.sequence, r.plan.steps, plan_path, r.out_dir, ro, &oracle, &ahead);
+  // the rest of the judging in perturbed worlds, on the cores the drawing leaves
+  PlanResult judged = r.plan;
+  std::exception_ptr judging_failed;
+  std::thread judging([&] {
+    try {
+      robust.Judge(&judged);
+    } catch (...) {
+      judging_failed = std::current_exception();
+    }
+  });
+  try {
+    r.render = RenderSteps(scene, r.plan.sequence, r.plan.steps, plan_path, r.out_dir, ro, &oracle, &ahead);
+  } catch (...) {
+    judging.join();
+    throw;
+  }
+  judging.join();
+  if (judging_failed) std::rethrow_exception(judging_failed);
+  r.plan = std::move(judged);
   WriteText((fs::path(r.out_dir) / "plan_result.json").string(), r.plan.ToJson() + "\n");
   WriteText((fs::path(r.out_dir) / "index.html").string(), ReportPage(r, oracle));
   return r;
@@ -122,6 +153,7 @@ std::string RunResult::ToText() const {
     t += "\n";
     return t;
   }
+  t += plan.RobustText();
   t += Format("rendered: %s (index.html, frames, keyframes.png, overview.png, plan.json%s%s)\n", out_dir.c_str(),
               render.video.empty() ? "" : ", plan.mp4", tree_drawn ? ", tree.svg, tree.png" : "");
   return t;

@@ -74,9 +74,15 @@ void AddRenderCommands(CLI::App& app, int* code) {
   CLI::App* run = app.add_subcommand("run", "the main job: check, plan with physics, render");
   run->add_option("SCENE", r->scene, "scene YAML file")->required();
   run->add_option("-o,--out", r->out, "output folder (default: renders/<scene> in the current folder)");
-  run->callback([r, code] {
+  auto run_worlds = std::make_shared<std::pair<int, uint64_t>>(api::RunOptions{}.robust, api::RunOptions{}.world_seed);
+  run->add_option("--robust", run_worlds->first,
+                  "each move of the plan executed again in K perturbed worlds while it is drawn: its k / K (default 1; 0: none)");
+  run->add_option("--world-seed", run_worlds->second, "the first perturbed world's seed (default 1)");
+  run->callback([r, run_worlds, code] {
     api::RunOptions options;
     options.out = r->out;
+    options.robust = run_worlds->first;
+    options.world_seed = run_worlds->second;
     options.on_checked = [](const api::SceneReport& report) {
       std::cout << report.ToText() << "\nplanning with the blocker-guided search on the physics oracle\n" << std::flush;
     };

@@ -97,6 +97,9 @@ struct RelocationOptions {
   // Frames per simulated second kept of every successful execution (Relocation::record), on
   // the scene world's clock; 0: none. Recording changes no answer (not part of a cache key).
   double record_fps = 0.0;
+  // Without physics, the answer's trajectory is the joint path the STPIK check took (every
+  // check run anew: no check memo, which keeps only a check's last configuration).
+  bool keep_checked_path = false;
   // Objects that planning and the STPIK check do not know about (as when perception misses
   // them); the physics still has them, and the contacts judge what the arm did to them.
   std::set<std::string> unperceived;
@@ -138,6 +141,7 @@ struct RelocationOptions {
     v("freeze_margin", &RelocationOptions::freeze_margin, "");
     v("physics", &RelocationOptions::physics, "");
     v("record_fps", &RelocationOptions::record_fps, "");
+    v("keep_checked_path", &RelocationOptions::keep_checked_path, "");
     v("unperceived", &RelocationOptions::unperceived, "");
   }
 };

@@ -214,10 +214,12 @@ Relocation Relocator::Relocate(sim::World& world, const std::string& object,
     kin_world_ = world.id();
     // on the kinematic layer only: a physics run reads every configuration of its checks, and
     // after one the fingers and the objects stand a little off, so its checks seldom repeat
-    memo_ = memo_bytes_ > 0 && !options_.physics ? std::make_shared<control::CheckMemo>(memo_bytes_) : nullptr;
+    memo_ = memo_bytes_ > 0 && !options_.physics && !options_.keep_checked_path
+                ? std::make_shared<control::CheckMemo>(memo_bytes_)
+                : nullptr;
   }
   PhysicalStages stages(scene_, options_, world, *kin_, *spec, memo_.get());
-  Relocation r = SearchRelocation(stages, destinations, fixed, {options_.physics, options_.physics_attempts});
+  Relocation r = SearchRelocation(stages, destinations, fixed, {options_.physics, options_.physics_attempts, options_.keep_checked_path});
   r.margins = stages.margins();
   if (r.feasible) {
     r.record = stages.TakeRecord();

@@ -12,6 +12,20 @@ namespace qtree::motion {
 
 namespace {
 
+// The joint path the STPIK check took through a relocation: the turn about the base, the
+// approach and lift, the carry and retreat, the way home (each check's configurations, one a
+// control step of the check's rate).
+std::vector<sim::ArmVector> CheckedPath(const CheckedMove& approach, const CheckedMove& transfer) {
+  std::vector<sim::ArmVector> path;
+  auto add = [&](const control::TrackResult& r) { path.insert(path.end(), r.q.begin(), r.q.end()); };
+  for (const CheckedMove* m : {&approach, &transfer}) {
+    add(m->transit);
+    for (const CheckedPhase& phase : m->phases) add(phase.check);
+    add(m->homing);
+  }
+  return path;
+}
+
 // Adds the seconds a call takes to *total.
 template <class F>
 auto Timed(double* total, F&& f) {
@@ -186,6 +200,7 @@ Relocation SearchRelocation(RelocationStages& stages, const std::vector<Destinat
       if (!limits.physics) {
         stages.SetDown(d);
         done.detail = "planned and checked (no physics)";
+        if (limits.keep_checked_path) done.trajectory = CheckedPath(*approach.value, *transfer);
         return answer(done);
       }
       if (executions >= limits.physics_attempts) return answer(Refused(seen, settled));

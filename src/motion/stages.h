@@ -98,6 +98,7 @@ class RelocationStages {
 struct SearchLimits {
   bool physics = true;      // execute in MuJoCo (false: planning and the check decide)
   int physics_attempts = 2; // executions tried before giving up
+  bool keep_checked_path = false;  // without physics: the answer's trajectory is the checked joint path
 };
 
 // Tries every grasp (in the stages' order) and, for a grasp whose approach is clear, planned

@@ -89,14 +89,18 @@ void BindRendering(py::module_& m) {
   run.def("__str__", &api::RunResult::ToText);
   m.def(
       "run",
-      [](const api::Scene& scene, const std::string& out, bool quiet, const api::ProgressFn& progress) {
+      [](const api::Scene& scene, const std::string& out, bool quiet, const api::ProgressFn& progress, int robust,
+         uint64_t world_seed) {
         api::RunOptions o;
         o.out = out;
         o.quiet = quiet;
         o.progress = progress;
+        o.robust = robust;
+        o.world_seed = world_seed;
         return api::Run(scene, o);
       },
       py::arg("scene"), py::arg("out") = "", py::arg("quiet") = true, py::arg("progress") = api::ProgressFn(),
+      py::arg("robust") = api::RunOptions{}.robust, py::arg("world_seed") = api::RunOptions{}.world_seed,
       "the main job: check, plan with physics, render",
       py::call_guard<py::gil_scoped_release>());
 

@@ -53,17 +53,22 @@ TEST(CartesianPlanner, ReportsWhatBlocksTheGoal) {
   EXPECT_EQ(r.blocking, "wall");
 }
 
+// A vertical post at (x, y) of radius r, 30 cm tall.
+sim::ObstacleShape Post(double x, double y, double r) {
+  sim::ObstacleShape post;
+  post.kind = sim::ObstacleShape::Kind::kCapsule;
+  post.name = "post";
+  post.a_W = Eigen::Vector3d(x, y, 0.0);
+  post.b_W = Eigen::Vector3d(x, y, 0.3);
+  post.radius = r;
+  return post;
+}
+
 // A flat hand as wide as the Panda's (a capsule across the approach, 7 cm behind the tool, 15 cm
 // long, 3 cm thick) beside a post: the arm's own capsule turns with the tool's heading, and hits
 // a post 9 cm to its side that the Jaco2's round 4.5 cm volume passes.
 TEST(HandVolume, TheArmsOwnCapsulesTurnWithTheToolsHeading) {
-  sim::ObstacleShape post;
-  post.kind = sim::ObstacleShape::Kind::kCapsule;
-  post.name = "post";
-  post.a_W = Eigen::Vector3d(0.43, 0.09, 0.0);
-  post.b_W = Eigen::Vector3d(0.43, 0.09, 0.3);
-  post.radius = 0.01;
-  const CartesianPlanner planner({post}, Options());
+  const CartesianPlanner planner({Post(0.43, 0.09, 0.01)}, Options());
   HandVolume flat;
   flat.parts.push_back({"hand", {-0.07, -0.075, 0.0}, {-0.07, 0.075, 0.0}, 0.03, false});
   const ToolState facing{Eigen::Vector3d(0.5, 0.0, 0.1), 0.0};
@@ -82,13 +87,7 @@ TEST(HandVolume, TheArmsOwnCapsulesTurnWithTheToolsHeading) {
 
 // Near the object the fingers' capsules are left out (the STPIK check sees them), the hand's kept.
 TEST(HandVolume, AtTheObjectTheFingersAreLeftToTheCheck) {
-  sim::ObstacleShape post;
-  post.kind = sim::ObstacleShape::Kind::kCapsule;
-  post.name = "post";
-  post.a_W = Eigen::Vector3d(0.5, 0.05, 0.0);
-  post.b_W = Eigen::Vector3d(0.5, 0.05, 0.3);
-  post.radius = 0.005;
-  const CartesianPlanner planner({post}, Options());
+  const CartesianPlanner planner({Post(0.5, 0.05, 0.005)}, Options());
   HandVolume hand;
   hand.parts.push_back({"palm", {-0.1, 0.0, 0.0}, {-0.2, 0.0, 0.0}, 0.03, false});
   hand.parts.push_back({"finger", {0.0, 0.05, 0.0}, {-0.04, 0.05, 0.0}, 0.01, true});

@@ -113,7 +113,13 @@ def test_a_relocation_is_the_cli_json_and_carries_arrays():
     assert without_timing(a.to_json()) == without_timing(theirs)
     assert a.feasible and a.reason == ""
     assert a.ways_closed == json.loads(theirs)["ways_closed"] == 2  # the first slot closes two ways
-    assert isinstance(a.trajectory, numpy.ndarray) and a.trajectory.shape == (0, 7)  # nothing executed
+    # nothing executed: the joint path the STPIK check took, from home to home, at the check's
+    # rate (250 Hz) within the published joint speeds (36 deg/s for joints 1-4, 48 for 5-7)
+    q = a.trajectory
+    assert isinstance(q, numpy.ndarray) and q.shape[1] == 7 and q.shape[0] == json.loads(theirs)["trajectory_steps"] > 500
+    assert numpy.abs(q[0] - q[-1]).max() < 1e-3
+    speed = numpy.radians([36, 36, 36, 36, 48, 48, 48]) / 250.0
+    assert (numpy.abs(numpy.diff(q, axis=0)) <= speed * 1.001 + 1e-9).all()
     refused = scene.relocate(scene.target, no_physics=True)
     assert not refused.feasible and ["B"] in refused.blockers
     assert refused.ways_closed is None
@@ -378,3 +384,20 @@ def test_export_trajectory_writes_the_files_the_cli_writes(tmp_path):
     missing = subprocess.run([QTREE, "export", free, "--plan", str(plan_file), "-o", str(tmp_path / "none")],
                              capture_output=True, text=True)
     assert missing.returncode == 2 and "--trajectory" in missing.stderr
+
+
+def test_the_main_job_judges_its_plan_in_perturbed_worlds_as_plan_robust_does(tmp_path):
+    free = os.path.join(TOP, "scenes", "free_test.yaml")
+    ran = qtree.run(qtree.Scene.load(free), tmp_path / "run")  # one world by default
+    assert ran.plan.sequence == ["B", "target"]
+    assert ran.plan.robust_worlds == 1 and [s.robust_worlds for s in ran.plan.steps] == [1, 1]
+    assert "robust: in 1 perturbed world (seed 1)" in str(ran)
+    written = json.loads((tmp_path / "run" / "plan_result.json").read_text())
+    planned = json.loads(cli_json("plan", free, "--robust", "1", "--quiet"))
+    assert written["robust"] == planned["robust"]
+    assert [s["robust"] for s in written["steps"]] == [s["robust"] for s in planned["steps"]]
+    assert "<h2>Robustness</h2>" in (tmp_path / "run" / "index.html").read_text()
+    none = qtree.run(qtree.Scene.load(free), tmp_path / "none", robust=0)
+    assert none.plan.robust_worlds == 0 and all(s.robust_worlds == 0 for s in none.plan.steps)
+    with pytest.raises(qtree.SceneError, match="robust: expected 0"):
+        qtree.run(qtree.Scene.load(free), tmp_path / "bad", robust=-1)

@@ -55,7 +55,7 @@ def test_the_report_loads_every_picture_and_links_its_json(free_test_run, tmp_pa
     for link in found["links"]:
         assert os.path.isfile(folder / link), link
     assert "plan_result.json" in found["links"]
-    for section in ("Plan", "Keyframes", "Overview", "The search", "Motion-layer calls", "Margins", "Timing"):
+    for section in ("Plan", "Keyframes", "Overview", "The search", "Motion-layer calls", "Margins", "Robustness", "Timing"):
         assert section in found["sections"]
     # the screenshot: the page drawn, the keyframes' table (light wood) and sky in it
     shot = tmp_path / "page.png"

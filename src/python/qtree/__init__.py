@@ -319,9 +319,11 @@ def execute(scene, world_seed=1, reality=1.0, max_replans=3, quiet=True, robust=
                           plan_world_seed)
 
 
-def run(scene, out="", quiet=True, progress=None):
+def run(scene, out="", quiet=True, progress=None, robust=1, world_seed=1):
     """The main job: check, plan with the blocker-guided search on physics, render into `out`
-    (progress on stderr with quiet=False; the planning's events to ``progress``, as for plan)."""
+    (progress on stderr with quiet=False; the planning's events to ``progress``, as for plan).
+    While the plan is drawn, its moves are executed again in ``robust`` perturbed worlds (seeds
+    ``world_seed`` on): each step's robust_held / robust_worlds (0: none)."""
     if progress is True:
         progress = ProgressBar()
-    return _qtree.run(scene._native, os.fspath(out), quiet, progress)
+    return _qtree.run(scene._native, os.fspath(out), quiet, progress, robust, world_seed)
