@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
+#include <functional>
 #include <limits>
 #include <map>
 #include <set>
@@ -262,16 +263,14 @@ bool OnTable(const TableSpec& t, const Footprint& f, double margin) {
 
 std::string Fmt(double x) { return Format("%.3f", x); }
 
-}  // namespace
+// Where the layout checks record a problem: the 1-based line, the message.
+using AddProblem = std::function<void(int, const std::string&)>;
 
-void CheckLayout(const SceneSpec& s) {
-  ProblemList problems(s.source_file);
-  auto add = [&](int line, const std::string& msg) { problems.Add(line - 1, -1, msg); };
+// Each object on the table, in the arm's side-grasp band (its description's, within what qtree
+// arm check measures; a fixture anywhere), clear of the base and of the others; returns the
+// largest obstacle's footprint radius.
+double CheckObjects(const SceneSpec& s, const Footprint& base, const AddProblem& add) {
   const std::vector<const ObjectSpec*> objects = s.Objects();
-  const Footprint base = Circle(s.robot_xy[0], s.robot_xy[1], kBaseRadius);
-  if (!OnTable(s.table, base, 0.0)) add(0, "robot base is not on the table top");
-
-  // the arm's side-grasp band (its description's, within what qtree arm check measures)
   const double reach_lo = s.Arm().reach_min, reach_hi = s.Arm().reach_max;
   double largest_obstacle = 0.0;
   for (const ObjectSpec* o : objects) {
@@ -298,6 +297,14 @@ void CheckLayout(const SceneSpec& s) {
     }
   }
 
+  return largest_obstacle;
+}
+
+// Each relocation slot on the table, in reach, holding the largest obstacle clear of every object
+// and slot; returns the slots' footprints.
+std::vector<Footprint> CheckSlots(const SceneSpec& s, double largest_obstacle, const AddProblem& add) {
+  const std::vector<const ObjectSpec*> objects = s.Objects();
+  const double reach_lo = s.Arm().reach_min, reach_hi = s.Arm().reach_max;
   // relocation slots: each must hold the largest obstacle clear of everything else
   // (a zone may hold fewer objects than the scene has: a move with no free slot left is refused)
   if (s.zone.slots.empty() && !s.obstacles.empty()) {
@@ -325,6 +332,14 @@ void CheckLayout(const SceneSpec& s) {
     slot_prints.push_back(f);
   }
 
+  return slot_prints;
+}
+
+// The target's final place: on the table, in reach, clear of the objects, the slots and the base.
+void CheckTargetPlace(const SceneSpec& s, const Footprint& base, const std::vector<Footprint>& slot_prints,
+                      const AddProblem& add) {
+  const std::vector<const ObjectSpec*> objects = s.Objects();
+  const double reach_lo = s.Arm().reach_min, reach_hi = s.Arm().reach_max;
   // the final place of the target: on the table, in reach, clear of obstacles and slots
   const Footprint place = FootprintOf(s.target, s.target_place[0], s.target_place[1]);
   const int tl = s.target_place_line > 0 ? s.target_place_line : s.target.line;
@@ -344,6 +359,18 @@ void CheckLayout(const SceneSpec& s) {
     }
   }
   if (Gap(place, base) < kMinGap) add(tl, "target place p_t,f collides with the arm base");
+}
+
+}  // namespace
+
+void CheckLayout(const SceneSpec& s) {
+  ProblemList problems(s.source_file);
+  const AddProblem add = [&](int line, const std::string& msg) { problems.Add(line - 1, -1, msg); };
+  const Footprint base = Circle(s.robot_xy[0], s.robot_xy[1], kBaseRadius);
+  if (!OnTable(s.table, base, 0.0)) add(0, "robot base is not on the table top");
+  const double largest_obstacle = CheckObjects(s, base, add);
+  const std::vector<Footprint> slot_prints = CheckSlots(s, largest_obstacle, add);
+  CheckTargetPlace(s, base, slot_prints, add);
   problems.ThrowIfAny();
 }
 
