@@ -48,7 +48,7 @@ std::string SerializeOptions(const motion::RelocationOptions& o) {
   j["answers_revision"] = motion::kAnswersRevision;
   const ordered_json fields = KeyWriter::Of(o);
   for (const auto& [name, value] : fields.items()) {
-    if (name == "record_fps" || name == "keep_checked_path") continue;  // recording changes no answer
+    if (name == "record_fps") continue;  // recording frames changes no answer
     // absent when off: the keys of caches made before adjudication stay
     if ((name == "adjudicate_band" || name == "reference_timestep") && !(o.adjudicate_band > 0.0)) continue;
     j[name] = value;

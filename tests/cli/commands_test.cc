@@ -75,7 +75,9 @@ TEST(Cli, ArmCheckReportsTheBundledArmAndRefusesAMistakeAtItsLine) {
   const nlohmann::json p = nlohmann::json::parse(plan.out);
   EXPECT_EQ(p["arm"], "panda");
   EXPECT_EQ(p["sequence"], nlohmann::json::array({"B", "target"}));
-  EXPECT_EQ(p["oracle_calls"], 5);
+  // the target, B, the target: the Panda's hand (21 cm across, its own capsules in planning)
+  // finds B in the way of the target's approach at once
+  EXPECT_EQ(p["oracle_calls"], 3);
 }
 
 TEST(Cli, UsageErrorsExitTwo) {

@@ -167,7 +167,9 @@ TEST(PhysicsOracle, ACacheKeyChangesWithEveryOption) {
   ChangeEach<motion::RelocationOptions> each{[](motion::RelocationOptions& o) -> motion::RelocationOptions& { return o; },
                                              &changes, ""};
   motion::RelocationOptions::Fields(each);
-  ASSERT_GE(changes.size(), 77u);  // every field of the five structs, nested ones each on its own (the hand's figures are the arm's)
+  // every field of the four structs, nested ones each on its own (the planner's hand is the
+  // arm's description's, keyed with it)
+  ASSERT_GE(changes.size(), 68u);
   const std::string key = PhysicsOracle(s, base).ContentHash();
   EXPECT_EQ(PhysicsOracle(s, base, 2).ContentHash(), key);  // threads change no answer
   std::map<std::string, std::string> by_key = {{key, "(the defaults)"}};
