@@ -264,4 +264,5 @@ def test_the_main_jobs_drawing_thread_leaves_no_low_priority_threads_in_the_host
     drawn = nices_after(f"qtree.render(scene, qtree.plan(scene), {str(tmp_path / 'r')!r}, width=160, height=120, fps=5)")
     ran = nices_after(f"qtree.run(scene, {str(tmp_path / 'run')!r})")
     assert ran == drawn
-    assert "10" not in ran.strip("[]").split(", ")
+    if os.nice(0) == 0:  # the drawing thread's nice 10 left on none (a test run itself niced has them all there)
+        assert "10" not in ran.strip("[]").split(", ")
