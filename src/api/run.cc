@@ -40,6 +40,33 @@ RenderOptions MainJobDrawing(const std::string& out_dir, const RunOptions& optio
   return ro;
 }
 
+// Draws r's plan (RenderSteps into r->out_dir) while `robust` judges what is left of it in its
+// perturbed worlds on another thread, on the cores the drawing leaves; the plan then carries
+// each move's k / K. Throws what either met.
+RenderResult DrawWhileJudging(const Scene& scene, const std::string& plan_path, const RenderOptions& ro,
+                              PhysicsOracle* oracle, FramesAhead* ahead, RobustAhead* robust, RunResult* r) {
+  PlanResult judged = r->plan;
+  std::exception_ptr judging_failed;
+  std::thread judging([&] {
+    try {
+      robust->Judge(&judged);
+    } catch (...) {
+      judging_failed = std::current_exception();
+    }
+  });
+  RenderResult drawn;
+  try {
+    drawn = RenderSteps(scene, r->plan.sequence, r->plan.steps, plan_path, r->out_dir, ro, oracle, ahead);
+  } catch (...) {
+    judging.join();
+    throw;
+  }
+  judging.join();
+  if (judging_failed) std::rethrow_exception(judging_failed);
+  r->plan = std::move(judged);
+  return drawn;
+}
+
 }  // namespace
 
 RunResult Run(const Scene& scene, const RunOptions& options) {
@@ -102,25 +129,7 @@ RunResult Run(const Scene& scene, const RunOptions& options) {
   plan_json["steps"] = StepsJson(r.plan.steps);
   const std::string plan_path = (fs::path(r.out_dir) / "plan_trained.json").string();
   WriteText(plan_path, plan_json.dump(2) + "\n");
-  // the rest of the judging in perturbed worlds, on the cores the drawing leaves
-  PlanResult judged = r.plan;
-  std::exception_ptr judging_failed;
-  std::thread judging([&] {
-    try {
-      robust.Judge(&judged);
-    } catch (...) {
-      judging_failed = std::current_exception();
-    }
-  });
-  try {
-    r.render = RenderSteps(scene, r.plan.sequence, r.plan.steps, plan_path, r.out_dir, ro, &oracle, &ahead);
-  } catch (...) {
-    judging.join();
-    throw;
-  }
-  judging.join();
-  if (judging_failed) std::rethrow_exception(judging_failed);
-  r.plan = std::move(judged);
+  r.render = DrawWhileJudging(scene, plan_path, ro, &oracle, &ahead, &robust, &r);
   WriteText((fs::path(r.out_dir) / "plan_result.json").string(), r.plan.ToJson() + "\n");
   WriteText((fs::path(r.out_dir) / "index.html").string(), ReportPage(r, oracle));
   return r;
