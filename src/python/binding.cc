@@ -140,6 +140,7 @@ PYBIND11_MODULE(_qtree, m) {
   BindOracles(m);
   BindPlans(m);
   BindRendering(m);
+  BindExecution(m);
   m.def("data_dir", &api::DataDir, "the folder of qtree's data (mjcf/, assets/, scenes/)");
   m.def("build_info", [] {
     py::dict d;

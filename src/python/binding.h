@@ -65,5 +65,6 @@ void BindRelocation(py::module_& m);  // binding_scenes.cc: one relocation quest
 void BindOracles(py::module_& m);     // binding_oracle.cc: problems, the oracle interface, Python oracles
 void BindPlans(py::module_& m);       // binding_plans.cc: plans, analyses, benches, progress
 void BindRendering(py::module_& m);   // binding_plans.cc: drawing and the main job
+void BindExecution(py::module_& m);   // binding_plans.cc: execution in a perturbed world, synthetic problems
 
 }  // namespace qtree::python

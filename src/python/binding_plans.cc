@@ -103,7 +103,9 @@ void BindRendering(py::module_& m) {
       py::arg("robust") = api::RunOptions{}.robust, py::arg("world_seed") = api::RunOptions{}.world_seed,
       "the main job: check, plan with physics, render",
       py::call_guard<py::gil_scoped_release>());
+}
 
+void BindExecution(py::module_& m) {
   py::class_<api::ExecutionRecord>(m, "ExecutionRecord", "a plan run in a perturbed world, watched and planned again")
       .def_readonly("scene", &api::ExecutionRecord::scene)
       .def_readonly("world_seed", &api::ExecutionRecord::world_seed)
