@@ -115,14 +115,16 @@ std::string PlanResult::ToJson() const {
   return j.dump(2);
 }
 
+std::string PlanResult::WorldSeeds() const {
+  const auto first = static_cast<unsigned long long>(world_seed);
+  if (robust_worlds == 1) return Format("seed %llu", first);
+  return Format("seeds %llu-%llu", first, first + static_cast<unsigned long long>(robust_worlds) - 1);
+}
+
 std::string PlanResult::RobustText() const {
   if (robust_worlds == 0) return "";
-  const auto first = static_cast<unsigned long long>(world_seed);
-  const auto last = static_cast<unsigned long long>(world_seed + static_cast<uint64_t>(robust_worlds) - 1);
-  std::string t = robust_worlds == 1
-                      ? Format("robust: in 1 perturbed world (seed %llu) the plan held in %d;", first, robust_plan_held)
-                      : Format("robust: in %d perturbed worlds (seeds %llu-%llu) the plan held in %d;", robust_worlds,
-                               first, last, robust_plan_held);
+  std::string t = Format("robust: in %d perturbed world%s (%s) the plan held in %d;", robust_worlds,
+                         robust_worlds == 1 ? "" : "s", WorldSeeds().c_str(), robust_plan_held);
   for (const PlanStep& s : steps) t += Format(" %s %d/%d", s.object.c_str(), s.robust_held, s.robust_worlds);
   t += "\n";
   for (const PlanStep& s : steps) {

@@ -171,6 +171,8 @@ struct PlanResult {
   std::string ToText() const;
   // The robust line (each move's k / K) and the refusals in perturbed worlds; "" unless judged.
   std::string RobustText() const;
+  // The perturbed worlds' seeds: "seed 1", "seeds 1-3".
+  std::string WorldSeeds() const;
   Outcome outcome() const;
 };
 

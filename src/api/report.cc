@@ -167,16 +167,10 @@ std::string ReportMargins(const PlanResult& p) {
 // them, those where it held; what refused it in the others.
 std::string ReportRobust(const PlanResult& p) {
   if (p.robust_worlds == 0) return "";
-  std::string h = Format("<h2>Robustness</h2>\n<p>The plan executed again in %d perturbed world%s (seed%s %llu%s): "
+  std::string h = Format("<h2>Robustness</h2>\n<p>The plan executed again in %d perturbed world%s (%s): "
                          "friction, masses, poses and contacts drawn from the scene's uncertainty. It held in %d.</p>\n"
                          "<table><tr><th>move</th><th>held / reached</th><th>refused in</th></tr>\n",
-                         p.robust_worlds, p.robust_worlds == 1 ? "" : "s", p.robust_worlds == 1 ? "" : "s",
-                         static_cast<unsigned long long>(p.world_seed),
-                         p.robust_worlds == 1 ? ""
-                                              : Format("-%llu", static_cast<unsigned long long>(
-                                                                    p.world_seed + static_cast<uint64_t>(p.robust_worlds) - 1))
-                                                    .c_str(),
-                         p.robust_plan_held);
+                         p.robust_worlds, p.robust_worlds == 1 ? "" : "s", p.WorldSeeds().c_str(), p.robust_plan_held);
   for (const PlanStep& s : p.steps) {
     h += Format("<tr><td>%s</td><td>%d / %d</td><td>%s</td></tr>\n", Html(s.object).c_str(), s.robust_held,
                 s.robust_worlds, Html(Joined(s.robust_failures, "; ")).c_str());
